@@ -1,0 +1,21 @@
+# SPDX-License-Identifier: Apache-2.0
+# One line per plugin; each builds a module glint_<name>.so into lib/glint/plugins.
+include(GlintPlugin)
+set(GLINT_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/${GLINT_PLUGIN_SUBDIR})
+set(GLINT_PLUGIN_INSTALL_DIR ${GLINT_PLUGIN_SUBDIR})
+
+glint_add_plugin(sphere shapes/sphere.cpp)
+glint_add_plugin(mesh shapes/mesh.cpp)
+glint_add_plugin(perspective cameras/perspective.cpp)
+glint_add_plugin(orthographic cameras/orthographic.cpp)
+glint_add_plugin(point lights/point.cpp)
+glint_add_plugin(directional lights/directional.cpp)
+glint_add_plugin(spot lights/spot.cpp)
+glint_add_plugin(classic materials/classic.cpp)
+glint_add_plugin(whitted integrators/whitted.cpp)
+glint_add_plugin(oiio outputs/oiio.cpp LIBS OpenImageIO::OpenImageIO PkgConfig::OpenColorIO)
+
+# The OpenColorIO config the oiio output uses unless $OCIO is set: into the build tree's
+# share/glint (where the core library looks) and into the install tree's.
+configure_file(outputs/ocio/config.ocio ${CMAKE_BINARY_DIR}/${GLINT_DATA_SUBDIR}/ocio/config.ocio COPYONLY)
+install(FILES outputs/ocio/config.ocio DESTINATION ${GLINT_DATA_SUBDIR}/ocio)

@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: Apache-2.0
+/**
+ * whitted — Whitted-style recursive ray tracer over POV-Ray's classic finish.
+ *
+ * | parameter  | type  | default  | meaning                                                    |
+ * |------------|-------|----------|------------------------------------------------------------|
+ * | max_depth  | int   | 5        | deepest ray level (camera rays are level 1), 1..64          |
+ * | min_weight | float | 1/255    | stop when a ray's accumulated weight falls below this       |
+ *
+ * Local illumination: ambient, Lambert diffuse with brilliance, Phong and Blinn highlights, one
+ * shadow ray per light (opaque occluders block it, transmissive ones attenuate it). Mirror
+ * reflection and Snell refraction, with total internal reflection sending the transmitted share
+ * into the reflected ray, and Fresnel weighting where the material asks for it. A ray that leaves
+ * the scene returns the background; one that would exceed max_depth returns black (POV-Ray's
+ * max_trace_level); one whose weight drops below min_weight is not traced (adc_bailout).
+ */
+#include <glint/glint.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+namespace {
+
+using glint::Colour;
+using glint::Vec3f;
+
+class Whitted final : public glint::Integrator {
+public:
+    static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
+        auto w = std::make_unique<Whitted>();
+        w->maxDepth_ = params.getInt("max_depth");
+        w->minWeight_ = params.getFloat("min_weight");
+        if (w->maxDepth_ < 1 || w->maxDepth_ > 64) params.error("max_depth", "must be from 1 to 64");
+        if (!(w->minWeight_ >= 0 && w->minWeight_ < 1))
+            params.error("min_weight", "must be in [0, 1)");
+        return w.release();
+    }
+
+    Colour radiance(const glint::Ray& ray, glint::TraceContext& ctx) const override {
+        ++ctx.stats->camera;
+        return trace(ray, 1, 1.f, ctx);
+    }
+
+private:
+    Colour trace(const glint::Ray& ray, int depth, float weight, glint::TraceContext& ctx) const {
+        ctx.stats->maxDepth = std::max(ctx.stats->maxDepth, uint32_t(depth));
+        const glint::SceneView& scene = *ctx.scene;
+        glint::SurfaceHit hit;
+        if (!scene.intersect(ray, std::numeric_limits<float>::infinity(), &hit))
+            return scene.background(ray);
+
+        glint::ClassicFinish f = hit.material->classic(hit);
+        Vec3f wo = -glint::normalize(ray.d);
+        if (depth == 1 && ctx.aov) {
+            ctx.aov->albedo = f.pigment;
+            ctx.aov->normal = hit.ns;
+            ctx.aov->depth = hit.t * glint::length(ray.d);
+        }
+        bool entering = glint::dot(wo, hit.ng) > 0;
+        // Shade with the normal on the viewer's side: surfaces are two-sided for lighting.
+        Vec3f n = glint::faceForward(hit.ns, wo);
+
+        Colour L = f.pigment * scene.ambientLight() * f.ambient;
+        for (const glint::Light* light : scene.lights()) L += direct(*light, hit, f, n, wo, ctx);
+
+        Colour kr = f.reflection, kt = f.transmission;
+        Vec3f wt;
+        bool refracts = false;
+        if (!kt.isBlack()) {
+            float eta = entering ? f.ior : 1 / f.ior;  // n_transmitted / n_incident; outside is air
+            float cosI = glint::dot(wo, n);
+            refracts = glint::refract(wo, n, eta, &wt);
+            // Without Fresnel, only total internal reflection moves light to the mirror ray.
+            float F = refracts ? (f.fresnel ? glint::fresnelDielectric(cosI, eta) : 0.f) : 1.f;
+            kr += kt * F;
+            kt *= 1 - F;
+        }
+        if (depth < maxDepth_) {
+            float wr = weight * kr.maxComponent();
+            if (wr >= minWeight_ && wr > 0) {
+                ++ctx.stats->reflection;
+                glint::Ray r = hit.spawnRay(glint::reflect(wo, n));
+                L += kr * trace(r, depth + 1, wr, ctx);
+            }
+            float wtw = weight * kt.maxComponent();
+            if (refracts && wtw >= minWeight_ && wtw > 0) {
+                ++ctx.stats->refraction;
+                glint::Ray r = hit.spawnRay(wt);
+                L += kt * trace(r, depth + 1, wtw, ctx);
+            }
+        }
+        return L;
+    }
+
+    Colour direct(const glint::Light& light, const glint::SurfaceHit& hit,
+                  const glint::ClassicFinish& f, const Vec3f& n, const Vec3f& wo,
+                  glint::TraceContext& ctx) const {
+        glint::LightSample ls;
+        if (!light.sample(hit.p, &ls)) return {};
+        float cosL = glint::dot(n, ls.wi);
+        if (cosL <= 0) return {};
+        Colour Li = ls.radiance;
+        if (light.castsShadows()) {
+            ++ctx.stats->shadow;
+            glint::Ray shadow = std::isinf(ls.distance) ? hit.spawnRay(ls.wi)
+                                                        : hit.spawnRayTo(hit.p + ls.wi * ls.distance);
+            float tMax = std::isinf(ls.distance) ? ls.distance : 1.f;
+            Li *= ctx.scene->transmittance(shadow, tMax);
+            if (Li.isBlack()) return {};
+        }
+        Colour c = f.pigment * Li * (f.diffuse * std::pow(cosL, f.brilliance));
+        if (f.phong > 0) {
+            float cosR = glint::dot(glint::reflect(wo, n), ls.wi);
+            if (cosR > 0) c += Li * (f.phong * std::pow(cosR, f.phongSize));
+        }
+        if (f.specular > 0) {
+            Vec3f h = glint::normalize(ls.wi + wo);
+            float cosH = glint::dot(n, h);
+            if (cosH > 0) c += Li * (f.specular * std::pow(cosH, 1 / f.roughness));
+        }
+        return c;
+    }
+
+    int maxDepth_ = 5;
+    float minWeight_ = 1.f / 255;
+};
+
+constexpr glint::ParamSpec kParams[] = {
+    {"max_depth", glint::ParamType::Int, "5", "deepest ray level; camera rays are level 1"},
+    {"min_weight", glint::ParamType::Float, "0.00392156862745098",
+     "stop when a ray's accumulated weight falls below this (1/255)"},
+};
+
+}  // namespace
+
+GLINT_PLUGIN(glint::Kind::Integrator, "whitted", "Whitted ray tracer (POV-Ray classic finish)",
+             kParams, Whitted::create)

@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: Apache-2.0
+/**
+ * point — point light (POV-Ray light_source).
+ *
+ * | parameter     | type   | default   | meaning                                                 |
+ * |---------------|--------|-----------|---------------------------------------------------------|
+ * | position      | vec3   | [0, 0, 0] | light position                                          |
+ * | colour        | colour | [1, 1, 1] | emitted colour                                          |
+ * | intensity     | float  | 1         | multiplier of colour                                    |
+ * | fade_distance | float  | 0         | 0: no falloff (POV-Ray default); else see fade_power    |
+ * | fade_power    | float  | 2         | attenuation 2 / (1 + (d / fade_distance)^fade_power)    |
+ * | shadowless    | bool   | false     | trace no shadow rays                                    |
+ *
+ * Like POV-Ray, a light without fade_distance does not fall off with distance.
+ */
+#include <glint/glint.h>
+
+#include <memory>
+
+#include <cmath>
+
+namespace {
+
+class PointLight final : public glint::Light {
+public:
+    static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
+        auto l = std::make_unique<PointLight>();
+        l->position_ = params.getVec3("position");
+        l->radiance_ = params.getColour("colour") * params.getFloat("intensity");
+        l->fadeDistance_ = params.getFloat("fade_distance");
+        l->fadePower_ = params.getFloat("fade_power");
+        l->shadowless_ = params.getBool("shadowless");
+        if (l->fadeDistance_ < 0) params.error("fade_distance", "must not be negative");
+        return l.release();
+    }
+
+    bool sample(const glint::Vec3f& p, glint::LightSample* s) const override {
+        glint::Vec3f d = position_ - p;
+        float dist = glint::length(d);
+        if (!(dist > 0)) return false;
+        s->wi = d / dist;
+        s->distance = dist;
+        s->radiance = radiance_;
+        if (fadeDistance_ > 0)
+            s->radiance *= 2 / (1 + std::pow(dist / fadeDistance_, fadePower_));
+        return true;
+    }
+    bool castsShadows() const override { return !shadowless_; }
+
+private:
+    glint::Vec3f position_;
+    glint::Colour radiance_;
+    float fadeDistance_ = 0, fadePower_ = 2;
+    bool shadowless_ = false;
+};
+
+constexpr glint::ParamSpec kParams[] = {
+    {"position", glint::ParamType::Vec3, "[0, 0, 0]", "light position"},
+    {"colour", glint::ParamType::Colour, "[1, 1, 1]", "emitted colour"},
+    {"intensity", glint::ParamType::Float, "1", "multiplier of colour"},
+    {"fade_distance", glint::ParamType::Float, "0", "distance of POV-Ray fading (0: none)"},
+    {"fade_power", glint::ParamType::Float, "2", "exponent of POV-Ray fading"},
+    {"shadowless", glint::ParamType::Bool, "false", "trace no shadow rays"},
+};
+
+}  // namespace
+
+GLINT_PLUGIN(glint::Kind::Light, "point", "point light (POV-Ray light_source)", kParams,
+             PointLight::create)

@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: Apache-2.0
+/**
+ * spot — spotlight (POV-Ray spotlight).
+ *
+ * | parameter  | type   | default    | meaning                                              |
+ * |------------|--------|------------|------------------------------------------------------|
+ * | position   | vec3   | [0, 0, 0]  | light position                                       |
+ * | point_at   | vec3   | [0, -1, 0] | point the cone's axis passes through                 |
+ * | colour     | colour | [1, 1, 1]  | emitted colour                                       |
+ * | intensity  | float  | 1          | multiplier of colour                                 |
+ * | radius     | float  | 30         | half-angle (degrees) of the fully lit cone           |
+ * | falloff    | float  | 45         | half-angle (degrees) where the light reaches zero    |
+ * | tightness  | float  | 0          | extra cos(angle)^tightness attenuation               |
+ * | shadowless | bool   | false      | trace no shadow rays                                 |
+ *
+ * Between radius and falloff the intensity follows a smooth Hermite step, as POV-Ray's does.
+ */
+#include <glint/glint.h>
+
+#include <memory>
+
+#include <cmath>
+
+namespace {
+
+class SpotLight final : public glint::Light {
+public:
+    static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
+        auto l = std::make_unique<SpotLight>();
+        l->position_ = params.getVec3("position");
+        glint::Vec3f axis = params.getVec3("point_at") - l->position_;
+        if (!(glint::length(axis) > 0)) params.error("point_at", "must differ from position");
+        l->axis_ = glint::normalize(axis);
+        l->radiance_ = params.getColour("colour") * params.getFloat("intensity");
+        float radius = params.getFloat("radius"), falloff = params.getFloat("falloff");
+        if (!(radius >= 0 && radius <= 90)) params.error("radius", "must be from 0 to 90 degrees");
+        if (!(falloff >= radius && falloff <= 90))
+            params.error("falloff", "must be from radius to 90 degrees");
+        l->cosRadius_ = std::cos(glint::radians(radius));
+        l->cosFalloff_ = std::cos(glint::radians(falloff));
+        l->tightness_ = params.getFloat("tightness");
+        if (l->tightness_ < 0) params.error("tightness", "must not be negative");
+        l->shadowless_ = params.getBool("shadowless");
+        return l.release();
+    }
+
+    bool sample(const glint::Vec3f& p, glint::LightSample* s) const override {
+        glint::Vec3f d = position_ - p;
+        float dist = glint::length(d);
+        if (!(dist > 0)) return false;
+        s->wi = d / dist;
+        float cosAngle = glint::dot(-s->wi, axis_);
+        if (cosAngle <= cosFalloff_) return false;
+        float k = 1;
+        if (cosAngle < cosRadius_) {
+            float t = (cosAngle - cosFalloff_) / (cosRadius_ - cosFalloff_);
+            k = t * t * (3 - 2 * t);
+        }
+        if (tightness_ > 0) k *= std::pow(cosAngle, tightness_);
+        s->distance = dist;
+        s->radiance = radiance_ * k;
+        return true;
+    }
+    bool castsShadows() const override { return !shadowless_; }
+
+private:
+    glint::Vec3f position_, axis_;
+    glint::Colour radiance_;
+    float cosRadius_ = 1, cosFalloff_ = 0, tightness_ = 0;
+    bool shadowless_ = false;
+};
+
+constexpr glint::ParamSpec kParams[] = {
+    {"position", glint::ParamType::Vec3, "[0, 0, 0]", "light position"},
+    {"point_at", glint::ParamType::Vec3, "[0, -1, 0]", "point the cone's axis passes through"},
+    {"colour", glint::ParamType::Colour, "[1, 1, 1]", "emitted colour"},
+    {"intensity", glint::ParamType::Float, "1", "multiplier of colour"},
+    {"radius", glint::ParamType::Float, "30", "half-angle of the fully lit cone, degrees"},
+    {"falloff", glint::ParamType::Float, "45", "half-angle where the light reaches zero, degrees"},
+    {"tightness", glint::ParamType::Float, "0", "extra cos(angle)^tightness attenuation"},
+    {"shadowless", glint::ParamType::Bool, "false", "trace no shadow rays"},
+};
+
+}  // namespace
+
+GLINT_PLUGIN(glint::Kind::Light, "spot", "spotlight (POV-Ray spotlight)", kParams,
+             SpotLight::create)

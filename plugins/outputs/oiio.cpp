@@ -1,0 +1,551 @@
+// SPDX-License-Identifier: Apache-2.0
+/**
+ * oiio -- image output through OpenImageIO, display encoding through OpenColorIO
+ * ===============================================================================
+ *
+ * The file format follows the extension of the output path (case-insensitive):
+ *
+ * - `.exr`: scene-linear, premultiplied RGBA as rendered, no colour transform, plus the AOV
+ *   layers listed in `aovs`.
+ * - `.png`, `.jpg`/`.jpeg`, `.tif`/`.tiff`: RGB goes through the OpenColorIO display/view
+ *   transform from the config's `scene_linear` role, is clamped to [0, 1] and quantised with
+ *   rounding to 8 bits (PNG, JPEG) or 16 bits (TIFF). PNG and TIFF keep alpha, un-premultiplied
+ *   before the transform (a non-linear transform of premultiplied colour darkens edges) and
+ *   stored as unassociated alpha. JPEG has no alpha: it gets the premultiplied colour, which is
+ *   the image composited over black.
+ *
+ * Parameters
+ * ----------
+ * | name        | type     | default    | meaning                                               |
+ * |-------------|----------|------------|-------------------------------------------------------|
+ * | display     | string   | "sRGB"     | OpenColorIO display for PNG/JPEG/TIFF.                |
+ * | view        | string   | "Standard" | View of `display`: in Glint's config "Standard"       |
+ * |             |          |            | (sRGB curve, clips above 1), "ACES" (ACES 1.0 SDR     |
+ * |             |          |            | video, filmic) or "Raw" (no transform).               |
+ * | aovs        | string[] | []         | Extra EXR layers: "albedo" (albedo.R/G/B), "normal"   |
+ * |             |          |            | (N.X/N.Y/N.Z), "depth" (Z). Ignored by other formats. |
+ * | half        | bool     | true       | EXR colour, albedo and normal channels as 16-bit      |
+ * |             |          |            | half (false: 32-bit float). Z is always float: half   |
+ * |             |          |            | has a step of 0.5 at depth 1000.                      |
+ * | quality     | int      | 95         | JPEG quality, 1..100.                                 |
+ * | ocio_config | path     | ""         | Path of an OpenColorIO config; a relative path is     |
+ * |             |          |            | taken from the scene file's directory. Empty: $OCIO   |
+ * |             |          |            | if set, else Glint's own share/glint/ocio/config.ocio.|
+ *
+ * The display and view are checked against the config when the output is created; an unknown
+ * one is an error that lists those the config offers.
+ *
+ * Metadata written to every file (as far as the format keeps it)
+ * ---------------------------------------------------------------
+ * | attribute           | type   | value                                                      |
+ * |---------------------|--------|------------------------------------------------------------|
+ * | Software            | string | RenderMetadata::software, e.g. "Glint 0.1.0"               |
+ * | ImageDescription    | string | all of the below in one line, for formats that keep only   |
+ * |                     |        | standard tags (JPEG, TIFF)                                 |
+ * | glint:scene         | string | scene file                                                 |
+ * | glint:integrator    | string | integrator type                                            |
+ * | glint:spp           | int    | samples per pixel                                          |
+ * | glint:seed          | string | the 64-bit seed in decimal (no format has a 64-bit integer |
+ * |                     |        | attribute OIIO writes everywhere)                          |
+ * | glint:renderSeconds | float  | wall-clock render time                                     |
+ * | oiio:ColorSpace     | string | "linear"-role colour space (EXR) or the view's display     |
+ * |                     |        | colour space (others)                                      |
+ *
+ * EXR keeps all of them; PNG keeps the strings as text chunks; JPEG and TIFF keep Software and
+ * ImageDescription.
+ *
+ * Non-finite values never reach a file: NaN becomes 0; infinities and values beyond the
+ * channel type's range become its largest finite value of the same sign (half: 65504), so a
+ * firefly stays visibly bright. Depth (Z) is the exception: a camera ray that hits nothing has
+ * depth infinity, written as 0 ("no hit"; real hits have depth > 0).
+ *
+ * Files are written to a hidden temporary in the destination directory, flushed to disk and
+ * renamed onto the target, so a failed or interrupted write never leaves a truncated file and
+ * never touches an existing one.
+ */
+#include <glint/error.h>
+#include <glint/output.h>
+#include <glint/params.h>
+#include <glint/plugin.h>
+
+#include <OpenColorIO/OpenColorIO.h>
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+
+#include <fcntl.h>
+#include <limits.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <iterator>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+namespace OCIO = OCIO_NAMESPACE;
+namespace fs = std::filesystem;
+
+namespace {
+
+enum class Format { Exr, Png, Jpeg, Tiff };
+
+/// The format an extension names, or nothing when this output cannot write it.
+std::optional<Format> formatForPath(const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    if (ext == ".exr") return Format::Exr;
+    if (ext == ".png") return Format::Png;
+    if (ext == ".jpg" || ext == ".jpeg") return Format::Jpeg;
+    if (ext == ".tif" || ext == ".tiff") return Format::Tiff;
+    return std::nullopt;
+}
+
+// Largest finite value of the EXR channel types; anything larger converts to infinity.
+constexpr float kHalfMax = 65504.0f;
+constexpr float kFloatMax = std::numeric_limits<float>::max();
+
+/// NaN to 0, everything else clamped into [-limit, limit] (infinities included).
+inline float finiteOr0(float v, float limit) {
+    if (std::isnan(v)) return 0.0f;
+    return std::clamp(v, -limit, limit);
+}
+
+/// Display-referred value to an unsigned integer code with rounding, NaN as 0.
+template <typename T>
+inline T quantise(float v) {
+    constexpr float kMaxCode = float(std::numeric_limits<T>::max());
+    if (!(v > 0.0f)) return 0;  // also NaN
+    if (v >= 1.0f) return std::numeric_limits<T>::max();
+    return T(std::lround(v * kMaxCode));
+}
+
+struct AovNames {
+    static constexpr std::string_view kAlbedo = "albedo";
+    static constexpr std::string_view kNormal = "normal";
+    static constexpr std::string_view kDepth = "depth";
+};
+
+/// Removes the temporary file unless the write completed and renamed it.
+class TempFile {
+  public:
+    TempFile() = default;
+    ~TempFile() {
+        if (fd_ >= 0) ::close(fd_);
+        if (!path_.empty()) {
+            std::error_code ec;
+            fs::remove(path_, ec);
+        }
+    }
+    TempFile(const TempFile&) = delete;
+    TempFile& operator=(const TempFile&) = delete;
+
+    /// Creates the file; O_EXCL so that a name collision fails instead of sharing a file.
+    std::error_code create(fs::path path) {
+        constexpr mode_t kMode = 0666;  // narrowed by the umask, as for any new file
+        fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, kMode);
+        if (fd_ < 0) return {errno, std::generic_category()};
+        path_ = std::move(path);
+        return {};
+    }
+    int fd() const { return fd_; }
+    const fs::path& path() const { return path_; }
+    /// Closes the descriptor, reporting the errors that close() can still find.
+    std::error_code close() {
+        const int fd = std::exchange(fd_, -1);
+        if (::close(fd) != 0) return {errno, std::generic_category()};
+        return {};
+    }
+    void release() { path_.clear(); }
+
+  private:
+    int fd_ = -1;
+    fs::path path_;
+};
+
+/// A temporary name beside `target`: "dir/out.png" -> "dir/.out.tmp-<pid>-<n>.png". The counter
+/// keeps concurrent writes from one process apart; the leading dot hides it from listings.
+fs::path temporaryPathFor(const fs::path& target) {
+    static std::atomic<uint64_t> counter{0};
+    const std::string tag = ".tmp-" + std::to_string(::getpid()) + "-" +
+                            std::to_string(counter.fetch_add(1)) + target.extension().string();
+    std::string stem = target.stem().string();
+    // A target name near the file-name limit must not fail only because its temporary is longer.
+    const size_t room = NAME_MAX - 1 - tag.size();
+    if (stem.size() > room) stem.resize(room);
+    return target.parent_path() / ("." + stem + tag);
+}
+
+/// Writes `bytes` to `target` all or nothing: into a temporary in the same directory (so that
+/// rename() is atomic), flushed to disk before the rename (so that a crash cannot expose an
+/// empty file under the target's name), every system call checked.
+void writeFileAtomically(const std::vector<unsigned char>& bytes, const std::string& target) {
+    auto fail = [&](const std::string& what, std::error_code ec) {
+        throw glint::Error(glint::FileLoc{target}, what + ": " + ec.message());
+    };
+    TempFile temp;
+    const fs::path tempPath = temporaryPathFor(fs::path(target));
+    if (std::error_code ec = temp.create(tempPath))
+        fail("cannot create temporary file '" + tempPath.string() + "'", ec);
+    for (size_t done = 0; done < bytes.size();) {
+        const ssize_t n = ::write(temp.fd(), bytes.data() + done, bytes.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0)
+            fail("cannot write '" + tempPath.string() + "'", {errno, std::generic_category()});
+        done += size_t(n);
+    }
+    if (::fsync(temp.fd()) != 0)
+        fail("cannot flush '" + tempPath.string() + "' to disk", {errno, std::generic_category()});
+    if (std::error_code ec = temp.close()) fail("cannot close '" + tempPath.string() + "'", ec);
+    std::error_code ec;
+    fs::rename(tempPath, target, ec);
+    if (ec) fail("cannot rename '" + tempPath.string() + "' onto the output", ec);
+    temp.release();
+}
+
+/// Encodes an image in memory. Writing the bytes ourselves is what makes I/O errors visible:
+/// OpenImageIO 2.4's PNG writer reports success when the disk fills up, and libjpeg calls exit().
+/// `name` only picks the format by its extension; nothing is written under it.
+std::vector<unsigned char> encode(const std::string& name, const OIIO::ImageSpec& spec,
+                                  OIIO::TypeDesc type, const void* pixels,
+                                  const std::string& target) {
+    auto fail = [&](const std::string& message) {
+        throw glint::Error(glint::FileLoc{target}, "OpenImageIO: " + message);
+    };
+    std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(name);
+    if (!out) fail(OIIO::geterror());
+    if (!out->supports("ioproxy"))
+        fail("the " + std::string(out->format_name()) + " writer cannot write to memory");
+    std::vector<unsigned char> bytes;
+    OIIO::Filesystem::IOVecOutput memory(bytes);
+    if (!out->set_ioproxy(&memory)) fail(out->geterror());
+    if (!out->open(name, spec) || !out->write_image(type, pixels) || !out->close())
+        fail(out->geterror());
+    return bytes;
+}
+
+}  // namespace
+
+class OiioOutput : public glint::Output {
+  public:
+    static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc& loc);
+
+    void checkPath(const std::string& path) const override;
+    void write(const glint::Image& image, const glint::RenderMetadata& meta,
+               const std::string& path) const override;
+
+  private:
+    struct Settings {
+        std::string display, view, configPath, sceneLinearSpace, displaySpace;
+        bool albedo = false, normal = false, depth = false;
+        bool half = true;
+        int quality = 95;
+    };
+    OiioOutput(Settings settings, OCIO::ConstCPUProcessorRcPtr processor)
+        : s_(std::move(settings)), processor_(std::move(processor)) {}
+
+    void validate(const glint::Image& image, const std::string& path) const;
+    void addMetadata(OIIO::ImageSpec& spec, const glint::RenderMetadata& meta) const;
+    std::vector<unsigned char> encodeExr(const glint::Image& image,
+                                         const glint::RenderMetadata& meta,
+                                         const std::string& path) const;
+    std::vector<unsigned char> encodeDisplay(const glint::Image& image,
+                                             const glint::RenderMetadata& meta, Format format,
+                                             const std::string& path) const;
+
+    Settings s_;
+    // A CPU processor is immutable once built and safe to apply from several threads.
+    OCIO::ConstCPUProcessorRcPtr processor_;
+};
+
+static const glint::ParamSpec kParams[] = {
+    {"display", glint::ParamType::String, R"("sRGB")", "OpenColorIO display for PNG/JPEG/TIFF"},
+    {"view", glint::ParamType::String, R"("Standard")",
+     "view of the display: Standard, ACES or Raw in Glint's config"},
+    {"aovs", glint::ParamType::StringArray, "[]",
+     "extra EXR layers: any of \"albedo\", \"normal\", \"depth\""},
+    {"half", glint::ParamType::Bool, "true", "EXR colour/albedo/normal as half (false: float)"},
+    {"quality", glint::ParamType::Int, "95", "JPEG quality, 1..100"},
+    {"ocio_config", glint::ParamType::Path, R"("")",
+     "OpenColorIO config path; empty: $OCIO, else Glint's share/glint/ocio/config.ocio"},
+};
+
+glint::Object* OiioOutput::create(const glint::ParamDict& params, const glint::FileLoc&) {
+    Settings s;
+    s.display = params.getString("display");
+    s.view = params.getString("view");
+    const std::vector<std::string> aovs = params.getStrings("aovs");
+    s.half = params.getBool("half");
+    s.quality = params.getInt("quality");
+    const std::string ocioConfig = params.getPath("ocio_config");
+
+    for (const std::string& aov : aovs) {
+        bool* flag = aov == AovNames::kAlbedo   ? &s.albedo
+                     : aov == AovNames::kNormal ? &s.normal
+                     : aov == AovNames::kDepth  ? &s.depth
+                                                : nullptr;
+        if (!flag)
+            params.error("aovs",
+                         "unknown AOV '" + aov + "'; available: \"albedo\", \"normal\", \"depth\"");
+        if (*flag) params.error("aovs", "AOV '" + aov + "' is listed twice");
+        *flag = true;
+    }
+
+    // JPEG's own scale: 1 is the smallest file, 100 the least loss.
+    constexpr int kMinQuality = 1, kMaxQuality = 100;
+    if (s.quality < kMinQuality || s.quality > kMaxQuality)
+        params.error("quality", "must be between 1 and 100, got " + std::to_string(s.quality));
+
+    // Where the config comes from, for messages: a user who set $OCIO long ago may not expect it.
+    std::string origin;
+    if (!ocioConfig.empty()) {
+        s.configPath = ocioConfig;
+        origin = "parameter 'ocio_config'";
+    } else if (const char* env = std::getenv("OCIO"); env && *env) {
+        s.configPath = env;
+        origin = "$OCIO";
+    } else {
+        s.configPath = glint::dataDirectory() + "/ocio/config.ocio";
+        origin = "Glint's default";
+    }
+
+    OCIO::ConstConfigRcPtr config;
+    try {
+        config = OCIO::Config::CreateFromFile(s.configPath.c_str());
+    } catch (const OCIO::Exception& e) {
+        params.error("ocio_config", "cannot load OpenColorIO config '" + s.configPath + "' (" +
+                                        origin + "): " + e.what());
+    }
+
+    auto joinNames = [](int count, auto nameAt) {
+        std::string list;
+        for (int i = 0; i < count; ++i) list += (i ? ", " : "") + std::string(nameAt(i));
+        return list.empty() ? std::string("none") : list;
+    };
+    bool displayFound = false;
+    for (int i = 0; i < config->getNumDisplays(); ++i)
+        displayFound = displayFound || s.display == config->getDisplay(i);
+    if (!displayFound)
+        params.error("display",
+                     "unknown display '" + s.display + "' in OpenColorIO config '" + s.configPath +
+                         "'; available: " + joinNames(config->getNumDisplays(), [&](int i) {
+                             return config->getDisplay(i);
+                         }));
+    const char* display = s.display.c_str();
+    bool viewFound = false;
+    for (int i = 0; i < config->getNumViews(display); ++i)
+        viewFound = viewFound || s.view == config->getView(display, i);
+    if (!viewFound)
+        params.error("view", "unknown view '" + s.view + "' for display '" + s.display +
+                                 "' in OpenColorIO config '" + s.configPath + "'; available: " +
+                                 joinNames(config->getNumViews(display),
+                                           [&](int i) { return config->getView(display, i); }));
+
+    OCIO::ConstCPUProcessorRcPtr processor;
+    try {
+        OCIO::ConstColorSpaceRcPtr linear = config->getColorSpace(OCIO::ROLE_SCENE_LINEAR);
+        if (!linear) throw OCIO::Exception("the config has no 'scene_linear' role");
+        s.sceneLinearSpace = linear->getName();
+        s.displaySpace = config->getDisplayViewColorSpaceName(display, s.view.c_str());
+
+        OCIO::DisplayViewTransformRcPtr transform = OCIO::DisplayViewTransform::Create();
+        transform->setSrc(OCIO::ROLE_SCENE_LINEAR);
+        transform->setDisplay(display);
+        transform->setView(s.view.c_str());
+        processor = config->getProcessor(transform)->getDefaultCPUProcessor();
+    } catch (const OCIO::Exception& e) {
+        params.error("view", "cannot build the OpenColorIO transform for display '" + s.display +
+                                 "', view '" + s.view + "' from config '" + s.configPath +
+                                 "': " + e.what());
+    }
+    return new OiioOutput(std::move(s), std::move(processor));
+}
+
+void OiioOutput::checkPath(const std::string& path) const {
+    if (!formatForPath(path)) {
+        const std::string ext = fs::path(path).extension().string();
+        throw glint::Error(
+            glint::FileLoc{path},
+            "the oiio output writes .exr, .png, .jpg/.jpeg and .tif/.tiff files; " +
+                (ext.empty() ? std::string("this name has no extension") : "not '" + ext + "'"));
+    }
+    fs::path dir = fs::path(path).parent_path();
+    if (dir.empty()) dir = ".";
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec))
+        throw glint::Error(glint::FileLoc{path},
+                           "output directory '" + dir.string() + "' does not exist");
+    // The temporary is created in this directory, so it is the directory that must be writable.
+    if (::access(dir.c_str(), W_OK | X_OK) != 0)
+        throw glint::Error(glint::FileLoc{path},
+                           "output directory '" + dir.string() + "' is not writable");
+    if (fs::is_directory(path, ec))
+        throw glint::Error(glint::FileLoc{path}, "output path is a directory");
+}
+
+void OiioOutput::validate(const glint::Image& image, const std::string& path) const {
+    auto fail = [&](const std::string& message) {
+        throw glint::Error(glint::FileLoc{path}, "cannot write image: " + message);
+    };
+    if (image.width <= 0 || image.height <= 0)
+        fail("size " + std::to_string(image.width) + "x" + std::to_string(image.height));
+    const size_t pixels = size_t(image.width) * size_t(image.height);
+    auto checkSize = [&](const std::vector<float>& buffer, size_t perPixel, const char* what) {
+        if (buffer.size() != pixels * perPixel)
+            fail(std::string(what) + " buffer holds " + std::to_string(buffer.size()) +
+                 " values, expected " + std::to_string(pixels * perPixel) + " for " +
+                 std::to_string(image.width) + "x" + std::to_string(image.height));
+    };
+    checkSize(image.rgba, 4, "rgba");
+    const Format format = *formatForPath(path);
+    // libjpeg's limit (JPEG_MAX_DIMENSION); beyond it libjpeg calls exit() inside OpenImageIO,
+    // which would take the whole render down with it.
+    constexpr int kJpegMaxDimension = 65500;
+    if (format == Format::Jpeg &&
+        (image.width > kJpegMaxDimension || image.height > kJpegMaxDimension))
+        fail("JPEG images are at most " + std::to_string(kJpegMaxDimension) + " pixels wide and " +
+             "high, this one is " + std::to_string(image.width) + "x" +
+             std::to_string(image.height) + "; write .png, .tif or .exr");
+    // AOVs only matter for EXR; a PNG from a render without them is fine.
+    if (format != Format::Exr) return;
+    if (s_.albedo) checkSize(image.albedo, 3, "albedo AOV");
+    if (s_.normal) checkSize(image.normal, 3, "normal AOV");
+    if (s_.depth) checkSize(image.depth, 1, "depth AOV");
+}
+
+void OiioOutput::addMetadata(OIIO::ImageSpec& spec, const glint::RenderMetadata& meta) const {
+    spec.attribute("Software", meta.software);
+    spec.attribute("glint:scene", meta.sceneFile);
+    spec.attribute("glint:integrator", meta.integrator);
+    spec.attribute("glint:spp", meta.spp);
+    spec.attribute("glint:seed", std::to_string(meta.seed));
+    spec.attribute("glint:renderSeconds", float(meta.renderSeconds));
+    std::ostringstream description;
+    description << meta.software << "; scene " << meta.sceneFile << "; integrator "
+                << meta.integrator << "; " << meta.spp << " spp; seed " << meta.seed << "; "
+                << meta.renderSeconds << " s";
+    spec.attribute("ImageDescription", description.str());
+}
+
+std::vector<unsigned char> OiioOutput::encodeExr(const glint::Image& image,
+                                                 const glint::RenderMetadata& meta,
+                                                 const std::string& path) const {
+    std::vector<std::string> names = {"R", "G", "B", "A"};
+    if (s_.albedo) names.insert(names.end(), {"albedo.R", "albedo.G", "albedo.B"});
+    if (s_.normal) names.insert(names.end(), {"N.X", "N.Y", "N.Z"});
+    if (s_.depth) names.push_back("Z");
+    const int channels = int(names.size());
+
+    const OIIO::TypeDesc colourType = s_.half ? OIIO::TypeHalf : OIIO::TypeFloat;
+    const float limit = s_.half ? kHalfMax : kFloatMax;
+    OIIO::ImageSpec spec(image.width, image.height, channels, colourType);
+    spec.channelnames = names;
+    spec.alpha_channel = 3;
+    if (s_.depth) {
+        spec.z_channel = channels - 1;
+        if (s_.half) {
+            spec.channelformats.assign(channels, OIIO::TypeHalf);
+            spec.channelformats.back() = OIIO::TypeFloat;
+        }
+    }
+    spec.attribute("compression", "zip");  // lossless; the EXR default, stated for clarity
+    spec.attribute("oiio:ColorSpace", s_.sceneLinearSpace);
+    addMetadata(spec, meta);
+
+    const size_t pixels = size_t(image.width) * size_t(image.height);
+    std::vector<float> data(pixels * size_t(channels));
+    for (size_t p = 0; p < pixels; ++p) {
+        float* out = &data[p * channels];
+        for (int c = 0; c < 4; ++c) *out++ = finiteOr0(image.rgba[p * 4 + c], limit);
+        if (s_.albedo)
+            for (int c = 0; c < 3; ++c) *out++ = finiteOr0(image.albedo[p * 3 + c], limit);
+        if (s_.normal)
+            for (int c = 0; c < 3; ++c) *out++ = finiteOr0(image.normal[p * 3 + c], limit);
+        // No hit (infinite depth) is written as 0; see the doc block.
+        if (s_.depth) *out++ = std::isfinite(image.depth[p]) ? image.depth[p] : 0.0f;
+    }
+
+    return encode(path, spec, OIIO::TypeFloat, data.data(), path);
+}
+
+std::vector<unsigned char> OiioOutput::encodeDisplay(const glint::Image& image,
+                                                     const glint::RenderMetadata& meta,
+                                                     Format format, const std::string& path) const {
+    const bool alpha = format != Format::Jpeg;
+    const size_t pixels = size_t(image.width) * size_t(image.height);
+
+    // Sanitise before the transform: an infinity through a matrix gives NaN, and NaN spreads.
+    std::vector<float> rgb(pixels * 3);
+    std::vector<float> a(pixels);
+    for (size_t p = 0; p < pixels; ++p) {
+        a[p] = std::clamp(finiteOr0(image.rgba[p * 4 + 3], 1.0f), 0.0f, 1.0f);
+        // Un-premultiply only where a stored alpha will multiply it back; a == 0 keeps the
+        // colour (emission with no coverage) rather than dividing by zero.
+        const float scale = alpha && a[p] > 0.0f ? 1.0f / a[p] : 1.0f;
+        for (int c = 0; c < 3; ++c)
+            rgb[p * 3 + c] = finiteOr0(image.rgba[p * 4 + c] * scale, kFloatMax);
+    }
+    try {
+        OCIO::PackedImageDesc desc(rgb.data(), image.width, image.height, 3);
+        processor_->apply(desc);
+    } catch (const OCIO::Exception& e) {
+        throw glint::Error(glint::FileLoc{path}, std::string("OpenColorIO: ") + e.what());
+    }
+
+    const int channels = alpha ? 4 : 3;
+    const bool wide = format == Format::Tiff;
+    OIIO::ImageSpec spec(image.width, image.height, channels,
+                         wide ? OIIO::TypeUInt16 : OIIO::TypeUInt8);
+    if (alpha) {
+        spec.alpha_channel = 3;
+        // The colour is display-encoded, so alpha must not be divided out again by the writer.
+        spec.attribute("oiio:UnassociatedAlpha", 1);
+    }
+    if (format == Format::Jpeg) spec.attribute("Compression", "jpeg:" + std::to_string(s_.quality));
+    if (format == Format::Tiff) spec.attribute("compression", "zip");
+    // Not for TIFF: OpenImageIO 2.4 turns it into an EXIF directory, and EXIF written through an
+    // I/O proxy yields a TIFF without its ImageLength tag (fixed in OpenImageIO PR #4300).
+    if (format != Format::Tiff) spec.attribute("oiio:ColorSpace", s_.displaySpace);
+    addMetadata(spec, meta);
+
+    // Quantised here rather than by OpenImageIO so that the rounding is known (and tested).
+    auto quantised = [&](auto zero) {
+        using T = decltype(zero);
+        std::vector<T> codes(pixels * size_t(channels));
+        for (size_t p = 0; p < pixels; ++p) {
+            for (int c = 0; c < 3; ++c) codes[p * channels + c] = quantise<T>(rgb[p * 3 + c]);
+            if (alpha) codes[p * channels + 3] = quantise<T>(a[p]);
+        }
+        return codes;
+    };
+    if (wide) return encode(path, spec, OIIO::TypeUInt16, quantised(uint16_t{}).data(), path);
+    return encode(path, spec, OIIO::TypeUInt8, quantised(uint8_t{}).data(), path);
+}
+
+void OiioOutput::write(const glint::Image& image, const glint::RenderMetadata& meta,
+                       const std::string& path) const {
+    checkPath(path);
+    validate(image, path);
+    const Format format = *formatForPath(path);
+
+    writeFileAtomically(format == Format::Exr ? encodeExr(image, meta, path)
+                                              : encodeDisplay(image, meta, format, path),
+                        path);
+}
+
+GLINT_PLUGIN(
+    glint::Kind::Output, "oiio",
+    "Writes EXR (linear, AOVs) or PNG/JPEG/TIFF (OpenColorIO display/view) via OpenImageIO",
+    kParams, OiioOutput::create)

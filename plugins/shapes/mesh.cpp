@@ -1,0 +1,194 @@
+// SPDX-License-Identifier: Apache-2.0
+/**
+ * mesh — triangle mesh, intersected natively by Embree.
+ *
+ * | parameter | type    | default | meaning                                                  |
+ * |-----------|---------|---------|----------------------------------------------------------|
+ * | file      | path    | ""      | Wavefront OBJ file (v, vt, vn, f; polygons are fanned)    |
+ * | positions | vec3[]  | []      | inline vertex positions (flat or [[x,y,z], ...])         |
+ * | indices   | int[]   | []      | three vertex indices per triangle, counter-clockwise     |
+ * | normals   | vec3[]  | []      | optional per-vertex shading normals                      |
+ * | uvs       | float[] | []      | optional per-vertex texture coordinates (u, v pairs)     |
+ *
+ * Give either `file` or `positions` + `indices`. A mesh placed more than once ("instances" in
+ * the scene) is built once and instanced by Embree.
+ */
+#include <glint/glint.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <string>
+#include <tuple>
+
+namespace {
+
+using glint::FileLoc;
+using glint::Vec3f;
+
+// Reads the OBJ subset meshes need. Faces reference (v, vt, vn) triples; each distinct triple
+// becomes one vertex, since Embree has one index per corner.
+glint::TriangleMesh readObj(const std::string& path, const FileLoc& paramLoc) {
+    std::ifstream in(path);
+    if (!in) glint::throwError(paramLoc, "cannot open mesh file '" + path + "': " + std::strerror(errno));
+    std::vector<Vec3f> v, vn;
+    std::vector<glint::Vec2f> vt;
+    std::map<std::tuple<int, int, int>, uint32_t> vertexOf;
+    glint::TriangleMesh mesh;
+    bool anyNormals = false, anyUvs = false;
+    std::string line;
+    int lineNo = 0;
+    auto fail = [&](int column, const std::string& message) {
+        glint::throwError(FileLoc{path, lineNo, column}, message);
+    };
+    auto parseFloats = [&](const char* p, const char* end, float* out, int n) {
+        for (int i = 0; i < n; ++i) {
+            while (p < end && (*p == ' ' || *p == '\t')) ++p;
+            auto [next, ec] = std::from_chars(p, end, out[i]);
+            if (ec != std::errc()) fail(int(p - line.data()) + 1, "expected a number");
+            p = next;
+        }
+    };
+    while (std::getline(in, line)) {
+        ++lineNo;
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        const char* p = line.data();
+        const char* end = p + line.size();
+        while (p < end && (*p == ' ' || *p == '\t')) ++p;
+        if (p == end || *p == '#') continue;
+        const char* word = p;
+        while (p < end && *p != ' ' && *p != '\t') ++p;
+        std::string_view kw(word, size_t(p - word));
+        if (kw == "v") {
+            float xyz[3];
+            parseFloats(p, end, xyz, 3);
+            v.push_back({xyz[0], xyz[1], xyz[2]});
+        } else if (kw == "vn") {
+            float xyz[3];
+            parseFloats(p, end, xyz, 3);
+            vn.push_back({xyz[0], xyz[1], xyz[2]});
+        } else if (kw == "vt") {
+            float uv[2];
+            parseFloats(p, end, uv, 2);
+            vt.push_back({uv[0], uv[1]});
+        } else if (kw == "f") {
+            std::vector<uint32_t> corners;
+            while (p < end) {
+                while (p < end && (*p == ' ' || *p == '\t')) ++p;
+                if (p == end) break;
+                int column = int(p - line.data()) + 1;
+                int idx[3] = {0, 0, 0};
+                for (int k = 0; k < 3 && p < end && *p != ' ' && *p != '\t'; ++k) {
+                    if (*p == '/') {
+                        ++p;
+                        continue;
+                    }
+                    auto [next, ec] = std::from_chars(p, end, idx[k]);
+                    if (ec != std::errc()) fail(column, "bad face index");
+                    p = next;
+                    if (p < end && *p == '/') ++p;
+                }
+                auto resolve = [&](int i, size_t count, const char* what) -> int {
+                    if (i == 0) return -1;
+                    int r = i > 0 ? i - 1 : int(count) + i;  // negative: relative to the end
+                    if (r < 0 || size_t(r) >= count)
+                        fail(column, std::string(what) + " index " + std::to_string(i) +
+                                         " is out of range (" + std::to_string(count) + " defined)");
+                    return r;
+                };
+                int vi = resolve(idx[0], v.size(), "vertex");
+                if (vi < 0) fail(column, "face corner has no vertex index");
+                int ti = resolve(idx[1], vt.size(), "texture coordinate");
+                int ni = resolve(idx[2], vn.size(), "normal");
+                auto key = std::make_tuple(vi, ti, ni);
+                auto [it, inserted] = vertexOf.try_emplace(key, uint32_t(mesh.positions.size()));
+                if (inserted) {
+                    mesh.positions.push_back(v[size_t(vi)]);
+                    mesh.normals.push_back(ni >= 0 ? vn[size_t(ni)] : Vec3f{});
+                    mesh.uvs.push_back(ti >= 0 ? vt[size_t(ti)] : glint::Vec2f{});
+                    anyNormals |= ni >= 0;
+                    anyUvs |= ti >= 0;
+                }
+                corners.push_back(it->second);
+            }
+            if (corners.size() < 3) fail(1, "a face needs at least 3 corners");
+            for (size_t k = 1; k + 1 < corners.size(); ++k)
+                mesh.indices.insert(mesh.indices.end(), {corners[0], corners[k], corners[k + 1]});
+        }
+        // Other statements (o, g, s, usemtl, mtllib) carry nothing a mesh shape uses.
+    }
+    if (mesh.indices.empty()) glint::throwError(FileLoc{path}, "mesh file has no faces");
+    if (!anyNormals) mesh.normals.clear();
+    if (!anyUvs) mesh.uvs.clear();
+    return mesh;
+}
+
+class Mesh final : public glint::Shape {
+public:
+    explicit Mesh(glint::TriangleMesh mesh) : mesh_(std::move(mesh)) {}
+
+    static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc& loc) {
+        std::string file = params.getPath("file");
+        std::vector<Vec3f> positions = params.getVec3s("positions");
+        std::vector<int> indices = params.getInts("indices");
+        std::vector<Vec3f> normals = params.getVec3s("normals");
+        std::vector<float> uvs = params.getFloats("uvs");
+        glint::TriangleMesh mesh;
+        if (!file.empty()) {
+            for (const char* inline_ : {"positions", "indices", "normals", "uvs"})
+                if (params.given(inline_))
+                    params.error(inline_, "give either \"file\" or inline arrays, not both");
+            mesh = readObj(file, params.loc("file"));
+        } else {
+            if (positions.empty()) glint::throwError(loc, "mesh needs \"file\" or \"positions\"");
+            if (indices.empty() || indices.size() % 3 != 0)
+                params.error("indices", "needs three indices per triangle, got " +
+                                            std::to_string(indices.size()));
+            for (size_t i = 0; i < indices.size(); ++i)
+                if (indices[i] < 0 || size_t(indices[i]) >= positions.size())
+                    params.error("indices", "index " + std::to_string(indices[i]) + " (entry " +
+                                                std::to_string(i) + ") is out of range: the mesh has " +
+                                                std::to_string(positions.size()) + " vertices");
+            if (!normals.empty() && normals.size() != positions.size())
+                params.error("normals", "needs one normal per vertex (" +
+                                            std::to_string(positions.size()) + "), got " +
+                                            std::to_string(normals.size()));
+            if (!uvs.empty() && uvs.size() != 2 * positions.size())
+                params.error("uvs", "needs one (u, v) pair per vertex");
+            mesh.positions = std::move(positions);
+            mesh.indices.assign(indices.begin(), indices.end());
+            mesh.normals = std::move(normals);
+            for (size_t i = 0; i + 1 < uvs.size(); i += 2) mesh.uvs.push_back({uvs[i], uvs[i + 1]});
+        }
+        for (Vec3f& n : mesh.normals) {
+            float len = glint::length(n);
+            if (!(len > 0)) {
+                // A zero normal cannot be shaded with: fall back to geometric normals throughout.
+                mesh.normals.clear();
+                break;
+            }
+            n = n / len;
+        }
+        return new Mesh(std::move(mesh));
+    }
+
+    const glint::TriangleMesh* triangleMesh() const override { return &mesh_; }
+
+private:
+    glint::TriangleMesh mesh_;
+};
+
+constexpr glint::ParamSpec kParams[] = {
+    {"file", glint::ParamType::Path, "\"\"", "Wavefront OBJ file"},
+    {"positions", glint::ParamType::Vec3Array, "[]", "inline vertex positions"},
+    {"indices", glint::ParamType::IntArray, "[]", "three vertex indices per triangle"},
+    {"normals", glint::ParamType::Vec3Array, "[]", "per-vertex shading normals"},
+    {"uvs", glint::ParamType::FloatArray, "[]", "per-vertex (u, v) pairs"},
+};
+
+}  // namespace
+
+GLINT_PLUGIN(glint::Kind::Shape, "mesh", "triangle mesh (native Embree triangles)", kParams,
+             Mesh::create)

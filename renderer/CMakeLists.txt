@@ -1,0 +1,57 @@
+# SPDX-License-Identifier: Apache-2.0
+add_library(glint_core SHARED
+  core/error.cpp
+  core/names.cpp
+  core/transform.cpp
+  core/shape.cpp
+  core/camera_frame.cpp
+  core/data_dir.cpp
+  scene/json.cpp
+  scene/params.cpp
+  scene/scene_loader.cpp
+  host/plugin_host.cpp
+  accel/embree_scene.cpp
+  render/renderer.cpp
+  render/progress.cpp
+  render/stats.cpp
+)
+add_library(Glint::core ALIAS glint_core)
+set_target_properties(glint_core PROPERTIES OUTPUT_NAME glint VERSION ${PROJECT_VERSION}
+                      SOVERSION ${PROJECT_VERSION_MAJOR}
+                      EXPORT_NAME core)
+target_include_directories(glint_core
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(glint_core PRIVATE
+  GLINT_PLUGIN_SUBDIR="${GLINT_PLUGIN_SUBDIR}"
+  GLINT_DATA_SUBDIR="${GLINT_DATA_SUBDIR}"
+  GLINT_LIB_SUBDIR="${CMAKE_INSTALL_LIBDIR}"
+  GLINT_BUILD_PLUGIN_DIR="${CMAKE_BINARY_DIR}/${GLINT_PLUGIN_SUBDIR}")
+target_link_libraries(glint_core PRIVATE embree TBB::tbb nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
+                                         Threads::Threads)
+target_compile_options(glint_core PRIVATE -Wall -Wextra)
+target_compile_features(glint_core PUBLIC cxx_std_20)
+
+add_executable(glint cli/main.cpp)
+target_link_libraries(glint PRIVATE glint_core TBB::tbb)
+target_include_directories(glint PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+set_target_properties(glint PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+target_compile_options(glint PRIVATE -Wall -Wextra)
+
+install(TARGETS glint_core EXPORT GlintTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS glint RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/glint DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT GlintTargets NAMESPACE Glint:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Glint)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/GlintConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/GlintConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Glint
+  PATH_VARS GLINT_PLUGIN_SUBDIR)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/GlintConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/GlintConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/GlintConfigVersion.cmake
+              cmake/GlintPlugin.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Glint)

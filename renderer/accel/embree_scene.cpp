@@ -1,0 +1,510 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "accel/embree_scene.h"
+
+#include <glint/light.h>
+#include <glint/material.h>
+#include <glint/shape.h>
+
+#include <tbb/enumerable_thread_specific.h>
+#include <xmmintrin.h>
+#include <pmmintrin.h>
+
+#include <chrono>
+#include <cstdio>
+#include <limits>
+#include <mutex>
+
+namespace glint {
+
+namespace {
+
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
+
+// ---- Device --------------------------------------------------------------------------------
+
+struct Device {
+    RTCDevice handle = nullptr;
+    std::atomic<int64_t> bytes{0};
+    std::mutex errorMutex;
+    std::string lastError;
+
+    Device() {
+        handle = rtcNewDevice(nullptr);
+        if (!handle) throw std::runtime_error("cannot create the Embree device");
+        rtcSetDeviceErrorFunction(handle, &Device::onError, this);
+        rtcSetDeviceMemoryMonitorFunction(handle, &Device::onMemory, this);
+    }
+    ~Device() { rtcReleaseDevice(handle); }
+
+    static void onError(void* user, RTCError code, const char* message) {
+        auto* self = static_cast<Device*>(user);
+        std::lock_guard lock(self->errorMutex);
+        self->lastError = "Embree error " + std::to_string(int(code)) + ": " +
+                          (message ? message : "(no message)");
+    }
+    static bool onMemory(void* user, ssize_t bytes, bool /*post*/) {
+        static_cast<Device*>(user)->bytes += bytes;
+        return true;
+    }
+    /// Throws glint::Error at `loc` if Embree reported an error since the last call.
+    void check(const FileLoc& loc) {
+        std::lock_guard lock(errorMutex);
+        if (!lastError.empty()) {
+            std::string message = std::move(lastError);
+            lastError.clear();
+            throwError(loc, message);
+        }
+    }
+};
+
+Device& device() {
+    // One device for the process: creating one costs milliseconds and spins up threads.
+    static Device instance;
+    return instance;
+}
+
+// ---- Records and per-query state ---------------------------------------------------------------
+
+enum class GeometryKind { Triangles, User, Instance };
+
+struct GeometryRecord {
+    GeometryKind kind = GeometryKind::Triangles;
+    const Shape* shape = nullptr;
+    const Material* material = nullptr;
+    /// Object to render space; identity for meshes whose vertices were baked into render space.
+    Transform renderFromObject;
+    Transform objectFromRender;
+    bool identity = true;
+    bool filtered = false;  // has an occlusion filter for transmissive surfaces
+    // Triangles: Embree's own buffers, in the space of renderFromObject.
+    const Vec3f* positions = nullptr;  // stride 3 floats (RTC_FORMAT_FLOAT3)
+    const uint32_t* indices = nullptr;
+    const Vec3f* normals = nullptr;
+    const Vec2f* uvs = nullptr;
+};
+
+// Per-query state. It begins with Embree's context so that callbacks, which receive a pointer
+// to the context, can reach Glint's data (the Embree tutorials' pattern).
+struct QueryContext {
+    RTCIntersectContext rtc;
+    SurfaceHit userHit;
+    Colour transmittance{1, 1, 1};
+};
+static_assert(offsetof(QueryContext, rtc) == 0);
+
+void initRay(RTCRay& r, const Ray& ray, float tMax) {
+    r.org_x = ray.o.x;
+    r.org_y = ray.o.y;
+    r.org_z = ray.o.z;
+    r.dir_x = ray.d.x;
+    r.dir_y = ray.d.y;
+    r.dir_z = ray.d.z;
+    // Origins are offset off surfaces by their error bounds, so no tnear epsilon is needed.
+    r.tnear = 0.f;
+    r.tfar = tMax;
+    r.time = 0.f;
+    r.mask = 0xFFFFFFFFu;
+    r.id = 0;
+    r.flags = 0;
+}
+
+void initRayHit(RTCRayHit& rh, const Ray& ray, float tMax) {
+    initRay(rh.ray, ray, tMax);
+    rh.hit.Ng_x = rh.hit.Ng_y = rh.hit.Ng_z = 0;
+    rh.hit.u = rh.hit.v = 0;
+    rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    for (unsigned& id : rh.hit.instID) id = RTC_INVALID_GEOMETRY_ID;
+}
+
+Ray toObject(const GeometryRecord& rec, const Ray& ray) {
+    if (rec.identity) return ray;
+    // The direction is not renormalised, so t means the same in both spaces.
+    return {rec.objectFromRender.point(ray.o), rec.objectFromRender.vector(ray.d)};
+}
+
+SurfaceHit toRender(const GeometryRecord& rec, const ShapeHit& sh) {
+    SurfaceHit h;
+    h.t = sh.t;
+    h.uv = sh.uv;
+    h.material = rec.material;
+    if (rec.identity) {
+        h.p = sh.p;
+        h.pError = sh.pError;
+        h.ng = sh.ng;
+        h.ns = sh.ns;
+    } else {
+        h.p = rec.renderFromObject.point(sh.p, sh.pError, &h.pError);
+        h.ng = normalize(rec.renderFromObject.normal(sh.ng));
+        h.ns = normalize(rec.renderFromObject.normal(sh.ns));
+    }
+    return h;
+}
+
+// ---- User-geometry adapter: analytic shapes never see Embree ------------------------------------
+
+void userBounds(const RTCBoundsFunctionArguments* args) {
+    const auto& rec = *static_cast<const GeometryRecord*>(args->geometryUserPtr);
+    Bounds3f b = rec.shape->bounds(args->primID);
+    if (!rec.identity) b = rec.renderFromObject.bounds(b);
+    RTCBounds* o = args->bounds_o;
+    o->lower_x = b.lower.x;
+    o->lower_y = b.lower.y;
+    o->lower_z = b.lower.z;
+    o->upper_x = b.upper.x;
+    o->upper_y = b.upper.y;
+    o->upper_z = b.upper.z;
+}
+
+void fillHit(RTCHit& hit, const SurfaceHit& h, unsigned primID, unsigned geomID,
+             const RTCIntersectContext* context) {
+    hit.Ng_x = h.ng.x;
+    hit.Ng_y = h.ng.y;
+    hit.Ng_z = h.ng.z;
+    hit.u = h.uv.x;
+    hit.v = h.uv.y;
+    hit.primID = primID;
+    hit.geomID = geomID;
+    for (unsigned l = 0; l < RTC_MAX_INSTANCE_LEVEL_COUNT; ++l) hit.instID[l] = context->instID[l];
+}
+
+// Glint only issues single rays (rtcIntersect1/rtcOccluded1), so N is always 1 here.
+void userIntersect(const RTCIntersectFunctionNArguments* args) {
+    if (args->N != 1 || !args->valid[0]) return;
+    const auto& rec = *static_cast<const GeometryRecord*>(args->geometryUserPtr);
+    auto* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
+    Ray ray{{rh->ray.org_x, rh->ray.org_y, rh->ray.org_z},
+            {rh->ray.dir_x, rh->ray.dir_y, rh->ray.dir_z}};
+    ShapeHit sh;
+    if (!rec.shape->intersect(args->primID, toObject(rec, ray), rh->ray.tnear, rh->ray.tfar, &sh))
+        return;
+    SurfaceHit h = toRender(rec, sh);
+    RTCHit potential;
+    fillHit(potential, h, args->primID, args->geomID, args->context);
+    float oldTfar = rh->ray.tfar;
+    rh->ray.tfar = sh.t;
+    int valid = -1;
+    RTCFilterFunctionNArguments fargs{&valid, args->geometryUserPtr, args->context,
+                                      reinterpret_cast<RTCRayN*>(&rh->ray),
+                                      reinterpret_cast<RTCHitN*>(&potential), 1};
+    rtcFilterIntersection(args, &fargs);
+    if (valid == -1) {
+        rh->hit = potential;
+        reinterpret_cast<QueryContext*>(args->context)->userHit = h;
+    } else {
+        rh->ray.tfar = oldTfar;
+    }
+}
+
+void userOccluded(const RTCOccludedFunctionNArguments* args) {
+    if (args->N != 1 || !args->valid[0]) return;
+    const auto& rec = *static_cast<const GeometryRecord*>(args->geometryUserPtr);
+    auto* r = reinterpret_cast<RTCRay*>(args->ray);
+    Ray objRay = toObject(rec, {{r->org_x, r->org_y, r->org_z}, {r->dir_x, r->dir_y, r->dir_z}});
+    if (!rec.filtered) {
+        if (rec.shape->occluded(args->primID, objRay, r->tnear, r->tfar))
+            r->tfar = -kInfinity;
+        return;
+    }
+    // A transmissive surface lets the shadow ray through, so every crossing of this primitive
+    // along the ray (both sides of a glass sphere) goes through the filter in turn.
+    float tMin = r->tnear;
+    for (;;) {
+        ShapeHit sh;
+        if (!rec.shape->intersect(args->primID, objRay, tMin, r->tfar, &sh)) return;
+        if (!(sh.t > tMin)) {  // a shape that breaks its contract must not loop forever
+            r->tfar = -kInfinity;
+            return;
+        }
+        SurfaceHit h = toRender(rec, sh);
+        RTCHit potential;
+        fillHit(potential, h, args->primID, args->geomID, args->context);
+        float oldTfar = r->tfar;
+        r->tfar = sh.t;
+        int valid = -1;
+        RTCFilterFunctionNArguments fargs{&valid, args->geometryUserPtr, args->context,
+                                          reinterpret_cast<RTCRayN*>(r),
+                                          reinterpret_cast<RTCHitN*>(&potential), 1};
+        rtcFilterOcclusion(args, &fargs);
+        if (valid == -1) {
+            r->tfar = -kInfinity;
+            return;
+        }
+        r->tfar = oldTfar;
+        tMin = sh.t;
+    }
+}
+
+// Occlusion filter of transmissive geometry: multiplies the surface's transmission into the
+// query's transmittance and lets the ray go on unless nothing is left.
+void transmissionFilter(const RTCFilterFunctionNArguments* args) {
+    if (args->N != 1 || args->valid[0] == 0) return;
+    const auto& rec = *static_cast<const GeometryRecord*>(args->geometryUserPtr);
+    auto* ctx = reinterpret_cast<QueryContext*>(args->context);
+    SurfaceHit h;
+    h.uv = {RTCHitN_u(args->hit, 1, 0), RTCHitN_v(args->hit, 1, 0)};
+    h.primitiveId = RTCHitN_primID(args->hit, 1, 0);
+    h.material = rec.material;
+    ctx->transmittance *= rec.material->shadowTransmission(h);
+    if (!ctx->transmittance.isBlack()) args->valid[0] = 0;
+}
+
+}  // namespace
+
+// ---- Scene ------------------------------------------------------------------------------------
+
+struct EmbreeScene::Impl {
+    RTCScene scene = nullptr;
+    std::vector<RTCScene> childScenes;
+    // Indexed by the geometry ID in the top-level scene.
+    std::vector<std::unique_ptr<GeometryRecord>> records;
+    // Records of meshes inside instanced child scenes (not indexed by top-level IDs).
+    std::vector<std::unique_ptr<GeometryRecord>> meshRecords;
+    std::atomic<bool> recording{false};
+    mutable tbb::enumerable_thread_specific<std::vector<RecordedRay>> log;
+
+    ~Impl() {
+        for (RTCScene s : childScenes) rtcReleaseScene(s);
+        if (scene) rtcReleaseScene(scene);
+    }
+
+    void record(const Ray& ray, float tMax, bool shadow) const {
+        if (recording.load(std::memory_order_relaxed)) log.local().push_back({ray, tMax, shadow});
+    }
+
+    // Creates a triangle geometry in `target` with vertices mapped by `bake` (identity when
+    // the mesh will be instanced). Returns the geometry's buffers in `rec`.
+    RTCGeometry makeTriangles(const TriangleMesh& mesh, const Transform* bake,
+                              GeometryRecord* rec) {
+        RTCDevice dev = device().handle;
+        RTCGeometry geom = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
+        auto* pos = static_cast<float*>(rtcSetNewGeometryBuffer(
+            geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+            mesh.positions.size()));
+        auto* idx = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(
+            geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t),
+            mesh.triangleCount()));
+        if (!pos || !idx) return geom;
+        for (size_t i = 0; i < mesh.positions.size(); ++i) {
+            Vec3f p = bake ? bake->point(mesh.positions[i]) : mesh.positions[i];
+            pos[3 * i] = p.x, pos[3 * i + 1] = p.y, pos[3 * i + 2] = p.z;
+        }
+        std::copy(mesh.indices.begin(), mesh.indices.begin() + 3 * mesh.triangleCount(), idx);
+        rec->positions = reinterpret_cast<const Vec3f*>(pos);
+        rec->indices = idx;
+        if (!mesh.normals.empty()) {
+            auto* normals = new Vec3f[mesh.normals.size()];
+            ownedNormals.emplace_back(normals);
+            for (size_t i = 0; i < mesh.normals.size(); ++i)
+                normals[i] = bake ? normalize(bake->normal(mesh.normals[i])) : mesh.normals[i];
+            rec->normals = normals;
+        }
+        if (!mesh.uvs.empty()) rec->uvs = mesh.uvs.data();
+        return geom;
+    }
+    std::vector<std::unique_ptr<Vec3f[]>> ownedNormals;
+
+    unsigned attach(RTCScene target, RTCGeometry geom, GeometryRecord* rec) {
+        rtcSetGeometryUserData(geom, rec);
+        if (rec->filtered) rtcSetGeometryOccludedFilterFunction(geom, &transmissionFilter);
+        rtcCommitGeometry(geom);
+        unsigned id = rtcAttachGeometry(target, geom);
+        rtcReleaseGeometry(geom);
+        return id;
+    }
+
+    void addRecord(unsigned id, std::unique_ptr<GeometryRecord> rec) {
+        if (records.size() <= id) records.resize(id + 1);
+        records[id] = std::move(rec);
+    }
+};
+
+EmbreeScene::EmbreeScene(const SceneDescription& desc, Options options)
+    : impl_(std::make_unique<Impl>()),
+      background_(desc.background),
+      ambientLight_(desc.ambientLight) {
+    for (const auto& l : desc.lights) lights_.push_back(l.get());
+    auto start = std::chrono::steady_clock::now();
+    Device& dev = device();
+    int64_t bytesBefore = dev.bytes.load();
+    dev.check(FileLoc{desc.file});
+
+    Impl& im = *impl_;
+    im.scene = rtcNewScene(dev.handle);
+    rtcSetSceneFlags(im.scene, options.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
+
+    for (const ShapeRecord& s : desc.shapes) {
+        const TriangleMesh* mesh = s.shape->triangleMesh();
+        bool transmissive = s.material && s.material->mayTransmit();
+        if (mesh && s.renderFromObject.size() > 1) {
+            // One BVH for the mesh, shared by every placement.
+            RTCScene child = rtcNewScene(dev.handle);
+            im.childScenes.push_back(child);
+            auto meshRec = std::make_unique<GeometryRecord>();
+            meshRec->shape = s.shape.get();
+            meshRec->material = s.material;
+            meshRec->filtered = transmissive;
+            RTCGeometry g = im.makeTriangles(*mesh, nullptr, meshRec.get());
+            im.attach(child, g, meshRec.get());
+            rtcCommitScene(child);
+            dev.check(s.loc);
+            for (const Transform& t : s.renderFromObject) {
+                auto rec = std::make_unique<GeometryRecord>(*meshRec);
+                rec->kind = GeometryKind::Instance;
+                rec->renderFromObject = t;
+                rec->objectFromRender = t.inverse();
+                rec->identity = false;
+                RTCGeometry inst = rtcNewGeometry(dev.handle, RTC_GEOMETRY_TYPE_INSTANCE);
+                rtcSetGeometryInstancedScene(inst, child);
+                float xfm[12];
+                for (int r = 0; r < 3; ++r)
+                    for (int c = 0; c < 4; ++c) xfm[r * 4 + c] = float(t.matrix().m[r][c]);
+                rtcSetGeometryTransform(inst, 0, RTC_FORMAT_FLOAT3X4_ROW_MAJOR, xfm);
+                rtcCommitGeometry(inst);
+                unsigned id = rtcAttachGeometry(im.scene, inst);
+                rtcReleaseGeometry(inst);
+                im.addRecord(id, std::move(rec));
+            }
+            im.meshRecords.push_back(std::move(meshRec));  // the child geometry points at it
+            continue;
+        }
+        for (const Transform& t : s.renderFromObject) {
+            auto rec = std::make_unique<GeometryRecord>();
+            rec->shape = s.shape.get();
+            rec->material = s.material;
+            rec->filtered = transmissive;
+            RTCGeometry g;
+            if (mesh) {
+                rec->kind = GeometryKind::Triangles;
+                g = im.makeTriangles(*mesh, t.isIdentity() ? nullptr : &t, rec.get());
+            } else {
+                rec->kind = GeometryKind::User;
+                rec->renderFromObject = t;
+                rec->objectFromRender = t.inverse();
+                rec->identity = t.isIdentity();
+                g = rtcNewGeometry(dev.handle, RTC_GEOMETRY_TYPE_USER);
+                rtcSetGeometryUserPrimitiveCount(g, s.shape->primitiveCount());
+                rtcSetGeometryBoundsFunction(g, &userBounds, nullptr);
+                rtcSetGeometryIntersectFunction(g, &userIntersect);
+                rtcSetGeometryOccludedFunction(g, &userOccluded);
+            }
+            GeometryRecord* raw = rec.get();
+            // Geometry IDs are assigned in attach order; records are looked up by them.
+            unsigned id = im.attach(im.scene, g, raw);
+            im.addRecord(id, std::move(rec));
+            dev.check(s.loc);
+        }
+    }
+    rtcCommitScene(im.scene);
+    dev.check(FileLoc{desc.file});
+    buildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    acceleratorBytes_ = dev.bytes.load() - bytesBefore;
+}
+
+EmbreeScene::~EmbreeScene() = default;
+
+bool EmbreeScene::intersect(const Ray& ray, float tMax, SurfaceHit* hit) const {
+    impl_->record(ray, tMax, false);
+    QueryContext ctx;
+    rtcInitIntersectContext(&ctx.rtc);
+    RTCRayHit rh;
+    initRayHit(rh, ray, tMax);
+    rtcIntersect1(impl_->scene, &ctx.rtc, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+    bool instanced = rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID;
+    unsigned id = instanced ? rh.hit.instID[0] : rh.hit.geomID;
+    const GeometryRecord& rec = *impl_->records[id];
+    if (rec.kind == GeometryKind::User) {
+        *hit = ctx.userHit;
+    } else {
+        // Triangles: rebuild the hit from the barycentrics rather than o + t d, whose error grows
+        // with t; the bound is pbrt-v4's gamma(7) sum |b_i p_i| (section 6.8.5).
+        const uint32_t* tri = rec.indices + 3 * size_t(rh.hit.primID);
+        const Vec3f &p0 = rec.positions[tri[0]], &p1 = rec.positions[tri[1]],
+                    &p2 = rec.positions[tri[2]];
+        float b1 = rh.hit.u, b2 = rh.hit.v, b0 = 1 - b1 - b2;
+        Vec3f p = p0 * b0 + p1 * b1 + p2 * b2;
+        Vec3f pError = (abs(p0 * b0) + abs(p1 * b1) + abs(p2 * b2)) * gamma(7);
+        Vec3f ng = normalize(cross(p1 - p0, p2 - p0));
+        Vec3f ns = ng;
+        if (rec.normals) {
+            Vec3f n = rec.normals[tri[0]] * b0 + rec.normals[tri[1]] * b1 +
+                      rec.normals[tri[2]] * b2;
+            float len = length(n);
+            if (len > 0) {
+                ns = n / len;
+                // Authored normals say which side is outside; the winding may disagree.
+                ng = faceForward(ng, ns);
+            }
+        }
+        Vec2f uv{b1, b2};
+        if (rec.uvs) {
+            const Vec2f &a = rec.uvs[tri[0]], &b = rec.uvs[tri[1]], &c = rec.uvs[tri[2]];
+            uv = {a.x * b0 + b.x * b1 + c.x * b2, a.y * b0 + b.y * b1 + c.y * b2};
+        }
+        hit->t = rh.ray.tfar;
+        hit->uv = uv;
+        if (instanced) {
+            hit->p = rec.renderFromObject.point(p, pError, &hit->pError);
+            hit->ng = normalize(rec.renderFromObject.normal(ng));
+            hit->ns = normalize(rec.renderFromObject.normal(ns));
+        } else {
+            hit->p = p;
+            hit->pError = pError;
+            hit->ng = ng;
+            hit->ns = ns;
+        }
+        hit->material = rec.material;
+    }
+    hit->t = rh.ray.tfar;
+    hit->geometryId = id;
+    hit->primitiveId = rh.hit.primID;
+    return true;
+}
+
+Colour EmbreeScene::transmittance(const Ray& ray, float tMax) const {
+    impl_->record(ray, tMax, true);
+    QueryContext ctx;
+    rtcInitIntersectContext(&ctx.rtc);
+    RTCRay r;
+    initRay(r, ray, tMax);
+    rtcOccluded1(impl_->scene, &ctx.rtc, &r);
+    if (r.tfar == -kInfinity) return Colour(0.f);
+    return ctx.transmittance;
+}
+
+bool EmbreeScene::rawIntersect(const Ray& ray, float tMax) const {
+    QueryContext ctx;
+    rtcInitIntersectContext(&ctx.rtc);
+    RTCRayHit rh;
+    initRayHit(rh, ray, tMax);
+    rtcIntersect1(impl_->scene, &ctx.rtc, &rh);
+    return rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+}
+
+bool EmbreeScene::rawOccluded(const Ray& ray, float tMax) const {
+    QueryContext ctx;
+    rtcInitIntersectContext(&ctx.rtc);
+    RTCRay r;
+    initRay(r, ray, tMax);
+    rtcOccluded1(impl_->scene, &ctx.rtc, &r);
+    return r.tfar == -kInfinity;
+}
+
+void EmbreeScene::setRecording(bool on) { impl_->recording = on; }
+
+std::vector<RecordedRay> EmbreeScene::takeRecording() {
+    std::vector<RecordedRay> all;
+    for (auto& v : impl_->log) {
+        all.insert(all.end(), v.begin(), v.end());
+        v.clear();
+    }
+    return all;
+}
+
+void configureThreadForEmbree() {
+    _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+    _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+}
+
+}  // namespace glint

@@ -1,0 +1,238 @@
+// SPDX-License-Identifier: Apache-2.0
+// The glint command line: render a scene, list plugins, describe a plugin type.
+#include "accel/embree_scene.h"
+#include "host/plugin_host.h"
+#include "render/renderer.h"
+#include "render/stats.h"
+#include "scene/scene.h"
+
+#include <glint/plugin.h>
+
+#include <unistd.h>
+
+#include <charconv>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr int kExitUsage = 2;
+constexpr int kExitInputError = 2;
+
+const char* kUsage = R"(usage:
+  glint render SCENE [-o OUT] [--spp N] [--threads N] [--resolution WxH] [--seed S]
+                     [--integrator TYPE] [--stats FILE.json] [--plugin-path DIRS] [--quiet]
+  glint plugins [--plugin-path DIRS]
+  glint describe TYPE [--plugin-path DIRS]
+  glint --version | --help
+
+DIRS is a colon-separated list of plugin directories or files, searched before
+$GLINT_PLUGIN_PATH, the installed plugins and the build tree's.
+)";
+
+struct UsageError {
+    std::string message;
+};
+
+struct Args {
+    std::string command;
+    std::vector<std::string> positional;
+    std::string output, stats;
+    std::vector<std::string> pluginPaths;
+    glint::SceneOverrides overrides;
+    bool quiet = false;
+};
+
+template <typename T>
+T parseNumber(const std::string& flag, const std::string& text, T lo, T hi) {
+    T value{};
+    auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || ptr != text.data() + text.size() || value < lo || value > hi)
+        throw UsageError{flag + " needs a whole number from " + std::to_string(lo) + " to " +
+                         std::to_string(hi) + ", not '" + text + "'"};
+    return value;
+}
+
+Args parseArgs(int argc, char** argv) {
+    Args a;
+    std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty()) throw UsageError{"no command given"};
+    a.command = args[0];
+    for (size_t i = 1; i < args.size(); ++i) {
+        const std::string& arg = args[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= args.size()) throw UsageError{arg + " needs a value"};
+            return args[++i];
+        };
+        if (arg == "-o" || arg == "--output") {
+            a.output = value();
+        } else if (arg == "--spp") {
+            a.overrides.spp = parseNumber<int>(arg, value(), 1, 1 << 20);
+        } else if (arg == "--threads") {
+            a.overrides.threads = parseNumber<int>(arg, value(), 1, 4096);
+        } else if (arg == "--seed") {
+            a.overrides.seed = parseNumber<uint64_t>(arg, value(), 0, UINT32_MAX);
+        } else if (arg == "--resolution") {
+            std::string v = value();
+            size_t x = v.find('x');
+            if (x == std::string::npos) throw UsageError{"--resolution needs WxH, e.g. 640x480"};
+            a.overrides.width = parseNumber<int>("--resolution width", v.substr(0, x), 1, 65536);
+            a.overrides.height = parseNumber<int>("--resolution height", v.substr(x + 1), 1, 65536);
+        } else if (arg == "--integrator") {
+            a.overrides.integrator = value();
+        } else if (arg == "--stats") {
+            a.stats = value();
+        } else if (arg == "--plugin-path") {
+            std::stringstream ss(value());
+            std::string item;
+            while (std::getline(ss, item, ':'))
+                if (!item.empty()) a.pluginPaths.push_back(item);
+        } else if (arg == "--quiet" || arg == "-q") {
+            a.quiet = true;
+        } else if (arg.starts_with("-") && arg.size() > 1) {
+            throw UsageError{"unknown option '" + arg + "'"};
+        } else {
+            a.positional.push_back(arg);
+        }
+    }
+    return a;
+}
+
+void reportRefused(const glint::PluginHost& host) {
+    for (const std::string& e : host.refused()) std::fprintf(stderr, "%s\n", e.c_str());
+}
+
+int cmdPlugins(const Args& a) {
+    glint::PluginHost host;
+    host.discover(a.pluginPaths);
+    reportRefused(host);
+    std::printf("%-12s %-14s %-40s %s\n", "KIND", "TYPE", "DESCRIPTION", "PLUGIN");
+    for (int k = 0; k <= int(glint::Kind::Material); ++k)
+        for (const glint::RegisteredType& t : host.types())
+            if (int(t.descriptor->kind) == k)
+                std::printf("%-12s %-14s %-40s %s\n", glint::kindName(t.descriptor->kind),
+                            t.descriptor->name, t.descriptor->doc ? t.descriptor->doc : "",
+                            t.pluginFile.c_str());
+    std::printf("\nsearch path:\n");
+    for (const std::string& d : host.directories()) std::printf("  %s\n", d.c_str());
+    return 0;
+}
+
+int cmdDescribe(const Args& a) {
+    if (a.positional.size() != 1) throw UsageError{"describe needs one TYPE"};
+    glint::PluginHost host;
+    host.discover(a.pluginPaths);
+    reportRefused(host);
+    const glint::RegisteredType* t = host.find(a.positional[0]);
+    if (!t) {
+        std::fprintf(stderr, "glint: error: no plugin registers a type '%s' (see 'glint plugins')\n",
+                     a.positional[0].c_str());
+        return kExitInputError;
+    }
+    const glint::TypeDescriptor& d = *t->descriptor;
+    std::printf("%s (%s) — %s\nplugin: %s %s (%s)\n\n", d.name, glint::kindName(d.kind),
+                d.doc ? d.doc : "", t->pluginName.c_str(), t->pluginVersion.c_str(),
+                t->pluginFile.c_str());
+    std::printf("%-18s %-10s %-22s %s\n", "PARAMETER", "TYPE", "DEFAULT", "DESCRIPTION");
+    for (uint32_t i = 0; i < d.paramCount; ++i) {
+        const glint::ParamSpec& p = d.params[i];
+        std::printf("%-18s %-10s %-22s %s\n", p.name, glint::paramTypeName(p.type),
+                    p.defaultJson ? p.defaultJson : "(required)", p.doc ? p.doc : "");
+    }
+    return 0;
+}
+
+int cmdRender(const Args& a) {
+    using Clock = std::chrono::steady_clock;
+    if (a.positional.size() != 1) throw UsageError{"render needs exactly one SCENE file"};
+    const std::string& scenePath = a.positional[0];
+
+    glint::PluginHost host;
+    host.discover(a.pluginPaths);
+    reportRefused(host);
+
+    auto t0 = Clock::now();
+    glint::SceneDescription scene = glint::loadScene(scenePath, host, a.overrides);
+    double parseSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
+
+    std::string output = a.output.empty() ? scene.outputFile : a.output;
+    if (output.empty())
+        throw UsageError{"no output file: give -o OUT or \"output\" in the scene's \"render\""};
+    // Fail before the render, not after it, when the output cannot be written.
+    scene.output->checkPath(output);
+
+    glint::EmbreeScene accel(scene);
+    bool progress = !a.quiet;
+    glint::RenderResult result =
+        glint::renderImage(*scene.camera, *scene.integrator, accel, scene.render, progress);
+
+    glint::RenderMetadata meta;
+    meta.software = std::string("Glint ") + GLINT_VERSION_STRING;
+    meta.sceneFile = scenePath;
+    meta.integrator = scene.integratorType;
+    meta.spp = scene.render.spp;
+    meta.seed = scene.render.seed;
+    meta.renderSeconds = result.seconds;
+    scene.output->write(result.image, meta, output);
+    if (result.nonFiniteSamples > 0)
+        std::fprintf(stderr, "glint: warning: %llu samples were NaN or infinite and were dropped\n",
+                     static_cast<unsigned long long>(result.nonFiniteSamples));
+
+    if (!a.stats.empty()) {
+        glint::RunStatistics st;
+        st.scene = scenePath;
+        st.integrator = scene.integratorType;
+        st.parseSeconds = parseSeconds;
+        st.buildSeconds = accel.buildSeconds();
+        st.renderSeconds = result.seconds;
+        st.rays = result.stats;
+        st.acceleratorBytes = accel.acceleratorBytes();
+        st.threads = scene.render.threads > 0 ? scene.render.threads
+                                              : int(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
+        st.spp = scene.render.spp;
+        st.width = scene.render.width;
+        st.height = scene.render.height;
+        st.seed = scene.render.seed;
+        st.nonFiniteSamples = result.nonFiniteSamples;
+        glint::writeStatistics(st, a.stats);
+    }
+    if (!a.quiet)
+        std::fprintf(stderr, "glint: wrote %s (%dx%d, %d spp, %.2fs render, %.3g Mrays/s)\n",
+                     output.c_str(), scene.render.width, scene.render.height, scene.render.spp,
+                     result.seconds, result.seconds > 0 ? result.stats.total() / result.seconds / 1e6 : 0.0);
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        Args a = parseArgs(argc, argv);
+        if (a.command == "--help" || a.command == "-h" || a.command == "help") {
+            std::fputs(kUsage, stdout);
+            return 0;
+        }
+        if (a.command == "--version") {
+            std::printf("glint %s (plugin ABI %d.%d)\n", GLINT_VERSION_STRING, GLINT_ABI_MAJOR,
+                        GLINT_ABI_MINOR);
+            return 0;
+        }
+        if (a.command == "render") return cmdRender(a);
+        if (a.command == "plugins") return cmdPlugins(a);
+        if (a.command == "describe") return cmdDescribe(a);
+        throw UsageError{"unknown command '" + a.command + "'"};
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "glint: error: %s\n%s", e.message.c_str(), kUsage);
+        return kExitUsage;
+    } catch (const glint::Error& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return kExitInputError;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "glint: error: %s\n", e.what());
+        return 1;
+    }
+}

@@ -1,0 +1,175 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "host/plugin_host.h"
+
+#include "core/library_location.h"
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstddef>
+#include <filesystem>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace glint {
+
+namespace {
+
+constexpr const char* kEntryPoint = "glint_plugin_entry";
+using EntryFn = const PluginInfo* (*)();
+
+std::string abiString(unsigned major, unsigned minor) {
+    return std::to_string(major) + "." + std::to_string(minor);
+}
+
+void splitPath(const std::string& list, std::vector<std::string>* out) {
+    std::stringstream ss(list);
+    std::string item;
+    while (std::getline(ss, item, ':'))
+        if (!item.empty()) out->push_back(item);
+}
+
+bool isPluginFile(const fs::path& p) {
+    std::string name = p.filename().string();
+    return name.starts_with("glint_") && p.extension() == ".so";
+}
+
+}  // namespace
+
+struct PluginHost::Module {
+    // Never dlclose'd: objects created by the plugin, and their virtual tables, must outlive any
+    // owner, and unloading buys nothing in a process that renders one scene.
+    void* handle = nullptr;
+};
+
+std::vector<std::string> PluginHost::searchPath(const std::vector<std::string>& explicitPaths) {
+    std::vector<std::string> dirs = explicitPaths;
+    if (const char* env = std::getenv("GLINT_PLUGIN_PATH")) splitPath(env, &dirs);
+    std::string libDir = coreLibraryDirectory();
+    if (!libDir.empty()) {
+        // GLINT_PLUGIN_SUBDIR is relative to the prefix; the core library sits in prefix/lib.
+        fs::path prefix = libDir;
+        for (fs::path p(GLINT_LIB_SUBDIR); !p.empty() && p != "."; p = p.parent_path())
+            prefix = prefix.parent_path();
+        dirs.push_back((prefix / GLINT_PLUGIN_SUBDIR).string());
+    }
+    dirs.push_back(GLINT_BUILD_PLUGIN_DIR);
+    // Keep the first occurrence of each directory.
+    std::vector<std::string> unique;
+    for (const std::string& d : dirs) {
+        std::error_code ec;
+        fs::path canon = fs::weakly_canonical(d, ec);
+        std::string key = ec ? d : canon.string();
+        if (std::find(unique.begin(), unique.end(), key) == unique.end()) unique.push_back(key);
+    }
+    return unique;
+}
+
+void PluginHost::discover(const std::vector<std::string>& explicitPaths) {
+    directories_ = searchPath(explicitPaths);
+    for (const std::string& dir : directories_) {
+        std::error_code ec;
+        if (fs::is_regular_file(dir, ec)) {
+            try {
+                load(dir);
+            } catch (const Error& e) {
+                refused_.push_back(e.what());
+            }
+            continue;
+        }
+        if (!fs::is_directory(dir, ec)) continue;
+        std::vector<fs::path> files;
+        for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec))
+            if (entry.is_regular_file() && isPluginFile(entry.path())) files.push_back(entry.path());
+        std::sort(files.begin(), files.end());
+        for (const fs::path& file : files) {
+            try {
+                load(file.string());
+            } catch (const Error& e) {
+                refused_.push_back(e.what());
+            }
+        }
+    }
+}
+
+void PluginHost::load(const std::string& file) {
+    FileLoc loc{file};
+    void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) {
+        const char* why = dlerror();
+        throwError(loc, std::string("cannot load plugin: ") + (why ? why : "unknown dlopen error"));
+    }
+    auto entry = reinterpret_cast<EntryFn>(dlsym(handle, kEntryPoint));
+    if (!entry) throwError(loc, std::string("not a Glint plugin: no '") + kEntryPoint + "' symbol");
+    const PluginInfo* info = entry();
+    if (!info) throwError(loc, "plugin entry point returned no description");
+    // The ABI fields come first and never move, so they can be read before the size is trusted.
+    if (info->abiMajor != GLINT_ABI_MAJOR || info->abiMinor > GLINT_ABI_MINOR)
+        throwError(loc, "plugin was built for Glint plugin ABI " +
+                            abiString(info->abiMajor, info->abiMinor) +
+                            ", but this Glint provides ABI " +
+                            abiString(GLINT_ABI_MAJOR, GLINT_ABI_MINOR) + "; rebuild the plugin");
+    if (info->structSize < offsetof(PluginInfo, types) + sizeof(info->types))
+        throwError(loc, "plugin description is truncated (struct size " +
+                            std::to_string(info->structSize) + ")");
+    if (!info->name || !info->version || (info->typeCount > 0 && !info->types))
+        throwError(loc, "plugin description is incomplete");
+
+    auto module = std::make_shared<Module>();
+    module->handle = handle;
+    modules_.push_back(module);
+    for (uint32_t i = 0; i < info->typeCount; ++i) {
+        const TypeDescriptor& t = info->types[i];
+        if (!t.name || !t.create || (t.paramCount > 0 && !t.params) ||
+            uint32_t(t.kind) > uint32_t(Kind::Material))
+            throwError(loc, "plugin type descriptor " + std::to_string(i) + " is malformed");
+        if (find(t.name)) continue;  // an earlier directory overrides this one
+        types_.push_back({&t, fs::absolute(file).string(), info->name, info->version});
+    }
+}
+
+const RegisteredType* PluginHost::find(std::string_view name) const {
+    for (const RegisteredType& t : types_)
+        if (name == t.descriptor->name) return &t;
+    return nullptr;
+}
+
+std::unique_ptr<Object> PluginHost::create(Kind kind, const json::Value& object,
+                                           const ParamBuildOptions& options) const {
+    if (!object.isObject()) throwError(object.loc, std::string("expected a ") + kindName(kind) +
+                                                       " object");
+    const json::Value* typeValue = object.find("type");
+    if (!typeValue) throwError(object.loc, std::string(kindName(kind)) + " needs a \"type\"");
+    if (!typeValue->isString()) throwError(typeValue->loc, "\"type\" must be a string");
+    const std::string& typeName = typeValue->string;
+    const RegisteredType* type = find(typeName);
+    if (!type || type->descriptor->kind != kind) {
+        std::string known;
+        for (const RegisteredType& t : types_)
+            if (t.descriptor->kind == kind)
+                known += (known.empty() ? "" : ", ") + std::string(t.descriptor->name);
+        std::string message = "unknown " + std::string(kindName(kind)) + " type '" + typeName + "'";
+        if (type)
+            message += ": '" + typeName + "' is a " + kindName(type->descriptor->kind);
+        message += " (known: " + (known.empty() ? std::string("none") : known) + ")";
+        throwError(typeValue->loc, message);
+    }
+    const TypeDescriptor& d = *type->descriptor;
+    ParamDict params = buildParams(object, typeName, {d.params, d.paramCount}, options);
+    Object* raw = nullptr;
+    try {
+        raw = d.create(params, object.loc);
+    } catch (const Error&) {
+        throw;
+    } catch (const std::exception& e) {
+        throwError(object.loc, "'" + typeName + "' could not be created: " + e.what());
+    }
+    if (!raw) throwError(object.loc, "'" + typeName + "' factory returned nothing");
+    std::unique_ptr<Object> result(raw);
+    reportUnread(params, typeName);
+    return result;
+}
+
+}  // namespace glint

@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+#include <glint/math.h>
+#include <glint/object.h>
+#include <glint/params.h>
+
+namespace glint {
+
+/// An orthonormal camera frame: `forward` along the view, `right` and `up` spanning the image.
+struct CameraFrame {
+    Vec3f origin, forward, right, up;
+};
+
+/// Builds the frame from the parameters "position", "look_at" and "up" (all vec3), reporting a
+/// degenerate combination at the parameter responsible.
+CameraFrame lookAtFrame(const ParamDict& params);
+
+class Camera : public Object {
+public:
+    /// The ray through the continuous raster position `pRaster` (x right, y down, pixel (i, j)
+    /// covers [i, i+1) x [j, j+1)) of an image `width` x `height` pixels. Directions are unit.
+    virtual Ray generateRay(Vec2f pRaster, int width, int height) const = 0;
+};
+
+}  // namespace glint

@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: Apache-2.0
+// The Glint plugin SDK: include this one header.
+#pragma once
+
+#include <glint/camera.h>
+#include <glint/error.h>
+#include <glint/integrator.h>
+#include <glint/light.h>
+#include <glint/material.h>
+#include <glint/math.h>
+#include <glint/object.h>
+#include <glint/output.h>
+#include <glint/params.h>
+#include <glint/plugin.h>
+#include <glint/rng.h>
+#include <glint/scene.h>
+#include <glint/shape.h>
+#include <glint/shading.h>

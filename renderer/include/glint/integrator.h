@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+#include <glint/math.h>
+#include <glint/object.h>
+#include <glint/rng.h>
+#include <glint/scene.h>
+
+#include <algorithm>
+#include <cstdint>
+
+namespace glint {
+
+/// Rays traced, by purpose. Each render thread owns one; the host adds them up.
+struct RayStats {
+    uint64_t camera = 0, shadow = 0, reflection = 0, refraction = 0;
+    /// Deepest recursion level reached (camera rays are level 1).
+    uint32_t maxDepth = 0;
+    void merge(const RayStats& o) {
+        camera += o.camera;
+        shadow += o.shadow;
+        reflection += o.reflection;
+        refraction += o.refraction;
+        maxDepth = std::max(maxDepth, o.maxDepth);
+    }
+    uint64_t total() const { return camera + shadow + reflection + refraction; }
+};
+
+/// Auxiliary values of the first hit of a camera ray, written by the integrator.
+struct AovSample {
+    Colour albedo;
+    Vec3f normal;
+    float depth = 0;
+};
+
+/// Per-sample state handed to the integrator.
+struct TraceContext {
+    const SceneView* scene = nullptr;
+    /// Seeded from (render seed, pixel, sample): deterministic for any thread count.
+    Rng* rng = nullptr;
+    RayStats* stats = nullptr;
+    AovSample* aov = nullptr;
+};
+
+class Integrator : public Object {
+public:
+    /// Radiance along a camera ray. Must never return NaN or infinity.
+    virtual Colour radiance(const Ray& cameraRay, TraceContext& ctx) const = 0;
+};
+
+}  // namespace glint

@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+#include <cstdint>
+
+namespace glint {
+
+/// Kinds of object a plugin can register. Values are stable: they are part of the plugin ABI.
+enum class Kind : uint32_t {
+    Shape = 0,
+    Integrator = 1,
+    Output = 2,
+    Camera = 3,
+    Light = 4,
+    Material = 5,
+};
+
+const char* kindName(Kind kind);
+
+/// Base of every object a plugin factory creates. The host owns the object and deletes it
+/// through this virtual destructor while the plugin is still loaded.
+class Object {
+public:
+    virtual ~Object() = default;
+};
+
+}  // namespace glint

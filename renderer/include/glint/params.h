@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: Apache-2.0
+// Typed, schema-checked parameters handed to a plugin factory.
+#pragma once
+
+#include <glint/error.h>
+#include <glint/math.h>
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace glint {
+
+class Object;
+
+/// Parameter types a schema can declare. Values are stable: they are part of the plugin ABI.
+enum class ParamType : uint32_t {
+    Bool = 0,
+    Int = 1,
+    Float = 2,
+    Vec3 = 3,
+    Colour = 4,
+    String = 5,
+    Transform = 6,
+    FloatArray = 7,
+    IntArray = 8,
+    Vec3Array = 9,
+    StringArray = 10,
+    /// The name of another scene object (e.g. a material), resolved before the factory runs.
+    Reference = 11,
+    /// A file name; relative names are resolved against the scene file's directory.
+    Path = 12,
+};
+
+/// Human-readable name of a parameter type ("float", "vec3[]", ...).
+const char* paramTypeName(ParamType type);
+
+/// One entry of a type's parameter schema: a plain struct so that it can cross the C boundary.
+struct ParamSpec {
+    const char* name;
+    ParamType type;
+    /// The default as JSON text ("1", "[0, 0, 0]", "\"box\""), or nullptr when the parameter is
+    /// required. An empty array "[]" is a valid default for array types.
+    const char* defaultJson;
+    /// One line of documentation, shown by `glint describe`.
+    const char* doc;
+};
+
+/// The parameters of one scene object, already checked against its schema: every key is
+/// declared and every value has its declared type. Getters return the value given in the scene
+/// or the schema's default, and record that the parameter was read: after the factory returns,
+/// any parameter given but never read is reported as an error at its file:line.
+class ParamDict {
+public:
+    ParamDict();
+    ~ParamDict();
+    ParamDict(ParamDict&&) noexcept;
+    ParamDict& operator=(ParamDict&&) noexcept;
+
+    bool getBool(std::string_view name) const;
+    int getInt(std::string_view name) const;
+    float getFloat(std::string_view name) const;
+    Vec3f getVec3(std::string_view name) const;
+    Colour getColour(std::string_view name) const;
+    std::string getString(std::string_view name) const;
+    /// A Path parameter, already resolved against the scene file's directory.
+    std::string getPath(std::string_view name) const;
+    glint::Transform getTransform(std::string_view name) const;
+    std::vector<float> getFloats(std::string_view name) const;
+    std::vector<int> getInts(std::string_view name) const;
+    std::vector<Vec3f> getVec3s(std::string_view name) const;
+    std::vector<std::string> getStrings(std::string_view name) const;
+    /// The object a Reference parameter names; nullptr when it has no value and no default.
+    Object* getReference(std::string_view name) const;
+
+    /// True when the scene gave this parameter explicitly (defaults do not count).
+    bool given(std::string_view name) const;
+    /// Where the parameter was written; the object's own location when it was not given.
+    const FileLoc& loc(std::string_view name) const;
+    /// Where the object that owns these parameters was written.
+    const FileLoc& objectLoc() const;
+    /// Throws glint::Error at the parameter's location: "parameter 'name': message".
+    [[noreturn]] void error(std::string_view name, const std::string& message) const;
+
+    /// Host side: the parameters given but never read.
+    std::vector<std::string> unread() const;
+
+    struct Impl;
+    Impl& impl() { return *impl_; }
+    const Impl& impl() const { return *impl_; }
+
+private:
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace glint

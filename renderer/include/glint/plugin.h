@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: Apache-2.0
+// The plugin ABI. A plugin is a shared library exporting one C entry point,
+// `glint_plugin_entry`, that returns a plain PluginInfo describing the types it registers.
+// The host checks `abiMajor` (must be equal) and `abiMinor` (must not exceed the host's) before
+// it touches anything else, and refuses the plugin otherwise.
+#pragma once
+
+#include <glint/camera.h>
+#include <glint/error.h>
+#include <glint/integrator.h>
+#include <glint/light.h>
+#include <glint/material.h>
+#include <glint/object.h>
+#include <glint/output.h>
+#include <glint/params.h>
+#include <glint/shape.h>
+
+#include <cstdint>
+
+#define GLINT_VERSION_STRING "0.1.0"
+/// Bumped when a change breaks plugins built against an older SDK (layouts, virtual tables).
+#define GLINT_ABI_MAJOR 1
+/// Bumped when the SDK grows compatibly; a plugin needing a newer minor is refused.
+#define GLINT_ABI_MINOR 0
+
+namespace glint {
+
+using FactoryFn = Object* (*)(const ParamDict& params, const FileLoc& loc);
+
+struct TypeDescriptor {
+    Kind kind;
+    const char* name;
+    /// One line describing the type, shown by `glint plugins` and `glint describe`.
+    const char* doc;
+    uint32_t paramCount;
+    const ParamSpec* params;
+    /// Builds the object from validated parameters; reports bad values with params.error().
+    FactoryFn create;
+};
+
+struct PluginInfo {
+    /// sizeof(PluginInfo) as the plugin was compiled: lets later hosts read older plugins.
+    uint32_t structSize;
+    uint16_t abiMajor;
+    uint16_t abiMinor;
+    const char* name;
+    const char* version;
+    uint32_t typeCount;
+    const TypeDescriptor* types;
+};
+
+}  // namespace glint
+
+#define GLINT_PLUGIN_EXPORT extern "C" __attribute__((visibility("default")))
+
+/// Defines the entry point of a plugin registering one type, the common case:
+///   GLINT_PLUGIN(glint::Kind::Shape, "sphere", "Analytic sphere", kParams, Sphere::create)
+#define GLINT_PLUGIN(KIND, NAME, DOC, PARAMS, FACTORY)                                        \
+    GLINT_PLUGIN_EXPORT const glint::PluginInfo* glint_plugin_entry() {                       \
+        static const glint::TypeDescriptor types[] = {                                       \
+            {KIND, NAME, DOC, uint32_t(std::size(PARAMS)), PARAMS, FACTORY}};                 \
+        static const glint::PluginInfo info = {sizeof(glint::PluginInfo), GLINT_ABI_MAJOR, \
+                                               GLINT_ABI_MINOR, NAME, GLINT_VERSION_STRING, \
+                                               1, types};                                     \
+        return &info;                                                                         \
+    }

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: Apache-2.0
+// What an integrator sees of the scene: closest-hit and shadow queries in render space.
+#pragma once
+
+#include <glint/math.h>
+
+#include <cstdint>
+#include <span>
+
+namespace glint {
+
+class Light;
+class Material;
+
+/// An intersection in render space, with everything needed to shade and to spawn rays from it.
+struct SurfaceHit {
+    float t = 0;
+    Vec3f p;
+    /// Conservative per-axis bound on the absolute error of p.
+    Vec3f pError;
+    /// Unit geometric normal as the shape defines it (outward for closed solids).
+    Vec3f ng;
+    /// Unit shading normal on the same side as ng.
+    Vec3f ns;
+    Vec2f uv;
+    const Material* material = nullptr;
+    uint32_t geometryId = 0;
+    uint32_t primitiveId = 0;
+
+    /// A ray leaving the surface in direction `d`, its origin offset by the hit's error bound to
+    /// the side `d` points to, so it cannot hit the surface it starts on.
+    Ray spawnRay(const Vec3f& d) const { return {offsetRayOrigin(p, pError, ng, d), d}; }
+    /// A ray towards the point `target`: its direction is target - origin, so t = 1 at target.
+    Ray spawnRayTo(const Vec3f& target) const {
+        Vec3f o = offsetRayOrigin(p, pError, ng, target - p);
+        return {o, target - o};
+    }
+};
+
+class SceneView {
+public:
+    virtual ~SceneView() = default;
+    /// Closest hit with t in (0, tMax).
+    virtual bool intersect(const Ray& ray, float tMax, SurfaceHit* hit) const = 0;
+    /// The fraction of light that reaches ray.o + tMax * ray.d from ray.o: zero when an opaque
+    /// surface is in the way, the product of the transmission of each transmissive one otherwise.
+    virtual Colour transmittance(const Ray& ray, float tMax) const = 0;
+    virtual std::span<const Light* const> lights() const = 0;
+    /// Radiance of a ray that leaves the scene.
+    virtual Colour background(const Ray& ray) const = 0;
+    /// POV-Ray's global ambient_light, multiplied into every finish's ambient term.
+    virtual Colour ambientLight() const = 0;
+};
+
+}  // namespace glint

@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <mutex>
+
+namespace glint {
+
+/// Reports render progress on stderr: a bar with ETA when stderr is a terminal, plain lines at
+/// most every few seconds otherwise (logs stay readable). Thread-safe.
+class Progress {
+public:
+    Progress(int totalUnits, bool enabled);
+    void advance();
+    void finish();
+
+private:
+    void print(int done, bool final);
+    int total_;
+    bool enabled_, terminal_;
+    std::atomic<int> done_{0};
+    std::mutex mutex_;
+    std::chrono::steady_clock::time_point start_, lastPrint_;
+    int lastPercent_ = -1;
+};
+
+}  // namespace glint

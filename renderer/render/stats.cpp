@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "render/stats.h"
+
+#include <glint/error.h>
+
+#include <nlohmann/json.hpp>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace glint {
+
+int64_t peakMemoryBytes() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return int64_t(usage.ru_maxrss) * 1024;  // Linux reports kilobytes
+}
+
+void writeStatistics(const RunStatistics& s, const std::string& path) {
+    nlohmann::ordered_json j;
+    j["scene"] = s.scene;
+    j["integrator"] = s.integrator;
+    j["resolution"] = {s.width, s.height};
+    j["spp"] = s.spp;
+    j["seed"] = s.seed;
+    j["threads"] = s.threads;
+    j["parse_seconds"] = s.parseSeconds;
+    j["bvh_build_seconds"] = s.buildSeconds;
+    j["render_seconds"] = s.renderSeconds;
+    j["rays"] = {{"camera", s.rays.camera},
+                 {"shadow", s.rays.shadow},
+                 {"reflection", s.rays.reflection},
+                 {"refraction", s.rays.refraction},
+                 {"total", s.rays.total()}};
+    j["max_depth"] = s.rays.maxDepth;
+    j["rays_per_second"] = s.renderSeconds > 0 ? double(s.rays.total()) / s.renderSeconds : 0.0;
+    j["accelerator_bytes"] = s.acceleratorBytes;
+    j["peak_memory_bytes"] = peakMemoryBytes();
+    j["non_finite_samples"] = s.nonFiniteSamples;
+
+    std::filesystem::path target(path);
+    std::filesystem::path tmp = target;
+    tmp.replace_filename("." + target.filename().string() + ".tmp" + std::to_string(getpid()));
+    {
+        std::ofstream out(tmp);
+        if (!out) throwError(FileLoc{path}, "cannot write statistics file");
+        out << j.dump(2) << '\n';
+        if (!out) {
+            out.close();
+            std::remove(tmp.c_str());
+            throwError(FileLoc{path}, "cannot write statistics file");
+        }
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, target, ec);
+    if (ec) {
+        std::remove(tmp.c_str());
+        throwError(FileLoc{path}, "cannot write statistics file: " + ec.message());
+    }
+}
+
+}  // namespace glint

@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+#include <glint/integrator.h>
+
+#include <cstdint>
+#include <string>
+
+namespace glint {
+
+struct RunStatistics {
+    double parseSeconds = 0, buildSeconds = 0, renderSeconds = 0;
+    RayStats rays;
+    int64_t acceleratorBytes = 0;
+    int threads = 0, spp = 0, width = 0, height = 0;
+    uint64_t seed = 0, nonFiniteSamples = 0;
+    std::string scene, integrator;
+};
+
+/// Peak resident memory of this process, in bytes.
+int64_t peakMemoryBytes();
+
+/// Writes the statistics as JSON (temporary file, then rename). Throws glint::Error naming the
+/// file on failure.
+void writeStatistics(const RunStatistics& stats, const std::string& path);
+
+}  // namespace glint

@@ -1,0 +1,20 @@
+# SPDX-License-Identifier: Apache-2.0
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(glint_unit_tests support/test_support.cpp ${unit_sources})
+target_include_directories(glint_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/renderer
+                                                    ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(glint_unit_tests PRIVATE glint_core embree TBB::tbb GTest::gtest_main
+                      OpenImageIO::OpenImageIO)
+target_compile_definitions(glint_unit_tests PRIVATE
+  GLINT_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/${GLINT_PLUGIN_SUBDIR}"
+  GLINT_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+  GLINT_TEST_GLINT_EXE="$<TARGET_FILE:glint>"
+  GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(glint_unit_tests glint)
+# Tests load plugins from the build tree: build them first.
+get_property(plugin_targets DIRECTORY ${PROJECT_SOURCE_DIR}/plugins PROPERTY BUILDSYSTEM_TARGETS)
+add_dependencies(glint_unit_tests ${plugin_targets})
+gtest_discover_tests(glint_unit_tests DISCOVERY_TIMEOUT 60)

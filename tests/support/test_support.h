@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: Apache-2.0
+// Helpers for tests that run scenes and plugins in-process.
+#pragma once
+
+#include "accel/embree_scene.h"
+#include "host/plugin_host.h"
+#include "render/renderer.h"
+#include "scene/scene.h"
+
+#include <glint/glint.h>
+
+#include <memory>
+#include <string>
+
+namespace glint::test {
+
+/// The plugin host with every plugin of the build tree loaded (shared by all tests).
+const PluginHost& host();
+
+/// Creates an object of registered type `type` from the JSON object text `paramsJson`
+/// (e.g. R"({"radius": 2})"), validating parameters exactly as a scene file would.
+std::shared_ptr<Object> createObject(Kind kind, const std::string& type,
+                                     const std::string& paramsJson);
+
+/// Loads a scene from JSON text; relative paths resolve against `directory`.
+SceneDescription loadScene(const std::string& json, const std::string& directory = ".");
+
+/// Builds the Embree scene and renders; `threads` overrides the scene's setting when > 0.
+RenderResult render(const SceneDescription& scene, int threads = 0);
+
+/// Linear RGB of pixel (x, y).
+Colour pixel(const Image& image, int x, int y);
+
+/// A fresh empty directory under the system temp directory.
+std::string makeTempDir();
+
+}  // namespace glint::test
