@@ -17,4 +17,18 @@ add_dependencies(glint_unit_tests glint)
 # Tests load plugins from the build tree: build them first.
 get_property(plugin_targets DIRECTORY ${PROJECT_SOURCE_DIR}/plugins PROPERTY BUILDSYSTEM_TARGETS)
 add_dependencies(glint_unit_tests ${plugin_targets})
+# Plugins that claim a foreign ABI, for the host's refusal tests (not in the plugin directory).
+foreach(variant major minor)
+  add_library(glint_wrong_${variant} MODULE plugins/wrong_abi.cpp)
+  target_link_libraries(glint_wrong_${variant} PRIVATE glint_core)
+  set_target_properties(glint_wrong_${variant} PROPERTIES PREFIX ""
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  add_dependencies(glint_unit_tests glint_wrong_${variant})
+endforeach()
+target_compile_definitions(glint_wrong_major PRIVATE WRONG_ABI_MAJOR=GLINT_ABI_MAJOR+1
+                                                     WRONG_ABI_MINOR=0)
+target_compile_definitions(glint_wrong_minor PRIVATE WRONG_ABI_MAJOR=GLINT_ABI_MAJOR
+                                                     WRONG_ABI_MINOR=GLINT_ABI_MINOR+1)
 gtest_discover_tests(glint_unit_tests DISCOVERY_TIMEOUT 60)
+add_subdirectory(bench)  # builds only when GLINT_BUILD_BENCHMARKS is ON (checked inside)
+add_subdirectory(outoftree)

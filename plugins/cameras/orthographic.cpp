@@ -18,7 +18,7 @@ namespace {
 using glint::Vec3f;
 
 class Orthographic final : public glint::Camera {
-public:
+  public:
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
         auto cam = std::make_unique<Orthographic>();
         glint::CameraFrame frame = glint::lookAtFrame(params);
@@ -36,7 +36,7 @@ public:
         return {frame_.origin + frame_.right * x + frame_.up * y, frame_.forward};
     }
 
-private:
+  private:
     glint::CameraFrame frame_;
     float halfHeight_ = 1;
 };

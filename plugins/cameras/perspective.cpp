@@ -21,7 +21,7 @@ namespace {
 using glint::Vec3f;
 
 class Perspective final : public glint::Camera {
-public:
+  public:
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
         auto cam = std::make_unique<Perspective>();
         glint::CameraFrame frame = glint::lookAtFrame(params);
@@ -39,7 +39,7 @@ public:
         return {frame_.origin, glint::normalize(frame_.forward + frame_.right * x + frame_.up * y)};
     }
 
-private:
+  private:
     glint::CameraFrame frame_;
     float tanHalf_ = 0;
 };

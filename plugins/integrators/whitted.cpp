@@ -26,12 +26,13 @@ using glint::Colour;
 using glint::Vec3f;
 
 class Whitted final : public glint::Integrator {
-public:
+  public:
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
         auto w = std::make_unique<Whitted>();
         w->maxDepth_ = params.getInt("max_depth");
         w->minWeight_ = params.getFloat("min_weight");
-        if (w->maxDepth_ < 1 || w->maxDepth_ > 64) params.error("max_depth", "must be from 1 to 64");
+        if (w->maxDepth_ < 1 || w->maxDepth_ > 64)
+            params.error("max_depth", "must be from 1 to 64");
         if (!(w->minWeight_ >= 0 && w->minWeight_ < 1))
             params.error("min_weight", "must be in [0, 1)");
         return w.release();
@@ -42,7 +43,7 @@ public:
         return trace(ray, 1, 1.f, ctx);
     }
 
-private:
+  private:
     Colour trace(const glint::Ray& ray, int depth, float weight, glint::TraceContext& ctx) const {
         ctx.stats->maxDepth = std::max(ctx.stats->maxDepth, uint32_t(depth));
         const glint::SceneView& scene = *ctx.scene;
@@ -103,8 +104,9 @@ private:
         Colour Li = ls.radiance;
         if (light.castsShadows()) {
             ++ctx.stats->shadow;
-            glint::Ray shadow = std::isinf(ls.distance) ? hit.spawnRay(ls.wi)
-                                                        : hit.spawnRayTo(hit.p + ls.wi * ls.distance);
+            glint::Ray shadow = std::isinf(ls.distance)
+                                    ? hit.spawnRay(ls.wi)
+                                    : hit.spawnRayTo(hit.p + ls.wi * ls.distance);
             float tMax = std::isinf(ls.distance) ? ls.distance : 1.f;
             Li *= ctx.scene->transmittance(shadow, tMax);
             if (Li.isBlack()) return {};

@@ -18,7 +18,7 @@
 namespace {
 
 class DirectionalLight final : public glint::Light {
-public:
+  public:
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
         auto l = std::make_unique<DirectionalLight>();
         glint::Vec3f d = params.getVec3("direction");
@@ -37,7 +37,7 @@ public:
     }
     bool castsShadows() const override { return !shadowless_; }
 
-private:
+  private:
     glint::Vec3f towardsLight_;
     glint::Colour radiance_;
     bool shadowless_ = false;

@@ -22,7 +22,7 @@
 namespace {
 
 class PointLight final : public glint::Light {
-public:
+  public:
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
         auto l = std::make_unique<PointLight>();
         l->position_ = params.getVec3("position");
@@ -41,13 +41,12 @@ public:
         s->wi = d / dist;
         s->distance = dist;
         s->radiance = radiance_;
-        if (fadeDistance_ > 0)
-            s->radiance *= 2 / (1 + std::pow(dist / fadeDistance_, fadePower_));
+        if (fadeDistance_ > 0) s->radiance *= 2 / (1 + std::pow(dist / fadeDistance_, fadePower_));
         return true;
     }
     bool castsShadows() const override { return !shadowless_; }
 
-private:
+  private:
     glint::Vec3f position_;
     glint::Colour radiance_;
     float fadeDistance_ = 0, fadePower_ = 2;

@@ -24,7 +24,7 @@
 namespace {
 
 class SpotLight final : public glint::Light {
-public:
+  public:
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
         auto l = std::make_unique<SpotLight>();
         l->position_ = params.getVec3("position");
@@ -63,7 +63,7 @@ public:
     }
     bool castsShadows() const override { return !shadowless_; }
 
-private:
+  private:
     glint::Vec3f position_, axis_;
     glint::Colour radiance_;
     float cosRadius_ = 1, cosFalloff_ = 0, tightness_ = 0;

@@ -27,7 +27,7 @@
 namespace {
 
 class Classic final : public glint::Material {
-public:
+  public:
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
         auto m = std::make_unique<Classic>();
         glint::ClassicFinish& f = m->finish_;
@@ -49,8 +49,10 @@ public:
         nonNegative("pigment", f.pigment);
         nonNegative("reflection", f.reflection);
         nonNegative("transmission", f.transmission);
-        for (auto [name, v] : {std::pair{"ambient", f.ambient}, {"diffuse", f.diffuse},
-                               {"phong", f.phong}, {"specular", f.specular}})
+        for (auto [name, v] : {std::pair{"ambient", f.ambient},
+                               {"diffuse", f.diffuse},
+                               {"phong", f.phong},
+                               {"specular", f.specular}})
             if (v < 0) params.error(name, "must not be negative");
         if (!(f.brilliance > 0)) params.error("brilliance", "must be positive");
         if (!(f.phongSize > 0)) params.error("phong_size", "must be positive");
@@ -65,7 +67,7 @@ public:
     }
     bool mayTransmit() const override { return !finish_.transmission.isBlack(); }
 
-private:
+  private:
     glint::ClassicFinish finish_;
 };
 

@@ -59,9 +59,11 @@
  * firefly stays visibly bright. Depth (Z) is the exception: a camera ray that hits nothing has
  * depth infinity, written as 0 ("no hit"; real hits have depth > 0).
  *
- * Files are written to a hidden temporary in the destination directory, flushed to disk and
- * renamed onto the target, so a failed or interrupted write never leaves a truncated file and
- * never touches an existing one.
+ * A file is encoded in memory, written to a hidden temporary in the destination directory
+ * (".<name>.tmp-<pid>-<n>.<ext>"), flushed to disk and renamed onto the target, so a failed or
+ * interrupted write never leaves a truncated file and never touches an existing one. Writing the
+ * bytes here rather than in OpenImageIO is what makes a full disk an error: OpenImageIO 2.4's PNG
+ * writer reports success when its writes fail, and libjpeg calls exit().
  */
 #include <glint/error.h>
 #include <glint/output.h>

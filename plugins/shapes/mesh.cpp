@@ -32,7 +32,9 @@ using glint::Vec3f;
 // becomes one vertex, since Embree has one index per corner.
 glint::TriangleMesh readObj(const std::string& path, const FileLoc& paramLoc) {
     std::ifstream in(path);
-    if (!in) glint::throwError(paramLoc, "cannot open mesh file '" + path + "': " + std::strerror(errno));
+    if (!in)
+        glint::throwError(paramLoc,
+                          "cannot open mesh file '" + path + "': " + std::strerror(errno));
     std::vector<Vec3f> v, vn;
     std::vector<glint::Vec2f> vt;
     std::map<std::tuple<int, int, int>, uint32_t> vertexOf;
@@ -95,7 +97,8 @@ glint::TriangleMesh readObj(const std::string& path, const FileLoc& paramLoc) {
                     int r = i > 0 ? i - 1 : int(count) + i;  // negative: relative to the end
                     if (r < 0 || size_t(r) >= count)
                         fail(column, std::string(what) + " index " + std::to_string(i) +
-                                         " is out of range (" + std::to_string(count) + " defined)");
+                                         " is out of range (" + std::to_string(count) +
+                                         " defined)");
                     return r;
                 };
                 int vi = resolve(idx[0], v.size(), "vertex");
@@ -126,7 +129,7 @@ glint::TriangleMesh readObj(const std::string& path, const FileLoc& paramLoc) {
 }
 
 class Mesh final : public glint::Shape {
-public:
+  public:
     explicit Mesh(glint::TriangleMesh mesh) : mesh_(std::move(mesh)) {}
 
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc& loc) {
@@ -149,7 +152,8 @@ public:
             for (size_t i = 0; i < indices.size(); ++i)
                 if (indices[i] < 0 || size_t(indices[i]) >= positions.size())
                     params.error("indices", "index " + std::to_string(indices[i]) + " (entry " +
-                                                std::to_string(i) + ") is out of range: the mesh has " +
+                                                std::to_string(i) +
+                                                ") is out of range: the mesh has " +
                                                 std::to_string(positions.size()) + " vertices");
             if (!normals.empty() && normals.size() != positions.size())
                 params.error("normals", "needs one normal per vertex (" +
@@ -176,7 +180,7 @@ public:
 
     const glint::TriangleMesh* triangleMesh() const override { return &mesh_; }
 
-private:
+  private:
     glint::TriangleMesh mesh_;
 };
 

@@ -20,7 +20,7 @@ using glint::Vec3d;
 using glint::Vec3f;
 
 class Sphere final : public glint::Shape {
-public:
+  public:
     Sphere(Vec3f center, float radius) : center_(center), radius_(radius) {}
 
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
@@ -69,7 +69,7 @@ public:
         return solve(ray, tMin, tMax, &t);
     }
 
-private:
+  private:
     // Ray Tracing Gems ch. 7 (Haines et al.): the discriminant is formed from the ray's
     // perpendicular offset to the centre, which does not cancel catastrophically for distant or
     // grazing rays, and the second root comes from c/q rather than the subtractive formula.

@@ -5,9 +5,9 @@
 #include <glint/material.h>
 #include <glint/shape.h>
 
+#include <pmmintrin.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <xmmintrin.h>
-#include <pmmintrin.h>
 
 #include <chrono>
 #include <cstdio>
@@ -184,9 +184,12 @@ void userIntersect(const RTCIntersectFunctionNArguments* args) {
     float oldTfar = rh->ray.tfar;
     rh->ray.tfar = sh.t;
     int valid = -1;
-    RTCFilterFunctionNArguments fargs{&valid, args->geometryUserPtr, args->context,
+    RTCFilterFunctionNArguments fargs{&valid,
+                                      args->geometryUserPtr,
+                                      args->context,
                                       reinterpret_cast<RTCRayN*>(&rh->ray),
-                                      reinterpret_cast<RTCHitN*>(&potential), 1};
+                                      reinterpret_cast<RTCHitN*>(&potential),
+                                      1};
     rtcFilterIntersection(args, &fargs);
     if (valid == -1) {
         rh->hit = potential;
@@ -202,8 +205,7 @@ void userOccluded(const RTCOccludedFunctionNArguments* args) {
     auto* r = reinterpret_cast<RTCRay*>(args->ray);
     Ray objRay = toObject(rec, {{r->org_x, r->org_y, r->org_z}, {r->dir_x, r->dir_y, r->dir_z}});
     if (!rec.filtered) {
-        if (rec.shape->occluded(args->primID, objRay, r->tnear, r->tfar))
-            r->tfar = -kInfinity;
+        if (rec.shape->occluded(args->primID, objRay, r->tnear, r->tfar)) r->tfar = -kInfinity;
         return;
     }
     // A transmissive surface lets the shadow ray through, so every crossing of this primitive
@@ -222,9 +224,12 @@ void userOccluded(const RTCOccludedFunctionNArguments* args) {
         float oldTfar = r->tfar;
         r->tfar = sh.t;
         int valid = -1;
-        RTCFilterFunctionNArguments fargs{&valid, args->geometryUserPtr, args->context,
+        RTCFilterFunctionNArguments fargs{&valid,
+                                          args->geometryUserPtr,
+                                          args->context,
                                           reinterpret_cast<RTCRayN*>(r),
-                                          reinterpret_cast<RTCHitN*>(&potential), 1};
+                                          reinterpret_cast<RTCHitN*>(&potential),
+                                          1};
         rtcFilterOcclusion(args, &fargs);
         if (valid == -1) {
             r->tfar = -kInfinity;
@@ -278,12 +283,12 @@ struct EmbreeScene::Impl {
                               GeometryRecord* rec) {
         RTCDevice dev = device().handle;
         RTCGeometry geom = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
-        auto* pos = static_cast<float*>(rtcSetNewGeometryBuffer(
-            geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-            mesh.positions.size()));
-        auto* idx = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(
-            geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t),
-            mesh.triangleCount()));
+        auto* pos = static_cast<float*>(
+            rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                    3 * sizeof(float), mesh.positions.size()));
+        auto* idx = static_cast<uint32_t*>(
+            rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                    3 * sizeof(uint32_t), mesh.triangleCount()));
         if (!pos || !idx) return geom;
         for (size_t i = 0; i < mesh.positions.size(); ++i) {
             Vec3f p = bake ? bake->point(mesh.positions[i]) : mesh.positions[i];
@@ -428,8 +433,8 @@ bool EmbreeScene::intersect(const Ray& ray, float tMax, SurfaceHit* hit) const {
         Vec3f ng = normalize(cross(p1 - p0, p2 - p0));
         Vec3f ns = ng;
         if (rec.normals) {
-            Vec3f n = rec.normals[tri[0]] * b0 + rec.normals[tri[1]] * b1 +
-                      rec.normals[tri[2]] * b2;
+            Vec3f n =
+                rec.normals[tri[0]] * b0 + rec.normals[tri[1]] * b1 + rec.normals[tri[2]] * b2;
             float len = length(n);
             if (len > 0) {
                 ns = n / len;
@@ -491,7 +496,9 @@ bool EmbreeScene::rawOccluded(const Ray& ray, float tMax) const {
     return r.tfar == -kInfinity;
 }
 
-void EmbreeScene::setRecording(bool on) { impl_->recording = on; }
+void EmbreeScene::setRecording(bool on) {
+    impl_->recording = on;
+}
 
 std::vector<RecordedRay> EmbreeScene::takeRecording() {
     std::vector<RecordedRay> all;

@@ -26,7 +26,7 @@ struct RecordedRay {
 };
 
 class EmbreeScene final : public SceneView {
-public:
+  public:
     struct Options {
         /// RTC_SCENE_FLAG_ROBUST: fewer false misses at edges, at some traversal cost.
         bool robust = false;
@@ -61,7 +61,7 @@ public:
 
     struct Impl;
 
-private:
+  private:
     std::unique_ptr<Impl> impl_;
     std::vector<const Light*> lights_;
     Colour background_, ambientLight_;

@@ -129,7 +129,8 @@ int cmdDescribe(const Args& a) {
     reportRefused(host);
     const glint::RegisteredType* t = host.find(a.positional[0]);
     if (!t) {
-        std::fprintf(stderr, "glint: error: no plugin registers a type '%s' (see 'glint plugins')\n",
+        std::fprintf(stderr,
+                     "glint: error: no plugin registers a type '%s' (see 'glint plugins')\n",
                      a.positional[0].c_str());
         return kExitInputError;
     }
@@ -203,7 +204,8 @@ int cmdRender(const Args& a) {
     if (!a.quiet)
         std::fprintf(stderr, "glint: wrote %s (%dx%d, %d spp, %.2fs render, %.3g Mrays/s)\n",
                      output.c_str(), scene.render.width, scene.render.height, scene.render.spp,
-                     result.seconds, result.seconds > 0 ? result.stats.total() / result.seconds / 1e6 : 0.0);
+                     result.seconds,
+                     result.seconds > 0 ? result.stats.total() / result.seconds / 1e6 : 0.0);
     return 0;
 }
 

@@ -104,8 +104,8 @@ Bounds3f Transform::bounds(const Bounds3f& b) const {
                 (corner & 4) ? b.upper.z : b.lower.z};
         Vec3d q = point(c);
         // Round outwards: bounds must contain every transformed point.
-        r.extend(Vec3f{nextFloatDown(float(q.x)), nextFloatDown(float(q.y)),
-                       nextFloatDown(float(q.z))});
+        r.extend(
+            Vec3f{nextFloatDown(float(q.x)), nextFloatDown(float(q.y)), nextFloatDown(float(q.z))});
         r.extend(Vec3f{nextFloatUp(float(q.x)), nextFloatUp(float(q.y)), nextFloatUp(float(q.z))});
     }
     return r;

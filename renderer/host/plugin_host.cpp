@@ -6,8 +6,8 @@
 #include <dlfcn.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <cstddef>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -82,7 +82,8 @@ void PluginHost::discover(const std::vector<std::string>& explicitPaths) {
         if (!fs::is_directory(dir, ec)) continue;
         std::vector<fs::path> files;
         for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec))
-            if (entry.is_regular_file() && isPluginFile(entry.path())) files.push_back(entry.path());
+            if (entry.is_regular_file() && isPluginFile(entry.path()))
+                files.push_back(entry.path());
         std::sort(files.begin(), files.end());
         for (const fs::path& file : files) {
             try {
@@ -138,8 +139,8 @@ const RegisteredType* PluginHost::find(std::string_view name) const {
 
 std::unique_ptr<Object> PluginHost::create(Kind kind, const json::Value& object,
                                            const ParamBuildOptions& options) const {
-    if (!object.isObject()) throwError(object.loc, std::string("expected a ") + kindName(kind) +
-                                                       " object");
+    if (!object.isObject())
+        throwError(object.loc, std::string("expected a ") + kindName(kind) + " object");
     const json::Value* typeValue = object.find("type");
     if (!typeValue) throwError(object.loc, std::string(kindName(kind)) + " needs a \"type\"");
     if (!typeValue->isString()) throwError(typeValue->loc, "\"type\" must be a string");
@@ -151,8 +152,7 @@ std::unique_ptr<Object> PluginHost::create(Kind kind, const json::Value& object,
             if (t.descriptor->kind == kind)
                 known += (known.empty() ? "" : ", ") + std::string(t.descriptor->name);
         std::string message = "unknown " + std::string(kindName(kind)) + " type '" + typeName + "'";
-        if (type)
-            message += ": '" + typeName + "' is a " + kindName(type->descriptor->kind);
+        if (type) message += ": '" + typeName + "' is a " + kindName(type->descriptor->kind);
         message += " (known: " + (known.empty() ? std::string("none") : known) + ")";
         throwError(typeValue->loc, message);
     }

@@ -22,7 +22,7 @@ struct RegisteredType {
 };
 
 class PluginHost {
-public:
+  public:
     PluginHost() = default;
     PluginHost(const PluginHost&) = delete;
     PluginHost& operator=(const PluginHost&) = delete;
@@ -53,7 +53,7 @@ public:
     std::unique_ptr<Object> create(Kind kind, const json::Value& object,
                                    const ParamBuildOptions& options) const;
 
-private:
+  private:
     struct Module;
     std::vector<std::shared_ptr<Module>> modules_;
     std::vector<RegisteredType> types_;

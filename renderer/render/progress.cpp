@@ -40,7 +40,8 @@ void Progress::finish() {
 }
 
 void Progress::print(int done, bool final) {
-    double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     double fraction = double(done) / total_;
     double eta = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0;
     int percent = int(fraction * 100);
@@ -48,14 +49,14 @@ void Progress::print(int done, bool final) {
         int filled = int(fraction * kBarWidth);
         std::string bar(filled, '#');
         bar.resize(kBarWidth, ' ');
-        std::fprintf(stderr, "\r[%s] %3d%%  %.1fs elapsed, ETA %.1fs ", bar.c_str(), percent, elapsed,
-                     eta);
+        std::fprintf(stderr, "\r[%s] %3d%%  %.1fs elapsed, ETA %.1fs ", bar.c_str(), percent,
+                     elapsed, eta);
         if (final) std::fputc('\n', stderr);
     } else {
         if (percent == lastPercent_ && !final) return;
         lastPercent_ = percent;
-        std::fprintf(stderr, "glint: render %d%% (%d/%d tiles), %.1fs elapsed, ETA %.1fs\n", percent,
-                     done, total_, elapsed, eta);
+        std::fprintf(stderr, "glint: render %d%% (%d/%d tiles), %.1fs elapsed, ETA %.1fs\n",
+                     percent, done, total_, elapsed, eta);
     }
     std::fflush(stderr);
 }

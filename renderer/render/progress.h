@@ -11,12 +11,12 @@ namespace glint {
 /// Reports render progress on stderr: a bar with ETA when stderr is a terminal, plain lines at
 /// most every few seconds otherwise (logs stay readable). Thread-safe.
 class Progress {
-public:
+  public:
     Progress(int totalUnits, bool enabled);
     void advance();
     void finish();
 
-private:
+  private:
     void print(int done, bool final);
     int total_;
     bool enabled_, terminal_;

@@ -88,8 +88,10 @@ RenderResult renderImage(const Camera& camera, const Integrator& integrator, con
                     }
                     sum += L * w;
                     weightSum += w;
+                    // Alpha is coverage over a transparent (black) background, as in POV-Ray;
+                    // a coloured background is opaque. Colour is then premultiplied either way.
+                    if (aov.depth >= 0 || !scene.background(ray).isBlack()) alpha += w;
                     if (aov.depth >= 0) {
-                        alpha += w;
                         albedo += aov.albedo * w;
                         normal += aov.normal * w;
                         depthSum += aov.depth * w;
@@ -128,7 +130,8 @@ RenderResult renderImage(const Camera& camera, const Integrator& integrator, con
         run();
     }
     progress.finish();
-    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    result.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     for (const ThreadState& ts : threadState) {
         result.stats.merge(ts.stats);
         result.nonFiniteSamples += ts.nonFinite;

@@ -2,8 +2,8 @@
 #include "scene/json.h"
 
 #include <cerrno>
-#include <cmath>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -12,12 +12,18 @@ namespace glint::json {
 
 const char* typeName(Type type) {
     switch (type) {
-        case Type::Null: return "null";
-        case Type::Bool: return "bool";
-        case Type::Number: return "number";
-        case Type::String: return "string";
-        case Type::Array: return "array";
-        case Type::Object: return "object";
+        case Type::Null:
+            return "null";
+        case Type::Bool:
+            return "bool";
+        case Type::Number:
+            return "number";
+        case Type::String:
+            return "string";
+        case Type::Array:
+            return "array";
+        case Type::Object:
+            return "object";
     }
     return "?";
 }
@@ -34,7 +40,7 @@ namespace {
 constexpr int kMaxDepth = 256;
 
 class Parser {
-public:
+  public:
     Parser(std::string_view text, const std::string& file) : text_(text), file_(file) {}
 
     Value parseDocument() {
@@ -45,7 +51,7 @@ public:
         return v;
     }
 
-private:
+  private:
     FileLoc here() const { return {file_, line_, column_}; }
     [[noreturn]] void fail(const std::string& message) const { throwError(here(), message); }
 
@@ -225,14 +231,30 @@ private:
             if (atEnd()) fail("unterminated string");
             char e = advance();
             switch (e) {
-                case '"': out += '"'; break;
-                case '\\': out += '\\'; break;
-                case '/': out += '/'; break;
-                case 'b': out += '\b'; break;
-                case 'f': out += '\f'; break;
-                case 'n': out += '\n'; break;
-                case 'r': out += '\r'; break;
-                case 't': out += '\t'; break;
+                case '"':
+                    out += '"';
+                    break;
+                case '\\':
+                    out += '\\';
+                    break;
+                case '/':
+                    out += '/';
+                    break;
+                case 'b':
+                    out += '\b';
+                    break;
+                case 'f':
+                    out += '\f';
+                    break;
+                case 'n':
+                    out += '\n';
+                    break;
+                case 'r':
+                    out += '\r';
+                    break;
+                case 't':
+                    out += '\t';
+                    break;
                 case 'u': {
                     uint32_t cp = parseHex4();
                     if (cp >= 0xD800 && cp < 0xDC00) {
@@ -247,7 +269,8 @@ private:
                     appendUtf8(out, cp);
                     break;
                 }
-                default: fail(std::string("invalid escape '\\") + e + "'");
+                default:
+                    fail(std::string("invalid escape '\\") + e + "'");
             }
         }
     }
@@ -261,7 +284,8 @@ private:
         if (peek() == '.') {
             integer = false;
             advance();
-            if (!(peek() >= '0' && peek() <= '9')) fail("invalid number: digits expected after '.'");
+            if (!(peek() >= '0' && peek() <= '9'))
+                fail("invalid number: digits expected after '.'");
             while (peek() >= '0' && peek() <= '9') advance();
         }
         if (peek() == 'e' || peek() == 'E') {

@@ -20,8 +20,8 @@ struct Entry {
     bool given = false;
     mutable bool read = false;
     std::variant<std::monostate, bool, int, float, Vec3f, Colour, std::string, Transform,
-                 std::vector<float>, std::vector<int>, std::vector<Vec3f>,
-                 std::vector<std::string>, Object*>
+                 std::vector<float>, std::vector<int>, std::vector<Vec3f>, std::vector<std::string>,
+                 Object*>
         value;
 };
 
@@ -66,8 +66,12 @@ static const T& valueOf(const ParamDict::Impl& impl, std::string_view name, Para
     return std::get<T>(e.value);
 }
 
-bool ParamDict::getBool(std::string_view n) const { return valueOf<bool>(*impl_, n, ParamType::Bool); }
-int ParamDict::getInt(std::string_view n) const { return valueOf<int>(*impl_, n, ParamType::Int); }
+bool ParamDict::getBool(std::string_view n) const {
+    return valueOf<bool>(*impl_, n, ParamType::Bool);
+}
+int ParamDict::getInt(std::string_view n) const {
+    return valueOf<int>(*impl_, n, ParamType::Int);
+}
 float ParamDict::getFloat(std::string_view n) const {
     return valueOf<float>(*impl_, n, ParamType::Float);
 }
@@ -113,11 +117,13 @@ const FileLoc& ParamDict::loc(std::string_view name) const {
     return e && e->given ? e->loc : impl_->objectLoc;
 }
 
-const FileLoc& ParamDict::objectLoc() const { return impl_->objectLoc; }
+const FileLoc& ParamDict::objectLoc() const {
+    return impl_->objectLoc;
+}
 
 void ParamDict::error(std::string_view name, const std::string& message) const {
-    throwError(loc(name), "parameter '" + std::string(name) + "' of '" + impl_->typeName +
-                              "': " + message);
+    throwError(loc(name),
+               "parameter '" + std::string(name) + "' of '" + impl_->typeName + "': " + message);
 }
 
 std::vector<std::string> ParamDict::unread() const {
@@ -133,8 +139,7 @@ namespace {
 
 [[noreturn]] void typeError(const json::Value& v, std::string_view key, ParamType expected,
                             const std::string& detail = {}) {
-    throwError(v.loc, "parameter '" + std::string(key) + "': expected " +
-                          paramTypeName(expected) +
+    throwError(v.loc, "parameter '" + std::string(key) + "': expected " + paramTypeName(expected) +
                           (detail.empty() ? std::string(", got ") + json::typeName(v.type)
                                           : ", " + detail));
 }
@@ -149,8 +154,8 @@ float toFloat(const json::Value& v, std::string_view key, ParamType type) {
 int toInt(const json::Value& v, std::string_view key, ParamType type) {
     if (!v.isNumber() || !v.isInteger)
         typeError(v, key, type,
-                  v.isNumber() ? "got a non-integer number" : std::string("got ") +
-                                                                  json::typeName(v.type));
+                  v.isNumber() ? "got a non-integer number"
+                               : std::string("got ") + json::typeName(v.type));
     if (v.number < double(std::numeric_limits<int>::min()) ||
         v.number > double(std::numeric_limits<int>::max()))
         typeError(v, key, type, "value is out of int range");
@@ -159,9 +164,10 @@ int toInt(const json::Value& v, std::string_view key, ParamType type) {
 
 Vec3f toVec3(const json::Value& v, std::string_view key, ParamType type) {
     if (!v.isArray() || v.array.size() != 3)
-        typeError(v, key, type, v.isArray() ? "got an array of " + std::to_string(v.array.size()) +
-                                                  " values, need 3"
-                                            : std::string("got ") + json::typeName(v.type));
+        typeError(v, key, type,
+                  v.isArray()
+                      ? "got an array of " + std::to_string(v.array.size()) + " values, need 3"
+                      : std::string("got ") + json::typeName(v.type));
     return {toFloat(v.array[0], key, type), toFloat(v.array[1], key, type),
             toFloat(v.array[2], key, type)};
 }
@@ -235,9 +241,15 @@ Entry convert(const json::Value& v, const ParamSpec& spec, const ParamBuildOptio
             if (v.type != json::Type::Bool) typeError(v, key, spec.type);
             e.value = v.boolean;
             break;
-        case ParamType::Int: e.value = toInt(v, key, spec.type); break;
-        case ParamType::Float: e.value = toFloat(v, key, spec.type); break;
-        case ParamType::Vec3: e.value = toVec3(v, key, spec.type); break;
+        case ParamType::Int:
+            e.value = toInt(v, key, spec.type);
+            break;
+        case ParamType::Float:
+            e.value = toFloat(v, key, spec.type);
+            break;
+        case ParamType::Vec3:
+            e.value = toVec3(v, key, spec.type);
+            break;
         case ParamType::Colour:
             if (v.isNumber()) {
                 e.value = Colour(toFloat(v, key, spec.type));
@@ -258,7 +270,9 @@ Entry convert(const json::Value& v, const ParamSpec& spec, const ParamBuildOptio
             e.value = p.lexically_normal().string();
             break;
         }
-        case ParamType::Transform: e.value = parseTransform(v); break;
+        case ParamType::Transform:
+            e.value = parseTransform(v);
+            break;
         case ParamType::FloatArray: {
             if (!v.isArray()) typeError(v, key, spec.type);
             std::vector<float> out;
@@ -309,8 +323,9 @@ Entry convert(const json::Value& v, const ParamSpec& spec, const ParamBuildOptio
         case ParamType::Reference:
             if (!v.isString()) typeError(v, key, spec.type, "a name in quotes");
             if (!options.resolveReference)
-                throwError(v.loc, "parameter '" + std::string(key) + "': references are not "
-                                                                     "allowed here");
+                throwError(v.loc, "parameter '" + std::string(key) +
+                                      "': references are not "
+                                      "allowed here");
             e.value = options.resolveReference(v.string, v.loc);
             break;
     }
@@ -324,7 +339,8 @@ Transform parseTransform(const json::Value& value) {
     if (!value.isArray())
         throwError(value.loc, "a transform is an operation object or an array of them");
     Transform renderFromObject;
-    for (const json::Value& op : value.array) renderFromObject = parseOperation(op) * renderFromObject;
+    for (const json::Value& op : value.array)
+        renderFromObject = parseOperation(op) * renderFromObject;
     return renderFromObject;
 }
 
@@ -344,7 +360,8 @@ ParamDict buildParams(const json::Value& object, std::string_view typeName,
                                  [&](const ParamSpec& s) { return m.key == s.name; });
         if (!known) {
             std::string names;
-            for (const ParamSpec& s : schema) names += (names.empty() ? "" : ", ") + std::string(s.name);
+            for (const ParamSpec& s : schema)
+                names += (names.empty() ? "" : ", ") + std::string(s.name);
             throwError(m.keyLoc, "unknown parameter '" + m.key + "' for '" + std::string(typeName) +
                                      "' (known: " + (names.empty() ? "none" : names) + ")");
         }
@@ -358,16 +375,16 @@ ParamDict buildParams(const json::Value& object, std::string_view typeName,
             impl.entries.push_back(std::move(e));
         } else if (spec.defaultJson) {
             // Defaults come from the plugin: a malformed one is the plugin's fault, so name it.
-            json::Value def = json::parse(spec.defaultJson, "<default of " + std::string(typeName) +
-                                                                "." + spec.name + ">");
+            json::Value def = json::parse(
+                spec.defaultJson, "<default of " + std::string(typeName) + "." + spec.name + ">");
             Entry e = spec.type == ParamType::Reference && def.isNull()
                           ? Entry{spec.name, spec.type, object.loc}
                           : convert(def, spec, options);
             e.loc = object.loc;
             impl.entries.push_back(std::move(e));
         } else {
-            throwError(object.loc, "'" + std::string(typeName) + "' needs parameter '" +
-                                       spec.name + "' (" + paramTypeName(spec.type) + ")");
+            throwError(object.loc, "'" + std::string(typeName) + "' needs parameter '" + spec.name +
+                                       "' (" + paramTypeName(spec.type) + ")");
         }
     }
     return dict;

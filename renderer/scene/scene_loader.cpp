@@ -39,7 +39,7 @@ constexpr std::array<std::string_view, 5> kShapeKeys = {"type", "name", "materia
                                                         "instances"};
 
 class Loader {
-public:
+  public:
     Loader(const PluginHost& host, std::string file, const SceneOverrides& overrides)
         : host_(host), overrides_(overrides) {
         scene_.file = std::move(file);
@@ -64,9 +64,10 @@ public:
         return std::move(scene_);
     }
 
-private:
+  private:
     ParamBuildOptions options(std::span<const std::string_view> reserved) const {
-        return {reserved, [this](const std::string& name, const FileLoc& loc) -> Object* {
+        return {reserved,
+                [this](const std::string& name, const FileLoc& loc) -> Object* {
                     return resolveMaterial(name, loc);
                 },
                 baseDirectory_};
@@ -76,7 +77,8 @@ private:
         auto it = scene_.namedMaterials.find(name);
         if (it == scene_.namedMaterials.end()) {
             std::string known;
-            for (const auto& [n, m] : scene_.namedMaterials) known += (known.empty() ? "" : ", ") + n;
+            for (const auto& [n, m] : scene_.namedMaterials)
+                known += (known.empty() ? "" : ", ") + n;
             throwError(loc, "no material named '" + name + "' (defined: " +
                                 (known.empty() ? std::string("none") : known) + ")");
         }
@@ -245,11 +247,13 @@ private:
                            "give either \"transform\" or \"instances\" (a list of transforms)");
             if (instances) {
                 if (!instances->isArray() || instances->array.empty())
-                    throwError(instances->loc, "\"instances\" must be a non-empty list of transforms");
+                    throwError(instances->loc,
+                               "\"instances\" must be a non-empty list of transforms");
                 for (const json::Value& t : instances->array)
                     rec.renderFromObject.push_back(parseTransform(t));
             } else {
-                rec.renderFromObject.push_back(transform ? parseTransform(*transform) : Transform{});
+                rec.renderFromObject.push_back(transform ? parseTransform(*transform)
+                                                         : Transform{});
             }
             scene_.shapes.push_back(std::move(rec));
         }

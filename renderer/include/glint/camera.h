@@ -17,7 +17,7 @@ struct CameraFrame {
 CameraFrame lookAtFrame(const ParamDict& params);
 
 class Camera : public Object {
-public:
+  public:
     /// The ray through the continuous raster position `pRaster` (x right, y down, pixel (i, j)
     /// covers [i, i+1) x [j, j+1)) of an image `width` x `height` pixels. Directions are unit.
     virtual Ray generateRay(Vec2f pRaster, int width, int height) const = 0;

@@ -19,13 +19,13 @@ struct FileLoc {
 /// The one exception type Glint reports to users. Its message is printed as
 /// `file:line:col: error: message` and makes the program exit with status 2.
 class Error : public std::runtime_error {
-public:
+  public:
     Error(FileLoc loc, const std::string& message);
     const FileLoc& loc() const { return loc_; }
     /// The bare message without the location prefix.
     const std::string& message() const { return message_; }
 
-private:
+  private:
     FileLoc loc_;
     std::string message_;
 };

@@ -14,5 +14,5 @@
 #include <glint/plugin.h>
 #include <glint/rng.h>
 #include <glint/scene.h>
-#include <glint/shape.h>
 #include <glint/shading.h>
+#include <glint/shape.h>

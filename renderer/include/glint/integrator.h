@@ -26,11 +26,13 @@ struct RayStats {
     uint64_t total() const { return camera + shadow + reflection + refraction; }
 };
 
-/// Auxiliary values of the first hit of a camera ray, written by the integrator.
+/// Auxiliary values of the first hit of a camera ray. The integrator writes them when the
+/// camera ray hits something; `depth` stays negative for a miss, which is also how the render
+/// loop computes alpha (coverage).
 struct AovSample {
     Colour albedo;
     Vec3f normal;
-    float depth = 0;
+    float depth = -1;
 };
 
 /// Per-sample state handed to the integrator.
@@ -43,7 +45,7 @@ struct TraceContext {
 };
 
 class Integrator : public Object {
-public:
+  public:
     /// Radiance along a camera ray. Must never return NaN or infinity.
     virtual Colour radiance(const Ray& cameraRay, TraceContext& ctx) const = 0;
 };

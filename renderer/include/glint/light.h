@@ -16,7 +16,7 @@ struct LightSample {
 };
 
 class Light : public Object {
-public:
+  public:
     /// False when the light does not reach `p` at all (outside a spot cone, say).
     virtual bool sample(const Vec3f& p, LightSample* sample) const = 0;
     /// False for lights that trace no shadow rays (POV-Ray's shadowless).

@@ -28,7 +28,7 @@ struct ClassicFinish {
 };
 
 class Material : public Object {
-public:
+  public:
     virtual ClassicFinish classic(const SurfaceHit& hit) const = 0;
     /// How much light a shadow ray keeps when it crosses this surface (zero: opaque).
     virtual Colour shadowTransmission(const SurfaceHit& hit) const = 0;

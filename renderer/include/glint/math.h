@@ -197,7 +197,7 @@ struct Matrix4 {
 /// An affine transform with its inverse. Names of transforms say their direction, e.g.
 /// `renderFromObject` maps object-space points into render space (pbrt-v4 convention).
 class Transform {
-public:
+  public:
     Transform() = default;
     /// Throws std::domain_error when `m` is singular.
     explicit Transform(const Matrix4& m);
@@ -242,7 +242,7 @@ public:
 
     Bounds3f bounds(const Bounds3f& b) const;
 
-private:
+  private:
     Matrix4 m_, inv_;
 };
 

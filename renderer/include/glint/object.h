@@ -20,7 +20,7 @@ const char* kindName(Kind kind);
 /// Base of every object a plugin factory creates. The host owns the object and deletes it
 /// through this virtual destructor while the plugin is still loaded.
 class Object {
-public:
+  public:
     virtual ~Object() = default;
 };
 

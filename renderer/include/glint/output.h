@@ -28,7 +28,7 @@ struct RenderMetadata {
 };
 
 class Output : public Object {
-public:
+  public:
     /// Throws glint::Error if `path` cannot be written in any format this output knows. Called
     /// before rendering so that a bad name fails fast.
     virtual void checkPath(const std::string& path) const = 0;

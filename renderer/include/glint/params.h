@@ -52,7 +52,7 @@ struct ParamSpec {
 /// or the schema's default, and record that the parameter was read: after the factory returns,
 /// any parameter given but never read is reported as an error at its file:line.
 class ParamDict {
-public:
+  public:
     ParamDict();
     ~ParamDict();
     ParamDict(ParamDict&&) noexcept;
@@ -90,7 +90,7 @@ public:
     Impl& impl() { return *impl_; }
     const Impl& impl() const { return *impl_; }
 
-private:
+  private:
     std::unique_ptr<Impl> impl_;
 };
 

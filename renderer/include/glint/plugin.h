@@ -55,12 +55,16 @@ struct PluginInfo {
 
 /// Defines the entry point of a plugin registering one type, the common case:
 ///   GLINT_PLUGIN(glint::Kind::Shape, "sphere", "Analytic sphere", kParams, Sphere::create)
-#define GLINT_PLUGIN(KIND, NAME, DOC, PARAMS, FACTORY)                                        \
-    GLINT_PLUGIN_EXPORT const glint::PluginInfo* glint_plugin_entry() {                       \
-        static const glint::TypeDescriptor types[] = {                                       \
-            {KIND, NAME, DOC, uint32_t(std::size(PARAMS)), PARAMS, FACTORY}};                 \
-        static const glint::PluginInfo info = {sizeof(glint::PluginInfo), GLINT_ABI_MAJOR, \
-                                               GLINT_ABI_MINOR, NAME, GLINT_VERSION_STRING, \
-                                               1, types};                                     \
-        return &info;                                                                         \
+#define GLINT_PLUGIN(KIND, NAME, DOC, PARAMS, FACTORY)                        \
+    GLINT_PLUGIN_EXPORT const glint::PluginInfo* glint_plugin_entry() {       \
+        static const glint::TypeDescriptor types[] = {                        \
+            {KIND, NAME, DOC, uint32_t(std::size(PARAMS)), PARAMS, FACTORY}}; \
+        static const glint::PluginInfo info = {sizeof(glint::PluginInfo),     \
+                                               GLINT_ABI_MAJOR,               \
+                                               GLINT_ABI_MINOR,               \
+                                               NAME,                          \
+                                               GLINT_VERSION_STRING,          \
+                                               1,                             \
+                                               types};                        \
+        return &info;                                                         \
     }

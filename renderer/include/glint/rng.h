@@ -18,7 +18,7 @@ constexpr uint64_t mixBits(uint64_t v) {
 /// PCG32 (O'Neill 2014). Seeded per pixel and sample from the render seed, so the sequence a
 /// pixel sees never depends on which thread renders it.
 class Rng {
-public:
+  public:
     constexpr Rng() = default;
     constexpr Rng(uint64_t seqIndex, uint64_t seed) { setSequence(seqIndex, seed); }
     constexpr void setSequence(uint64_t seqIndex, uint64_t seed) {
@@ -38,7 +38,7 @@ public:
     /// Uniform in [0, 1).
     constexpr float uniform() { return float(next() >> 8) * 0x1p-24f; }
 
-private:
+  private:
     uint64_t state_ = 0x853c49e6748fea9bULL, inc_ = 0xda3e39cb94b95bdbULL;
 };
 

@@ -38,7 +38,7 @@ struct SurfaceHit {
 };
 
 class SceneView {
-public:
+  public:
     virtual ~SceneView() = default;
     /// Closest hit with t in (0, tMax).
     virtual bool intersect(const Ray& ray, float tMax, SurfaceHit* hit) const = 0;

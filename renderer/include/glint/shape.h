@@ -33,7 +33,7 @@ struct TriangleMesh {
 };
 
 class Shape : public Object {
-public:
+  public:
     /// Non-null for shapes Embree intersects natively as triangles; the analytic interface below
     /// is then never called.
     virtual const TriangleMesh* triangleMesh() const { return nullptr; }

@@ -1,0 +1,30 @@
+# SPDX-License-Identifier: Apache-2.0
+# glint_bench: the Whitted integrator against bare Embree on the same rays, and the 2-thread
+# speed-up, measured side by side in one run. tools/bench runs it in full; ctest runs a smoke test.
+if(NOT GLINT_BUILD_BENCHMARKS)
+  return()
+endif()
+
+add_executable(glint_bench glint_bench.cpp)
+target_include_directories(glint_bench PRIVATE ${PROJECT_SOURCE_DIR}/renderer)
+target_link_libraries(glint_bench PRIVATE glint_core embree TBB::tbb)
+target_compile_options(glint_bench PRIVATE -Wall -Wextra)
+target_compile_definitions(glint_bench PRIVATE
+  GLINT_BENCH_PLUGIN_DIR="${CMAKE_BINARY_DIR}/${GLINT_PLUGIN_SUBDIR}"
+  GLINT_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The benchmark loads the build tree's plugins: build them first.
+get_property(glint_bench_plugins DIRECTORY ${PROJECT_SOURCE_DIR}/plugins PROPERTY BUILDSYSTEM_TARGETS)
+add_dependencies(glint_bench ${glint_bench_plugins})
+
+# Tool test: the smoke mode must exit 0 and print the table row of each scene and both verdicts.
+add_test(NAME tool.bench_smoke
+  COMMAND bash -c [[
+    out=$("$1" --smoke) || { echo "$out"; echo "glint_bench --smoke failed" >&2; exit 1; }
+    echo "$out"
+    num='[0-9]+\.[0-9]+'
+    grep -Eq "^default \(64x48, 4 spp\) +$num +$num +$num +$num +$num +$num *$" <<<"$out" &&
+    grep -Eq "^100 spheres \+ 0.005M-tri mesh \(64x48, 1 spp\) +$num +$num +$num +$num +$num +$num *$" <<<"$out" &&
+    grep -Eq "^ratio >= 0\.5: (yes|no)" <<<"$out" &&
+    grep -Eq "^speed-up >= 1\.8: (yes|no)" <<<"$out" || { echo "missing result lines" >&2; exit 1; }
+  ]] bench_smoke $<TARGET_FILE:glint_bench>)
+set_tests_properties(tool.bench_smoke PROPERTIES TIMEOUT 120 LABELS tool)
