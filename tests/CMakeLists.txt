@@ -32,3 +32,9 @@ target_compile_definitions(glint_wrong_minor PRIVATE WRONG_ABI_MAJOR=GLINT_ABI_M
 gtest_discover_tests(glint_unit_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(bench)  # builds only when GLINT_BUILD_BENCHMARKS is ON (checked inside)
 add_subdirectory(outoftree)
+
+# Tool tests: every plugin's doc block lists exactly the parameters of its schema.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME tools.plugin_docs
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/plugin-docs --check $<TARGET_FILE:glint>)
+set_tests_properties(tools.plugin_docs PROPERTIES LABELS tool)

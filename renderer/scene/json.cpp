@@ -280,7 +280,11 @@ class Parser {
         bool integer = true;
         if (peek() == '-') advance();
         if (!(peek() >= '0' && peek() <= '9')) fail("invalid number");
-        while (peek() >= '0' && peek() <= '9') advance();
+        if (peek() == '0') {
+            advance();  // JSON allows no leading zeros: what follows is not part of the number
+        } else {
+            while (peek() >= '0' && peek() <= '9') advance();
+        }
         if (peek() == '.') {
             integer = false;
             advance();

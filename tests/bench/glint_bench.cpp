@@ -23,6 +23,7 @@
 #include <glint/glint.h>
 
 #include <algorithm>
+#include <atomic>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -52,12 +53,17 @@ double secondsSince(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// Process CPU time (user + system, all threads), for the CPU utilisation of a render.
-double cpuSeconds() {
+// Process CPU time (user + system, all threads), for the CPU utilisation of a render, and its
+// involuntary context switches (threads preempted, mostly by other processes).
+struct Usage {
+    double cpu = 0;
+    long preempted = 0;
+};
+Usage usageNow() {
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
     auto sec = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
-    return sec(u.ru_utime) + sec(u.ru_stime);
+    return {sec(u.ru_utime) + sec(u.ru_stime), u.ru_nivcsw};
 }
 
 std::string loadAverage() {
@@ -67,31 +73,35 @@ std::string loadAverage() {
     return a + " " + b + " " + c;
 }
 
-// What two threads get out of this machine right now: two copies of a compute-only loop (no
-// memory traffic, no synchronisation) run one after the other on one thread, then at once on two
-// threads. 2.0 on two idle cores; less when other processes hold a core or the hypervisor shares
-// them. A ceiling for any render's speed-up measured alongside it.
+// A compute-only loop: no memory traffic, no synchronisation. Out of line and its result kept, so
+// that the optimiser neither merges nor drops calls.
+volatile uint64_t gSpinSink;
+volatile long gSpinIterations = 40'000'000;
+__attribute__((noinline)) void spinWork(uint64_t seed) {
+    uint64_t x = seed;
+    const long n = gSpinIterations;
+    for (long i = 0; i < n; ++i) {
+        x ^= x >> 29;
+        x *= 0xbf58476d1ce4e5b9ull;
+        x += uint64_t(i);
+    }
+    gSpinSink = x;
+}
+
+// What two threads get out of this machine right now: two copies of spinWork run one after the
+// other on one thread, then at once on two threads. 2.0 on two idle cores; less when other
+// processes hold a core or the hypervisor shares them. A ceiling for any render's speed-up
+// measured alongside it.
 double machineSpeedup() {
-    auto spin = [](long n, double* out) {
-        double x = 1, y = 0.5;
-        for (long i = 0; i < n; ++i) {
-            x = x * 0.999999 + 1e-7;
-            y = y * 1.000001 - 1e-7;
-        }
-        *out = x + y;
-    };
-    const long n = 60'000'000;
-    double r1 = 0, r2 = 0;
     auto t0 = Clock::now();
-    spin(n, &r1);
-    spin(n, &r2);
+    spinWork(1);
+    spinWork(2);
     double serial = secondsSince(t0);
     t0 = Clock::now();
-    std::thread other(spin, n, &r2);
-    spin(n, &r1);
+    std::thread other([] { spinWork(3); });
+    spinWork(4);
     other.join();
     double parallel = secondsSince(t0);
-    if (r1 + r2 == 42) std::fprintf(stderr, " ");  // keeps the loops from being optimised away
     return serial / parallel;
 }
 
@@ -99,7 +109,7 @@ struct Options {
     bool smoke = false;
     bool check = false;
     bool keep = false;
-    int repeats = 3;
+    int repeats = 5;
     int bigWidth = 640, bigHeight = 480, bigSpp = 1;
     int spheres = 10000;
     int gridX = 1000, gridZ = 500;  // 2 * 1000 * 500 = 10^6 triangles
@@ -324,6 +334,9 @@ struct SceneResult {
     // CPU seconds / wall seconds of the 2-thread renders (2.0: both threads busy throughout),
     // and the machine's own 2-thread speed-up measured in the same rounds (best of them).
     double cpu2 = 0, wall2 = 0, machine = 0;
+    double raw2 = 1e30;  // the replay on 2 threads
+    double rawSpeedup() const { return raw / raw2; }
+    long preempted2 = 0;
     double whittedRate() const { return double(stats.total()) / t1; }
     double rawRate() const { return double(recorded) / raw; }
     double ratio() const { return whittedRate() / rawRate(); }
@@ -347,6 +360,36 @@ double replay(const glint::EmbreeScene& scene, const std::vector<glint::Recorded
     }
     double t = secondsSince(t0);
     *hits = n;
+    return t;
+}
+
+// The same replay on two threads, which take chunks of the log in turn: the speed-up bare Embree
+// itself gets from the second core on this machine, a ceiling for the render's.
+double replay2(const glint::EmbreeScene& scene, const std::vector<glint::RecordedRay>& rays,
+               uint64_t* hits) {
+    constexpr size_t kChunk = 4096;
+    std::atomic<size_t> next{0};
+    std::atomic<uint64_t> total{0};
+    auto work = [&] {
+        glint::configureThreadForEmbree();
+        uint64_t n = 0;
+        for (;;) {
+            size_t begin = next.fetch_add(kChunk, std::memory_order_relaxed);
+            if (begin >= rays.size()) break;
+            size_t end = std::min(begin + kChunk, rays.size());
+            for (size_t i = begin; i < end; ++i) {
+                const glint::RecordedRay& r = rays[i];
+                n += r.shadow ? scene.rawOccluded(r.ray, r.tMax) : scene.rawIntersect(r.ray, r.tMax);
+            }
+        }
+        total += n;
+    };
+    auto t0 = Clock::now();
+    std::thread other(work);
+    work();
+    other.join();
+    double t = secondsSince(t0);
+    *hits = total;
     return t;
 }
 
@@ -412,19 +455,29 @@ SceneResult measure(const std::string& name, const std::string& path, const glin
                              name.c_str());
         };
         auto twoThreads = [&] {
-            double c0 = cpuSeconds();
+            Usage u0 = usageNow();
             auto w0 = Clock::now();
             double t = render(2).seconds;
             res.wall2 += secondsSince(w0);
-            res.cpu2 += cpuSeconds() - c0;
+            Usage u1 = usageNow();
+            res.cpu2 += u1.cpu - u0.cpu;
+            res.preempted2 += u1.preempted - u0.preempted;
             res.t2 = std::min(res.t2, t);
+        };
+        auto rawTwo = [&] {
+            res.raw2 = std::min(res.raw2, replay2(accel, rays, &hits));
+            if (hits != hitsAll)
+                std::fprintf(stderr, "glint_bench: warning: %s: 2-thread replay hit count changed\n",
+                             name.c_str());
         };
         res.machine = std::max(res.machine, machineSpeedup());
         if (k % 2 == 0) {
             oneThread();
             raw();
             twoThreads();
+            rawTwo();
         } else {
+            rawTwo();
             twoThreads();
             raw();
             oneThread();
@@ -506,10 +559,12 @@ int main(int argc, char** argv) {
                         r.t1, r.raw, 100 * r.raw / r.t1, r.t1 - r.raw);
             std::printf("    recording on: %.3fs (%.0f%% over the render without it)\n",
                         r.recordSeconds, 100 * (r.recordSeconds / r.t1 - 1));
-            std::printf("    2 threads: CPU utilisation %.2f of 2.00; this machine's compute-only "
-                        "2-thread speed-up in the same rounds: %.2f (the render reached %.0f%% of "
-                        "it)\n",
-                        r.cpu2 / r.wall2, r.machine, 100 * r.speedup() / r.machine);
+            std::printf("    2 threads: render CPU utilisation %.2f of 2.00, %.0f involuntary "
+                        "context switches/s\n",
+                        r.cpu2 / r.wall2, double(r.preempted2) / r.wall2);
+            std::printf("    2-thread speed-up: render %.3f; bare Embree replay of the same rays "
+                        "%.3f (%.3fs -> %.3fs); compute-only loop %.3f\n",
+                        r.speedup(), r.rawSpeedup(), r.raw, r.raw2, r.machine);
         }
 
         bool ratioOk = true, speedupOk = true;
@@ -523,14 +578,22 @@ int main(int argc, char** argv) {
         std::printf("\nspeed-up >= %.1f: %s", kSpeedupTarget, speedupOk ? "yes" : "no");
         for (const auto& r : results) std::printf("  [%.3f]", r.speedup());
         std::printf("\n");
-        double machine = 1e30;
-        for (const auto& r : results) machine = std::min(machine, r.machine);
+        double machine = 1e30, rawSpeedup = 1e30;
+        for (const auto& r : results) {
+            machine = std::min(machine, r.machine);
+            rawSpeedup = std::min(rawSpeedup, r.rawSpeedup());
+        }
         std::printf("load average at start: %s, at end: %s\n", loadStart.c_str(), loadEnd.c_str());
         if (machine < 1.8)
             std::printf("note: this machine gave only %.2fx to two compute-only threads during the "
                         "run (other processes, or shared cores): the speed-up cannot reach 1.8 "
                         "here; rerun on an idle machine\n",
                         machine);
+        else if (!speedupOk && rawSpeedup < 1.8)
+            std::printf("note: bare Embree itself got only %.2fx from the second thread on the same "
+                        "rays: the shortfall is the machine's (shared caches, memory, or cores "
+                        "shared by the hypervisor), not the render loop's\n",
+                        rawSpeedup);
         if (cores < 2) std::printf("note: fewer than 2 hardware threads; the speed-up is moot\n");
         std::fflush(stdout);
         return o.check && !(ratioOk && speedupOk) ? 1 : 0;
