@@ -42,8 +42,11 @@ void writeStatistics(const RunStatistics& s, const std::string& path) {
     j["non_finite_samples"] = s.nonFiniteSamples;
 
     std::filesystem::path target(path);
+    std::string tmpName = target.filename().string();
+    tmpName.insert(0, 1, '.');
+    tmpName += ".tmp" + std::to_string(getpid());
     std::filesystem::path tmp = target;
-    tmp.replace_filename("." + target.filename().string() + ".tmp" + std::to_string(getpid()));
+    tmp.replace_filename(tmpName);
     {
         std::ofstream out(tmp);
         if (!out) throwError(FileLoc{path}, "cannot write statistics file");

@@ -38,6 +38,24 @@ constexpr std::array<std::string_view, 2> kNamedKeys = {"type", "name"};
 constexpr std::array<std::string_view, 5> kShapeKeys = {"type", "name", "material", "transform",
                                                         "instances"};
 
+// An object with nothing but a "type": what a section left out of the scene stands for.
+json::Value typeOnly(const std::string& type, const FileLoc& loc) {
+    json::Value obj;
+    obj.type = json::Type::Object;
+    obj.loc = loc;
+    json::Value name;
+    name.type = json::Type::String;
+    name.string = type;
+    name.loc = loc;
+    obj.object.push_back({"type", loc, name});
+    return obj;
+}
+
+std::string typeNameOf(const json::Value& v) {
+    const json::Value* t = v.find("type");
+    return t && t->isString() ? t->string : std::string();
+}
+
 class Loader {
   public:
     Loader(const PluginHost& host, std::string file, const SceneOverrides& overrides)
@@ -176,52 +194,18 @@ class Loader {
     }
 
     void loadIntegrator(const json::Value* v) {
-        json::Value chosen;
-        if (v) chosen = *v;
-        if (overrides_.integrator) {
-            // Another integrator than the scene's gets its own defaults: the scene's parameters
-            // belong to the scene's type.
-            const json::Value* t = v ? v->find("type") : nullptr;
-            if (!t || !t->isString() || t->string != *overrides_.integrator) {
-                chosen = json::Value{};
-                chosen.type = json::Type::Object;
-                chosen.loc = FileLoc{"<command line --integrator>"};
-                json::Value name;
-                name.type = json::Type::String;
-                name.string = *overrides_.integrator;
-                name.loc = chosen.loc;
-                chosen.object.push_back({"type", chosen.loc, name});
-            }
-        }
-        if (chosen.isNull()) {
-            chosen.type = json::Type::Object;
-            chosen.loc = FileLoc{scene_.file};
-            json::Value name;
-            name.type = json::Type::String;
-            name.string = "whitted";
-            chosen.object.push_back({"type", chosen.loc, name});
-        }
-        scene_.integratorType = chosen.find("type") && chosen.find("type")->isString()
-                                    ? chosen.find("type")->string
-                                    : "";
+        json::Value chosen = v ? *v : typeOnly("whitted", FileLoc{scene_.file});
+        // Another integrator than the scene's gets its own defaults: the scene's parameters
+        // belong to the scene's type.
+        if (overrides_.integrator && typeNameOf(chosen) != *overrides_.integrator)
+            chosen = typeOnly(*overrides_.integrator, FileLoc{"<command line --integrator>"});
+        scene_.integratorType = typeNameOf(chosen);
         scene_.integrator = createAs<Integrator>(Kind::Integrator, chosen, kTypeKey);
     }
 
     void loadOutput(const json::Value* v) {
-        json::Value chosen;
-        if (v) {
-            chosen = *v;
-        } else {
-            chosen.type = json::Type::Object;
-            chosen.loc = FileLoc{scene_.file};
-            json::Value name;
-            name.type = json::Type::String;
-            name.string = "oiio";
-            chosen.object.push_back({"type", chosen.loc, name});
-        }
-        scene_.outputType = chosen.find("type") && chosen.find("type")->isString()
-                                ? chosen.find("type")->string
-                                : "";
+        const json::Value chosen = v ? *v : typeOnly("oiio", FileLoc{scene_.file});
+        scene_.outputType = typeNameOf(chosen);
         scene_.output = createAs<Output>(Kind::Output, chosen, kTypeKey);
     }
 
@@ -232,7 +216,7 @@ class Loader {
             ShapeRecord rec;
             rec.loc = s.loc;
             rec.name = nameOf(s);
-            if (const json::Value* t = s.find("type"); t && t->isString()) rec.typeName = t->string;
+            rec.typeName = typeNameOf(s);
             rec.shape = createAs<Shape>(Kind::Shape, s, kShapeKeys);
             if (const json::Value* m = s.find("material")) {
                 if (!m->isString()) throwError(m->loc, "\"material\" must name a material");
@@ -262,15 +246,7 @@ class Loader {
     // Shapes without a material get the classic finish's defaults: one shared object.
     const Material* defaultMaterial(const FileLoc& loc) {
         if (!defaultMaterial_) {
-            json::Value obj;
-            obj.type = json::Type::Object;
-            obj.loc = loc;
-            json::Value name;
-            name.type = json::Type::String;
-            name.string = "classic";
-            name.loc = loc;
-            obj.object.push_back({"type", loc, name});
-            auto mat = createAs<Material>(Kind::Material, obj, kTypeKey);
+            auto mat = createAs<Material>(Kind::Material, typeOnly("classic", loc), kTypeKey);
             defaultMaterial_ = mat.get();
             scene_.materials.push_back(std::move(mat));
         }

@@ -274,7 +274,7 @@ void writeBigScene(const fs::path& dir, const Options& o) {
          ", \"filter\": \"box\", \"seed\": 1},\n";
     s += R"(  "background": [0.55, 0.7, 0.9],
   "ambient_light": [1, 1, 1],
-  "camera": {"type": "perspective", "position": [0, 9, 17], "look_at": [0, 0, -1],
+  "camera": {"type": "perspective", "position": [0, 12, 15], "look_at": [0, 0, -0.5],
              "up": [0, 1, 0], "fov": 55},
   "integrator": {"type": "whitted", "max_depth": 5},
   "materials": [
