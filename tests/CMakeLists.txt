@@ -7,7 +7,7 @@ add_executable(glint_unit_tests support/test_support.cpp ${unit_sources})
 target_include_directories(glint_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/renderer
                                                     ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(glint_unit_tests PRIVATE glint_core embree TBB::tbb GTest::gtest_main
-                      OpenImageIO::OpenImageIO)
+                      OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
 target_compile_definitions(glint_unit_tests PRIVATE
   GLINT_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/${GLINT_PLUGIN_SUBDIR}"
   GLINT_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"

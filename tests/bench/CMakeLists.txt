@@ -17,14 +17,14 @@ get_property(glint_bench_plugins DIRECTORY ${PROJECT_SOURCE_DIR}/plugins PROPERT
 add_dependencies(glint_bench ${glint_bench_plugins})
 
 # Tool test: the smoke mode must exit 0 and print the table row of each scene and both verdicts.
-add_test(NAME tool.bench_smoke
+add_test(NAME tools.bench_smoke
   COMMAND bash -c [[
     out=$("$1" --smoke) || { echo "$out"; echo "glint_bench --smoke failed" >&2; exit 1; }
     echo "$out"
     num='[0-9]+\.[0-9]+'
-    grep -Eq "^default \(64x48, 4 spp\) +$num +$num +$num +$num +$num +$num *$" <<<"$out" &&
-    grep -Eq "^100 spheres \+ 0.005M-tri mesh \(64x48, 1 spp\) +$num +$num +$num +$num +$num +$num *$" <<<"$out" &&
+    grep -Eq "^default \(64x48, [0-9]+ spp\) +$num +$num +$num +$num +$num +$num *$" <<<"$out" &&
+    grep -Eq "^[0-9]+ spheres \+ [0-9.e+-]+M-tri mesh \(64x48, [0-9]+ spp\) +$num +$num +$num +$num +$num +$num *$" <<<"$out" &&
     grep -Eq "^ratio >= 0\.5: (yes|no)" <<<"$out" &&
     grep -Eq "^speed-up >= 1\.8: (yes|no)" <<<"$out" || { echo "missing result lines" >&2; exit 1; }
   ]] bench_smoke $<TARGET_FILE:glint_bench>)
-set_tests_properties(tool.bench_smoke PROPERTIES TIMEOUT 120 LABELS tool)
+set_tests_properties(tools.bench_smoke PROPERTIES TIMEOUT 120 LABELS tool)

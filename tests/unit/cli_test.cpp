@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: Apache-2.0
+// The command line's listing, description and statistics, through the real program.
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <filesystem>
+#include <fstream>
+
+namespace {
+
+struct Output {
+    int status = -1;
+    std::string text;
+};
+
+Output run(const std::string& args) {
+    std::string cmd = std::string(GLINT_TEST_GLINT_EXE) + " " + args + " 2>&1";
+    Output o;
+    FILE* pipe = popen(cmd.c_str(), "r");
+    std::array<char, 4096> buf;
+    size_t n;
+    while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) o.text.append(buf.data(), n);
+    int status = pclose(pipe);
+    o.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return o;
+}
+
+TEST(Cli, PluginsListsEveryTypeWithKindAndFile) {
+    Output o = run("plugins");
+    ASSERT_EQ(o.status, 0) << o.text;
+    EXPECT_NE(o.text.find("shape        sphere"), std::string::npos) << o.text;
+    EXPECT_NE(o.text.find("integrator   whitted"), std::string::npos);
+    EXPECT_NE(o.text.find("output       oiio"), std::string::npos);
+    EXPECT_NE(o.text.find("glint_sphere.so"), std::string::npos);
+}
+
+TEST(Cli, DescribeListsParametersWithTypesAndDefaults) {
+    Output o = run("describe sphere");
+    ASSERT_EQ(o.status, 0) << o.text;
+    EXPECT_NE(o.text.find("radius"), std::string::npos);
+    EXPECT_NE(o.text.find("float"), std::string::npos);
+    Output bad = run("describe nosuchtype");
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_NE(bad.text.find("no plugin registers a type 'nosuchtype'"), std::string::npos);
+}
+
+TEST(Cli, StatsCountRaysAndOverridesApply) {
+    std::string dir = glint::test::makeTempDir();
+    std::string scene = dir + "/s.json";
+    std::ofstream(scene)
+        << R"({"camera": {"type": "perspective", "position": [0, 0, 4], "look_at": [0, 0, 0]},
+      "materials": [{"name": "m", "type": "classic", "reflection": 0.5}],
+      "lights": [{"type": "point", "position": [0, 4, 4]}],
+      "shapes": [{"type": "sphere", "material": "m"}]})";
+    Output o = run("render " + scene + " -o " + dir +
+                   "/out.exr --resolution 32x24 --spp 2 --seed 9 --threads 2 --stats " + dir +
+                   "/stats.json");
+    ASSERT_EQ(o.status, 0) << o.text;
+    std::ifstream in(dir + "/stats.json");
+    nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["rays"]["camera"], 32 * 24 * 2);
+    EXPECT_GT(j["rays"]["shadow"].get<int>(), 0);
+    EXPECT_GT(j["rays"]["reflection"].get<int>(), 0);
+    EXPECT_EQ(j["rays"]["refraction"], 0);
+    EXPECT_EQ(j["rays"]["total"].get<int>(), j["rays"]["camera"].get<int>() +
+                                                 j["rays"]["shadow"].get<int>() +
+                                                 j["rays"]["reflection"].get<int>());
+    EXPECT_EQ(j["spp"], 2);
+    EXPECT_EQ(j["seed"], 9);
+    EXPECT_EQ(j["threads"], 2);
+    EXPECT_GT(j["rays_per_second"].get<double>(), 0);
+    EXPECT_GT(j["peak_memory_bytes"].get<double>(), 1e6);
+    for (const char* key : {"parse_seconds", "bvh_build_seconds", "render_seconds"})
+        EXPECT_GE(j[key].get<double>(), 0) << key;
+    // Without a terminal, progress is plain lines.
+    EXPECT_NE(o.text.find("glint: render 100%"), std::string::npos) << o.text;
+    std::filesystem::remove_all(dir);
+}
+
+}  // namespace

@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: Apache-2.0
+// Pixel filters and stratified sampling, seen through the image of a straight edge.
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using glint::test::pixel;
+
+// A white ambient-only half-plane x < `edge` in front of a black background, seen by an
+// orthographic camera whose pixels are 1 unit wide: pixel i covers x in [i - 2, i - 1).
+std::string edgeScene(float edge, int spp, const char* filter) {
+    char buf[1024];
+    std::snprintf(buf, sizeof buf, R"({
+      "render": {"resolution": [4, 1], "spp": %d, "filter": "%s"},
+      "camera": {"type": "orthographic", "position": [0, 0, 5], "look_at": [0, 0, 0], "height": 1},
+      "materials": [{"name": "white", "type": "classic", "pigment": [1, 1, 1], "ambient": 1, "diffuse": 0}],
+      "shapes": [{"type": "mesh", "material": "white",
+                  "positions": [[-10, -10, 0], [%.9g, -10, 0], [%.9g, 10, 0], [-10, 10, 0]],
+                  "indices": [0, 1, 2, 0, 2, 3]}]
+    })",
+                  spp, filter, edge, edge);
+    return buf;
+}
+
+TEST(RenderLoop, BoxFilterMeasuresCoverageWithStratifiedSamples) {
+    // The edge halves pixel 2 (x in [0, 1)): with 32 x 32 strata, the coverage estimate is off by
+    // at most one column of strata, 1/32.
+    glint::RenderResult r =
+        glint::test::render(glint::test::loadScene(edgeScene(0.5f, 1024, "box")));
+    EXPECT_EQ(pixel(r.image, 1, 0).r, 1.f);
+    EXPECT_NEAR(pixel(r.image, 2, 0).r, 0.5f, 1.f / 32);
+    EXPECT_EQ(pixel(r.image, 3, 0).r, 0.f);
+    // Alpha is coverage over the black (transparent) background.
+    EXPECT_NEAR(r.image.rgba[4 * 2 + 3], 0.5f, 1.f / 32);
+}
+
+TEST(RenderLoop, GaussianFilterReachesIntoNeighbouringPixels) {
+    glint::RenderResult r =
+        glint::test::render(glint::test::loadScene(edgeScene(1.0f, 1024, "gaussian")));
+    // The edge lies on the border of pixels 2 and 3, half a pixel (one sigma) from pixel 3's
+    // centre: pixel 3 gets the Gaussian's mass beyond one sigma, truncated at three,
+    // (Phi(-1) - Phi(-3)) / (Phi(3) - Phi(-3)) = 0.1577, where a box filter gives 0.
+    EXPECT_NEAR(pixel(r.image, 3, 0).r, 0.1577f, 0.02f);
+    EXPECT_NEAR(pixel(r.image, 2, 0).r, 1 - 0.1577f, 0.02f);
+    glint::RenderResult box =
+        glint::test::render(glint::test::loadScene(edgeScene(1.0f, 1024, "box")));
+    EXPECT_EQ(pixel(box.image, 3, 0).r, 0.f);
+}
+
+TEST(RenderLoop, OneSampleTracesThePixelCentre) {
+    // With the edge just left of pixel 2's centre the centre ray misses, just right it hits.
+    auto miss = glint::test::render(glint::test::loadScene(edgeScene(0.49f, 1, "box")));
+    auto hit = glint::test::render(glint::test::loadScene(edgeScene(0.51f, 1, "box")));
+    EXPECT_EQ(pixel(miss.image, 2, 0).r, 0.f);
+    EXPECT_EQ(pixel(hit.image, 2, 0).r, 1.f);
+    EXPECT_EQ(hit.stats.camera, 4u);
+}
+
+}  // namespace
