@@ -549,5 +549,5 @@ void OiioOutput::write(const glint::Image& image, const glint::RenderMetadata& m
 
 GLINT_PLUGIN(
     glint::Kind::Output, "oiio",
-    "Writes EXR (linear, AOVs) or PNG/JPEG/TIFF (OpenColorIO display/view) via OpenImageIO",
+    "EXR, PNG, JPEG, TIFF via OpenImageIO and OpenColorIO",
     kParams, OiioOutput::create)

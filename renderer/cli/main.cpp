@@ -10,6 +10,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cstdio>
@@ -110,12 +111,18 @@ int cmdPlugins(const Args& a) {
     glint::PluginHost host;
     host.discover(a.pluginPaths);
     reportRefused(host);
-    std::printf("%-12s %-14s %-40s %s\n", "KIND", "TYPE", "DESCRIPTION", "PLUGIN");
+    size_t typeWidth = 4, docWidth = 11;
+    for (const glint::RegisteredType& t : host.types()) {
+        typeWidth = std::max(typeWidth, std::strlen(t.descriptor->name));
+        docWidth = std::max(docWidth, std::strlen(t.descriptor->doc ? t.descriptor->doc : ""));
+    }
+    int tw = int(typeWidth), dw = int(docWidth);
+    std::printf("%-10s  %-*s  %-*s  %s\n", "KIND", tw, "TYPE", dw, "DESCRIPTION", "PLUGIN");
     for (int k = 0; k <= int(glint::Kind::Material); ++k)
         for (const glint::RegisteredType& t : host.types())
             if (int(t.descriptor->kind) == k)
-                std::printf("%-12s %-14s %-40s %s\n", glint::kindName(t.descriptor->kind),
-                            t.descriptor->name, t.descriptor->doc ? t.descriptor->doc : "",
+                std::printf("%-10s  %-*s  %-*s  %s\n", glint::kindName(t.descriptor->kind), tw,
+                            t.descriptor->name, dw, t.descriptor->doc ? t.descriptor->doc : "",
                             t.pluginFile.c_str());
     std::printf("\nsearch path:\n");
     for (const std::string& d : host.directories()) std::printf("  %s\n", d.c_str());

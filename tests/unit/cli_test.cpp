@@ -9,6 +9,7 @@
 #include <array>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 
 namespace {
 
@@ -32,9 +33,11 @@ Output run(const std::string& args) {
 TEST(Cli, PluginsListsEveryTypeWithKindAndFile) {
     Output o = run("plugins");
     ASSERT_EQ(o.status, 0) << o.text;
-    EXPECT_NE(o.text.find("shape        sphere"), std::string::npos) << o.text;
-    EXPECT_NE(o.text.find("integrator   whitted"), std::string::npos);
-    EXPECT_NE(o.text.find("output       oiio"), std::string::npos);
+    for (const char* row :
+         {R"(\nshape +sphere +analytic sphere.*glint_sphere\.so\n)",
+          R"(\nintegrator +whitted .*glint_whitted\.so\n)", R"(\noutput +oiio .*glint_oiio\.so\n)",
+          R"(\ncamera +perspective .*\n)", R"(\nlight +spot .*\n)", R"(\nmaterial +classic .*\n)"})
+        EXPECT_TRUE(std::regex_search(o.text, std::regex(row))) << row << "\n" << o.text;
     EXPECT_NE(o.text.find("glint_sphere.so"), std::string::npos);
 }
 
