@@ -111,7 +111,9 @@ class Whitted final : public glint::Integrator {
             Li *= ctx.scene->transmittance(shadow, tMax);
             if (Li.isBlack()) return {};
         }
-        Colour c = f.pigment * Li * (f.diffuse * std::pow(cosL, f.brilliance));
+        // brilliance 1 (the default) is plain Lambert: skip the pow.
+        float diffuseCos = f.brilliance == 1 ? cosL : std::pow(cosL, f.brilliance);
+        Colour c = f.pigment * Li * (f.diffuse * diffuseCos);
         if (f.phong > 0) {
             float cosR = glint::dot(glint::reflect(wo, n), ls.wi);
             if (cosR > 0) c += Li * (f.phong * std::pow(cosR, f.phongSize));

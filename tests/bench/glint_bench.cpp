@@ -9,12 +9,16 @@
 // Method, per scene (one EmbreeScene is built and used for everything):
 //   1. warm-up renders at 1 and 2 threads (page faults, TBB workers, caches);
 //   2. one 1-thread render with recording on: every intersect/transmittance query is logged;
-//   3. N rounds, each one: a 1-thread render, a replay of the log through rawIntersect /
-//      rawOccluded on 1 thread, and a 2-thread render; the order inside a round alternates so
-//      that drifts in machine speed hit every measurement alike. The best of N of each is kept.
+//   3. N rounds (default 5), each one: a 1-thread render, a replay of the log through
+//      rawIntersect / rawOccluded on 1 thread, a 2-thread render, and the replay on 2 threads;
+//      the order inside a round alternates so that drifts in machine speed hit every
+//      measurement alike. The best of N of each is kept.
 //   Whitted rays/s = RayStats::total() / best 1-thread render time (recording off: the log is
 //   not the integrator's cost); raw rays/s = log size / best replay time; ratio = whitted / raw.
-//   Speed-up = best 1-thread time / best 2-thread time.
+//   Speed-up = best 1-thread time / best 2-thread time. As references for it, the same rounds
+//   measure what bare Embree (the 2-thread replay) and a compute-only loop get from the second
+//   thread, and the CPU utilisation and preemptions of the 2-thread renders: on a machine shared
+//   with other work these tell a busy machine from a render loop that does not scale.
 #include "accel/embree_scene.h"
 #include "host/plugin_host.h"
 #include "render/renderer.h"
