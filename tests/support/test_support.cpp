@@ -3,8 +3,12 @@
 
 #include "scene/json.h"
 
+#include <sys/wait.h>
+
+#include <array>
 #include <filesystem>
-#include <random>
+#include <fstream>
+#include <sstream>
 
 namespace glint::test {
 
@@ -55,6 +59,39 @@ std::string makeTempDir() {
                    ("glint-test-" + std::to_string(rng() % 100000000));
         if (std::filesystem::create_directory(dir)) return dir.string();
     }
+}
+
+std::string readFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    return bytes.str();
+}
+
+void writeFile(const std::string& path, const std::string& text) {
+    std::ofstream(path, std::ios::binary) << text;
+}
+
+Vec3f randomUnit(std::mt19937& rng) {
+    std::normal_distribution<float> n;
+    for (;;) {
+        Vec3f v{n(rng), n(rng), n(rng)};
+        float l = length(v);
+        if (l > 1e-3f) return v / l;
+    }
+}
+
+CommandResult runGlint(const std::string& args) {
+    std::string cmd = std::string(GLINT_TEST_GLINT_EXE) + " " + args + " 2>&1";
+    CommandResult r;
+    FILE* pipe = popen(cmd.c_str(), "r");
+    if (!pipe) return r;
+    std::array<char, 4096> buf;
+    size_t n;
+    while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+    int status = pclose(pipe);
+    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
 }
 
 }  // namespace glint::test

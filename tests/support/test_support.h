@@ -10,6 +10,7 @@
 #include <glint/glint.h>
 
 #include <memory>
+#include <random>
 #include <string>
 
 namespace glint::test {
@@ -33,5 +34,18 @@ Colour pixel(const Image& image, int x, int y);
 
 /// A fresh empty directory under the system temp directory.
 std::string makeTempDir();
+
+std::string readFile(const std::string& path);
+void writeFile(const std::string& path, const std::string& text);
+
+/// Uniformly distributed unit vector.
+Vec3f randomUnit(std::mt19937& rng);
+
+struct CommandResult {
+    int status = -1;     // exit status; -1 if the program did not exit normally
+    std::string output;  // stdout and stderr together
+};
+/// Runs the built glint program with `args` (a shell-quoted string).
+CommandResult runGlint(const std::string& args);
 
 }  // namespace glint::test

@@ -15,34 +15,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-    int status = -1;
-    std::string output;
-};
-
-CliRun runGlint(const std::string& args) {
-    std::string cmd = std::string(GLINT_TEST_GLINT_EXE) + " " + args + " 2>&1";
-    CliRun r;
-    FILE* pipe = popen(cmd.c_str(), "r");
-    if (!pipe) return r;
-    std::array<char, 4096> buf;
-    size_t n;
-    while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
-    int status = pclose(pipe);
-    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
-
-std::string readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-void writeFile(const std::string& path, const std::string& text) {
-    std::ofstream(path, std::ios::binary) << text;
-}
+using glint::test::CommandResult;
+using glint::test::readFile;
+using glint::test::runGlint;
+using glint::test::writeFile;
 
 // Line and column (1-based) of the first occurrence of `marker` in `text`.
 std::pair<int, int> position(const std::string& text, const std::string& marker) {
@@ -93,7 +69,7 @@ class BadInput : public ::testing::Test {
                        const std::string& needle, const std::string& extraArgs = "",
                        const std::string& outputName = "") {
         std::string out = outputName.empty() ? output_ : outputName;
-        CliRun r = runGlint("render " + scene + " -o " + out + " --quiet " + extraArgs);
+        CommandResult r = runGlint("render " + scene + " -o " + out + " --quiet " + extraArgs);
         EXPECT_EQ(r.status, 2) << r.output;
         // Exactly one line.
         ASSERT_FALSE(r.output.empty());
@@ -160,7 +136,7 @@ TEST_F(BadInput, ObjFaceIndexOutOfRange) {
     std::string text = kGoodScene;
     text.replace(text.find("SHAPE"), 5, R"({"type": "mesh", "file": "broken.obj"})");
     writeFile(dir_ + "/scene.json", text);
-    CliRun r = runGlint("render " + dir_ + "/scene.json -o " + output_ + " --quiet");
+    CommandResult r = runGlint("render " + dir_ + "/scene.json -o " + output_ + " --quiet");
     EXPECT_EQ(r.status, 2);
     EXPECT_EQ(r.output.rfind(dir_ + "/broken.obj:5:7: error: vertex index 9 is out of range", 0),
               0u)
@@ -184,7 +160,7 @@ TEST_F(BadInput, SingularTransform) {
 }
 
 TEST_F(BadInput, MissingSceneFile) {
-    CliRun r = runGlint("render " + dir_ + "/absent.json -o " + output_ + " --quiet");
+    CommandResult r = runGlint("render " + dir_ + "/absent.json -o " + output_ + " --quiet");
     EXPECT_EQ(r.status, 2);
     EXPECT_EQ(r.output.rfind(dir_ + "/absent.json: error: cannot open file", 0), 0u) << r.output;
     EXPECT_EQ(readFile(output_), "precious bytes that must survive");
@@ -196,7 +172,7 @@ TEST_F(BadInput, UnsupportedOutputFormatFailsBeforeRendering) {
     writeFile(dir_ + "/scene.json", text);
     std::string out = dir_ + "/existing.xyz";
     writeFile(out, "keep");
-    CliRun r = runGlint("render " + dir_ + "/scene.json -o " + out);
+    CommandResult r = runGlint("render " + dir_ + "/scene.json -o " + out);
     EXPECT_EQ(r.status, 2);
     EXPECT_EQ(r.output.rfind(out + ": error: ", 0), 0u) << r.output;
     EXPECT_EQ(r.output.find("render 100%"), std::string::npos) << "rendered before failing";
@@ -204,7 +180,7 @@ TEST_F(BadInput, UnsupportedOutputFormatFailsBeforeRendering) {
 }
 
 TEST_F(BadInput, BadCommandLineValue) {
-    CliRun r = runGlint("render scene.json --spp zero");
+    CommandResult r = runGlint("render scene.json --spp zero");
     EXPECT_EQ(r.status, 2);
     EXPECT_EQ(r.output.rfind("glint: error: --spp needs a whole number", 0), 0u) << r.output;
 }
@@ -213,7 +189,7 @@ TEST_F(BadInput, GoodSceneStillRenders) {
     std::string text = kGoodScene;
     text.replace(text.find("SHAPE"), 5, R"({"type": "sphere", "material": "red"})");
     writeFile(dir_ + "/scene.json", text);
-    CliRun r = runGlint("render " + dir_ + "/scene.json -o " + output_ + " --quiet");
+    CommandResult r = runGlint("render " + dir_ + "/scene.json -o " + output_ + " --quiet");
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_NE(readFile(output_), "precious bytes that must survive");
 }

@@ -13,42 +13,29 @@
 
 namespace {
 
-struct Output {
-    int status = -1;
-    std::string text;
-};
-
-Output run(const std::string& args) {
-    std::string cmd = std::string(GLINT_TEST_GLINT_EXE) + " " + args + " 2>&1";
-    Output o;
-    FILE* pipe = popen(cmd.c_str(), "r");
-    std::array<char, 4096> buf;
-    size_t n;
-    while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) o.text.append(buf.data(), n);
-    int status = pclose(pipe);
-    o.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return o;
+glint::test::CommandResult run(const std::string& args) {
+    return glint::test::runGlint(args);
 }
 
 TEST(Cli, PluginsListsEveryTypeWithKindAndFile) {
-    Output o = run("plugins");
-    ASSERT_EQ(o.status, 0) << o.text;
+    auto o = run("plugins");
+    ASSERT_EQ(o.status, 0) << o.output;
     for (const char* row :
          {R"(\nshape +sphere +analytic sphere.*glint_sphere\.so\n)",
           R"(\nintegrator +whitted .*glint_whitted\.so\n)", R"(\noutput +oiio .*glint_oiio\.so\n)",
           R"(\ncamera +perspective .*\n)", R"(\nlight +spot .*\n)", R"(\nmaterial +classic .*\n)"})
-        EXPECT_TRUE(std::regex_search(o.text, std::regex(row))) << row << "\n" << o.text;
-    EXPECT_NE(o.text.find("glint_sphere.so"), std::string::npos);
+        EXPECT_TRUE(std::regex_search(o.output, std::regex(row))) << row << "\n" << o.output;
+    EXPECT_NE(o.output.find("glint_sphere.so"), std::string::npos);
 }
 
 TEST(Cli, DescribeListsParametersWithTypesAndDefaults) {
-    Output o = run("describe sphere");
-    ASSERT_EQ(o.status, 0) << o.text;
-    EXPECT_NE(o.text.find("radius"), std::string::npos);
-    EXPECT_NE(o.text.find("float"), std::string::npos);
-    Output bad = run("describe nosuchtype");
+    auto o = run("describe sphere");
+    ASSERT_EQ(o.status, 0) << o.output;
+    EXPECT_NE(o.output.find("radius"), std::string::npos);
+    EXPECT_NE(o.output.find("float"), std::string::npos);
+    auto bad = run("describe nosuchtype");
     EXPECT_EQ(bad.status, 2);
-    EXPECT_NE(bad.text.find("no plugin registers a type 'nosuchtype'"), std::string::npos);
+    EXPECT_NE(bad.output.find("no plugin registers a type 'nosuchtype'"), std::string::npos);
 }
 
 TEST(Cli, StatsCountRaysAndOverridesApply) {
@@ -59,10 +46,10 @@ TEST(Cli, StatsCountRaysAndOverridesApply) {
       "materials": [{"name": "m", "type": "classic", "reflection": 0.5}],
       "lights": [{"type": "point", "position": [0, 4, 4]}],
       "shapes": [{"type": "sphere", "material": "m"}]})";
-    Output o = run("render " + scene + " -o " + dir +
-                   "/out.exr --resolution 32x24 --spp 2 --seed 9 --threads 2 --stats " + dir +
-                   "/stats.json");
-    ASSERT_EQ(o.status, 0) << o.text;
+    auto o = run("render " + scene + " -o " + dir +
+                 "/out.exr --resolution 32x24 --spp 2 --seed 9 --threads 2 --stats " + dir +
+                 "/stats.json");
+    ASSERT_EQ(o.status, 0) << o.output;
     std::ifstream in(dir + "/stats.json");
     nlohmann::json j = nlohmann::json::parse(in);
     EXPECT_EQ(j["rays"]["camera"], 32 * 24 * 2);
@@ -80,7 +67,7 @@ TEST(Cli, StatsCountRaysAndOverridesApply) {
     for (const char* key : {"parse_seconds", "bvh_build_seconds", "render_seconds"})
         EXPECT_GE(j[key].get<double>(), 0) << key;
     // Without a terminal, progress is plain lines.
-    EXPECT_NE(o.text.find("glint: render 100%"), std::string::npos) << o.text;
+    EXPECT_NE(o.output.find("glint: render 100%"), std::string::npos) << o.output;
     std::filesystem::remove_all(dir);
 }
 

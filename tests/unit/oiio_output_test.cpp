@@ -104,10 +104,7 @@ std::shared_ptr<glint::Output> makeOutput(const std::string& paramsJson = "{}") 
 }
 
 std::string readBytes(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    return bytes.str();
+    return glint::test::readFile(path.string());
 }
 
 std::vector<std::string> listDirectory(const fs::path& dir) {

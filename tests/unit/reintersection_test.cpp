@@ -11,14 +11,7 @@ namespace {
 
 using glint::Vec3f;
 
-Vec3f randomUnit(std::mt19937& rng) {
-    std::normal_distribution<float> n;
-    for (;;) {
-        Vec3f v{n(rng), n(rng), n(rng)};
-        float l = glint::length(v);
-        if (l > 1e-3f) return v / l;
-    }
-}
+using glint::test::randomUnit;
 
 std::string sceneWith(const std::string& shape) {
     return R"({"camera": {"type": "perspective"}, "shapes": [)" + shape + "]}";

@@ -54,14 +54,7 @@ std::shared_ptr<glint::Shape> makeSphere(Vec3f c, float r) {
         glint::test::createObject(glint::Kind::Shape, "sphere", buf));
 }
 
-Vec3f randomUnit(std::mt19937& rng) {
-    std::normal_distribution<float> n;
-    for (;;) {
-        Vec3f v{n(rng), n(rng), n(rng)};
-        float l = glint::length(v);
-        if (l > 1e-3f) return v / l;
-    }
-}
+using glint::test::randomUnit;
 
 // Relative error bound on t: the intersector solves in double and rounds t to float once, so
 // its t is within a few float ulps of the exact root (4 ulps = 2^-22 leaves room for the
