@@ -81,14 +81,17 @@ Transform Transform::rotate(double degrees, const Vec3d& axis) {
 Vec3f Transform::point(const Vec3f& p, const Vec3f& pError, Vec3f* pErrorOut) const {
     Vec3d r = point(Vec3d(p));
     Vec3f out(r);
-    // The double-precision products add negligible error next to the final rounding to float,
-    // bounded by half an ulp of each component; the input error propagates through |A|.
+    // The input error propagates through |A|. The products are formed in double (gammaD(4) of
+    // the magnitude) and rounded to float once (half an ulp of the result). One more
+    // kMachineEpsilon of the magnitude covers consumers that apply this matrix rounded to float,
+    // as Embree's instances do: the surface a spawned ray is traced against moved by that much.
     for (int i = 0; i < 3; ++i) {
         double propagated = std::abs(m_.m[i][0]) * pError.x + std::abs(m_.m[i][1]) * pError.y +
                             std::abs(m_.m[i][2]) * pError.z;
         double magnitude = std::abs(m_.m[i][0] * p.x) + std::abs(m_.m[i][1] * p.y) +
                            std::abs(m_.m[i][2] * p.z) + std::abs(m_.m[i][3]);
-        double rounding = gammaD(4) * magnitude + std::abs(out[i]) * kMachineEpsilon;
+        double rounding = (gammaD(4) + kMachineEpsilon) * magnitude +
+                          std::abs(out[i]) * kMachineEpsilon;
         (*pErrorOut)[i] = float((propagated + rounding) * (1 + gammaD(2)));
         // Round the bound itself up so that it stays conservative in float.
         (*pErrorOut)[i] = nextFloatUp((*pErrorOut)[i]);
