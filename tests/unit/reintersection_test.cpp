@@ -41,6 +41,7 @@ Result reintersect(const glint::SceneDescription& scene, Vec3f centre, float siz
             glint::SurfaceHit again;
             bool got = accel.intersect(spawned, 1e30f, &again);
             ++r.spawned;
+            // expectHit(hit, w, -1) says whether a miss is wrong.
             if (got ? !expectHit(hit, w, again.t) : expectHit(hit, w, -1.f)) ++r.falseHits;
         }
     }
@@ -57,10 +58,15 @@ TEST(Reintersection, SpheresAtManyScalesNeverHitThemselves) {
     } cases[] = {
         {{0, 0, 0}, 1, "[]"},
         {{1000, -300, 20}, 0.01f, "[]"},
+        // Small spheres on a coordinate axis far out: the error bound is large along that axis
+        // only, where a careless offset slides the origin along the surface and back across it.
+        {{1000, 0, 0}, 0.01f, "[]"},
+        {{0, 1e4f, 0}, 0.05f, "[]"},
         {{-5, 2, 7}, 300, "[]"},
         {{0, 0, 0},
          1,
          R"([{"scale": [2, 0.5, 1]}, {"rotate": [30, 1, 1, 0]}, {"translate": [3, 4, 5]}])"},
+        {{0, 0, 0}, 1, R"([{"scale": 0.05}, {"translate": [1e4, 0, 0]}])"},
     };
     for (const Case& c : cases) {
         char buf[400];
@@ -70,22 +76,30 @@ TEST(Reintersection, SpheresAtManyScalesNeverHitThemselves) {
             c.c.x, c.c.y, c.c.z, c.r, c.transform);
         glint::SceneDescription scene = glint::test::loadScene(sceneWith(buf));
         const glint::Transform& xf = scene.shapes[0].renderFromObject[0];
+        bool transformed = !xf.isIdentity();
         Vec3f centre = xf.point(c.c);
-        float size = c.r * 2;
-        // Convex: a ray leaving outwards never hits again; one leaving inwards hits the far side
-        // a chord away, never next to where it started.
-        Result r = reintersect(scene, centre, size, 20000, rng,
+        float size = glint::length(xf.vector(Vec3f{c.r, c.r, c.r})) * 2;
+        // Convex: a ray leaving outwards never hits again. One leaving inwards must hit the far
+        // side, never next to where it started, and never miss.
+        Result r = reintersect(scene, centre, size, 40000, rng,
                                [&](const glint::SurfaceHit& h, Vec3f w, float t) {
-                                   if (glint::dot(w, h.ng) > 0) return false;
-                                   // Shortest chord from a point is over 1e-3 of the radius
-                                   // except for nearly tangent directions, which rarely occur.
-                                   return t > 1e-4f * c.r * 0.5f;
+                                   float cosine = glint::dot(w, h.ng);
+                                   if (cosine > 0) return false;
+                                   if (t < 0) return true;  // a miss where a hit was due
+                                   if (transformed) return t > 1e-3f * size * -cosine;
+                                   // The far side is a chord 2 r cos away from the surface
+                                   // point; the spawned origin sits up to the error bound
+                                   // inside, which lengthens near-tangent chords, so only a
+                                   // hit well short of the chord is the surface it left.
+                                   return t >= c.r * -cosine;
                                });
+        EXPECT_EQ(r.falseHits, 0) << "sphere at " << c.c.x << "," << c.c.y << "," << c.c.z
+                                  << " radius " << c.r << " transform " << c.transform;
         total += r.spawned;
         falseHits += r.falseHits;
     }
     EXPECT_EQ(falseHits, 0) << "of " << total;
-    EXPECT_GE(total, 80000);
+    EXPECT_GE(total, 280000);
 }
 
 TEST(Reintersection, TrianglesNeverHitThemselves) {

@@ -159,14 +159,28 @@ inline float nextFloatDown(float v) {
     return std::bit_cast<float>(ui);
 }
 
-/// Moves `p` off a surface with normal `n` so that it lies outside the box `p ± pError` on the side
-/// that `w` points to. The new origin is then guaranteed not to re-intersect the surface it left
+/// Moves `p` off a surface with unit normal `n` so that it lies beyond the box `p ± pError` on
+/// the side that `w` points to. The new origin then cannot re-intersect the surface it left
 /// (pbrt-v4 OffsetRayOrigin): the offset is the error bound itself, never a fixed epsilon.
 inline Vec3f offsetRayOrigin(const Vec3f& p, const Vec3f& pError, const Vec3f& n, const Vec3f& w) {
     float d = dot(abs(n), pError);
     Vec3f offset = n * d;
     if (dot(w, n) < 0) offset = -offset;
+    // A component whose offset is below half an ulp of p would only be moved by the rounding
+    // step below: a whole ulp *along* the surface, which near a small curved surface far from the
+    // origin carries the point back across it. Drop such components and scale up the others so
+    // that the offset along n is still d.
+    float keptWeight = 0;
+    bool keep[3];
+    for (int i = 0; i < 3; ++i) {
+        float ulp = nextFloatUp(std::abs(p[i])) - std::abs(p[i]);
+        keep[i] = std::abs(offset[i]) >= 0.5f * ulp;
+        if (keep[i]) keptWeight += n[i] * n[i];
+    }
+    if (keptWeight > 0)
+        for (int i = 0; i < 3; ++i) offset[i] = keep[i] ? offset[i] / keptWeight : 0.f;
     Vec3f po = p + offset;
+    // Round away from the surface, so that the rounding of p + offset cannot undo the offset.
     for (int i = 0; i < 3; ++i) {
         if (offset[i] > 0)
             po[i] = nextFloatUp(po[i]);
