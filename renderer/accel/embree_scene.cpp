@@ -295,6 +295,11 @@ struct EmbreeScene::Impl {
             pos[3 * i] = p.x, pos[3 * i + 1] = p.y, pos[3 * i + 2] = p.z;
         }
         std::copy(mesh.indices.begin(), mesh.indices.begin() + 3 * mesh.triangleCount(), idx);
+        // A mirroring transform reverses the winding of baked triangles, and the geometric
+        // normal follows the winding: swap two corners to keep it pointing outward.
+        if (bake && bake->determinant() < 0)
+            for (size_t t = 0; t < mesh.triangleCount(); ++t)
+                std::swap(idx[3 * t + 1], idx[3 * t + 2]);
         rec->positions = reinterpret_cast<const Vec3f*>(pos);
         rec->indices = idx;
         if (!mesh.normals.empty()) {

@@ -128,13 +128,18 @@ TEST(Whitted, GlassSlabShiftsTheRayByTheAnalyticOffset) {
     EXPECT_NEAR(glint::length(perp), expected, 1e-5);
 }
 
-TEST(Whitted, RefractionInTheImageShiftsAnEdgeByTheSlabOffset) {
+class RefractionThroughSlab : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RefractionThroughSlab, ShiftsAnEdgeByTheSlabOffset) {
     // Image-level: a red|blue edge at x = 0 on a wall seen through a slab rotated about y. The
     // edge appears shifted by the slab's lateral offset; the integrator does all the tracing.
+    // The slab is symmetric in z, so a mirroring transform must leave the image unchanged,
+    // whether the mesh is baked into render space or instanced.
     const int width = 400;
     const float viewWidth = 2.0f, h = 0.5f, ior = 1.5f, theta = glint::radians(45);
     std::string slab =
-        R"({"type": "mesh", "material": "glass", "positions": [[-5,-5,0.25],[5,-5,0.25],[5,5,0.25],[-5,5,0.25],[-5,-5,-0.25],[-5,5,-0.25],[5,5,-0.25],[5,-5,-0.25]], "indices": [0,1,2, 0,2,3, 4,5,6, 4,6,7], "transform": {"rotate_y": 45}})";
+        R"({"type": "mesh", "material": "glass", "positions": [[-5,-5,0.25],[5,-5,0.25],[5,5,0.25],[-5,5,0.25],[-5,-5,-0.25],[-5,5,-0.25],[5,5,-0.25],[5,-5,-0.25]], "indices": [0,1,2, 0,2,3, 4,5,6, 4,6,7], )" +
+        std::string(GetParam()) + "}";
     auto scene =
         loadScene(R"({
       "render": {"resolution": [400, 4]},
@@ -164,6 +169,13 @@ TEST(Whitted, RefractionInTheImageShiftsAnEdgeByTheSlabOffset) {
     EXPECT_NEAR(xEdge, shift, pixelSize) << "edge column " << edge;
     EXPECT_EQ(r.stats.refraction, 2u * 400 * 4);
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    Placements, RefractionThroughSlab,
+    ::testing::Values(
+        R"("transform": {"rotate_y": 45})",
+        R"("transform": [{"scale": [1, 1, -1]}, {"rotate_y": 45}])",
+        R"("instances": [[{"scale": [1, 1, -1]}, {"rotate_y": 45}], [{"translate": [0, 0, 100]}]])"));
 
 std::string prismScene(float ior) {
     // A right-angle prism: front face z = 1, side face x = -1, hypotenuse x = z. Rays along -z

@@ -227,6 +227,13 @@ class Transform {
     const Matrix4& matrix() const { return m_; }
     const Matrix4& inverseMatrix() const { return inv_; }
     bool isIdentity() const { return m_ == Matrix4{}; }
+    /// Determinant of the linear part: negative for transforms that mirror.
+    double determinant() const {
+        const auto& a = m_.m;
+        return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+               a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+               a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    }
     bool operator==(const Transform& o) const { return m_ == o.m_; }
 
     Vec3d point(const Vec3d& p) const {
