@@ -43,9 +43,13 @@ RenderResult renderImage(const Camera& camera, const Integrator& integrator, con
     const int tilesX = (s.width + s.tileSize - 1) / s.tileSize;
     const int tilesY = (s.height + s.tileSize - 1) / s.tileSize;
     const int spp = s.spp;
-    // Strata: an nx x ny grid with nx*ny >= spp, filled row by row.
-    const int nx = int(std::ceil(std::sqrt(double(spp))));
-    const int ny = (spp + nx - 1) / nx;
+    // Strata: an nx x ny grid with exactly spp cells, one sample each, as square as spp's
+    // divisors allow (a prime spp stratifies along x only). Leaving cells empty would bias the
+    // estimate, not merely add noise.
+    int nx = int(std::sqrt(double(spp)));
+    while (spp % nx != 0) --nx;
+    nx = spp / nx;
+    const int ny = spp / nx;
     const bool gaussian = s.filter == PixelFilter::Gaussian;
     const float radius = gaussian ? 3 * s.gaussianSigma : 0.5f;
     const float invTwoSigma2 = 1.f / (2 * s.gaussianSigma * s.gaussianSigma);

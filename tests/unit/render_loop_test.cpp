@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace {
 
 using glint::test::pixel;
@@ -34,6 +36,33 @@ TEST(RenderLoop, BoxFilterMeasuresCoverageWithStratifiedSamples) {
     EXPECT_EQ(pixel(r.image, 3, 0).r, 0.f);
     // Alpha is coverage over the black (transparent) background.
     EXPECT_NEAR(r.image.rgba[4 * 2 + 3], 0.5f, 1.f / 32);
+}
+
+TEST(RenderLoop, AnySampleCountIsUnbiasedOnAnEdge) {
+    // Pixel 2 is half covered, the edge on a stratum border whenever the x strata split evenly:
+    // the estimate is then exactly 1/2. Otherwise one stratum straddles the edge and one
+    // render is off by up to half a stratum, but the mean over seeds is 1/2: no empty strata.
+    for (int spp : {2, 3, 4, 5, 6, 7, 10, 12}) {
+        int nx = spp;
+        for (int d = int(std::sqrt(double(spp))); d >= 1; --d)
+            if (spp % d == 0) {
+                nx = spp / d;
+                break;
+            }
+        glint::SceneDescription scene = glint::test::loadScene(edgeScene(0.5f, spp, "box"));
+        const int seeds = nx % 2 == 0 ? 1 : 400;
+        double sum = 0;
+        for (int seed = 0; seed < seeds; ++seed) {
+            scene.render.seed = uint64_t(seed);
+            float v = pixel(glint::test::render(scene).image, 2, 0).r;
+            EXPECT_LE(std::abs(v - 0.5f), 0.5f / nx + 1e-6f) << spp << " spp";
+            sum += v;
+        }
+        // Each render's error is within +-1/(2 nx), so its standard deviation is at most that:
+        // allow 4 standard errors of the mean. The old empty-strata bias was 1/(2 nx) itself.
+        double tolerance = seeds == 1 ? 0 : 4 * (0.5 / nx) / std::sqrt(double(seeds));
+        EXPECT_NEAR(sum / seeds, 0.5, tolerance) << spp << " spp";
+    }
 }
 
 TEST(RenderLoop, GaussianFilterReachesIntoNeighbouringPixels) {
