@@ -8,6 +8,7 @@
 
 #include <glint/plugin.h>
 
+#include <tbb/task_arena.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,6 +16,8 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -103,14 +106,24 @@ Args parseArgs(int argc, char** argv) {
     return a;
 }
 
-void reportRefused(const glint::PluginHost& host) {
-    for (const std::string& e : host.refused()) std::fprintf(stderr, "%s\n", e.c_str());
+// Plugins refused on the search path (another ABI, not loadable) are listed in full by
+// `glint plugins`; other commands mention them in one warning line, so that a stale plugin
+// never buries a scene error.
+void reportRefused(const glint::PluginHost& host, bool verbose) {
+    if (host.refused().empty()) return;
+    if (verbose) {
+        for (const std::string& e : host.refused())
+            std::fprintf(stderr, "warning: %s\n", e.c_str());
+    } else {
+        std::fprintf(stderr, "glint: warning: %zu plugin(s) refused; 'glint plugins' lists why\n",
+                     host.refused().size());
+    }
 }
 
 int cmdPlugins(const Args& a) {
     glint::PluginHost host;
     host.discover(a.pluginPaths);
-    reportRefused(host);
+    reportRefused(host, false);
     size_t typeWidth = 4, docWidth = 11;
     for (const glint::RegisteredType& t : host.types()) {
         typeWidth = std::max(typeWidth, std::strlen(t.descriptor->name));
@@ -133,7 +146,7 @@ int cmdDescribe(const Args& a) {
     if (a.positional.size() != 1) throw UsageError{"describe needs one TYPE"};
     glint::PluginHost host;
     host.discover(a.pluginPaths);
-    reportRefused(host);
+    reportRefused(host, false);
     const glint::RegisteredType* t = host.find(a.positional[0]);
     if (!t) {
         std::fprintf(stderr,
@@ -161,7 +174,7 @@ int cmdRender(const Args& a) {
 
     glint::PluginHost host;
     host.discover(a.pluginPaths);
-    reportRefused(host);
+    reportRefused(host, false);
 
     auto t0 = Clock::now();
     glint::SceneDescription scene = glint::loadScene(scenePath, host, a.overrides);
@@ -170,10 +183,17 @@ int cmdRender(const Args& a) {
     std::string output = a.output.empty() ? scene.outputFile : a.output;
     if (output.empty())
         throw UsageError{"no output file: give -o OUT or \"output\" in the scene's \"render\""};
-    // Fail before the render, not after it, when the output cannot be written.
+    // Fail before the render, not after it, when an output cannot be written.
     scene.output->checkPath(output);
+    if (!a.stats.empty()) glint::checkStatisticsPath(a.stats);
 
-    glint::EmbreeScene accel(scene);
+    // --threads bounds the BVH build too: Embree builds with TBB inside the calling arena.
+    std::optional<tbb::task_arena> arena;
+    if (scene.render.threads > 0) arena.emplace(scene.render.threads);
+    auto inArena = [&](auto&& f) { return arena ? arena->execute(f) : f(); };
+    std::unique_ptr<glint::EmbreeScene> accelPtr =
+        inArena([&] { return std::make_unique<glint::EmbreeScene>(scene); });
+    glint::EmbreeScene& accel = *accelPtr;
     bool progress = !a.quiet;
     glint::RenderResult result =
         glint::renderImage(*scene.camera, *scene.integrator, accel, scene.render, progress);
@@ -235,7 +255,7 @@ int main(int argc, char** argv) {
         if (a.command == "describe") return cmdDescribe(a);
         throw UsageError{"unknown command '" + a.command + "'"};
     } catch (const UsageError& e) {
-        std::fprintf(stderr, "glint: error: %s\n%s", e.message.c_str(), kUsage);
+        std::fprintf(stderr, "glint: error: %s (see 'glint --help')\n", e.message.c_str());
         return kExitUsage;
     } catch (const glint::Error& e) {
         std::fprintf(stderr, "%s\n", e.what());

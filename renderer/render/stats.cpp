@@ -19,6 +19,20 @@ int64_t peakMemoryBytes() {
     return int64_t(usage.ru_maxrss) * 1024;  // Linux reports kilobytes
 }
 
+void checkStatisticsPath(const std::string& path) {
+    std::filesystem::path target(path);
+    std::filesystem::path dir = target.parent_path().empty() ? "." : target.parent_path();
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec))
+        throwError(FileLoc{path},
+                   "cannot write statistics: directory '" + dir.string() + "' does not exist");
+    if (std::filesystem::is_directory(target, ec))
+        throwError(FileLoc{path}, "cannot write statistics: it is a directory");
+    if (access(dir.c_str(), W_OK) != 0)
+        throwError(FileLoc{path},
+                   "cannot write statistics: directory '" + dir.string() + "' is not writable");
+}
+
 void writeStatistics(const RunStatistics& s, const std::string& path) {
     nlohmann::ordered_json j;
     j["scene"] = s.scene;

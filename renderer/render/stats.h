@@ -20,6 +20,10 @@ struct RunStatistics {
 /// Peak resident memory of this process, in bytes.
 int64_t peakMemoryBytes();
 
+/// Throws glint::Error naming `path` when a statistics file could not be written there; called
+/// before rendering so that a bad path fails before any output is touched.
+void checkStatisticsPath(const std::string& path);
+
 /// Writes the statistics as JSON (temporary file, then rename). Throws glint::Error naming the
 /// file on failure.
 void writeStatistics(const RunStatistics& stats, const std::string& path);

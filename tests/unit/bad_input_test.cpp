@@ -87,10 +87,11 @@ class BadInput : public ::testing::Test {
         // No temporary left beside the output either.
         int files = 0;
         for (auto& e : fs::directory_iterator(dir_)) files += e.is_regular_file();
-        EXPECT_LE(files, 3);
+        EXPECT_LE(files, expectedFiles_);
     }
 
     std::string dir_, output_;
+    int expectedFiles_ = 2;  // the scene and the precious output
 };
 
 TEST_F(BadInput, SyntaxErrorPointsAtTheToken) {
@@ -179,10 +180,23 @@ TEST_F(BadInput, UnsupportedOutputFormatFailsBeforeRendering) {
     EXPECT_EQ(readFile(out), "keep");
 }
 
+TEST_F(BadInput, UnwritableStatisticsFailBeforeRendering) {
+    std::string text = kGoodScene;
+    text.replace(text.find("SHAPE"), 5, R"({"type": "sphere"})");
+    writeFile(dir_ + "/scene.json", text);
+    CommandResult r = runGlint("render " + dir_ + "/scene.json -o " + output_ + " --stats " + dir_ +
+                               "/no-such-dir/stats.json");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.output.rfind(dir_ + "/no-such-dir/stats.json: error: ", 0), 0u) << r.output;
+    EXPECT_EQ(r.output.find('\n'), r.output.size() - 1) << r.output;
+    EXPECT_EQ(readFile(output_), "precious bytes that must survive");
+}
+
 TEST_F(BadInput, BadCommandLineValue) {
     CommandResult r = runGlint("render scene.json --spp zero");
     EXPECT_EQ(r.status, 2);
     EXPECT_EQ(r.output.rfind("glint: error: --spp needs a whole number", 0), 0u) << r.output;
+    EXPECT_EQ(r.output.find('\n'), r.output.size() - 1) << r.output;
 }
 
 TEST_F(BadInput, GoodSceneStillRenders) {
