@@ -230,14 +230,21 @@ TEST(Whitted, FresnelAndTirHelpers) {
     EXPECT_NEAR(glint::fresnelDielectric(1, 1.5f), 0.04f, 1e-6);
 }
 
-std::string twoMirrors(int maxDepth, float minWeight) {
-    char buf[256];
-    std::snprintf(buf, sizeof buf,
-                  R"("integrator": {"type": "whitted", "max_depth": %d, "min_weight": %.9g},)",
-                  maxDepth, minWeight);
+// Two parallel mirrors of reflection 0.5 facing each other, the camera between them. The
+// integrator's parameters are given only when asked for, so the defaults can be tested too.
+std::string twoMirrors(int maxDepth = -1, float minWeight = -1) {
+    std::string params;
+    if (maxDepth > 0) params += ", \"max_depth\": " + std::to_string(maxDepth);
+    if (minWeight >= 0) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, ", \"min_weight\": %.9g", minWeight);
+        params += buf;
+    }
     return std::string(R"({"render": {"resolution": [1, 1]},
-      "camera": {"type": "orthographic", "position": [0, 0, 0], "look_at": [0, 0, -1], "height": 0.01},)") +
-           buf + R"("materials": [{"name": "m", "type": "classic", "reflection": 0.5}],
+      "camera": {"type": "orthographic", "position": [0, 0, 0], "look_at": [0, 0, -1], "height": 0.01},
+      "integrator": {"type": "whitted")") +
+           params + R"(},
+      "materials": [{"name": "m", "type": "classic", "reflection": 0.5}],
       "shapes": [)" +
            quad({-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}, "m") + "," +
            quad({-1, -1, 1}, {-1, 1, 1}, {1, 1, 1}, {1, -1, 1}, "m") + "]}";
@@ -246,16 +253,44 @@ std::string twoMirrors(int maxDepth, float minWeight) {
 TEST(Whitted, RecursionStopsAtTheWeightThresholdOrTheDepthLimit) {
     // Between two mirrors of reflection 0.5 a ray at level d carries weight 0.5^(d-1). With the
     // default threshold 1/255 the last level traced is d = 8 (0.5^7 = 1/128 >= 1/255 > 1/256).
+    EXPECT_EQ(render(loadScene(twoMirrors(64))).stats.maxDepth, 8u);
     EXPECT_EQ(render(loadScene(twoMirrors(64, 1.f / 255))).stats.maxDepth, 8u);
     // A threshold of 0.1: 0.5^3 = 0.125 >= 0.1 > 0.0625, so level 4.
     EXPECT_EQ(render(loadScene(twoMirrors(64, 0.1f))).stats.maxDepth, 4u);
     // The depth limit wins when it is lower.
-    glint::RenderResult r = render(loadScene(twoMirrors(5, 1.f / 255)));
+    glint::RenderResult r = render(loadScene(twoMirrors(3)));
+    EXPECT_EQ(r.stats.maxDepth, 3u);
+    EXPECT_EQ(r.stats.reflection, 2u);
+    // With neither given, the default limit of 5 (POV-Ray's max_trace_level) comes first.
+    r = render(loadScene(twoMirrors()));
     EXPECT_EQ(r.stats.maxDepth, 5u);
     EXPECT_EQ(r.stats.reflection, 4u);
-    // And the default limit is 5 (POV-Ray's max_trace_level).
-    auto scene = loadScene(twoMirrors(5, 1.f / 255));
-    EXPECT_EQ(render(scene).stats.maxDepth, 5u);
+}
+
+TEST(Whitted, FresnelSplitsLightBetweenReflectionAndRefraction) {
+    // Normal incidence on a glass slab (ior 1.5, F = 0.04 at each face) in front of a blue
+    // ambient wall, with a red background behind the camera. Paths, with their weights:
+    //   front reflection -> red                   0.04
+    //   front, back (transmit 0.96 each) -> blue   0.96 * 0.96 = 0.9216
+    //   front, back reflection, front -> red      0.96 * 0.04 * 0.96 = 0.036864
+    // The next path back to the wall weighs 0.96 * 0.04 * 0.04 = 0.0015 < 1/255: not traced.
+    auto scene =
+        loadScene(R"({"render": {"resolution": [1, 1]},
+      "camera": {"type": "orthographic", "position": [0, 0, 5], "look_at": [0, 0, 0], "height": 0.01},
+      "background": [1, 0, 0],
+      "materials": [
+        {"name": "glass", "type": "classic", "pigment": [0, 0, 0], "ambient": 0, "diffuse": 0,
+         "transmission": 1, "ior": 1.5, "fresnel": true},
+        {"name": "blue", "type": "classic", "pigment": [0, 0, 1], "ambient": 1, "diffuse": 0}],
+      "shapes": [)" +
+                  quad({-1, -1, 0.5f}, {1, -1, 0.5f}, {1, 1, 0.5f}, {-1, 1, 0.5f}, "glass") + "," +
+                  quad({-1, -1, -0.5f}, {-1, 1, -0.5f}, {1, 1, -0.5f}, {1, -1, -0.5f}, "glass") +
+                  "," + quad({-3, -3, -2}, {3, -3, -2}, {3, 3, -2}, {-3, 3, -2}, "blue") + "]}");
+    glint::RenderResult r = render(scene);
+    Colour c = pixel(r.image, 0, 0);
+    EXPECT_NEAR(c.r, 0.04f + 0.036864f, 1e-5);
+    EXPECT_EQ(c.g, 0.f);
+    EXPECT_NEAR(c.b, 0.9216f, 1e-5);
 }
 
 TEST(Whitted, ShadowsThroughTransmissiveSurfacesAreAttenuated) {
