@@ -17,6 +17,7 @@
 
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -45,13 +46,25 @@ glint::TriangleMesh readObj(const std::string& path, const FileLoc& paramLoc) {
     auto fail = [&](int column, const std::string& message) {
         glint::throwError(FileLoc{path, lineNo, column}, message);
     };
-    auto parseFloats = [&](const char* p, const char* end, float* out, int n) {
-        for (int i = 0; i < n; ++i) {
+    // Reads between `least` and `most` numbers; returns how many. Non-finite values are errors:
+    // Embree would silently drop the triangles that use them.
+    auto parseFloats = [&](const char* p, const char* end, float* out, int least, int most) {
+        int n = 0;
+        for (; n < most; ++n) {
             while (p < end && (*p == ' ' || *p == '\t')) ++p;
-            auto [next, ec] = std::from_chars(p, end, out[i]);
-            if (ec != std::errc()) fail(int(p - line.data()) + 1, "expected a number");
+            if (p == end) break;
+            const char* start = p;
+            if (*p == '+') ++p;  // from_chars takes no leading '+'
+            auto [next, ec] = std::from_chars(p, end, out[n]);
+            int column = int(start - line.data()) + 1;
+            if (ec == std::errc::result_out_of_range) fail(column, "number out of float range");
+            if (ec != std::errc()) fail(column, "expected a number");
+            if (!std::isfinite(out[n])) fail(column, "number is not finite");
             p = next;
         }
+        if (n < least)
+            fail(int(p - line.data()) + 1, "expected " + std::to_string(least) + " numbers");
+        return n;
     };
     while (std::getline(in, line)) {
         ++lineNo;
@@ -64,17 +77,17 @@ glint::TriangleMesh readObj(const std::string& path, const FileLoc& paramLoc) {
         while (p < end && *p != ' ' && *p != '\t') ++p;
         std::string_view kw(word, size_t(p - word));
         if (kw == "v") {
-            float xyz[3];
-            parseFloats(p, end, xyz, 3);
+            float xyz[4];
+            parseFloats(p, end, xyz, 3, 4);  // an optional w is ignored
             v.push_back({xyz[0], xyz[1], xyz[2]});
         } else if (kw == "vn") {
             float xyz[3];
-            parseFloats(p, end, xyz, 3);
+            parseFloats(p, end, xyz, 3, 3);
             vn.push_back({xyz[0], xyz[1], xyz[2]});
         } else if (kw == "vt") {
-            float uv[2];
-            parseFloats(p, end, uv, 2);
-            vt.push_back({uv[0], uv[1]});
+            float uvw[3] = {0, 0, 0};
+            parseFloats(p, end, uvw, 1, 3);  // v and w are optional
+            vt.push_back({uvw[0], uvw[1]});
         } else if (kw == "f") {
             std::vector<uint32_t> corners;
             while (p < end) {
@@ -92,6 +105,8 @@ glint::TriangleMesh readObj(const std::string& path, const FileLoc& paramLoc) {
                     p = next;
                     if (p < end && *p == '/') ++p;
                 }
+                if (p < end && *p != ' ' && *p != '\t')
+                    fail(column, "a face corner is v, v/vt, v//vn or v/vt/vn");
                 auto resolve = [&](int i, size_t count, const char* what) -> int {
                     if (i == 0) return -1;
                     int r = i > 0 ? i - 1 : int(count) + i;  // negative: relative to the end

@@ -10,6 +10,7 @@
 #include <xmmintrin.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <mutex>
@@ -254,6 +255,57 @@ void transmissionFilter(const RTCFilterFunctionNArguments* args) {
     if (!ctx->transmittance.isBlack()) args->valid[0] = 0;
 }
 
+// Embree's builders square box extents (surface areas), so boxes beyond sqrt(FLT_MAX) overflow
+// and the shape silently drops out of the BVH; NaN bounds do the same. Refuse both.
+const float kMaxRenderExtent = 0.5f * std::sqrt(std::numeric_limits<float>::max());
+
+void checkBounds(const Bounds3f& b, const ShapeRecord& s) {
+    for (int i = 0; i < 3; ++i)
+        if (!(std::abs(b.lower[i]) <= kMaxRenderExtent &&
+              std::abs(b.upper[i]) <= kMaxRenderExtent)) {
+            char limit[32];
+            std::snprintf(limit, sizeof limit, "%.3g", double(kMaxRenderExtent));
+            throwError(s.loc, "shape '" + s.typeName +
+                                  "' does not fit in render space: its bounds "
+                                  "reach beyond " +
+                                  limit + " (Embree works in single precision)");
+        }
+}
+
+void checkBounds(const Shape& shape, const ShapeRecord& s) {
+    for (uint32_t prim = 0; prim < shape.primitiveCount(); ++prim)
+        for (const Transform& t : s.renderFromObject) checkBounds(t.bounds(shape.bounds(prim)), s);
+}
+
+void checkBounds(const TriangleMesh& mesh, const ShapeRecord& s) {
+    Bounds3f objectBounds;
+    for (const Vec3f& p : mesh.positions) objectBounds.extend(p);
+    for (const Transform& t : s.renderFromObject) checkBounds(t.bounds(objectBounds), s);
+}
+
+// A plugin's mesh is data from outside: an index or array size that does not match would be
+// an out-of-bounds read deep inside a render.
+void checkMesh(const TriangleMesh& mesh, const ShapeRecord& s) {
+    auto fail = [&](const std::string& what) {
+        throwError(s.loc, "shape '" + s.typeName + "' gave an invalid mesh: " + what);
+    };
+    if (mesh.indices.size() % 3 != 0) fail("the index count is not a multiple of 3");
+    for (uint32_t i : mesh.indices)
+        if (i >= mesh.positions.size())
+            fail("index " + std::to_string(i) + " exceeds the " +
+                 std::to_string(mesh.positions.size()) + " vertices");
+    if (!mesh.normals.empty() && mesh.normals.size() != mesh.positions.size())
+        fail("it has " + std::to_string(mesh.normals.size()) + " normals for " +
+             std::to_string(mesh.positions.size()) + " vertices");
+    if (!mesh.uvs.empty() && mesh.uvs.size() != mesh.positions.size())
+        fail("it has " + std::to_string(mesh.uvs.size()) + " uvs for " +
+             std::to_string(mesh.positions.size()) + " vertices");
+    for (const Vec3f& p : mesh.positions)
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+            fail("a vertex position is not finite");
+    checkBounds(mesh, s);
+}
+
 }  // namespace
 
 // ---- Scene ------------------------------------------------------------------------------------
@@ -345,6 +397,10 @@ EmbreeScene::EmbreeScene(const SceneDescription& desc, Options options)
 
     for (const ShapeRecord& s : desc.shapes) {
         const TriangleMesh* mesh = s.shape->triangleMesh();
+        if (mesh)
+            checkMesh(*mesh, s);
+        else
+            checkBounds(*s.shape, s);
         bool transmissive = s.material && s.material->mayTransmit();
         if (mesh && s.renderFromObject.size() > 1) {
             // One BVH for the mesh, shared by every placement.

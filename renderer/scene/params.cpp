@@ -334,13 +334,31 @@ Entry convert(const json::Value& v, const ParamSpec& spec, const ParamBuildOptio
 
 }  // namespace
 
+// Each operation is checked on its own, but a product of fine ones can still underflow to a
+// singular matrix or leave the range that render space (single precision) can hold.
+void checkComposed(const Transform& t, const json::Value& value) {
+    double det = t.determinant();
+    bool finite = std::isfinite(det) && det != 0;
+    for (const Matrix4* m : {&t.matrix(), &t.inverseMatrix()})
+        for (int i = 0; i < 3 && finite; ++i)
+            for (int j = 0; j < 4; ++j)
+                finite =
+                    finite && std::abs(m->m[i][j]) <= double(std::numeric_limits<float>::max());
+    if (!finite) throwError(value.loc, "transform is singular or out of single-precision range");
+}
+
 Transform parseTransform(const json::Value& value) {
-    if (value.isObject()) return parseOperation(value);
+    if (value.isObject()) {
+        Transform t = parseOperation(value);
+        checkComposed(t, value);
+        return t;
+    }
     if (!value.isArray())
         throwError(value.loc, "a transform is an operation object or an array of them");
     Transform renderFromObject;
     for (const json::Value& op : value.array)
         renderFromObject = parseOperation(op) * renderFromObject;
+    checkComposed(renderFromObject, value);
     return renderFromObject;
 }
 

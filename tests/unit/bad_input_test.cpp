@@ -160,6 +160,27 @@ TEST_F(BadInput, SingularTransform) {
                 "singular");
 }
 
+TEST_F(BadInput, ComposedTransformOutOfRange) {
+    expectError(R"({"type": "sphere", "transform": [{"scale": 1e-30}, {"scale": 1e-30}]})",
+                "[{\"scale\": 1e-30}", "transform is singular or out of single-precision range");
+}
+
+TEST_F(BadInput, ShapeTooLargeForRenderSpace) {
+    expectError(R"({"type": "sphere", "radius": 3e38})", "{\"type\": \"sphere\", \"radius\": 3e38",
+                "does not fit in render space");
+}
+
+TEST_F(BadInput, NonFiniteObjVertex) {
+    writeFile(dir_ + "/nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
+    std::string text = kGoodScene;
+    text.replace(text.find("SHAPE"), 5, R"({"type": "mesh", "file": "nan.obj"})");
+    writeFile(dir_ + "/scene.json", text);
+    CommandResult r = runGlint("render " + dir_ + "/scene.json -o " + output_ + " --quiet");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.output.rfind(dir_ + "/nan.obj:2:3: error: number is not finite", 0), 0u)
+        << r.output;
+}
+
 TEST_F(BadInput, MissingSceneFile) {
     CommandResult r = runGlint("render " + dir_ + "/absent.json -o " + output_ + " --quiet");
     EXPECT_EQ(r.status, 2);
