@@ -115,17 +115,31 @@ void PluginHost::load(const std::string& file) {
     if (info->structSize < offsetof(PluginInfo, types) + sizeof(info->types))
         throwError(loc, "plugin description is truncated (struct size " +
                             std::to_string(info->structSize) + ")");
-    if (!info->name || !info->version || (info->typeCount > 0 && !info->types))
+    if (!info->name || !info->version || (info->typeCount > 0 && !info->types) ||
+        info->typeDescriptorSize < sizeof(TypeDescriptor))
         throwError(loc, "plugin description is incomplete");
+
+    // Check every descriptor before registering any, so a refused plugin leaves no trace.
+    auto descriptor = [&](uint32_t i) {
+        return reinterpret_cast<const TypeDescriptor*>(reinterpret_cast<const char*>(info->types) +
+                                                       size_t(i) * info->typeDescriptorSize);
+    };
+    for (uint32_t i = 0; i < info->typeCount; ++i) {
+        const TypeDescriptor& t = *descriptor(i);
+        if (!t.name || !t.create || (t.paramCount > 0 && !t.params) ||
+            uint32_t(t.kind) > uint32_t(Kind::Material))
+            throwError(loc, "plugin type descriptor " + std::to_string(i) + " is malformed");
+        for (uint32_t k = 0; k < t.paramCount; ++k)
+            if (!t.params[k].name)
+                throwError(loc, "parameter " + std::to_string(k) + " of plugin type '" +
+                                    std::string(t.name) + "' has no name");
+    }
 
     auto module = std::make_shared<Module>();
     module->handle = handle;
     modules_.push_back(module);
     for (uint32_t i = 0; i < info->typeCount; ++i) {
-        const TypeDescriptor& t = info->types[i];
-        if (!t.name || !t.create || (t.paramCount > 0 && !t.params) ||
-            uint32_t(t.kind) > uint32_t(Kind::Material))
-            throwError(loc, "plugin type descriptor " + std::to_string(i) + " is malformed");
+        const TypeDescriptor& t = *descriptor(i);
         if (find(t.name)) continue;  // an earlier directory overrides this one
         types_.push_back({&t, fs::absolute(file).string(), info->name, info->version});
     }

@@ -18,18 +18,23 @@ Progress::Progress(int totalUnits, bool enabled)
     : total_(totalUnits > 0 ? totalUnits : 1),
       enabled_(enabled),
       terminal_(isatty(STDERR_FILENO) == 1),
-      start_(std::chrono::steady_clock::now()),
-      lastPrint_(start_) {}
+      start_(std::chrono::steady_clock::now()) {}
 
 void Progress::advance() {
     int done = ++done_;
     if (!enabled_) return;
-    auto now = std::chrono::steady_clock::now();
-    if (now - lastPrint_ < (terminal_ ? kTerminalInterval : kLogInterval)) return;
-    std::unique_lock lock(mutex_, std::try_to_lock);
-    if (!lock.owns_lock()) return;  // another thread is printing; never block a render thread
-    if (now - lastPrint_ < (terminal_ ? kTerminalInterval : kLogInterval)) return;
-    lastPrint_ = now;
+    const int64_t interval =
+        std::chrono::nanoseconds(terminal_ ? std::chrono::nanoseconds(kTerminalInterval)
+                                           : std::chrono::nanoseconds(kLogInterval))
+            .count();
+    int64_t now = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                      std::chrono::steady_clock::now() - start_)
+                      .count();
+    int64_t last = lastPrintNs_.load(std::memory_order_relaxed);
+    if (now - last < interval) return;
+    // One thread wins the right to print; the others go back to rendering at once.
+    if (!lastPrintNs_.compare_exchange_strong(last, now, std::memory_order_relaxed)) return;
+    std::lock_guard lock(mutex_);
     print(done, false);
 }
 

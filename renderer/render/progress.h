@@ -22,7 +22,9 @@ class Progress {
     bool enabled_, terminal_;
     std::atomic<int> done_{0};
     std::mutex mutex_;
-    std::chrono::steady_clock::time_point start_, lastPrint_;
+    std::chrono::steady_clock::time_point start_;
+    /// Nanoseconds since start_ of the last print; read without the lock by advance().
+    std::atomic<int64_t> lastPrintNs_{0};
     int lastPercent_ = -1;
 };
 

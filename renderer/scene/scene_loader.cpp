@@ -155,8 +155,9 @@ class Loader {
         else
             p.error("filter", "must be \"box\" or \"gaussian\", not \"" + filter + "\"");
         s.gaussianSigma = p.getFloat("gaussian_sigma");
-        if (!(s.gaussianSigma > 0) || s.gaussianSigma > 16)
-            p.error("gaussian_sigma", "must be in (0, 16]");
+        // Below a thousandth of a pixel the filter is a point and its weights underflow.
+        if (!(s.gaussianSigma >= 1e-3f) || s.gaussianSigma > 16)
+            p.error("gaussian_sigma", "must be from 0.001 to 16 pixels");
         s.tileSize = p.getInt("tile_size");
         if (s.tileSize < 1 || s.tileSize > 4096) p.error("tile_size", "must be from 1 to 4096");
         s.threads = p.getInt("threads");

@@ -16,7 +16,13 @@ constexpr glint::ParamSpec kParams[] = {{"unused", glint::ParamType::Int, "0", "
 GLINT_PLUGIN_EXPORT const glint::PluginInfo* glint_plugin_entry() {
     static const glint::TypeDescriptor types[] = {
         {glint::Kind::Shape, "wrong_abi_shape", "never registered", 1, kParams, create}};
-    static const glint::PluginInfo info = {
-        sizeof(glint::PluginInfo), WRONG_ABI_MAJOR, WRONG_ABI_MINOR, "wrong_abi", "0.0", 1, types};
+    static const glint::PluginInfo info = {sizeof(glint::PluginInfo),
+                                           WRONG_ABI_MAJOR,
+                                           WRONG_ABI_MINOR,
+                                           "wrong_abi",
+                                           "0.0",
+                                           1,
+                                           sizeof(glint::TypeDescriptor),
+                                           types};
     return &info;
 }

@@ -46,6 +46,9 @@ struct PluginInfo {
     const char* name;
     const char* version;
     uint32_t typeCount;
+    /// sizeof(TypeDescriptor) as the plugin was compiled: `types` is strided by it, so that a
+    /// later minor version may append descriptor fields.
+    uint32_t typeDescriptorSize;
     const TypeDescriptor* types;
 };
 
@@ -65,6 +68,7 @@ struct PluginInfo {
                                                NAME,                          \
                                                GLINT_VERSION_STRING,          \
                                                1,                             \
+                                               sizeof(glint::TypeDescriptor), \
                                                types};                        \
         return &info;                                                         \
     }
