@@ -10,8 +10,8 @@
  * | normals   | vec3[]  | []      | optional per-vertex shading normals                      |
  * | uvs       | float[] | []      | optional per-vertex texture coordinates (u, v pairs)     |
  *
- * Give either `file` or `positions` + `indices`. A mesh placed more than once ("instances" in
- * the scene) is built once and instanced by Embree.
+ * Give either `file` or `positions` + `indices`. A mesh placed more than once -- "instances" in
+ * the scene, or several shapes naming the same file -- is built once and instanced by Embree.
  */
 #include <glint/glint.h>
 
@@ -19,8 +19,11 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <tuple>
 
@@ -143,9 +146,44 @@ glint::TriangleMesh readObj(const std::string& path, const FileLoc& paramLoc) {
     return mesh;
 }
 
+// Unit shading normals, or none: a zero normal cannot be shaded with, so one of them sends the
+// whole mesh back to geometric normals.
+void normaliseNormals(glint::TriangleMesh& mesh) {
+    for (Vec3f& n : mesh.normals) {
+        float len = glint::length(n);
+        if (!(len > 0)) {
+            mesh.normals.clear();
+            return;
+        }
+        n = n / len;
+    }
+}
+
+// Meshes read from one file are shared by every shape that names it, so that the Embree layer
+// builds one BVH and instances it. Keyed by the file's identity and modification time.
+std::shared_ptr<const glint::TriangleMesh> loadObjShared(const std::string& path,
+                                                         const FileLoc& paramLoc) {
+    static std::mutex mutex;
+    static std::map<std::string, std::weak_ptr<const glint::TriangleMesh>> cache;
+    std::error_code ec;
+    std::filesystem::path canonical = std::filesystem::canonical(path, ec);
+    std::string key;
+    if (!ec) {
+        auto stamp = std::filesystem::last_write_time(canonical, ec);
+        key = canonical.string() + '\n' + std::to_string(stamp.time_since_epoch().count());
+    }
+    std::lock_guard lock(mutex);
+    if (!key.empty())
+        if (auto cached = cache[key].lock()) return cached;
+    auto mesh = std::make_shared<glint::TriangleMesh>(readObj(path, paramLoc));
+    normaliseNormals(*mesh);
+    if (!key.empty()) cache[key] = mesh;
+    return mesh;
+}
+
 class Mesh final : public glint::Shape {
   public:
-    explicit Mesh(glint::TriangleMesh mesh) : mesh_(std::move(mesh)) {}
+    explicit Mesh(std::shared_ptr<const glint::TriangleMesh> mesh) : mesh_(std::move(mesh)) {}
 
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc& loc) {
         std::string file = params.getPath("file");
@@ -158,7 +196,7 @@ class Mesh final : public glint::Shape {
             for (const char* inline_ : {"positions", "indices", "normals", "uvs"})
                 if (params.given(inline_))
                     params.error(inline_, "give either \"file\" or inline arrays, not both");
-            mesh = readObj(file, params.loc("file"));
+            return new Mesh(loadObjShared(file, params.loc("file")));
         } else {
             if (positions.empty()) glint::throwError(loc, "mesh needs \"file\" or \"positions\"");
             if (indices.empty() || indices.size() % 3 != 0)
@@ -181,22 +219,14 @@ class Mesh final : public glint::Shape {
             mesh.normals = std::move(normals);
             for (size_t i = 0; i + 1 < uvs.size(); i += 2) mesh.uvs.push_back({uvs[i], uvs[i + 1]});
         }
-        for (Vec3f& n : mesh.normals) {
-            float len = glint::length(n);
-            if (!(len > 0)) {
-                // A zero normal cannot be shaded with: fall back to geometric normals throughout.
-                mesh.normals.clear();
-                break;
-            }
-            n = n / len;
-        }
-        return new Mesh(std::move(mesh));
+        normaliseNormals(mesh);
+        return new Mesh(std::make_shared<glint::TriangleMesh>(std::move(mesh)));
     }
 
-    const glint::TriangleMesh* triangleMesh() const override { return &mesh_; }
+    const glint::TriangleMesh* triangleMesh() const override { return mesh_.get(); }
 
   private:
-    glint::TriangleMesh mesh_;
+    std::shared_ptr<const glint::TriangleMesh> mesh_;
 };
 
 constexpr glint::ParamSpec kParams[] = {

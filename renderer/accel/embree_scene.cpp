@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <mutex>
 
 namespace glint {
@@ -88,8 +89,19 @@ struct GeometryRecord {
 // to the context, can reach Glint's data (the Embree tutorials' pattern).
 struct QueryContext {
     RTCIntersectContext rtc;
+    /// Records by top-level geometry ID, for callbacks inside instances to find their instance.
+    const std::vector<std::unique_ptr<GeometryRecord>>* records = nullptr;
     SurfaceHit userHit;
     Colour transmittance{1, 1, 1};
+    /// Surface crossings already counted by the transmission filter: a ray through an edge
+    /// shared by two triangles is reported by both, and must be attenuated once.
+    struct Crossing {
+        unsigned geomID, instID;
+        float t;
+    };
+    static constexpr int kMaxCrossings = 16;
+    Crossing crossings[kMaxCrossings];
+    int crossingCount = 0;
 };
 static_assert(offsetof(QueryContext, rtc) == 0);
 
@@ -245,8 +257,27 @@ void userOccluded(const RTCOccludedFunctionNArguments* args) {
 // query's transmittance and lets the ray go on unless nothing is left.
 void transmissionFilter(const RTCFilterFunctionNArguments* args) {
     if (args->N != 1 || args->valid[0] == 0) return;
-    const auto& rec = *static_cast<const GeometryRecord*>(args->geometryUserPtr);
     auto* ctx = reinterpret_cast<QueryContext*>(args->context);
+    // A mesh shared by several placements has one geometry; the material is the placement's.
+    unsigned instance = RTCHitN_instID(args->hit, 1, 0, 0);
+    const auto& rec = instance != RTC_INVALID_GEOMETRY_ID
+                          ? *(*ctx->records)[instance]
+                          : *static_cast<const GeometryRecord*>(args->geometryUserPtr);
+    if (!rec.material->mayTransmit()) return;  // an opaque placement of a shared mesh: blocked
+    // The same crossing seen twice (the two triangles at a shared edge) has the same geometry
+    // and a t equal up to the triangle test's rounding, bounded by gamma(7) t as for hit points.
+    QueryContext::Crossing here{RTCHitN_geomID(args->hit, 1, 0), instance,
+                                RTCRayN_tfar(args->ray, 1, 0)};
+    for (int i = 0; i < ctx->crossingCount; ++i) {
+        const QueryContext::Crossing& c = ctx->crossings[i];
+        if (c.geomID == here.geomID && c.instID == here.instID &&
+            std::abs(c.t - here.t) <= gamma(7) * std::max(c.t, here.t)) {
+            args->valid[0] = 0;
+            return;
+        }
+    }
+    if (ctx->crossingCount < QueryContext::kMaxCrossings)
+        ctx->crossings[ctx->crossingCount++] = here;
     SurfaceHit h;
     h.uv = {RTCHitN_u(args->hit, 1, 0), RTCHitN_v(args->hit, 1, 0)};
     h.primitiveId = RTCHitN_primID(args->hit, 1, 0);
@@ -395,6 +426,17 @@ EmbreeScene::EmbreeScene(const SceneDescription& desc, Options options)
     im.scene = rtcNewScene(dev.handle);
     rtcSetSceneFlags(im.scene, options.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
 
+    // A mesh is instanced when it is placed more than once, whether by one shape's "instances"
+    // or by several shapes sharing the mesh (the same file): one BVH, one instance a placement.
+    std::map<const TriangleMesh*, size_t> placements;
+    std::map<const TriangleMesh*, bool> anyTransmissive;
+    for (const ShapeRecord& s : desc.shapes)
+        if (const TriangleMesh* mesh = s.shape->triangleMesh()) {
+            placements[mesh] += s.renderFromObject.size();
+            anyTransmissive[mesh] = anyTransmissive[mesh] || s.material->mayTransmit();
+        }
+    std::map<const TriangleMesh*, std::pair<RTCScene, const GeometryRecord*>> shared;
+
     for (const ShapeRecord& s : desc.shapes) {
         const TriangleMesh* mesh = s.shape->triangleMesh();
         if (mesh)
@@ -402,21 +444,29 @@ EmbreeScene::EmbreeScene(const SceneDescription& desc, Options options)
         else
             checkBounds(*s.shape, s);
         bool transmissive = s.material && s.material->mayTransmit();
-        if (mesh && s.renderFromObject.size() > 1) {
-            // One BVH for the mesh, shared by every placement.
-            RTCScene child = rtcNewScene(dev.handle);
-            im.childScenes.push_back(child);
-            auto meshRec = std::make_unique<GeometryRecord>();
-            meshRec->shape = s.shape.get();
-            meshRec->material = s.material;
-            meshRec->filtered = transmissive;
-            RTCGeometry g = im.makeTriangles(*mesh, nullptr, meshRec.get());
-            im.attach(child, g, meshRec.get());
-            rtcCommitScene(child);
-            dev.check(s.loc);
+        if (mesh && placements[mesh] > 1) {
+            auto [it, first] = shared.try_emplace(mesh);
+            if (first) {
+                RTCScene child = rtcNewScene(dev.handle);
+                im.childScenes.push_back(child);
+                auto meshRec = std::make_unique<GeometryRecord>();
+                meshRec->shape = s.shape.get();
+                meshRec->material = s.material;
+                meshRec->filtered = anyTransmissive[mesh];
+                RTCGeometry g = im.makeTriangles(*mesh, nullptr, meshRec.get());
+                im.attach(child, g, meshRec.get());
+                rtcCommitScene(child);
+                dev.check(s.loc);
+                it->second = {child, meshRec.get()};
+                im.meshRecords.push_back(std::move(meshRec));  // the child geometry points at it
+            }
+            auto [child, meshRec] = it->second;
             for (const Transform& t : s.renderFromObject) {
                 auto rec = std::make_unique<GeometryRecord>(*meshRec);
                 rec->kind = GeometryKind::Instance;
+                rec->shape = s.shape.get();
+                rec->material = s.material;
+                rec->filtered = transmissive;
                 rec->renderFromObject = t;
                 rec->objectFromRender = t.inverse();
                 rec->identity = false;
@@ -430,8 +480,8 @@ EmbreeScene::EmbreeScene(const SceneDescription& desc, Options options)
                 unsigned id = rtcAttachGeometry(im.scene, inst);
                 rtcReleaseGeometry(inst);
                 im.addRecord(id, std::move(rec));
+                ++instances_;
             }
-            im.meshRecords.push_back(std::move(meshRec));  // the child geometry points at it
             continue;
         }
         for (const Transform& t : s.renderFromObject) {
@@ -463,6 +513,7 @@ EmbreeScene::EmbreeScene(const SceneDescription& desc, Options options)
     }
     rtcCommitScene(im.scene);
     dev.check(FileLoc{desc.file});
+    sharedMeshes_ = int(shared.size());
     buildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     acceleratorBytes_ = dev.bytes.load() - bytesBefore;
 }
@@ -473,6 +524,7 @@ bool EmbreeScene::intersect(const Ray& ray, float tMax, SurfaceHit* hit) const {
     impl_->record(ray, tMax, false);
     QueryContext ctx;
     rtcInitIntersectContext(&ctx.rtc);
+    ctx.records = &impl_->records;
     RTCRayHit rh;
     initRayHit(rh, ray, tMax);
     rtcIntersect1(impl_->scene, &ctx.rtc, &rh);
@@ -532,6 +584,7 @@ Colour EmbreeScene::transmittance(const Ray& ray, float tMax) const {
     impl_->record(ray, tMax, true);
     QueryContext ctx;
     rtcInitIntersectContext(&ctx.rtc);
+    ctx.records = &impl_->records;
     RTCRay r;
     initRay(r, ray, tMax);
     rtcOccluded1(impl_->scene, &ctx.rtc, &r);
@@ -542,6 +595,7 @@ Colour EmbreeScene::transmittance(const Ray& ray, float tMax) const {
 bool EmbreeScene::rawIntersect(const Ray& ray, float tMax) const {
     QueryContext ctx;
     rtcInitIntersectContext(&ctx.rtc);
+    ctx.records = &impl_->records;
     RTCRayHit rh;
     initRayHit(rh, ray, tMax);
     rtcIntersect1(impl_->scene, &ctx.rtc, &rh);
@@ -551,6 +605,7 @@ bool EmbreeScene::rawIntersect(const Ray& ray, float tMax) const {
 bool EmbreeScene::rawOccluded(const Ray& ray, float tMax) const {
     QueryContext ctx;
     rtcInitIntersectContext(&ctx.rtc);
+    ctx.records = &impl_->records;
     RTCRay r;
     initRay(r, ray, tMax);
     rtcOccluded1(impl_->scene, &ctx.rtc, &r);

@@ -47,6 +47,9 @@ class EmbreeScene final : public SceneView {
     Colour ambientLight() const override { return ambientLight_; }
 
     double buildSeconds() const { return buildSeconds_; }
+    /// Meshes built once and instanced, and the Embree instances placing them.
+    int sharedMeshes() const { return sharedMeshes_; }
+    int instances() const { return instances_; }
     /// Bytes Embree allocated for the scene (its memory monitor), after the build.
     int64_t acceleratorBytes() const { return acceleratorBytes_; }
 
@@ -66,6 +69,7 @@ class EmbreeScene final : public SceneView {
     std::vector<const Light*> lights_;
     Colour background_, ambientLight_;
     double buildSeconds_ = 0;
+    int sharedMeshes_ = 0, instances_ = 0;
     int64_t acceleratorBytes_ = 0;
 };
 

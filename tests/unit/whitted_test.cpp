@@ -302,8 +302,7 @@ TEST(Whitted, ShadowsThroughTransmissiveSurfacesAreAttenuated) {
                  )" + quad({-1, 5, -1}, {1, 5, -1}, {1, 5, 1}, {-1, 5, 1}, "glass") +
                            "]}");
     glint::EmbreeScene accel(scene);
-    // Through the sphere: both of its surfaces filter. (Off the quad's diagonal: a ray through
-    // an edge shared by two triangles may be filtered by both.)
+    // Through the sphere: both of its surfaces filter.
     Colour t = accel.transmittance({{0.3f, -3, -0.1f}, {0, 1, 0}}, 6);
     EXPECT_NEAR(t.r, 0.81f, 1e-6);
     EXPECT_NEAR(t.g, 0.64f, 1e-6);
@@ -311,6 +310,11 @@ TEST(Whitted, ShadowsThroughTransmissiveSurfacesAreAttenuated) {
     // Sphere and quad: three surfaces.
     t = accel.transmittance({{0.3f, -3, -0.1f}, {0, 1, 0}}, 10);
     EXPECT_NEAR(t.r, 0.729f, 1e-6);
+    // Through the quad's diagonal, an edge both of its triangles report: still one surface.
+    t = accel.transmittance({{0.25f, 3, 0.25f}, {0, 1, 0}}, 10);
+    EXPECT_NEAR(t.r, 0.9f, 1e-6);
+    t = accel.transmittance({{0.f, 3, 0.f}, {0, 1, 0}}, 10);
+    EXPECT_NEAR(t.r, 0.9f, 1e-6);
     // An opaque sphere blocks; a segment ending before the glass is clear.
     EXPECT_EQ(accel.transmittance({{10, -3, 0}, {0, 1, 0}}, 6), Colour(0.f));
     EXPECT_EQ(accel.transmittance({{0, -3, 0}, {0, 1, 0}}, 1.5f), Colour(1.f));
