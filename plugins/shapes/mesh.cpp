@@ -170,11 +170,15 @@ std::shared_ptr<const glint::TriangleMesh> loadObjShared(const std::string& path
     std::string key;
     if (!ec) {
         auto stamp = std::filesystem::last_write_time(canonical, ec);
-        key = canonical.string() + '\n' + std::to_string(stamp.time_since_epoch().count());
+        auto size = std::filesystem::file_size(canonical, ec);
+        key = canonical.string() + '\n' + std::to_string(stamp.time_since_epoch().count()) + '\n' +
+              std::to_string(size);
     }
     std::lock_guard lock(mutex);
+    std::erase_if(cache, [](const auto& entry) { return entry.second.expired(); });
     if (!key.empty())
-        if (auto cached = cache[key].lock()) return cached;
+        if (auto it = cache.find(key); it != cache.end())
+            if (auto cached = it->second.lock()) return cached;
     auto mesh = std::make_shared<glint::TriangleMesh>(readObj(path, paramLoc));
     normaliseNormals(*mesh);
     if (!key.empty()) cache[key] = mesh;

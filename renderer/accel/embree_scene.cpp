@@ -93,14 +93,15 @@ struct QueryContext {
     const std::vector<std::unique_ptr<GeometryRecord>>* records = nullptr;
     SurfaceHit userHit;
     Colour transmittance{1, 1, 1};
-    /// Surface crossings already counted by the transmission filter: a ray through an edge
-    /// shared by two triangles is reported by both, and must be attenuated once.
+    /// The latest triangle crossings counted by the transmission filter: a ray through an edge
+    /// or vertex shared by several triangles is reported by each, and must be attenuated once.
+    /// Those reports come together (one leaf), so a short ring of recent crossings suffices.
     struct Crossing {
-        unsigned geomID, instID;
+        unsigned geomID, instID, primID;
         float t;
     };
-    static constexpr int kMaxCrossings = 16;
-    Crossing crossings[kMaxCrossings];
+    static constexpr int kRecentCrossings = 16;
+    Crossing crossings[kRecentCrossings];
     int crossingCount = 0;
 };
 static_assert(offsetof(QueryContext, rtc) == 0);
@@ -253,6 +254,29 @@ void userOccluded(const RTCOccludedFunctionNArguments* args) {
     }
 }
 
+// True when this triangle crossing was already counted: the same mesh, a triangle sharing a
+// vertex with one counted before, and a t equal up to the triangle test's rounding (gamma(7) t,
+// as for hit points). Distinct surfaces (two sides of a thin pane, touching objects) share no
+// vertex and are each counted. Records the crossing otherwise.
+bool isRepeatedCrossing(QueryContext& ctx, const GeometryRecord& rec, unsigned geomID,
+                        unsigned instID, unsigned primID, float t) {
+    const uint32_t* tri = rec.indices + 3 * size_t(primID);
+    int stored = std::min(ctx.crossingCount, QueryContext::kRecentCrossings);
+    for (int i = 0; i < stored; ++i) {
+        const QueryContext::Crossing& c = ctx.crossings[i];
+        if (c.geomID != geomID || c.instID != instID ||
+            std::abs(c.t - t) > gamma(7) * std::max(c.t, t))
+            continue;
+        const uint32_t* other = rec.indices + 3 * size_t(c.primID);
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b)
+                if (tri[a] == other[b]) return true;
+    }
+    ctx.crossings[ctx.crossingCount++ % QueryContext::kRecentCrossings] = {geomID, instID, primID,
+                                                                           t};
+    return false;
+}
+
 // Occlusion filter of transmissive geometry: multiplies the surface's transmission into the
 // query's transmittance and lets the ray go on unless nothing is left.
 void transmissionFilter(const RTCFilterFunctionNArguments* args) {
@@ -264,20 +288,12 @@ void transmissionFilter(const RTCFilterFunctionNArguments* args) {
                           ? *(*ctx->records)[instance]
                           : *static_cast<const GeometryRecord*>(args->geometryUserPtr);
     if (!rec.material->mayTransmit()) return;  // an opaque placement of a shared mesh: blocked
-    // The same crossing seen twice (the two triangles at a shared edge) has the same geometry
-    // and a t equal up to the triangle test's rounding, bounded by gamma(7) t as for hit points.
-    QueryContext::Crossing here{RTCHitN_geomID(args->hit, 1, 0), instance,
-                                RTCRayN_tfar(args->ray, 1, 0)};
-    for (int i = 0; i < ctx->crossingCount; ++i) {
-        const QueryContext::Crossing& c = ctx->crossings[i];
-        if (c.geomID == here.geomID && c.instID == here.instID &&
-            std::abs(c.t - here.t) <= gamma(7) * std::max(c.t, here.t)) {
-            args->valid[0] = 0;
-            return;
-        }
+    if (rec.indices &&
+        isRepeatedCrossing(*ctx, rec, RTCHitN_geomID(args->hit, 1, 0), instance,
+                           RTCHitN_primID(args->hit, 1, 0), RTCRayN_tfar(args->ray, 1, 0))) {
+        args->valid[0] = 0;
+        return;
     }
-    if (ctx->crossingCount < QueryContext::kMaxCrossings)
-        ctx->crossings[ctx->crossingCount++] = here;
     SurfaceHit h;
     h.uv = {RTCHitN_u(args->hit, 1, 0), RTCHitN_v(args->hit, 1, 0)};
     h.primitiveId = RTCHitN_primID(args->hit, 1, 0);

@@ -159,8 +159,7 @@ int cmdDescribe(const Args& a) {
                 d.doc ? d.doc : "", t->pluginName.c_str(), t->pluginVersion.c_str(),
                 t->pluginFile.c_str());
     std::printf("%-18s %-10s %-22s %s\n", "PARAMETER", "TYPE", "DEFAULT", "DESCRIPTION");
-    for (uint32_t i = 0; i < d.paramCount; ++i) {
-        const glint::ParamSpec& p = d.params[i];
+    for (const glint::ParamSpec& p : t->params) {
         std::printf("%-18s %-10s %-22s %s\n", p.name, glint::paramTypeName(p.type),
                     p.defaultJson ? p.defaultJson : "(required)", p.doc ? p.doc : "");
     }

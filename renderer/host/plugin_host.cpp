@@ -36,6 +36,12 @@ bool isPluginFile(const fs::path& p) {
     return name.starts_with("glint_") && p.extension() == ".so";
 }
 
+// Entry k of a descriptor's schema, read with the plugin's stride.
+const ParamSpec& paramSpec(const TypeDescriptor& t, uint32_t k) {
+    return *reinterpret_cast<const ParamSpec*>(reinterpret_cast<const char*>(t.params) +
+                                               size_t(k) * t.paramSpecSize);
+}
+
 }  // namespace
 
 struct PluginHost::Module {
@@ -127,10 +133,10 @@ void PluginHost::load(const std::string& file) {
     for (uint32_t i = 0; i < info->typeCount; ++i) {
         const TypeDescriptor& t = *descriptor(i);
         if (!t.name || !t.create || (t.paramCount > 0 && !t.params) ||
-            uint32_t(t.kind) > uint32_t(Kind::Material))
+            uint32_t(t.kind) > uint32_t(Kind::Material) || t.paramSpecSize < sizeof(ParamSpec))
             throwError(loc, "plugin type descriptor " + std::to_string(i) + " is malformed");
         for (uint32_t k = 0; k < t.paramCount; ++k)
-            if (!t.params[k].name)
+            if (!paramSpec(t, k).name)
                 throwError(loc, "parameter " + std::to_string(k) + " of plugin type '" +
                                     std::string(t.name) + "' has no name");
     }
@@ -141,7 +147,10 @@ void PluginHost::load(const std::string& file) {
     for (uint32_t i = 0; i < info->typeCount; ++i) {
         const TypeDescriptor& t = *descriptor(i);
         if (find(t.name)) continue;  // an earlier directory overrides this one
-        types_.push_back({&t, fs::absolute(file).string(), info->name, info->version});
+        std::vector<ParamSpec> params;
+        for (uint32_t k = 0; k < t.paramCount; ++k) params.push_back(paramSpec(t, k));
+        types_.push_back(
+            {&t, std::move(params), fs::absolute(file).string(), info->name, info->version});
     }
 }
 
@@ -171,7 +180,7 @@ std::unique_ptr<Object> PluginHost::create(Kind kind, const json::Value& object,
         throwError(typeValue->loc, message);
     }
     const TypeDescriptor& d = *type->descriptor;
-    ParamDict params = buildParams(object, typeName, {d.params, d.paramCount}, options);
+    ParamDict params = buildParams(object, typeName, type->params, options);
     Object* raw = nullptr;
     try {
         raw = d.create(params, object.loc);

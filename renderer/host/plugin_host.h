@@ -16,6 +16,8 @@ namespace glint {
 
 struct RegisteredType {
     const TypeDescriptor* descriptor = nullptr;
+    /// The schema in the host's layout of ParamSpec (the plugin's may be of another minor ABI).
+    std::vector<ParamSpec> params;
     std::string pluginFile;
     std::string pluginName;
     std::string pluginVersion;

@@ -31,6 +31,8 @@ void checkStatisticsPath(const std::string& path) {
     if (access(dir.c_str(), W_OK) != 0)
         throwError(FileLoc{path},
                    "cannot write statistics: directory '" + dir.string() + "' is not writable");
+    if (std::filesystem::exists(target, ec) && access(target.c_str(), W_OK) != 0)
+        throwError(FileLoc{path}, "cannot write statistics: the file is not writable");
 }
 
 void writeStatistics(const RunStatistics& s, const std::string& path) {

@@ -14,8 +14,9 @@ constexpr glint::ParamSpec kParams[] = {{"unused", glint::ParamType::Int, "0", "
 }  // namespace
 
 GLINT_PLUGIN_EXPORT const glint::PluginInfo* glint_plugin_entry() {
-    static const glint::TypeDescriptor types[] = {
-        {glint::Kind::Shape, "wrong_abi_shape", "never registered", 1, kParams, create}};
+    static const glint::TypeDescriptor types[] = {{glint::Kind::Shape, "wrong_abi_shape",
+                                                   "never registered", 1, sizeof(glint::ParamSpec),
+                                                   kParams, create}};
     static const glint::PluginInfo info = {sizeof(glint::PluginInfo),
                                            WRONG_ABI_MAJOR,
                                            WRONG_ABI_MINOR,

@@ -315,6 +315,15 @@ TEST(Whitted, ShadowsThroughTransmissiveSurfacesAreAttenuated) {
     EXPECT_NEAR(t.r, 0.9f, 1e-6);
     t = accel.transmittance({{0.f, 3, 0.f}, {0, 1, 0}}, 10);
     EXPECT_NEAR(t.r, 0.9f, 1e-6);
+    // One mesh holding a pane twice, front and back faces on separate vertices: two surfaces,
+    // each counted, though they coincide.
+    auto panes = loadScene(R"({"camera": {"type": "perspective"},
+      "materials": [{"name": "glass", "type": "classic", "transmission": 0.5}],
+      "shapes": [{"type": "mesh", "material": "glass",
+        "positions": [[-1,0,-1],[1,0,-1],[1,0,1],[-1,0,1], [-1,0,-1],[1,0,-1],[1,0,1],[-1,0,1]],
+        "indices": [0,1,2, 0,2,3, 4,6,5, 4,7,6]}]})");
+    glint::EmbreeScene paneAccel(panes);
+    EXPECT_EQ(paneAccel.transmittance({{0.3f, -1, 0.1f}, {0, 1, 0}}, 2), Colour(0.25f));
     // An opaque sphere blocks; a segment ending before the glass is clear.
     EXPECT_EQ(accel.transmittance({{10, -3, 0}, {0, 1, 0}}, 6), Colour(0.f));
     EXPECT_EQ(accel.transmittance({{0, -3, 0}, {0, 1, 0}}, 1.5f), Colour(1.f));

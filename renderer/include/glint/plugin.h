@@ -33,6 +33,8 @@ struct TypeDescriptor {
     /// One line describing the type, shown by `glint plugins` and `glint describe`.
     const char* doc;
     uint32_t paramCount;
+    /// sizeof(ParamSpec) as the plugin was compiled: `params` is strided by it.
+    uint32_t paramSpecSize;
     const ParamSpec* params;
     /// Builds the object from validated parameters; reports bad values with params.error().
     FactoryFn create;
@@ -58,17 +60,18 @@ struct PluginInfo {
 
 /// Defines the entry point of a plugin registering one type, the common case:
 ///   GLINT_PLUGIN(glint::Kind::Shape, "sphere", "Analytic sphere", kParams, Sphere::create)
-#define GLINT_PLUGIN(KIND, NAME, DOC, PARAMS, FACTORY)                        \
-    GLINT_PLUGIN_EXPORT const glint::PluginInfo* glint_plugin_entry() {       \
-        static const glint::TypeDescriptor types[] = {                        \
-            {KIND, NAME, DOC, uint32_t(std::size(PARAMS)), PARAMS, FACTORY}}; \
-        static const glint::PluginInfo info = {sizeof(glint::PluginInfo),     \
-                                               GLINT_ABI_MAJOR,               \
-                                               GLINT_ABI_MINOR,               \
-                                               NAME,                          \
-                                               GLINT_VERSION_STRING,          \
-                                               1,                             \
-                                               sizeof(glint::TypeDescriptor), \
-                                               types};                        \
-        return &info;                                                         \
+#define GLINT_PLUGIN(KIND, NAME, DOC, PARAMS, FACTORY)                                       \
+    GLINT_PLUGIN_EXPORT const glint::PluginInfo* glint_plugin_entry() {                      \
+        static const glint::TypeDescriptor types[] = {                                       \
+            {KIND, NAME, DOC, uint32_t(std::size(PARAMS)), sizeof(glint::ParamSpec), PARAMS, \
+             FACTORY}};                                                                      \
+        static const glint::PluginInfo info = {sizeof(glint::PluginInfo),                    \
+                                               GLINT_ABI_MAJOR,                              \
+                                               GLINT_ABI_MINOR,                              \
+                                               NAME,                                         \
+                                               GLINT_VERSION_STRING,                         \
+                                               1,                                            \
+                                               sizeof(glint::TypeDescriptor),                \
+                                               types};                                       \
+        return &info;                                                                        \
     }
