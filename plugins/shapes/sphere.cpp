@@ -6,9 +6,13 @@
  * |-----------|-------|-----------|---------------------------|
  * | center    | vec3  | [0, 0, 0] | centre in object space    |
  * | radius    | float | 1         | radius (> 0)              |
+ * | method    | string | "robust" | "robust", "naive" (textbook float quadratic) or "embree"
+ * (Embree's native sphere points) |
  *
- * Both roots are returned, so rays starting inside (refraction, rays from inside glass) hit the
- * far side. uv: u = azimuth about +y / 2pi, v = polar angle from +y / pi.
+ * A closed solid, so it can be a CSG operand. With "embree" Embree intersects the sphere itself
+ * (RTC_GEOMETRY_TYPE_SPHERE_POINT) and Glint only resolves the hit; it is there to be measured
+ * against. Both roots are returned, so rays starting inside (refraction, rays from inside glass)
+ * hit the far side. uv: u = azimuth about +y / 2pi, v = polar angle from +y / pi.
  */
 #include <glint/glint.h>
 
@@ -21,13 +25,33 @@ using glint::Vec3f;
 
 class Sphere final : public glint::Shape {
   public:
-    Sphere(Vec3f center, float radius) : center_(center), radius_(radius) {}
+    enum class Method { Robust, Naive, Embree };
+    Sphere(Vec3f center, float radius, Method method)
+        : center_(center), radius_(radius), method_(method), native_{center, radius} {}
 
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
         Vec3f center = params.getVec3("center");
         float radius = params.getFloat("radius");
         if (!(radius > 0)) params.error("radius", "must be positive");
-        return new Sphere(center, radius);
+        std::string m = params.getString("method");
+        Method method = m == "robust"   ? Method::Robust
+                        : m == "naive"  ? Method::Naive
+                        : m == "embree" ? Method::Embree
+                                        : (params.error("method",
+                                                        "must be \"robust\", \"naive\" or "
+                                                        "\"embree\", not \"" +
+                                                            m + "\""),
+                                           Method::Robust);
+        return new Sphere(center, radius, method);
+    }
+
+    bool isSolid() const override { return true; }
+    bool inside(const Vec3f& p) const override {
+        Vec3d f = Vec3d(p) - Vec3d(center_);
+        return glint::dot(f, f) < double(radius_) * double(radius_);
+    }
+    const NativeSphere* nativeSphere() const override {
+        return method_ == Method::Embree ? &native_ : nullptr;
     }
 
     glint::Bounds3f bounds(uint32_t) const override {
@@ -43,6 +67,7 @@ class Sphere final : public glint::Shape {
     bool intersect(uint32_t, const glint::Ray& ray, float tMin, float tMax,
                    glint::ShapeHit* hit) const override {
         double t;
+        if (method_ == Method::Naive) return intersectNaive(ray, tMin, tMax, hit);
         if (!solve(ray, tMin, tMax, &t)) return false;
         Vec3d o = Vec3d(ray.o) - Vec3d(center_), d(ray.d);
         // Reproject onto the surface: the point is then exact to double precision whatever the
@@ -65,6 +90,10 @@ class Sphere final : public glint::Shape {
     }
 
     bool occluded(uint32_t, const glint::Ray& ray, float tMin, float tMax) const override {
+        if (method_ == Method::Naive) {
+            glint::ShapeHit hit;
+            return intersectNaive(ray, tMin, tMax, &hit);
+        }
         double t;
         return solve(ray, tMin, tMax, &t);
     }
@@ -98,13 +127,38 @@ class Sphere final : public glint::Shape {
         return false;
     }
 
+    // The textbook version: b^2 - 4ac in float, the subtractive root, p = o + t d, and an
+    // error bound that ignores the error of t.
+    bool intersectNaive(const glint::Ray& ray, float tMin, float tMax, glint::ShapeHit* hit) const {
+        Vec3f f = ray.o - center_;
+        float t0, t1;
+        if (!glint::solveQuadraticNaive(glint::dot(ray.d, ray.d), 2 * glint::dot(f, ray.d),
+                                        glint::dot(f, f) - radius_ * radius_, &t0, &t1))
+            return false;
+        float t = t0 > tMin && t0 < tMax ? t0 : t1;
+        if (!(t > tMin && t < tMax)) return false;
+        hit->t = t;
+        hit->p = ray.o + ray.d * t;
+        hit->pError = glint::abs(hit->p) * glint::gamma(1);
+        Vec3f n = glint::normalize(hit->p - center_);
+        hit->ng = hit->ns = n;
+        float phi = std::atan2(n.z, n.x);
+        if (phi < 0) phi += 2 * glint::kPi;
+        hit->uv = {phi / (2 * glint::kPi), std::acos(std::clamp(n.y, -1.f, 1.f)) / glint::kPi};
+        return true;
+    }
+
     Vec3f center_;
     float radius_;
+    Method method_;
+    NativeSphere native_;
 };
 
 constexpr glint::ParamSpec kParams[] = {
     {"center", glint::ParamType::Vec3, "[0, 0, 0]", "centre in object space"},
     {"radius", glint::ParamType::Float, "1", "radius (> 0)"},
+    {"method", glint::ParamType::String, "\"robust\"",
+     "\"robust\", \"naive\" (textbook float quadratic) or \"embree\" (native sphere points)"},
 };
 
 }  // namespace

@@ -50,6 +50,8 @@ const char* paramTypeName(ParamType type) {
             return "reference";
         case ParamType::Path:
             return "path";
+        case ParamType::ShapeArray:
+            return "shape[]";
     }
     return "unknown";
 }

@@ -20,4 +20,8 @@ bool Shape::occluded(uint32_t prim, const Ray& ray, float tMin, float tMax) cons
     return intersect(prim, ray, tMin, tMax, &hit);
 }
 
+bool Shape::inside(const Vec3f&) const {
+    throw std::logic_error("shape claims to be a solid but has no inside() test");
+}
+
 }  // namespace glint

@@ -90,8 +90,8 @@ Vec3f Transform::point(const Vec3f& p, const Vec3f& pError, Vec3f* pErrorOut) co
                             std::abs(m_.m[i][2]) * pError.z;
         double magnitude = std::abs(m_.m[i][0] * p.x) + std::abs(m_.m[i][1] * p.y) +
                            std::abs(m_.m[i][2] * p.z) + std::abs(m_.m[i][3]);
-        double rounding = (gammaD(4) + kMachineEpsilon) * magnitude +
-                          std::abs(out[i]) * kMachineEpsilon;
+        double rounding =
+            (gammaD(4) + kMachineEpsilon) * magnitude + std::abs(out[i]) * kMachineEpsilon;
         (*pErrorOut)[i] = float((propagated + rounding) * (1 + gammaD(2)));
         // Round the bound itself up so that it stays conservative in float.
         (*pErrorOut)[i] = nextFloatUp((*pErrorOut)[i]);

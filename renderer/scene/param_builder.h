@@ -5,6 +5,7 @@
 #include "scene/json.h"
 
 #include <glint/params.h>
+#include <glint/shape.h>
 
 #include <functional>
 #include <span>
@@ -17,12 +18,16 @@ namespace glint {
 /// there is no such object.
 using ReferenceResolver = std::function<Object*(const std::string& name, const FileLoc& loc)>;
 
+/// Creates a nested shape (a CSG operand) from its JSON object.
+using ShapeFactory = std::function<ChildShape(const json::Value& object)>;
+
 struct ParamBuildOptions {
     /// Keys of `object` handled by the caller (e.g. "type", "name", "transform").
     std::span<const std::string_view> reservedKeys;
     ReferenceResolver resolveReference;
     /// Directory that relative Path parameters are resolved against.
     std::string baseDirectory;
+    ShapeFactory createShape;
 };
 
 /// Checks every member of `object` against `schema` (unknown key, wrong type, missing required

@@ -2,6 +2,7 @@
 #include "scene/param_builder.h"
 
 #include <glint/object.h>
+#include <glint/shape.h>
 
 #include <algorithm>
 #include <cmath>
@@ -21,7 +22,7 @@ struct Entry {
     mutable bool read = false;
     std::variant<std::monostate, bool, int, float, Vec3f, Colour, std::string, Transform,
                  std::vector<float>, std::vector<int>, std::vector<Vec3f>, std::vector<std::string>,
-                 Object*>
+                 Object*, std::vector<ChildShape>>
         value;
 };
 
@@ -105,6 +106,17 @@ std::vector<std::string> ParamDict::getStrings(std::string_view n) const {
 Object* ParamDict::getReference(std::string_view n) const {
     const Entry& e = impl_->lookup(n, ParamType::Reference);
     return std::holds_alternative<Object*>(e.value) ? std::get<Object*>(e.value) : nullptr;
+}
+
+std::vector<ChildShape> ParamDict::getShapes(std::string_view n) const {
+    return valueOf<std::vector<ChildShape>>(*impl_, n, ParamType::ShapeArray);
+}
+
+IntersectMethod ParamDict::getMethod(std::string_view n) const {
+    std::string m = getString(n);
+    if (m == "robust") return IntersectMethod::Robust;
+    if (m == "naive") return IntersectMethod::Naive;
+    error(n, "must be \"robust\" or \"naive\", not \"" + m + "\"");
 }
 
 bool ParamDict::given(std::string_view name) const {
@@ -328,6 +340,19 @@ Entry convert(const json::Value& v, const ParamSpec& spec, const ParamBuildOptio
                                       "allowed here");
             e.value = options.resolveReference(v.string, v.loc);
             break;
+        case ParamType::ShapeArray: {
+            if (!v.isArray()) typeError(v, key, spec.type, "a list of shape objects");
+            if (!options.createShape)
+                throwError(v.loc, "parameter '" + std::string(key) +
+                                      "': nested shapes are not allowed here");
+            std::vector<ChildShape> out;
+            for (const json::Value& x : v.array) {
+                if (!x.isObject()) typeError(x, key, spec.type, "a list of shape objects");
+                out.push_back(options.createShape(x));
+            }
+            e.value = std::move(out);
+            break;
+        }
     }
     return e;
 }

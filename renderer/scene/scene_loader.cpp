@@ -35,6 +35,7 @@ constexpr ParamSpec kRenderParams[] = {
 
 constexpr std::array<std::string_view, 1> kTypeKey = {"type"};
 constexpr std::array<std::string_view, 2> kNamedKeys = {"type", "name"};
+constexpr std::array<std::string_view, 2> kChildShapeKeys = {"type", "transform"};
 constexpr std::array<std::string_view, 5> kShapeKeys = {"type", "name", "material", "transform",
                                                         "instances"};
 
@@ -88,7 +89,30 @@ class Loader {
                 [this](const std::string& name, const FileLoc& loc) -> Object* {
                     return resolveMaterial(name, loc);
                 },
-                baseDirectory_};
+                baseDirectory_, [this](const json::Value& v) { return createChild(v); }};
+    }
+
+    // A CSG operand: a shape with its own transform but no material or instances (the CSG
+    // object has one material and is placed as a whole).
+    ChildShape createChild(const json::Value& v) const {
+        for (const char* key : {"material", "instances", "name"})
+            if (const json::Value* k = v.find(key))
+                throwError(k->loc, std::string("a nested shape cannot have \"") + key +
+                                       "\": the enclosing shape's applies");
+        ChildShape child;
+        child.loc = v.loc;
+        child.typeName = typeNameOf(v);
+        child.shape = std::shared_ptr<Shape>(createAs<Shape>(Kind::Shape, v, kChildShapeKeys));
+        if (child.shape->triangleMesh())
+            throwError(v.loc, "shape '" + child.typeName +
+                                  "' is a triangle mesh, not an analytic solid: it cannot be "
+                                  "nested here");
+        if (const json::Value* t = v.find("transform")) {
+            child.parentFromChild = parseTransform(*t);
+            child.childFromParent = child.parentFromChild.inverse();
+            child.identity = child.parentFromChild.isIdentity();
+        }
+        return child;
     }
 
     Object* resolveMaterial(const std::string& name, const FileLoc& loc) const {
@@ -105,7 +129,7 @@ class Loader {
 
     template <typename T>
     std::unique_ptr<T> createAs(Kind kind, const json::Value& v,
-                                std::span<const std::string_view> reserved) {
+                                std::span<const std::string_view> reserved) const {
         std::unique_ptr<Object> obj = host_.create(kind, v, options(reserved));
         T* typed = dynamic_cast<T*>(obj.get());
         if (!typed)

@@ -13,6 +13,7 @@
 #include <glint/params.h>
 #include <glint/plugin.h>
 #include <glint/rng.h>
+#include <glint/roots.h>
 #include <glint/scene.h>
 #include <glint/shading.h>
 #include <glint/shape.h>

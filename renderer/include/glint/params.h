@@ -13,6 +13,8 @@
 namespace glint {
 
 class Object;
+struct ChildShape;
+enum class IntersectMethod;
 
 /// Parameter types a schema can declare. Values are stable: they are part of the plugin ABI.
 enum class ParamType : uint32_t {
@@ -31,6 +33,9 @@ enum class ParamType : uint32_t {
     Reference = 11,
     /// A file name; relative names are resolved against the scene file's directory.
     Path = 12,
+    /// A list of nested shape objects ({"type": ..., "transform": ..., parameters}), created by
+    /// the host before the factory runs (the operands of CSG).
+    ShapeArray = 13,
 };
 
 /// Human-readable name of a parameter type ("float", "vec3[]", ...).
@@ -73,6 +78,10 @@ class ParamDict {
     std::vector<std::string> getStrings(std::string_view name) const;
     /// The object a Reference parameter names; nullptr when it has no value and no default.
     Object* getReference(std::string_view name) const;
+    /// The shapes of a ShapeArray parameter, created and placed.
+    std::vector<ChildShape> getShapes(std::string_view name) const;
+    /// Reads a String parameter "method" that must be "robust" or "naive" (error otherwise).
+    IntersectMethod getMethod(std::string_view name = "method") const;
 
     /// True when the scene gave this parameter explicitly (defaults do not count).
     bool given(std::string_view name) const;

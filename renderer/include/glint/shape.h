@@ -3,10 +3,13 @@
 // Embree user geometry); mesh shapes hand the host triangles, which Embree intersects natively.
 #pragma once
 
+#include <glint/error.h>
 #include <glint/math.h>
 #include <glint/object.h>
 
 #include <cstdint>
+#include <memory>
+#include <string>
 #include <vector>
 
 namespace glint {
@@ -47,6 +50,45 @@ class Shape : public Object {
                            ShapeHit* hit) const;
     /// Any hit with t in (tMin, tMax); defaults to intersect().
     virtual bool occluded(uint32_t prim, const Ray& ray, float tMin, float tMax) const;
+
+    /// False for shapes without finite bounds (the infinite plane). A box reaching to infinity
+    /// would be the root of every BVH subtree it shares, so the Embree layer keeps such shapes
+    /// out of the BVH and tests them on every ray instead, as POV-Ray keeps its infinite objects
+    /// out of its bounding hierarchy. bounds() is not called for them.
+    virtual bool bounded() const { return true; }
+
+    /// True for closed solids (and half-spaces), which CSG can combine: their intersect()
+    /// reports every boundary crossing with `ng` pointing out of the solid, and inside() is
+    /// implemented.
+    virtual bool isSolid() const { return false; }
+    /// Exact point classification of a solid: true when `p` is in its interior, decided on the
+    /// implicit function evaluated in double precision (points on the boundary are outside).
+    virtual bool inside(const Vec3f& p) const;
+
+    /// Non-null for a sphere Embree may intersect natively (RTC_GEOMETRY_TYPE_SPHERE_POINT):
+    /// centre in xyz, radius in w, in object space.
+    struct NativeSphere {
+        Vec3f center;
+        float radius;
+    };
+    virtual const NativeSphere* nativeSphere() const { return nullptr; }
+};
+
+/// Which intersector an analytic shape uses. Every analytic shape takes a "method" parameter:
+/// "robust" (the default: stable solves and error-bounded hit points) or "naive" (the textbook
+/// formulas in single precision, kept so that the stability suite and the charts can show what
+/// the robust method buys).
+enum class IntersectMethod { Robust, Naive };
+
+/// A shape nested in another (a CSG operand): the shape and its placement in the parent's
+/// object space. Built by the host from a nested shape object {"type": ..., "transform": ...}.
+struct ChildShape {
+    std::shared_ptr<Shape> shape;
+    Transform parentFromChild;
+    Transform childFromParent;
+    bool identity = true;
+    std::string typeName;
+    FileLoc loc;
 };
 
 }  // namespace glint

@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: Apache-2.0
+// Polynomial root helpers shared by the analytic intersectors: the stable quadratic every
+// quadric uses, its textbook counterpart (for "method": "naive"), and the test that decides
+// whether a root lies in a ray's (tMin, tMax) exactly as the caller will see it.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+namespace glint {
+
+/// Real roots of a t^2 + b t + c = 0 in double precision, t0 <= t1. The root of larger magnitude
+/// comes from q = -(b + sign(b) sqrt(b^2 - 4ac)) / 2 and the other from c / q, so neither is
+/// formed by subtracting nearly equal numbers (Numerical Recipes 5.6; pbrt-v4 Quadratic). A
+/// vanishing `a` (a quadric that degenerates to a plane along this ray) gives the one linear
+/// root. Returns the number of roots (0, 1 or 2; a double root is returned twice).
+inline int solveQuadratic(double a, double b, double c, double* t0, double* t1) {
+    if (a == 0) {
+        if (b == 0) return 0;
+        *t0 = *t1 = -c / b;
+        return 1;
+    }
+    double disc = b * b - 4 * a * c;
+    if (disc < 0) return 0;
+    double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+    double r0 = q / a, r1 = q != 0 ? c / q : r0;
+    *t0 = std::min(r0, r1);
+    *t1 = std::max(r0, r1);
+    return 2;
+}
+
+/// The textbook formula (-b +- sqrt(b^2 - 4ac)) / 2a in single precision: it cancels
+/// catastrophically when b^2 >> 4ac and is what the stability suite compares against.
+inline int solveQuadraticNaive(float a, float b, float c, float* t0, float* t1) {
+    if (a == 0) return 0;
+    float disc = b * b - 4 * a * c;
+    if (disc < 0) return 0;
+    float s = std::sqrt(disc);
+    *t0 = (-b - s) / (2 * a);
+    *t1 = (-b + s) / (2 * a);
+    if (*t0 > *t1) std::swap(*t0, *t1);
+    return 2;
+}
+
+/// Whether root `t` lies in (tMin, tMax) once rounded to the float the hit will report. Testing
+/// the rounded value keeps the contract exact for a caller that steps tMin from hit to hit
+/// (transmissive shadows, CSG): it always sees progress and never the same hit twice.
+inline bool inOpenRange(double t, float tMin, float tMax) {
+    float tf = float(t);
+    return tf > tMin && tf < tMax;
+}
+
+}  // namespace glint
