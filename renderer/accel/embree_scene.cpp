@@ -67,7 +67,7 @@ Device& device() {
 
 // ---- Records and per-query state ---------------------------------------------------------------
 
-enum class GeometryKind { Triangles, User, Instance };
+enum class GeometryKind { Triangles, User, Instance, NativeSphere };
 
 struct GeometryRecord {
     GeometryKind kind = GeometryKind::Triangles;
@@ -83,6 +83,9 @@ struct GeometryRecord {
     const uint32_t* indices = nullptr;
     const Vec3f* normals = nullptr;
     const Vec2f* uvs = nullptr;
+    // Native spheres: centre and radius in render space.
+    Vec3f sphereCenter;
+    float sphereRadius = 0;
 };
 
 // Per-query state. It begins with Embree's context so that callbacks, which receive a pointer
@@ -353,6 +356,44 @@ void checkMesh(const TriangleMesh& mesh, const ShapeRecord& s) {
     checkBounds(mesh, s);
 }
 
+// A sphere Embree intersected natively: Embree gives t and an unnormalised normal; the point is
+// rebuilt from o + t d and reprojected onto the sphere in double, as the analytic sphere does,
+// so both contenders report equally accurate hits.
+void resolveNativeSphere(const GeometryRecord& rec, const Ray& ray, float t, SurfaceHit* hit) {
+    Vec3d c(rec.sphereCenter);
+    Vec3d local = Vec3d(ray.o) + Vec3d(ray.d) * double(t) - c;
+    double len = length(local);
+    local =
+        len > 0 ? local * (double(rec.sphereRadius) / len) : Vec3d{0, double(rec.sphereRadius), 0};
+    hit->p = Vec3f(local + c);
+    hit->pError = abs(hit->p) * gamma(5);
+    Vec3f n(local / double(rec.sphereRadius));
+    hit->ng = hit->ns = n;
+    double phi = std::atan2(double(n.z), double(n.x));
+    if (phi < 0) phi += 2 * 3.14159265358979323846;
+    hit->uv = {float(phi / (2 * 3.14159265358979323846)),
+               float(std::acos(std::clamp(double(n.y), -1.0, 1.0)) / 3.14159265358979323846)};
+    hit->material = rec.material;
+}
+
+// Embree's native spheres are round in render space: their transform may rotate, translate and
+// scale uniformly, but not stretch or shear.
+bool uniformScale(const Transform& t, double* scale) {
+    Vec3d c[3];
+    for (int i = 0; i < 3; ++i) c[i] = {t.matrix().m[0][i], t.matrix().m[1][i], t.matrix().m[2][i]};
+    double s0 = length(c[0]);
+    // The columns of a similarity are orthogonal and of equal length; the tolerance is the
+    // rounding of a product of a few parsed transform operations (gammaD of a handful of ops
+    // would be too strict for matrices composed from degrees).
+    double tol = 1e-6 * s0;
+    for (int i = 0; i < 3; ++i) {
+        if (std::abs(length(c[i]) - s0) > tol) return false;
+        if (std::abs(dot(c[i], c[(i + 1) % 3])) > tol * s0) return false;
+    }
+    *scale = s0;
+    return true;
+}
+
 }  // namespace
 
 // ---- Scene ------------------------------------------------------------------------------------
@@ -364,6 +405,9 @@ struct EmbreeScene::Impl {
     std::vector<std::unique_ptr<GeometryRecord>> records;
     // Records of meshes inside instanced child scenes (not indexed by top-level IDs).
     std::vector<std::unique_ptr<GeometryRecord>> meshRecords;
+    // Shapes without finite bounds (infinite planes), outside the BVH: their IDs follow the
+    // Embree geometry IDs in `records`.
+    std::vector<unsigned> unbounded;
     std::atomic<bool> recording{false};
     mutable tbb::enumerable_thread_specific<std::vector<RecordedRay>> log;
 
@@ -422,6 +466,52 @@ struct EmbreeScene::Impl {
         return id;
     }
 
+    // The closest hit on the unbounded shapes with t < tMax: its record ID, or -1.
+    int closestUnbounded(const Ray& ray, float tMax, SurfaceHit* hit) const {
+        int best = -1;
+        for (unsigned id : unbounded) {
+            const GeometryRecord& rec = *records[id];
+            Ray objRay = toObject(rec, ray);
+            for (uint32_t prim = 0; prim < rec.shape->primitiveCount(); ++prim) {
+                ShapeHit sh;
+                if (!rec.shape->intersect(prim, objRay, 0.f, tMax, &sh)) continue;
+                *hit = toRender(rec, sh);
+                hit->geometryId = id;
+                hit->primitiveId = prim;
+                tMax = sh.t;
+                best = int(id);
+            }
+        }
+        return best;
+    }
+
+    // What the unbounded shapes let through along the ray up to tMax (black when an opaque one
+    // is in the way); every crossing of a transmissive one attenuates.
+    Colour unboundedTransmittance(const Ray& ray, float tMax) const {
+        Colour through(1.f);
+        for (unsigned id : unbounded) {
+            const GeometryRecord& rec = *records[id];
+            Ray objRay = toObject(rec, ray);
+            for (uint32_t prim = 0; prim < rec.shape->primitiveCount(); ++prim) {
+                if (!rec.material->mayTransmit()) {
+                    if (rec.shape->occluded(prim, objRay, 0.f, tMax)) return Colour(0.f);
+                    continue;
+                }
+                float tMin = 0;
+                ShapeHit sh;
+                while (rec.shape->intersect(prim, objRay, tMin, tMax, &sh)) {
+                    if (!(sh.t > tMin)) return Colour(0.f);  // a shape breaking its contract
+                    SurfaceHit h = toRender(rec, sh);
+                    h.primitiveId = prim;
+                    through *= rec.material->shadowTransmission(h);
+                    if (through.isBlack()) return through;
+                    tMin = sh.t;
+                }
+            }
+        }
+        return through;
+    }
+
     void addRecord(unsigned id, std::unique_ptr<GeometryRecord> rec) {
         if (records.size() <= id) records.resize(id + 1);
         records[id] = std::move(rec);
@@ -452,12 +542,13 @@ EmbreeScene::EmbreeScene(const SceneDescription& desc, Options options)
             anyTransmissive[mesh] = anyTransmissive[mesh] || s.material->mayTransmit();
         }
     std::map<const TriangleMesh*, std::pair<RTCScene, const GeometryRecord*>> shared;
+    std::vector<std::unique_ptr<GeometryRecord>> unbounded;
 
     for (const ShapeRecord& s : desc.shapes) {
         const TriangleMesh* mesh = s.shape->triangleMesh();
         if (mesh)
             checkMesh(*mesh, s);
-        else
+        else if (s.shape->bounded())
             checkBounds(*s.shape, s);
         bool transmissive = s.material && s.material->mayTransmit();
         if (mesh && placements[mesh] > 1) {
@@ -506,7 +597,31 @@ EmbreeScene::EmbreeScene(const SceneDescription& desc, Options options)
             rec->material = s.material;
             rec->filtered = transmissive;
             RTCGeometry g;
-            if (mesh) {
+            if (!mesh && !s.shape->bounded()) {
+                rec->kind = GeometryKind::User;
+                rec->renderFromObject = t;
+                rec->objectFromRender = t.inverse();
+                rec->identity = t.isIdentity();
+                unbounded.push_back(std::move(rec));
+                continue;
+            }
+            if (const Shape::NativeSphere* ns = mesh ? nullptr : s.shape->nativeSphere()) {
+                double scale = 1;
+                if (!uniformScale(t, &scale))
+                    throwError(s.loc, "shape '" + s.typeName +
+                                          "': Embree's native spheres need a transform without "
+                                          "non-uniform scale or shear");
+                rec->kind = GeometryKind::NativeSphere;
+                rec->sphereCenter = t.point(ns->center);
+                rec->sphereRadius = float(ns->radius * scale);
+                g = rtcNewGeometry(dev.handle, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+                auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+                    g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), 1));
+                if (v) {
+                    v[0] = rec->sphereCenter.x, v[1] = rec->sphereCenter.y;
+                    v[2] = rec->sphereCenter.z, v[3] = rec->sphereRadius;
+                }
+            } else if (mesh) {
                 rec->kind = GeometryKind::Triangles;
                 g = im.makeTriangles(*mesh, t.isIdentity() ? nullptr : &t, rec.get());
             } else {
@@ -527,6 +642,10 @@ EmbreeScene::EmbreeScene(const SceneDescription& desc, Options options)
             dev.check(s.loc);
         }
     }
+    for (auto& rec : unbounded) {
+        im.unbounded.push_back(unsigned(im.records.size()));
+        im.records.push_back(std::move(rec));
+    }
     rtcCommitScene(im.scene);
     dev.check(FileLoc{desc.file});
     sharedMeshes_ = int(shared.size());
@@ -541,15 +660,25 @@ bool EmbreeScene::intersect(const Ray& ray, float tMax, SurfaceHit* hit) const {
     QueryContext ctx;
     rtcInitIntersectContext(&ctx.rtc);
     ctx.records = &impl_->records;
+    // Unbounded shapes first: their hit, if any, shortens the ray Embree traverses.
+    SurfaceHit unboundedHit;
+    int unboundedId = impl_->closestUnbounded(ray, tMax, &unboundedHit);
+    if (unboundedId >= 0) tMax = unboundedHit.t;
     RTCRayHit rh;
     initRayHit(rh, ray, tMax);
     rtcIntersect1(impl_->scene, &ctx.rtc, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
+        if (unboundedId < 0) return false;
+        *hit = unboundedHit;
+        return true;
+    }
     bool instanced = rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID;
     unsigned id = instanced ? rh.hit.instID[0] : rh.hit.geomID;
     const GeometryRecord& rec = *impl_->records[id];
     if (rec.kind == GeometryKind::User) {
         *hit = ctx.userHit;
+    } else if (rec.kind == GeometryKind::NativeSphere) {
+        resolveNativeSphere(rec, ray, rh.ray.tfar, hit);
     } else {
         // Triangles: rebuild the hit from the barycentrics rather than o + t d, whose error grows
         // with t; the bound is pbrt-v4's gamma(7) sum |b_i p_i| (section 6.8.5).
@@ -598,6 +727,8 @@ bool EmbreeScene::intersect(const Ray& ray, float tMax, SurfaceHit* hit) const {
 
 Colour EmbreeScene::transmittance(const Ray& ray, float tMax) const {
     impl_->record(ray, tMax, true);
+    Colour through = impl_->unboundedTransmittance(ray, tMax);
+    if (through.isBlack()) return through;
     QueryContext ctx;
     rtcInitIntersectContext(&ctx.rtc);
     ctx.records = &impl_->records;
@@ -605,20 +736,25 @@ Colour EmbreeScene::transmittance(const Ray& ray, float tMax) const {
     initRay(r, ray, tMax);
     rtcOccluded1(impl_->scene, &ctx.rtc, &r);
     if (r.tfar == -kInfinity) return Colour(0.f);
-    return ctx.transmittance;
+    return ctx.transmittance * through;
 }
 
 bool EmbreeScene::rawIntersect(const Ray& ray, float tMax) const {
+    SurfaceHit unboundedHit;
+    bool hitUnbounded = impl_->closestUnbounded(ray, tMax, &unboundedHit) >= 0;
+    if (hitUnbounded) tMax = unboundedHit.t;
     QueryContext ctx;
     rtcInitIntersectContext(&ctx.rtc);
     ctx.records = &impl_->records;
     RTCRayHit rh;
     initRayHit(rh, ray, tMax);
     rtcIntersect1(impl_->scene, &ctx.rtc, &rh);
-    return rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+    return hitUnbounded || rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
 }
 
 bool EmbreeScene::rawOccluded(const Ray& ray, float tMax) const {
+    SurfaceHit unboundedHit;
+    if (impl_->closestUnbounded(ray, tMax, &unboundedHit) >= 0) return true;
     QueryContext ctx;
     rtcInitIntersectContext(&ctx.rtc);
     ctx.records = &impl_->records;
