@@ -77,7 +77,7 @@ class Sphere final : public glint::Shape {
         Vec3d world = local + Vec3d(center_);
         hit->t = float(t);
         hit->p = Vec3f(world);
-        hit->pError = glint::abs(hit->p) * glint::gamma(5);
+        hit->pError = errorBound(local, hit->p);
         Vec3f n(local / double(radius_));
         hit->ng = n;
         hit->ns = n;
@@ -125,6 +125,15 @@ class Sphere final : public glint::Shape {
             }
         }
         return false;
+    }
+
+    // The reprojected point is exact to a few double roundings of the magnitudes that formed
+    // it, |local| + |centre| (which is far more than |p| where a huge sphere's surface passes the
+    // origin: p = local + centre cancels); then it is rounded once to float.
+    Vec3f errorBound(const Vec3d& local, const Vec3f& p) const {
+        Vec3d doubleError = (glint::abs(local) + glint::abs(Vec3d(center_))) * glint::gammaD(8);
+        Vec3f e = glint::abs(p) * glint::gamma(1) + Vec3f(doubleError);
+        return {glint::nextFloatUp(e.x), glint::nextFloatUp(e.y), glint::nextFloatUp(e.z)};
     }
 
     // The textbook version: b^2 - 4ac in float, the subtractive root, p = o + t d, and an

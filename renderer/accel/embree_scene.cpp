@@ -366,7 +366,9 @@ void resolveNativeSphere(const GeometryRecord& rec, const Ray& ray, float t, Sur
     local =
         len > 0 ? local * (double(rec.sphereRadius) / len) : Vec3d{0, double(rec.sphereRadius), 0};
     hit->p = Vec3f(local + c);
-    hit->pError = abs(hit->p) * gamma(5);
+    // As the analytic sphere: a few double roundings of |local| + |c|, then one float rounding.
+    Vec3f e = abs(hit->p) * gamma(1) + Vec3f((abs(local) + abs(c)) * gammaD(8));
+    hit->pError = {nextFloatUp(e.x), nextFloatUp(e.y), nextFloatUp(e.z)};
     Vec3f n(local / double(rec.sphereRadius));
     hit->ng = hit->ns = n;
     double phi = std::atan2(double(n.z), double(n.x));
