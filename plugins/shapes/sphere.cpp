@@ -78,6 +78,7 @@ class Sphere final : public glint::Shape {
         hit->t = float(t);
         hit->p = Vec3f(world);
         hit->pError = errorBound(local, hit->p);
+        hit->curvatureRadius = radius_;
         Vec3f n(local / double(radius_));
         hit->ng = n;
         hit->ns = n;

@@ -77,6 +77,10 @@ struct GeometryRecord {
     Transform renderFromObject;
     Transform objectFromRender;
     bool identity = true;
+    /// A lower bound on how the transform scales radii of curvature: sigma_min^2 / sigma_max
+    /// of its linear part (a curve y = x^2 / 2r mapped by x' = a x, y' = b y has radius
+    /// r a^2 / b), with sigma_max <= |M|_F and sigma_min >= 1 / |M^-1|_F.
+    float curvatureScale = 1;
     bool filtered = false;  // has an occlusion filter for transmissive surfaces
     // Triangles: Embree's own buffers, in the space of renderFromObject.
     const Vec3f* positions = nullptr;  // stride 3 floats (RTC_FORMAT_FLOAT3)
@@ -140,6 +144,31 @@ Ray toObject(const GeometryRecord& rec, const Ray& ray) {
     return {rec.objectFromRender.point(ray.o), rec.objectFromRender.vector(ray.d)};
 }
 
+// Grows an error box by the sag of a surface of curvature radius `radius` across it (see
+// ShapeHit::curvatureRadius). The sag never exceeds the box's diagonal: every surface point in the
+// box is that close to the tangent plane.
+Vec3f addCurvatureSag(const Vec3f& pError, float radius) {
+    if (!(radius < kInfinity)) return pError;
+    double e2 = dot(Vec3d(pError), Vec3d(pError));
+    double sag =
+        radius > 0 ? std::min(e2 / (2 * double(radius)), 2 * std::sqrt(e2)) : 2 * std::sqrt(e2);
+    float g = nextFloatUp(float(sag));
+    return {nextFloatUp(pError.x + g), nextFloatUp(pError.y + g), nextFloatUp(pError.z + g)};
+}
+
+float frobenius(const Matrix4& m) {
+    double s = 0;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) s += m.m[r][c] * m.m[r][c];
+    return float(std::sqrt(s));
+}
+
+float curvatureScaleOf(const Transform& t) {
+    if (t.isIdentity()) return 1;
+    double sigmaMax = frobenius(t.matrix()), sigmaMin = 1 / double(frobenius(t.inverseMatrix()));
+    return nextFloatDown(float(sigmaMin * sigmaMin / sigmaMax));
+}
+
 SurfaceHit toRender(const GeometryRecord& rec, const ShapeHit& sh) {
     SurfaceHit h;
     h.t = sh.t;
@@ -155,6 +184,7 @@ SurfaceHit toRender(const GeometryRecord& rec, const ShapeHit& sh) {
         h.ng = normalize(rec.renderFromObject.normal(sh.ng));
         h.ns = normalize(rec.renderFromObject.normal(sh.ns));
     }
+    h.pError = addCurvatureSag(h.pError, sh.curvatureRadius * rec.curvatureScale);
     return h;
 }
 
@@ -368,7 +398,8 @@ void resolveNativeSphere(const GeometryRecord& rec, const Ray& ray, float t, Sur
     hit->p = Vec3f(local + c);
     // As the analytic sphere: a few double roundings of |local| + |c|, then one float rounding.
     Vec3f e = abs(hit->p) * gamma(1) + Vec3f((abs(local) + abs(c)) * gammaD(8));
-    hit->pError = {nextFloatUp(e.x), nextFloatUp(e.y), nextFloatUp(e.z)};
+    hit->pError =
+        addCurvatureSag({nextFloatUp(e.x), nextFloatUp(e.y), nextFloatUp(e.z)}, rec.sphereRadius);
     Vec3f n(local / double(rec.sphereRadius));
     hit->ng = hit->ns = n;
     double phi = std::atan2(double(n.z), double(n.x));
@@ -604,6 +635,7 @@ EmbreeScene::EmbreeScene(const SceneDescription& desc, Options options)
                 rec->renderFromObject = t;
                 rec->objectFromRender = t.inverse();
                 rec->identity = t.isIdentity();
+                rec->curvatureScale = curvatureScaleOf(t);
                 unbounded.push_back(std::move(rec));
                 continue;
             }
@@ -631,6 +663,7 @@ EmbreeScene::EmbreeScene(const SceneDescription& desc, Options options)
                 rec->renderFromObject = t;
                 rec->objectFromRender = t.inverse();
                 rec->identity = t.isIdentity();
+                rec->curvatureScale = curvatureScaleOf(t);
                 g = rtcNewGeometry(dev.handle, RTC_GEOMETRY_TYPE_USER);
                 rtcSetGeometryUserPrimitiveCount(g, s.shape->primitiveCount());
                 rtcSetGeometryBoundsFunction(g, &userBounds, nullptr);

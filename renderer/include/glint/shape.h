@@ -8,6 +8,7 @@
 #include <glint/object.h>
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,6 +25,12 @@ struct ShapeHit {
     /// Unit shading normal (interpolated or analytic), on the same side as `ng`.
     Vec3f ns;
     Vec2f uv;
+    /// Smallest principal radius of curvature of the surface at the hit, in object space
+    /// (infinity where it is flat). The host adds the surface's sag across the error box,
+    /// |pError|^2 / (2 radius), to the bound in render space: offsetting a spawned ray along the
+    /// normal by the box alone clears the tangent plane, but a small surface curves back across
+    /// it within the box (a 0.05-radius sphere at 1e4, where an ulp is 1e-3).
+    float curvatureRadius = std::numeric_limits<float>::infinity();
 };
 
 /// Triangles in object space. Indices are validated by the shape before it returns the mesh.
