@@ -16,6 +16,21 @@ target_compile_definitions(glint_bench PRIVATE
 get_property(glint_bench_plugins DIRECTORY ${PROJECT_SOURCE_DIR}/plugins PROPERTY BUILDSYSTEM_TARGETS)
 add_dependencies(glint_bench ${glint_bench_plugins})
 
+add_executable(glint_bench_spheres sphere_bench.cpp)
+target_include_directories(glint_bench_spheres PRIVATE ${PROJECT_SOURCE_DIR}/renderer)
+target_link_libraries(glint_bench_spheres PRIVATE glint_core embree TBB::tbb)
+target_compile_options(glint_bench_spheres PRIVATE -Wall -Wextra)
+target_compile_definitions(glint_bench_spheres PRIVATE
+  GLINT_BENCH_PLUGIN_DIR="${CMAKE_BINARY_DIR}/${GLINT_PLUGIN_SUBDIR}")
+add_dependencies(glint_bench_spheres ${glint_bench_plugins})
+add_test(NAME tools.bench_spheres_smoke
+  COMMAND bash -c [[
+    out=$("$1" --smoke) || { echo "$out"; exit 1; }
+    echo "$out"
+    grep -Eq "^ratios: native / analytic = [0-9.]+, mesh / analytic = [0-9.]+" <<<"$out"
+  ]] bench_spheres_smoke $<TARGET_FILE:glint_bench_spheres>)
+set_tests_properties(tools.bench_spheres_smoke PROPERTIES TIMEOUT 120 LABELS tool)
+
 # Tool test: the smoke mode must exit 0 and print the table row of each scene and both verdicts.
 add_test(NAME tools.bench_smoke
   COMMAND bash -c [[
