@@ -77,9 +77,7 @@ struct GeometryRecord {
     Transform renderFromObject;
     Transform objectFromRender;
     bool identity = true;
-    /// A lower bound on how the transform scales radii of curvature: sigma_min^2 / sigma_max
-    /// of its linear part (a curve y = x^2 / 2r mapped by x' = a x, y' = b y has radius
-    /// r a^2 / b), with sigma_max <= |M|_F and sigma_min >= 1 / |M^-1|_F.
+    /// curvatureRadiusScale(renderFromObject).
     float curvatureScale = 1;
     bool filtered = false;  // has an occlusion filter for transmissive surfaces
     // Triangles: Embree's own buffers, in the space of renderFromObject.
@@ -154,19 +152,6 @@ Vec3f addCurvatureSag(const Vec3f& pError, float radius) {
         radius > 0 ? std::min(e2 / (2 * double(radius)), 2 * std::sqrt(e2)) : 2 * std::sqrt(e2);
     float g = nextFloatUp(float(sag));
     return {nextFloatUp(pError.x + g), nextFloatUp(pError.y + g), nextFloatUp(pError.z + g)};
-}
-
-float frobenius(const Matrix4& m) {
-    double s = 0;
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) s += m.m[r][c] * m.m[r][c];
-    return float(std::sqrt(s));
-}
-
-float curvatureScaleOf(const Transform& t) {
-    if (t.isIdentity()) return 1;
-    double sigmaMax = frobenius(t.matrix()), sigmaMin = 1 / double(frobenius(t.inverseMatrix()));
-    return nextFloatDown(float(sigmaMin * sigmaMin / sigmaMax));
 }
 
 SurfaceHit toRender(const GeometryRecord& rec, const ShapeHit& sh) {
@@ -635,7 +620,7 @@ EmbreeScene::EmbreeScene(const SceneDescription& desc, Options options)
                 rec->renderFromObject = t;
                 rec->objectFromRender = t.inverse();
                 rec->identity = t.isIdentity();
-                rec->curvatureScale = curvatureScaleOf(t);
+                rec->curvatureScale = curvatureRadiusScale(t);
                 unbounded.push_back(std::move(rec));
                 continue;
             }
@@ -663,7 +648,7 @@ EmbreeScene::EmbreeScene(const SceneDescription& desc, Options options)
                 rec->renderFromObject = t;
                 rec->objectFromRender = t.inverse();
                 rec->identity = t.isIdentity();
-                rec->curvatureScale = curvatureScaleOf(t);
+                rec->curvatureScale = curvatureRadiusScale(t);
                 g = rtcNewGeometry(dev.handle, RTC_GEOMETRY_TYPE_USER);
                 rtcSetGeometryUserPrimitiveCount(g, s.shape->primitiveCount());
                 rtcSetGeometryBoundsFunction(g, &userBounds, nullptr);

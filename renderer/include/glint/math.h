@@ -267,6 +267,21 @@ class Transform {
     Matrix4 m_, inv_;
 };
 
+/// A lower bound on how `t` scales radii of curvature: sigma_min^2 / sigma_max of its linear part
+/// (a curve y = x^2 / 2r mapped by x' = a x, y' = b y has radius r a^2 / b), with
+/// sigma_max <= |M|_F and sigma_min >= 1 / |M^-1|_F. For ShapeHit::curvatureRadius.
+inline float curvatureRadiusScale(const Transform& t) {
+    if (t.isIdentity()) return 1;
+    auto frobenius = [](const Matrix4& m) {
+        double s = 0;
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c) s += m.m[r][c] * m.m[r][c];
+        return std::sqrt(s);
+    };
+    double sigmaMax = frobenius(t.matrix()), sigmaMin = 1 / frobenius(t.inverseMatrix());
+    return nextFloatDown(float(sigmaMin * sigmaMin / sigmaMax));
+}
+
 constexpr float kPi = 3.14159265358979323846f;
 constexpr float radians(float deg) {
     return deg * (kPi / 180.f);
