@@ -142,6 +142,55 @@ Ray toObject(const GeometryRecord& rec, const Ray& ray) {
     return {rec.objectFromRender.point(ray.o), rec.objectFromRender.vector(ray.d)};
 }
 
+// Embree intersects a triangle with the plane of its float normal e2 x e1 (Moeller-Trumbore),
+// whose cross product cancels for long thin triangles: the plane it tests may be tilted against
+// the true one by the normal's error across it, and so lie off the triangle by that tilt times
+// the triangle's extent. A spawned ray offset by less would hit the triangle it leaves (shadow
+// acne on a finely segmented cylinder's 1900:1 sides). Each edge is one rounded subtraction and
+// each normal component a difference of two rounded products, so component i is off by at most
+// gamma(4) times its products' magnitudes; only the part of that error across the normal tilts
+// the plane. Grows the hit point's bound by the resulting distance. (putWidestAngleFirst keeps
+// this small except for needles, whose every pair of edges cancels.)
+Vec3f addEmbreePlaneError(const Vec3f& pError, const Vec3f& p0, const Vec3f& p1, const Vec3f& p2) {
+    Vec3d v0(p0), v1(p1), v2(p2);
+    Vec3d a = abs(v0 - v1), b = abs(v2 - v0), c = abs(v2 - v1);
+    Vec3d normal = cross(v0 - v1, v2 - v0);
+    double normalLength = length(normal);
+    if (!(normalLength > 0)) return pError;
+    Vec3d n = normal / normalLength;
+    Vec3d products{a.y * b.z + a.z * b.y, a.z * b.x + a.x * b.z, a.x * b.y + a.y * b.x};
+    double across = 0;
+    for (int i = 0; i < 3; ++i) across += products[i] * std::sqrt(std::max(0.0, 1 - n[i] * n[i]));
+    double extent = std::max({length(a), length(b), length(c)});
+    float tilt = nextFloatUp(float(double(gamma(4)) * across / normalLength * extent));
+    return {nextFloatUp(pError.x + tilt), nextFloatUp(pError.y + tilt),
+            nextFloatUp(pError.z + tilt)};
+}
+
+// Embree's triangle test uses the normal (v2 - v0) x (v0 - v1) of the edges at v0. At a sliver's
+// narrow corner those edges are nearly parallel and the product cancels (a quad of a finely
+// segmented cylinder split into two 1900:1 triangles: one of them would get a plane tilted by
+// 1e-4, and it sticks out above its neighbour). Rotating each triangle's corners, which keeps its
+// winding, so that v0 is its widest angle makes the product well conditioned for every triangle
+// with an angle near 90 degrees, which is what split quads have.
+void putWidestAngleFirst(const Vec3f* positions, uint32_t* indices, size_t triangles) {
+    for (size_t t = 0; t < triangles; ++t) {
+        uint32_t* tri = indices + 3 * t;
+        int widest = 0;
+        double lowestCosine = 2;
+        for (int k = 0; k < 3; ++k) {
+            Vec3d a(positions[tri[k]]), b(positions[tri[(k + 1) % 3]]),
+                c(positions[tri[(k + 2) % 3]]);
+            Vec3d u = b - a, v = c - a;
+            double uu = dot(u, u), vv = dot(v, v);
+            if (!(uu > 0 && vv > 0)) break;  // degenerate: leave it as it is
+            double cosine = dot(u, v) / std::sqrt(uu * vv);
+            if (cosine < lowestCosine) lowestCosine = cosine, widest = k;
+        }
+        std::rotate(tri, tri + widest, tri + 3);
+    }
+}
+
 // Grows an error box by the sag of a surface of curvature radius `radius` across it (see
 // ShapeHit::curvatureRadius). The sag never exceeds the box's diagonal: every surface point in the
 // box is that close to the tangent plane.
@@ -463,6 +512,7 @@ struct EmbreeScene::Impl {
                 std::swap(idx[3 * t + 1], idx[3 * t + 2]);
         rec->positions = reinterpret_cast<const Vec3f*>(pos);
         rec->indices = idx;
+        putWidestAngleFirst(rec->positions, idx, mesh.triangleCount());
         if (!mesh.normals.empty()) {
             auto* normals = new Vec3f[mesh.normals.size()];
             ownedNormals.emplace_back(normals);
@@ -708,6 +758,7 @@ bool EmbreeScene::intersect(const Ray& ray, float tMax, SurfaceHit* hit) const {
         float b1 = rh.hit.u, b2 = rh.hit.v, b0 = 1 - b1 - b2;
         Vec3f p = p0 * b0 + p1 * b1 + p2 * b2;
         Vec3f pError = (abs(p0 * b0) + abs(p1 * b1) + abs(p2 * b2)) * gamma(7);
+        pError = addEmbreePlaneError(pError, p0, p1, p2);
         Vec3f ng = normalize(cross(p1 - p0, p2 - p0));
         Vec3f ns = ng;
         if (rec.normals) {
