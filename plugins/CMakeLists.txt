@@ -5,6 +5,7 @@ set(GLINT_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/${GLINT_PLUGIN_SUBDIR})
 set(GLINT_PLUGIN_INSTALL_DIR ${GLINT_PLUGIN_SUBDIR})
 
 glint_add_plugin(sphere shapes/sphere.cpp)
+glint_add_plugin(torus shapes/torus.cpp)
 glint_add_plugin(mesh shapes/mesh.cpp)
 glint_add_plugin(plane shapes/plane.cpp)
 glint_add_plugin(disk shapes/disk.cpp)

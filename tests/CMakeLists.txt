@@ -30,6 +30,22 @@ target_compile_definitions(glint_wrong_major PRIVATE WRONG_ABI_MAJOR=GLINT_ABI_M
 target_compile_definitions(glint_wrong_minor PRIVATE WRONG_ABI_MAJOR=GLINT_ABI_MAJOR
                                                      WRONG_ABI_MINOR=GLINT_ABI_MINOR+1)
 gtest_discover_tests(glint_unit_tests DISCOVERY_TIMEOUT 60)
+
+# The stability suite runs as one test so that it prints one table of failure rates.
+file(GLOB stability_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stability/*.cpp)
+add_executable(glint_stability_tests support/test_support.cpp ${stability_sources})
+target_include_directories(glint_stability_tests PRIVATE ${PROJECT_SOURCE_DIR}/renderer
+                                                         ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(glint_stability_tests PRIVATE glint_core embree TBB::tbb GTest::gtest_main
+                      OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+target_compile_definitions(glint_stability_tests PRIVATE
+  GLINT_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/${GLINT_PLUGIN_SUBDIR}"
+  GLINT_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+  GLINT_TEST_GLINT_EXE="$<TARGET_FILE:glint>"
+  GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(glint_stability_tests glint ${plugin_targets})
+add_test(NAME stability COMMAND glint_stability_tests)
+set_tests_properties(stability PROPERTIES LABELS stability TIMEOUT 600)
 add_subdirectory(bench)  # builds only when GLINT_BUILD_BENCHMARKS is ON (checked inside)
 add_subdirectory(outoftree)
 

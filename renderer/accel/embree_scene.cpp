@@ -79,6 +79,7 @@ struct GeometryRecord {
     bool identity = true;
     /// curvatureRadiusScale(renderFromObject).
     float curvatureScale = 1;
+    bool solid = false;     // an analytic solid: spawned origins are settled with its inside()
     bool filtered = false;  // has an occlusion filter for transmissive surfaces
     // Triangles: Embree's own buffers, in the space of renderFromObject.
     const Vec3f* positions = nullptr;  // stride 3 floats (RTC_FORMAT_FLOAT3)
@@ -110,6 +111,13 @@ struct QueryContext {
     int crossingCount = 0;
 };
 static_assert(offsetof(QueryContext, rtc) == 0);
+
+// Embree asserts (and would otherwise traverse garbage) on a ray with a NaN or infinite
+// component: an integrator or camera that produces one gets a miss, not a crash.
+bool isValid(const Ray& ray, float tMax) {
+    float sum = ray.o.x + ray.o.y + ray.o.z + ray.d.x + ray.d.y + ray.d.z;
+    return std::isfinite(sum) && tMax >= 0;  // NaN in any component makes the sum NaN
+}
 
 void initRay(RTCRay& r, const Ray& ray, float tMax) {
     r.org_x = ray.o.x;
@@ -203,6 +211,29 @@ Vec3f addCurvatureSag(const Vec3f& pError, float radius) {
     return {nextFloatUp(pError.x + g), nextFloatUp(pError.y + g), nextFloatUp(pError.z + g)};
 }
 
+// SurfaceHit::settleOrigin for analytic solids. The origin offset along ng is right on a smooth
+// patch, but where the error box reaches over an edge onto another face it can lie outside that
+// face. Steps of a few error-box diagonals along the ray, doubling, are taken until the exact
+// inside() agrees with the side the ray goes to: the origin stays on the ray, within the error
+// scale of the hit. Gives up (keeping the offset origin) after 2^8 boxes.
+Vec3f settleOnSolid(const SurfaceHit& hit, const Vec3f& origin, const Vec3f& d) {
+    const auto& rec = *static_cast<const GeometryRecord*>(hit.solid);
+    bool wantInside = dot(d, hit.ng) < 0;
+    auto inside = [&](const Vec3f& o) {
+        return rec.shape->inside(rec.identity ? o : Vec3f(rec.objectFromRender.point(Vec3d(o))));
+    };
+    if (inside(origin) == wantInside) return origin;
+    Vec3d dir = normalize(Vec3d(d));
+    double step = length(Vec3d(hit.pError));
+    if (!(step > 0))
+        step = double(nextFloatUp(maxComponent(abs(origin)))) - double(maxComponent(abs(origin)));
+    for (int k = 0; k <= 8; ++k, step *= 2) {
+        Vec3f o(Vec3d(origin) + dir * step);
+        if (inside(o) == wantInside) return o;
+    }
+    return origin;
+}
+
 SurfaceHit toRender(const GeometryRecord& rec, const ShapeHit& sh) {
     SurfaceHit h;
     h.t = sh.t;
@@ -219,6 +250,10 @@ SurfaceHit toRender(const GeometryRecord& rec, const ShapeHit& sh) {
         h.ns = normalize(rec.renderFromObject.normal(sh.ns));
     }
     h.pError = addCurvatureSag(h.pError, sh.curvatureRadius * rec.curvatureScale);
+    if (rec.solid) {
+        h.settleOrigin = &settleOnSolid;
+        h.solid = &rec;
+    }
     return h;
 }
 
@@ -699,6 +734,7 @@ EmbreeScene::EmbreeScene(const SceneDescription& desc, Options options)
                 rec->objectFromRender = t.inverse();
                 rec->identity = t.isIdentity();
                 rec->curvatureScale = curvatureRadiusScale(t);
+                rec->solid = s.shape->isSolid();
                 g = rtcNewGeometry(dev.handle, RTC_GEOMETRY_TYPE_USER);
                 rtcSetGeometryUserPrimitiveCount(g, s.shape->primitiveCount());
                 rtcSetGeometryBoundsFunction(g, &userBounds, nullptr);
@@ -727,6 +763,7 @@ EmbreeScene::~EmbreeScene() = default;
 
 bool EmbreeScene::intersect(const Ray& ray, float tMax, SurfaceHit* hit) const {
     impl_->record(ray, tMax, false);
+    if (!isValid(ray, tMax)) return false;
     QueryContext ctx;
     rtcInitIntersectContext(&ctx.rtc);
     ctx.records = &impl_->records;
@@ -798,6 +835,7 @@ bool EmbreeScene::intersect(const Ray& ray, float tMax, SurfaceHit* hit) const {
 
 Colour EmbreeScene::transmittance(const Ray& ray, float tMax) const {
     impl_->record(ray, tMax, true);
+    if (!isValid(ray, tMax)) return Colour(0.f);
     Colour through = impl_->unboundedTransmittance(ray, tMax);
     if (through.isBlack()) return through;
     QueryContext ctx;
@@ -811,6 +849,7 @@ Colour EmbreeScene::transmittance(const Ray& ray, float tMax) const {
 }
 
 bool EmbreeScene::rawIntersect(const Ray& ray, float tMax) const {
+    if (!isValid(ray, tMax)) return false;
     SurfaceHit unboundedHit;
     bool hitUnbounded = impl_->closestUnbounded(ray, tMax, &unboundedHit) >= 0;
     if (hitUnbounded) tMax = unboundedHit.t;
@@ -824,6 +863,7 @@ bool EmbreeScene::rawIntersect(const Ray& ray, float tMax) const {
 }
 
 bool EmbreeScene::rawOccluded(const Ray& ray, float tMax) const {
+    if (!isValid(ray, tMax)) return true;
     SurfaceHit unboundedHit;
     if (impl_->closestUnbounded(ray, tMax, &unboundedHit) >= 0) return true;
     QueryContext ctx;

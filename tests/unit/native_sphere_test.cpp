@@ -19,7 +19,8 @@ glint::SceneDescription sphereScene(const char* method, const char* transform) {
 }
 
 TEST(NativeSphere, AgreesWithTheAnalyticSphere) {
-    const char* transform = R"([{"scale": 3}, {"rotate": [40, 1, 2, 3]}, {"translate": [5, -1, 2]}])";
+    const char* transform =
+        R"([{"scale": 3}, {"rotate": [40, 1, 2, 3]}, {"translate": [5, -1, 2]}])";
     glint::SceneDescription analytic = sphereScene("robust", transform);
     glint::SceneDescription native = sphereScene("embree", transform);
     glint::EmbreeScene a(analytic), n(native);

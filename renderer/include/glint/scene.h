@@ -27,12 +27,24 @@ struct SurfaceHit {
     uint32_t geometryId = 0;
     uint32_t primitiveId = 0;
 
+    /// Set by the host for hits on solids: moves a spawned ray's origin along the ray until the
+    /// solid's exact inside() test puts it on the side the ray is going to. Near an edge (a
+    /// cylinder's rim) the error box crosses onto the other face, and an offset along ng alone
+    /// can leave the origin outside that face.
+    Vec3f (*settleOrigin)(const SurfaceHit& hit, const Vec3f& origin, const Vec3f& d) = nullptr;
+    const void* solid = nullptr;  // the host's record for settleOrigin
+
     /// A ray leaving the surface in direction `d`, its origin offset by the hit's error bound to
     /// the side `d` points to, so it cannot hit the surface it starts on.
-    Ray spawnRay(const Vec3f& d) const { return {offsetRayOrigin(p, pError, ng, d), d}; }
+    Ray spawnRay(const Vec3f& d) const {
+        Vec3f o = offsetRayOrigin(p, pError, ng, d);
+        if (settleOrigin) o = settleOrigin(*this, o, d);
+        return {o, d};
+    }
     /// A ray towards the point `target`: its direction is target - origin, so t = 1 at target.
     Ray spawnRayTo(const Vec3f& target) const {
         Vec3f o = offsetRayOrigin(p, pError, ng, target - p);
+        if (settleOrigin) o = settleOrigin(*this, o, target - p);
         return {o, target - o};
     }
 };
