@@ -19,7 +19,7 @@
 
 #define GLINT_VERSION_STRING "0.1.0"
 /// Bumped when a change breaks plugins built against an older SDK (layouts, virtual tables).
-#define GLINT_ABI_MAJOR 1
+#define GLINT_ABI_MAJOR 2
 /// Bumped when the SDK grows compatibly; a plugin needing a newer minor is refused.
 #define GLINT_ABI_MINOR 0
 
