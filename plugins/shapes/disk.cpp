@@ -101,9 +101,17 @@ class Disk final : public glint::Shape {
             glint::gammaD(1) * glint::dot(glint::abs(n_), glint::abs(p));
         hit->t = float(t);
         hit->p = Vec3f(p);
+        // Along the plane the point keeps the error of t (planeCrossingTError), and of the
+        // origin relative to the centre, f = o - c (one rounding per component).
+        Vec3d f = Vec3d(ray.o) - c_;
+        double tError = glint::planeCrossingTError(n_, f, 0, Vec3d(ray.d), t);
+        // Only its part along the plane survives the projection.
+        Vec3d dd(ray.d);
+        Vec3d along = glint::abs(dd - n_ * glint::dot(n_, dd));
         for (int i = 0; i < 3; ++i)
             hit->pError[i] =
-                glint::nextFloatUp(float(glint::gamma(1) * std::abs(hit->p[i]) + residual));
+                glint::nextFloatUp(float(glint::gamma(1) * std::abs(hit->p[i]) + residual +
+                                         along[i] * tError + glint::gammaD(1) * std::abs(f[i])));
         hit->ng = hit->ns = nf_;
         hit->uv = uv(glint::dot(Vec3d(s_), local), glint::dot(Vec3d(t_), local));
         return true;

@@ -100,9 +100,14 @@ class Plane final : public glint::Shape {
                                                std::abs(offset_) + std::abs(s));
         hit->t = float(t);
         hit->p = Vec3f(p);
+        // Along the plane the point keeps the error of t (planeCrossingTError).
+        double tError = glint::planeCrossingTError(n_, Vec3d(ray.o), offset_, Vec3d(ray.d), t);
+        // Only its part along the plane survives the projection.
+        Vec3d dd(ray.d);
+        Vec3d along = glint::abs(dd - n_ * glint::dot(n_, dd));
         for (int i = 0; i < 3; ++i)
-            hit->pError[i] =
-                glint::nextFloatUp(float(glint::gamma(1) * std::abs(hit->p[i]) + residual));
+            hit->pError[i] = glint::nextFloatUp(
+                float(glint::gamma(1) * std::abs(hit->p[i]) + residual + along[i] * tError));
         hit->ng = hit->ns = nf_;
         hit->uv = {fraction(glint::dot(Vec3d(s_), p)), fraction(glint::dot(Vec3d(t_), p))};
         return true;

@@ -243,9 +243,14 @@ class Polygon final : public glint::Shape {
                                                std::abs(g_.offset) + std::abs(s));
         hit->t = float(t);
         hit->p = Vec3f(p);
+        // Along the plane the point keeps the error of t (planeCrossingTError).
+        double tError = glint::planeCrossingTError(g_.n, Vec3d(ray.o), g_.offset, Vec3d(ray.d), t);
+        // Only its part along the plane survives the projection.
+        Vec3d dd(ray.d);
+        Vec3d along = glint::abs(dd - g_.n * glint::dot(g_.n, dd));
         for (int i = 0; i < 3; ++i)
-            hit->pError[i] =
-                glint::nextFloatUp(float(glint::gamma(1) * std::abs(hit->p[i]) + residual));
+            hit->pError[i] = glint::nextFloatUp(
+                float(glint::gamma(1) * std::abs(hit->p[i]) + residual + along[i] * tError));
         hit->ng = hit->ns = nf_;
         hit->uv = uv(glint::dot(g_.s, p), glint::dot(g_.t, p));
         return true;

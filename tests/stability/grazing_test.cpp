@@ -3,7 +3,8 @@
 // hair inside the solid (depth 1e-3 to 1e-5 of its size below a surface point, along a tangent
 // direction) from an origin outside it; inside() in double confirms both, so the ray must hit
 // the surface before reaching m. A miss, or a first hit beyond m, is a failure. Under a shearing
-// transform too. The infinite plane is probed at grazing angles down to 1e-7 radians.
+// transform too. The infinite plane is probed at grazing angles down to 1e-7 radians, the disk
+// and the polygon down to 1e-6.
 #include "stability.h"
 
 #include <gtest/gtest.h>
@@ -95,6 +96,89 @@ TEST(Stability, GrazingRaysOnThePlane) {
     }
     report("grazing on the plane", "plane", tally[0], tally[1]);
     EXPECT_EQ(tally[1].failures, 0);
+}
+
+// Even-odd point-in-polygon in double over (x, z) loops: the test's own reference.
+bool insideLoops(const std::vector<std::vector<Vec3d>>& loops, double x, double z, double margin) {
+    bool in = false;
+    for (const auto& loop : loops)
+        for (size_t i = 0; i < loop.size(); ++i) {
+            const Vec3d &a = loop[i], &b = loop[(i + 1) % loop.size()];
+            // Too close to an edge to call: skip the point.
+            Vec3d e = b - a, f = Vec3d{x, 0, z} - a;
+            double s = std::clamp(dot(f, e) / dot(e, e), 0.0, 1.0);
+            if (length(f - e * s) < margin) return false;
+            if ((a.z > z) != (b.z > z) && x < a.x + (z - a.z) / (b.z - a.z) * (b.x - a.x)) in = !in;
+        }
+    return in;
+}
+
+// Rays at 1e-6 to 1e-2 radians to the disk's and the polygon's planes, aimed at points well
+// inside them: they must hit, within the error bound of the long-double plane intersection.
+TEST(Stability, GrazingRaysOnPlanarShapes) {
+    const std::vector<std::vector<Vec3d>> polygon = {
+        {{-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {0, 0, 0.2}, {-1, 0, 1}},
+        {{-0.5, 0, -0.5}, {0.5, 0, -0.5}, {0, 0, -0.1}}};
+    for (int shape = 0; shape < 2; ++shape) {
+        const Subject& s = planarSurfaces()[shape];
+        // Plane dot(n, p) = 0 through the origin: the disk's normal as written, or y for the
+        // polygon (all its points have y = 0).
+        Vec3d n = shape == 0 ? Vec3d(Vec3f{0.3f, 1, 0.2f}) : Vec3d{0, 1, 0};
+        Vec3d nu = normalize(n);
+        Vec3f t1f, t2f;
+        coordinateSystem(Vec3f(nu), &t1f, &t2f);
+        Vec3d t1 = normalize(Vec3d(t1f) - nu * dot(Vec3d(t1f), nu));
+        Vec3d t2 = cross(nu, t1);
+        Tally tally[2];
+        for (Method m : kMethods) {
+            World w = makeWorld(s.json, m);
+            std::mt19937 rng(67);
+            std::uniform_real_distribution<double> u(0, 1);
+            while (tally[int(m)].trials < 20000) {
+                // A target point well inside the shape, in the plane.
+                Vec3d q;
+                if (shape == 0) {
+                    double r = 0.32 + 0.66 * u(rng), a = 2 * 3.141592653589793 * u(rng);
+                    q = (t1 * std::cos(a) + t2 * std::sin(a)) * r;
+                } else {
+                    q = {2 * u(rng) - 1, 0, 2 * u(rng) - 1};
+                    if (!insideLoops(polygon, q.x, q.z, 1e-2)) continue;
+                }
+                double angle = std::pow(10.0, -6 + 4 * u(rng)),
+                       phi = 2 * 3.141592653589793 * u(rng);
+                Vec3d along = t1 * std::cos(phi) + t2 * std::sin(phi);
+                Vec3f d(along * std::cos(angle) - nu * std::sin(angle));
+                Vec3f o(q - Vec3d(d) * 3.0);
+                // The rounded ray's own crossing of the plane, in long double.
+                long double num = 0, den = 0;
+                for (int k = 0; k < 3; ++k) {
+                    num -= (long double)n[k] * o[k];
+                    den += (long double)n[k] * d[k];
+                }
+                if (den == 0) continue;
+                long double t = num / den;
+                long double ref[3];
+                for (int k = 0; k < 3; ++k) ref[k] = (long double)o[k] + t * d[k];
+                // Still well inside after rounding the ray?
+                if (shape == 0) {
+                    double r =
+                        std::sqrt(double(ref[0] * ref[0] + ref[1] * ref[1] + ref[2] * ref[2]));
+                    if (r < 0.31 || r > 0.99) continue;
+                } else if (!insideLoops(polygon, double(ref[0]), double(ref[2]), 5e-3)) {
+                    continue;
+                }
+                SurfaceHit h;
+                bool failed = !w.intersect({o, d}, &h);
+                for (int k = 0; k < 3 && !failed; ++k) {
+                    long double slack = 4 * LDBL_EPSILON * (fabsl(o[k]) + fabsl(t * d[k]));
+                    if (fabsl(ref[k] - h.p[k]) > h.pError[k] + slack) failed = true;
+                }
+                tally[int(m)].add(failed);
+            }
+        }
+        report("grazing on planar shapes", s.name, tally[0], tally[1]);
+        EXPECT_EQ(tally[1].failures, 0) << s.name;
+    }
 }
 
 }  // namespace

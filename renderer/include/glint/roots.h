@@ -4,6 +4,8 @@
 // whether a root lies in a ray's (tMin, tMax) exactly as the caller will see it.
 #pragma once
 
+#include <glint/math.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -48,6 +50,18 @@ inline int solveQuadraticNaive(float a, float b, float c, float* t0, float* t1) 
 inline bool inOpenRange(double t, float tMin, float tMax) {
     float tf = float(t);
     return tf > tMin && tf < tMax;
+}
+
+/// Bound on the absolute error of t = (offset - dot(n, o)) / dot(n, d) evaluated in double: the
+/// numerator carries gammaD(4) of sum |n_i o_i| + |offset|, the denominator gammaD(3) of
+/// sum |n_i d_i| (relative, so |t| times that), the division one more rounding. At grazing
+/// incidence the 1 / |dot(n, d)| makes it large: a planar shape that projects its hit onto the
+/// plane removes the error across the plane but not the one along it: the in-plane part of d
+/// times this.
+inline double planeCrossingTError(const Vec3d& n, const Vec3d& o, double offset, const Vec3d& d,
+                                  double t) {
+    double num = dot(abs(n), abs(o)) + std::abs(offset), den = dot(abs(n), abs(d));
+    return gammaD(5) * (num + std::abs(t) * den) / std::abs(dot(n, d));
 }
 
 }  // namespace glint
