@@ -29,6 +29,8 @@
  */
 #include <glint/glint.h>
 
+#include "axial_frame.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -38,40 +40,14 @@ namespace {
 using glint::Vec3d;
 using glint::Vec3f;
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kPiD = 3.14159265358979323846;
-constexpr int kSide = -1, kBottom = 0, kTop = 1;
-
-Vec3f finiteVec3(const glint::ParamDict& params, const char* name) {
-    Vec3f v = params.getVec3(name);
-    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
-        params.error(name, "must be finite");
-    return v;
-}
-
-/// Orthonormal frame (u, w, v), right-handed (u x w = v), around the unit axis w. An axis along
-/// a world axis gets world axes exactly: the reference is the world axis least aligned with w.
-struct Frame {
-    Vec3d u, v, w;
-    explicit Frame(const Vec3d& axis) : w(axis) {
-        Vec3d aw = glint::abs(w);
-        Vec3d ref = aw.x <= aw.y && aw.x <= aw.z ? Vec3d{1, 0, 0}
-                    : aw.y <= aw.z               ? Vec3d{0, 1, 0}
-                                                 : Vec3d{0, 0, 1};
-        u = glint::normalize(ref - w * glint::dot(w, ref));
-        v = glint::cross(u, w);
-    }
-    Vec3d toLocal(const Vec3d& a) const {
-        return {glint::dot(a, u), glint::dot(a, w), glint::dot(a, v)};
-    }
-    Vec3d toWorld(const Vec3d& a) const { return u * a.x + w * a.y + v * a.z; }
-};
-
-struct Crossing {
-    double t;  // shifted ray parameter
-    int part;
-    bool entering;
-};
+using glint_axial::Crossing;
+using glint_axial::finiteVec3;
+using glint_axial::Frame;
+using glint_axial::kBottom;
+using glint_axial::kInf;
+using glint_axial::kPiD;
+using glint_axial::kSide;
+using glint_axial::kTop;
 
 class Cone final : public glint::Shape {
   public:

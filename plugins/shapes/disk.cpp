@@ -90,28 +90,17 @@ class Disk final : public glint::Shape {
         double s;
         if (!solve(ray, tMin, tMax, &t, &local, &s)) return false;
         Vec3d p = local + c_;
-        // Distance of p from the exact plane through c (pbrt-v4 6.8 style): the projection
-        // local = q - n s leaves gamma(12) (sum |n_i q_i| + |s|) (forming s: gamma(3) of
-        // sum |n_i q_i|; q - n s: gamma(2) per component; n unit to within gamma(6) leaves
-        // s (1 - |n|^2)); adding c rounds once more, gamma(1) of |p_i|. All of this is far below
-        // float resolution; rounding p to float adds half an ulp per axis, at most gamma(1) |p_f|.
+        // Relative to the centre (f = o - c, local = q - n s): the projection's bound as for any
+        // planar hit, plus the rounding of f and of adding c back (gamma(1) of |f_i| and of
+        // |n . p| across the plane).
         Vec3d q = local + n_ * s;
-        double residual =
-            glint::gammaD(12) * (glint::dot(glint::abs(n_), glint::abs(q)) + std::abs(s)) +
-            glint::gammaD(1) * glint::dot(glint::abs(n_), glint::abs(p));
+        Vec3d f = Vec3d(ray.o) - c_;
+        Vec3d extra = glint::abs(f) * glint::gammaD(1);
+        double added = glint::gammaD(1) * glint::dot(glint::abs(n_), glint::abs(p));
+        extra = extra + Vec3d{added, added, added};
         hit->t = float(t);
         hit->p = Vec3f(p);
-        // Along the plane the point keeps the error of t (planeCrossingTError), and of the
-        // origin relative to the centre, f = o - c (one rounding per component).
-        Vec3d f = Vec3d(ray.o) - c_;
-        double tError = glint::planeCrossingTError(n_, f, 0, Vec3d(ray.d), t);
-        // Only its part along the plane survives the projection.
-        Vec3d dd(ray.d);
-        Vec3d along = glint::abs(dd - n_ * glint::dot(n_, dd));
-        for (int i = 0; i < 3; ++i)
-            hit->pError[i] =
-                glint::nextFloatUp(float(glint::gamma(1) * std::abs(hit->p[i]) + residual +
-                                         along[i] * tError + glint::gammaD(1) * std::abs(f[i])));
+        hit->pError = glint::planarHitError(n_, 0, f, Vec3d(ray.d), t, q, s, hit->p, extra);
         hit->ng = hit->ns = nf_;
         hit->uv = uv(glint::dot(Vec3d(s_), local), glint::dot(Vec3d(t_), local));
         return true;

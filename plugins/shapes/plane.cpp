@@ -89,25 +89,10 @@ class Plane final : public glint::Shape {
         // incidence, a large factor 1 / dot(n, d) on it), the projected point does not.
         double s = glint::dot(n_, q) - offset_;
         Vec3d p = q - n_ * s;
-        // Distance of the computed p from the exact plane dot(n_, x) = offset_ (pbrt-v4 6.8 style
-        // bounds): forming s costs 3 products and 3 sums, gamma(4) of sum |n_i q_i| + |offset|;
-        // q - n s costs 2 roundings per component, gamma(2) of |q_i| + |n_i s|, which through
-        // dot(n, .) gives gamma(2) (sum |n_i q_i| + |s|); and n_ is unit only to within gamma(6)
-        // (dot, sqrt, division), which leaves s (1 - |n|^2). gamma(12) of the sum covers all
-        // three. It is far below float resolution: what remains is rounding p to float, half
-        // an ulp per axis, i.e. at most gamma(1) |p_f| (|x - fl(x)| <= u |x| <= gamma(1) |fl(x)|).
-        double residual = glint::gammaD(12) * (glint::dot(glint::abs(n_), glint::abs(q)) +
-                                               std::abs(offset_) + std::abs(s));
         hit->t = float(t);
         hit->p = Vec3f(p);
-        // Along the plane the point keeps the error of t (planeCrossingTError).
-        double tError = glint::planeCrossingTError(n_, Vec3d(ray.o), offset_, Vec3d(ray.d), t);
-        // Only its part along the plane survives the projection.
-        Vec3d dd(ray.d);
-        Vec3d along = glint::abs(dd - n_ * glint::dot(n_, dd));
-        for (int i = 0; i < 3; ++i)
-            hit->pError[i] = glint::nextFloatUp(
-                float(glint::gamma(1) * std::abs(hit->p[i]) + residual + along[i] * tError));
+        hit->pError =
+            glint::planarHitError(n_, offset_, Vec3d(ray.o), Vec3d(ray.d), t, q, s, hit->p);
         hit->ng = hit->ns = nf_;
         hit->uv = {fraction(glint::dot(Vec3d(s_), p)), fraction(glint::dot(Vec3d(t_), p))};
         return true;

@@ -233,24 +233,11 @@ class Polygon final : public glint::Shape {
         double t, s;
         Vec3d p;
         if (!solve(ray, tMin, tMax, &t, &p, &s)) return false;
-        // Distance of p from the exact plane dot(n, x) = offset (pbrt-v4 6.8 style): forming s
-        // costs gamma(4) of sum |n_i q_i| + |offset|; p = q - n s two roundings per component,
-        // gamma(2) (sum |n_i q_i| + |s|) through dot(n, .); n is unit to within gamma(6), which
-        // leaves s (1 - |n|^2). gamma(12) of the sum covers them; it is far below float
-        // resolution, and rounding p to float adds at most gamma(1) |p_f| per axis.
         Vec3d q = p + g_.n * s;
-        double residual = glint::gammaD(12) * (glint::dot(glint::abs(g_.n), glint::abs(q)) +
-                                               std::abs(g_.offset) + std::abs(s));
         hit->t = float(t);
         hit->p = Vec3f(p);
-        // Along the plane the point keeps the error of t (planeCrossingTError).
-        double tError = glint::planeCrossingTError(g_.n, Vec3d(ray.o), g_.offset, Vec3d(ray.d), t);
-        // Only its part along the plane survives the projection.
-        Vec3d dd(ray.d);
-        Vec3d along = glint::abs(dd - g_.n * glint::dot(g_.n, dd));
-        for (int i = 0; i < 3; ++i)
-            hit->pError[i] = glint::nextFloatUp(
-                float(glint::gamma(1) * std::abs(hit->p[i]) + residual + along[i] * tError));
+        hit->pError =
+            glint::planarHitError(g_.n, g_.offset, Vec3d(ray.o), Vec3d(ray.d), t, q, s, hit->p);
         hit->ng = hit->ns = nf_;
         hit->uv = uv(glint::dot(g_.s, p), glint::dot(g_.t, p));
         return true;

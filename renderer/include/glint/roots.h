@@ -64,4 +64,24 @@ inline double planeCrossingTError(const Vec3d& n, const Vec3d& o, double offset,
     return gammaD(5) * (num + std::abs(t) * den) / std::abs(dot(n, d));
 }
 
+/// Error bound of a planar shape's hit: q = o + t d projected onto the plane dot(n, x) = offset
+/// (s = dot(n, q) - offset removed along the unit n), then rounded to float as `p`. Across the
+/// plane (pbrt-v4 6.8 style): forming s costs gamma(4) of sum |n_i q_i| + |offset|, q - n s two
+/// roundings per component, gamma(2) (sum |n_i q_i| + |s|) through dot(n, .), and n being unit
+/// only to within gamma(6) leaves s (1 - |n|^2): gamma(12) of the sum covers the three. Along the
+/// plane: the in-plane part of d times planeCrossingTError. Then rounding to float, half an ulp
+/// per axis, at most gamma(1) |p| (|x - fl(x)| <= u |x| <= gamma(1) |fl(x)|). `extra` is added
+/// per axis (a shape working relative to a centre adds that subtraction's rounding).
+inline Vec3f planarHitError(const Vec3d& n, double offset, const Vec3d& o, const Vec3d& d, double t,
+                            const Vec3d& q, double s, const Vec3f& p, const Vec3d& extra = {}) {
+    double across = gammaD(12) * (dot(abs(n), abs(q)) + std::abs(offset) + std::abs(s));
+    double tError = planeCrossingTError(n, o, offset, d, t);
+    Vec3d along = abs(d - n * dot(n, d));
+    Vec3f e;
+    for (int i = 0; i < 3; ++i)
+        e[i] =
+            nextFloatUp(float(gamma(1) * std::abs(p[i]) + across + along[i] * tError + extra[i]));
+    return e;
+}
+
 }  // namespace glint
