@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace glint_axial {
 
@@ -48,5 +49,21 @@ struct Crossing {
     int part;
     bool entering;
 };
+
+/// The ray's interval within the slab 0 <= y <= height of the local frame, and which cap it
+/// enters (f0) and leaves (f1) through. False when a ray parallel to the caps runs outside.
+inline bool slabInterval(const Vec3d& o, const Vec3d& d, double height, double* s0, double* s1,
+                         int* f0, int* f1) {
+    *s0 = -kInf, *s1 = kInf;
+    *f0 = kBottom, *f1 = kTop;
+    if (d.y == 0) return !(o.y < 0 || o.y > height);
+    *s0 = -o.y / d.y;
+    *s1 = (height - o.y) / d.y;
+    if (*s0 > *s1) {
+        std::swap(*s0, *s1);
+        std::swap(*f0, *f1);
+    }
+    return true;
+}
 
 }  // namespace glint_axial

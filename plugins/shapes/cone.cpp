@@ -168,18 +168,9 @@ class Cone final : public glint::Shape {
         int roots = glint::solveQuadratic(a, b, c, &q0, &q1);
 
         // The slab 0 <= y <= h, [sl0, sl1], and the caps it enters and leaves by.
-        double sl0 = -kInf, sl1 = kInf;
-        int f0 = kBottom, f1 = kTop;
-        if (d.y == 0) {
-            if (o.y < 0 || o.y > height_) return 0;
-        } else {
-            sl0 = -o.y / d.y;
-            sl1 = (height_ - o.y) / d.y;
-            if (sl0 > sl1) {
-                std::swap(sl0, sl1);
-                std::swap(f0, f1);
-            }
-        }
+        double sl0, sl1;
+        int f0, f1;
+        if (!glint_axial::slabInterval(o, d, height_, &sl0, &sl1, &f0, &f1)) return 0;
         int n = 0;
         if (open_) {
             for (int i = 0; i < roots && i < 2; ++i) {

@@ -156,18 +156,9 @@ class Cylinder final : public glint::Shape {
         }
         if (!(l0 < l1)) return 0;
         // The slab 0 <= y <= h, [s0, s1], and the caps it enters and leaves by.
-        double s0 = -kInf, s1 = kInf;
-        int f0 = kBottom, f1 = kTop;
-        if (d.y == 0) {
-            if (o.y < 0 || o.y > height_) return 0;
-        } else {
-            s0 = -o.y / d.y;
-            s1 = (height_ - o.y) / d.y;
-            if (s0 > s1) {
-                std::swap(s0, s1);
-                std::swap(f0, f1);
-            }
-        }
+        double s0, s1;
+        int f0, f1;
+        if (!glint_axial::slabInterval(o, d, height_, &s0, &s1, &f0, &f1)) return 0;
         int n = 0;
         if (open_) {
             for (double t : {l0, l1})
