@@ -47,8 +47,8 @@ class Box final : public glint::Shape {
     }
 
     bool isSolid() const override { return true; }
-    bool inside(const Vec3f& p) const override {
-        // Float comparisons against float corners are exact.
+    bool inside(const glint::Vec3d& p) const override {
+        // Comparisons with the float corners are exact in double.
         return p.x > lo_.x && p.x < hi_.x && p.y > lo_.y && p.y < hi_.y && p.z > lo_.z &&
                p.z < hi_.z;
     }

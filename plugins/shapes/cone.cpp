@@ -91,7 +91,7 @@ class Cone final : public glint::Shape {
     }
 
     bool isSolid() const override { return !open_; }
-    bool inside(const Vec3f& p) const override {
+    bool inside(const glint::Vec3d& p) const override {
         Vec3d l = frame_.toLocal(Vec3d(p) - Vec3d(base_));
         double s = radiusAt(l.y);
         return l.y > 0 && l.y < height_ && l.x * l.x + l.z * l.z < s * s;

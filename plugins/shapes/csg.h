@@ -107,18 +107,16 @@ class Csg final : public glint::Shape {
                                                  children[i].typeName + "', line " +
                                                  std::to_string(children[i].loc.line) +
                                                  ") is not a solid: " + operationName(op) +
-                                                 " needs closed solids (or half-spaces)");
+                                                 " needs closed solids (or half-spaces; a "
+                                                 "union keeps interior surfaces, use merge)");
         return new Csg(op, method, std::move(children));
     }
 
-    bool isSolid() const override {
-        if (op_ != Operation::Union) return true;
-        for (const auto& c : children_)
-            if (!c.shape->isSolid()) return false;
-        return true;
-    }
+    // A union reports every surface of its operands, interior ones included, so a CSG walking
+    // its crossings would misread inside and outside: as an operand it must be a merge.
+    bool isSolid() const override { return op_ != Operation::Union; }
 
-    bool inside(const Vec3f& p) const override {
+    bool inside(const glint::Vec3d& p) const override {
         SmallArray<bool, 16> in(children_.size());
         for (size_t i = 0; i < children_.size(); ++i) {
             const auto& c = children_[i];
@@ -290,9 +288,10 @@ class Csg final : public glint::Shape {
     }
 
     // The child's next crossing after tFrom, with its t error bound: the hit's error box (and the
-    // rounding of the ray's origin into child space) projected on the ray, sum |e_i d_i| / |d|^2,
-    // plus gamma(3) |t| for the rounding of t to float, of the direction into child space, and
-    // the double-precision solve (each at most about one eps |t|).
+    // rounding of the ray's origin into child space) seen along the ray, the larger of its
+    // projection sum |e_i d_i| / |d|^2 and the shift of the crossing when the surface moves
+    // across the box, plus gamma(3) |t| for the rounding of t to float, of the direction into
+    // child space, and the double-precision solve (each at most about one eps |t|).
     void advance(const glint::ChildShape& c, Walk& w, float tFrom) const {
         w.hasNext =
             childIntersect(c, w.ray, tFrom, std::numeric_limits<float>::infinity(), &w.next);
@@ -301,20 +300,29 @@ class Csg final : public glint::Shape {
         if (w.hasNext && !(w.next.t > tFrom)) w.hasNext = false;
         if (!w.hasNext) return;
         w.nextLeaving = glint::dot(w.ray.d, w.next.ng) > 0;
-        double num = 0, dd = 0;
+        double num = 0, dd = 0, across = 0, nd = 0;
         for (int i = 0; i < 3; ++i) {
-            double di = w.ray.d[i];
-            num += (double(w.next.pError[i]) + double(w.oError[i])) * std::abs(di);
+            double di = w.ray.d[i], ei = double(w.next.pError[i]) + double(w.oError[i]);
+            num += ei * std::abs(di);
             dd += di * di;
+            across += ei * std::abs(double(w.next.ng[i]));
+            nd += di * double(w.next.ng[i]);
         }
-        double e = (dd > 0 ? num / dd : 0) + double(glint::gamma(3)) * std::abs(w.next.t);
+        // The surface may lie anywhere in the box: moved across it by `across`, the crossing
+        // moves along the ray by across / |n . d|, which grows without bound at grazing
+        // incidence (two coincident spheres seen edge-on).
+        double alongRay = dd > 0 ? num / dd : 0;
+        if (nd != 0) alongRay = std::max(alongRay, across / std::abs(nd));
+        double e = alongRay + double(glint::gamma(3)) * std::abs(w.next.t);
         w.nextErrT = glint::nextFloatUp(float(e));
     }
 
     static bool stateWithoutCrossings(const glint::ChildShape& c, const Walk& w, float tMin) {
         if (c.shape->bounded()) return false;
-        float t = tMin + std::max(1.f, std::abs(tMin));
-        return c.shape->inside(w.ray.o + w.ray.d * t);
+        // Any point past tMin will do: the state is constant there. In double, so that it cannot
+        // round back onto the surface at tMin.
+        double t = double(tMin) + std::max(1.0, std::abs(double(tMin)));
+        return c.shape->inside(Vec3d(w.ray.o) + Vec3d(w.ray.d) * t);
     }
 
     void initWalk(const glint::ChildShape& c, const glint::Ray& ray, Walk& w) const {
@@ -387,8 +395,10 @@ class Csg final : public glint::Shape {
             if (k == n || !(w[k].next.t < tMax)) return false;
             float lo = w[k].next.t - w[k].nextErrT, hi = w[k].next.t + w[k].nextErrT;
             Candidate entering, leaving;
+            float groupEnd = -std::numeric_limits<float>::infinity();
             for (;;) {
                 Walk& wk = w[k];
+                if (wk.next.t < tMax) groupEnd = std::max(groupEnd, wk.next.t);
                 // Record the crossing as the hit to report if the group turns out to enter (or
                 // leave) the result: its normal, as the result sees it, must agree.
                 bool outward = wk.nextLeaving != subtracted(k);
@@ -418,6 +428,10 @@ class Csg final : public glint::Shape {
                 const Candidate& cand = after ? entering : leaving;
                 if (!cand.valid) return false;  // only crossings at or beyond tMax agree
                 report(cand.child, cand.hit, hit);
+                // Reported at the group's last member (within the group's error of the
+                // candidate's own t): a caller stepping tMin to it resumes past the whole group,
+                // which a restart could not reassemble from the members after tMin alone.
+                hit->t = groupEnd;
                 return true;
             }
             result = after;
@@ -435,7 +449,7 @@ class Csg final : public glint::Shape {
         for (size_t i = 0; i < n; ++i) {
             const glint::ChildShape& c = children_[i];
             initWalk(c, ray, w[i]);
-            w[i].inside = c.shape->inside(w[i].ray.o);
+            w[i].inside = c.shape->inside(Vec3d(w[i].ray.o));
             w[i].hasNext = childIntersect(c, w[i].ray, tStart,
                                           std::numeric_limits<float>::infinity(), &w[i].next);
         }

@@ -77,7 +77,7 @@ class Plane final : public glint::Shape {
     }
 
     bool isSolid() const override { return true; }
-    bool inside(const Vec3f& p) const override { return glint::dot(n_, Vec3d(p)) < offset_; }
+    bool inside(const glint::Vec3d& p) const override { return glint::dot(n_, Vec3d(p)) < offset_; }
 
     bool intersect(uint32_t, const glint::Ray& ray, float tMin, float tMax,
                    glint::ShapeHit* hit) const override {

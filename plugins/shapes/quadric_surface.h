@@ -163,7 +163,7 @@ class QuadricShape : public glint::Shape {
     }
 
     bool isSolid() const override { return spec_.solid; }
-    bool inside(const Vec3f& p) const override {
+    bool inside(const glint::Vec3d& p) const override {
         Vec3d u = Vec3d(p) - spec_.origin;
         for (int i = 0; i < 3; ++i)
             if (!(u[i] > lo_[i] && u[i] < hi_[i])) return false;

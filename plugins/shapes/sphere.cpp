@@ -46,7 +46,7 @@ class Sphere final : public glint::Shape {
     }
 
     bool isSolid() const override { return true; }
-    bool inside(const Vec3f& p) const override {
+    bool inside(const glint::Vec3d& p) const override {
         Vec3d f = Vec3d(p) - Vec3d(center_);
         return glint::dot(f, f) < double(radius_) * double(radius_);
     }

@@ -214,7 +214,7 @@ class Torus final : public glint::Shape {
     // rho - R, with rho's rounding error eps rho, so a point is classified correctly unless it is
     // within a few eps_double * (R + r) of the surface, 2^-29 of the spacing of floats there; float
     // points exactly on the surface ((R + r, 0, 0), ...) give f1 == 0 exactly: outside.
-    bool inside(const Vec3f& p) const override {
+    bool inside(const glint::Vec3d& p) const override {
         double x = p.x, y = p.y, z = p.z, R = R_, r = r_;
         double rho = std::sqrt(x * x + z * z);
         double f1 = (rho - R) * (rho - R) + y * y - r * r;

@@ -220,7 +220,7 @@ Vec3f settleOnSolid(const SurfaceHit& hit, const Vec3f& origin, const Vec3f& d) 
     const auto& rec = *static_cast<const GeometryRecord*>(hit.solid);
     bool wantInside = dot(d, hit.ng) < 0;
     auto inside = [&](const Vec3f& o) {
-        return rec.shape->inside(rec.identity ? o : Vec3f(rec.objectFromRender.point(Vec3d(o))));
+        return rec.shape->inside(rec.identity ? Vec3d(o) : rec.objectFromRender.point(Vec3d(o)));
     };
     if (inside(origin) == wantInside) return origin;
     Vec3d dir = normalize(Vec3d(d));
@@ -229,7 +229,11 @@ Vec3f settleOnSolid(const SurfaceHit& hit, const Vec3f& origin, const Vec3f& d) 
         step = double(nextFloatUp(maxComponent(abs(origin)))) - double(maxComponent(abs(origin)));
     for (int k = 0; k <= 8; ++k, step *= 2) {
         Vec3f o(Vec3d(origin) + dir * step);
-        if (inside(o) == wantInside) return o;
+        if (inside(o) != wantInside) continue;
+        // The first point on the right side may lie within rounding of the boundary: one more
+        // step, when it is still on that side, leaves a margin.
+        Vec3f further(Vec3d(origin) + dir * (2 * step));
+        return inside(further) == wantInside ? further : o;
     }
     return origin;
 }
@@ -484,10 +488,9 @@ bool uniformScale(const Transform& t, double* scale) {
     Vec3d c[3];
     for (int i = 0; i < 3; ++i) c[i] = {t.matrix().m[0][i], t.matrix().m[1][i], t.matrix().m[2][i]};
     double s0 = length(c[0]);
-    // The columns of a similarity are orthogonal and of equal length; the tolerance is the
-    // rounding of a product of a few parsed transform operations (gammaD of a handful of ops
-    // would be too strict for matrices composed from degrees).
-    double tol = 1e-6 * s0;
+    // The columns of a similarity are orthogonal and of equal length. Embree keeps the radius
+    // as a float: a stretch below a few float ulps of it cannot show, anything above would.
+    double tol = 4 * double(std::numeric_limits<float>::epsilon()) * s0;
     for (int i = 0; i < 3; ++i) {
         if (std::abs(length(c[i]) - s0) > tol) return false;
         if (std::abs(dot(c[i], c[(i + 1) % 3])) > tol * s0) return false;
@@ -706,6 +709,7 @@ EmbreeScene::EmbreeScene(const SceneDescription& desc, Options options)
                 rec->objectFromRender = t.inverse();
                 rec->identity = t.isIdentity();
                 rec->curvatureScale = curvatureRadiusScale(t);
+                rec->solid = s.shape->isSolid();
                 unbounded.push_back(std::move(rec));
                 continue;
             }

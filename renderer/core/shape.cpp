@@ -20,7 +20,7 @@ bool Shape::occluded(uint32_t prim, const Ray& ray, float tMin, float tMax) cons
     return intersect(prim, ray, tMin, tMax, &hit);
 }
 
-bool Shape::inside(const Vec3f&) const {
+bool Shape::inside(const Vec3d&) const {
     throw std::logic_error("shape claims to be a solid but has no inside() test");
 }
 

@@ -86,3 +86,73 @@ TEST(Stability, CsgRaysFromSubtractedSurfaces) {
 
 }  // namespace
 }  // namespace glint::stability
+
+namespace glint::stability {
+namespace {
+
+// Curved surfaces that coincide: a solid minus itself turned about its axis of symmetry is empty
+// (any hit is a speckle), and merged with itself so turned it is itself (its crossings along any
+// ray must alternate entering and leaving). Grazing crossings are where their t are least
+// certain.
+TEST(Stability, CsgCoincidentCurvedSurfaces) {
+    struct Solid {
+        const char* name;
+        const char* json;
+        const char* turn;  // a rotation about the shape's own symmetry axis
+        float size;
+    } solidsToTurn[] = {
+        {"sphere", R"({"type": "sphere", "radius": 1, "method": "{M}"})",
+         R"({"rotate": [37, 1, 2, 3]})", 1},
+        {"cylinder",
+         R"({"type": "cylinder", "base": [0, -1, 0], "cap": [0, 1, 0], "radius": 0.7, "method": "{M}"})",
+         R"({"rotate_y": 37})", 1},
+        {"torus", R"({"type": "torus", "major_radius": 1, "minor_radius": 0.3, "method": "{M}"})",
+         R"({"rotate_y": 37})", 1.3f},
+    };
+    for (const Solid& sv : solidsToTurn) {
+        std::string turned = std::string(sv.json);
+        turned = turned.substr(0, turned.rfind('}')) + R"(, "transform": )" + sv.turn + "}";
+        std::string empty =
+            std::string(R"({"type": "difference", "method": "{M}", "children": [)") + sv.json +
+            ", " + turned + "]}";
+        std::string same = std::string(R"({"type": "merge", "method": "{M}", "children": [)") +
+                           sv.json + ", " + turned + "]}";
+        Tally speckles[2], crossings[2];
+        for (Method m : kMethods) {
+            World we = makeWorld(empty, m), ws = makeWorld(same, m);
+            const Shape& merged = *ws.desc.shapes[0].shape;
+            std::mt19937 rng(71);
+            std::uniform_real_distribution<float> u(-1, 1);
+            for (int i = 0; i < 40000; ++i) {
+                Vec3f o = test::randomUnit(rng) * (4 * sv.size);
+                // Aimed anywhere in the bounding box: many graze the surfaces.
+                Vec3f target = Vec3f{u(rng), u(rng), u(rng)} * sv.size;
+                Ray ray{o, normalize(target - o)};
+                SurfaceHit h;
+                speckles[int(m)].add(we.intersect(ray, &h));
+                // Every crossing of the merge, in order: entering and leaving must alternate.
+                float tMin = 0;
+                bool inside = false, broken = false;
+                int count = 0;
+                ShapeHit sh;
+                while (count < 16 && merged.intersect(0, ray, tMin, 1e30f, &sh)) {
+                    bool leaving = dot(ray.d, sh.ng) > 0;
+                    if (leaving != inside) broken = true;
+                    inside = !leaving;
+                    tMin = sh.t;
+                    ++count;
+                }
+                crossings[int(m)].add(broken || inside);
+            }
+        }
+        report("CSG coincident curved faces", std::string(sv.name) + " minus itself turned",
+               speckles[0], speckles[1]);
+        report("CSG coincident curved faces", std::string(sv.name) + " merged with itself turned",
+               crossings[0], crossings[1]);
+        EXPECT_EQ(speckles[1].failures, 0) << sv.name;
+        EXPECT_EQ(crossings[1].failures, 0) << sv.name;
+    }
+}
+
+}  // namespace
+}  // namespace glint::stability

@@ -32,6 +32,8 @@ TEST(Stability, GrazingRaysAtSilhouettes) {
             // Rays are built from the robust method's surface points and then shot with both
             // methods; their validity rests only on inside().
             World reference = makeWorld(s.json, Method::Robust, pl.transform);
+            const Shape& shape = *reference.desc.shapes[0].shape;
+            Transform objectFromRender = reference.renderFromObject.inverse();
             World worlds[2] = {makeWorld(s.json, Method::Naive, pl.transform),
                                makeWorld(s.json, Method::Robust, pl.transform)};
             std::mt19937 rng(31);
@@ -45,19 +47,37 @@ TEST(Stability, GrazingRaysAtSilhouettes) {
                 coordinateSystem(q.ng, &t1, &t2);
                 float angle = 2 * kPi * std::uniform_real_distribution<float>(0, 1)(rng);
                 Vec3f w = normalize(t1 * std::cos(angle) + t2 * std::sin(angle));
-                double depth = size * std::pow(10.0, -3.0 - double(built % 3));
-                Vec3d m = Vec3d(q.p) - Vec3d(q.ng) * depth;
+                // Depths 1e-3 to 1e-6 of the size below the surface (the origin, 2 sizes away, is
+                // itself only known to a float ulp, ~1e-7 of that); on convex solids every other
+                // ray passes as far *above* it instead, and must miss.
+                double depth = size * std::pow(10.0, -3.0 - double(built % 4));
+                bool above = s.convex && built % 2 == 1;
+                if (above && built % 4 > 1) depth = size * 1e-3;  // clear of the normal's error
+                Vec3d m = Vec3d(q.p) + Vec3d(q.ng) * (above ? depth : -depth);
                 double reach = 2 * size;
                 Vec3f o(m - Vec3d(w) * reach);
-                // Exact from here on: the ray from the rounded origin reaches m' at t = reach.
-                Vec3d mExact = Vec3d(o) + Vec3d(w) * reach;
-                if (!reference.inside(mExact) || reference.inside(Vec3d(o))) continue;
+                // Exact from here on, for the ray as the shape sees it: mapped into object space
+                // in float as the Embree layer maps it, from its rounded origin it reaches m' at
+                // t = reach (t is the same in both spaces).
+                Ray objectRay{objectFromRender.point(o), objectFromRender.vector(w)};
+                Vec3d mExact = Vec3d(objectRay.o) + Vec3d(objectRay.d) * reach;
+                if (shape.inside(mExact) != !above || shape.inside(Vec3d(objectRay.o))) continue;
                 ++built;
                 for (Method meth : kMethods) {
+                    const World& world = worlds[int(meth)];
                     SurfaceHit h;
-                    bool hit = worlds[int(meth)].intersect({o, w}, &h);
-                    // A first hit at or beyond m skipped the entry.
-                    tally[int(meth)].add(!hit || double(h.t) >= reach);
+                    bool hit = world.intersect({o, w}, &h);
+                    bool failed;
+                    if (above) {
+                        // The tangent plane separates a convex solid from the ray.
+                        failed = hit;
+                    } else {
+                        // A miss, a first hit at or beyond m (the entry skipped), or a hit that
+                        // is not on the surface within its error bound (too early).
+                        failed = !hit || double(h.t) >= reach ||
+                                 !boxStraddlesBoundary(world, h.p, h.pError);
+                    }
+                    tally[int(meth)].add(failed);
                 }
             }
             EXPECT_GT(built, 1000) << s.name << pl.name;

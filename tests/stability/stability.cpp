@@ -65,25 +65,26 @@ void report(const std::string& mode, const std::string& shape, const Tally& naiv
 
 const std::vector<Subject>& solids() {
     static const std::vector<Subject> s = {
-        {"sphere", R"({"type": "sphere", "radius": 1, "method": "{M}"})", 2},
+        {"sphere", R"({"type": "sphere", "radius": 1, "method": "{M}"})", 2, true},
         {"box",
-         R"({"type": "box", "min": [-1, -0.5, -0.7], "max": [1, 0.5, 0.7], "method": "{M}"})", 2},
+         R"({"type": "box", "min": [-1, -0.5, -0.7], "max": [1, 0.5, 0.7], "method": "{M}"})", 2,
+         true},
         {"cylinder",
          R"({"type": "cylinder", "base": [0, -1, 0], "cap": [0, 1, 0], "radius": 0.6, "method": "{M}"})",
-         2},
+         2, true},
         {"cone",
          R"({"type": "cone", "base": [0, -1, 0], "base_radius": 1, "cap": [0, 1, 0], "cap_radius": 0.3, "method": "{M}"})",
-         2},
-        {"ellipsoid", R"({"type": "ellipsoid", "radii": [1, 0.6, 0.8], "method": "{M}"})", 2},
+         2, true},
+        {"ellipsoid", R"({"type": "ellipsoid", "radii": [1, 0.6, 0.8], "method": "{M}"})", 2, true},
         {"paraboloid",
          R"({"type": "paraboloid", "radius": 1, "height": 1.5, "closed": true, "method": "{M}"})",
-         2},
+         2, true},
         {"hyperboloid",
          R"({"type": "hyperboloid", "sheets": 1, "radius": 0.5, "half_axis": 0.7, "height": 1, "closed": true, "method": "{M}"})",
          2},
         {"quadric",
          R"({"type": "quadric", "coefficients": [1, 0, 1, 0, 0, 0, 0, 0, 0, -1], "bounds_min": [-1.5, -1, -1.5], "bounds_max": [1.5, 1, 1.5], "closed": true, "method": "{M}"})",
-         2},
+         2, true},
         {"torus", R"({"type": "torus", "major_radius": 1, "minor_radius": 0.3, "method": "{M}"})",
          2.6f},
         {"csg-lens",
@@ -110,7 +111,7 @@ const std::vector<Subject>& planarSurfaces() {
 
 bool World::inside(const Vec3d& renderPoint) const {
     Vec3d q = renderFromObject.inverse().point(renderPoint);
-    return desc.shapes[0].shape->inside(Vec3f(q));
+    return desc.shapes[0].shape->inside(q);
 }
 
 World makeWorld(const std::string& shapeJson, Method method, const std::string& transformJson,
@@ -135,7 +136,13 @@ World makeWorld(const std::string& shapeJson, Method method, const std::string& 
 bool boxStraddlesBoundary(const World& w, const Vec3f& p, const Vec3f& pError) {
     bool anyIn = false, anyOut = false;
     auto classify = [&](const Vec3d& q) { (w.inside(q) ? anyIn : anyOut) = true; };
-    Vec3d lo = Vec3d(p) - Vec3d(pError), hi = Vec3d(p) + Vec3d(pError);
+    // One float ulp wider on each side, so that an exact point on a face (a box's face
+    // coordinate, with zero error along it) has room on both sides.
+    Vec3d lo, hi;
+    for (int i = 0; i < 3; ++i) {
+        lo[i] = double(nextFloatDown(p[i])) - double(pError[i]);
+        hi[i] = double(nextFloatUp(p[i])) + double(pError[i]);
+    }
     classify(Vec3d(p));
     for (int corner = 0; corner < 8; ++corner)
         classify({corner & 1 ? hi.x : lo.x, corner & 2 ? hi.y : lo.y, corner & 4 ? hi.z : lo.z});
@@ -155,7 +162,7 @@ bool boxStraddlesBoundary(const World& w, const Vec3f& p, const Vec3f& pError) {
                 if (r.x < lo.x || r.y < lo.y || r.z < lo.z || r.x > hi.x || r.y > hi.y ||
                     r.z > hi.z)
                     continue;
-                (shape.inside(Vec3f(q)) ? anyIn : anyOut) = true;
+                (shape.inside(q) ? anyIn : anyOut) = true;
                 if (anyIn && anyOut) return true;
             }
     return false;
@@ -167,7 +174,17 @@ bool spawnFails(const World& w, const SurfaceHit& hit, const Vec3f& dir) {
     SurfaceHit again;
     if (!w.intersect(ray, &again)) return goingIn;
     Vec3d halfway = Vec3d(ray.o) + Vec3d(ray.d) * (0.5 * double(again.t));
-    return w.inside(halfway) != goingIn;
+    if (w.inside(halfway) != goingIn) return true;
+    // The next hit must be a real crossing: beyond it the ray is on the other side (up to the
+    // crossing after it, or for good when there is none: outside a bounded solid).
+    // The same ray continued in object space (t is shared: the direction is not renormalised).
+    const Shape& shape = *w.desc.shapes[0].shape;
+    Transform objectFromRender = w.renderFromObject.inverse();
+    Ray objectRay{objectFromRender.point(ray.o), objectFromRender.vector(ray.d)};
+    ShapeHit following;
+    if (!shape.intersect(0, objectRay, again.t, 1e30f, &following)) return !goingIn;
+    Vec3d beyond = Vec3d(ray.o) + Vec3d(ray.d) * (0.5 * (double(again.t) + double(following.t)));
+    return w.inside(beyond) == goingIn;
 }
 
 bool randomSurfaceHit(const World& w, Vec3f centre, float size, std::mt19937& rng, SurfaceHit* hit,

@@ -34,6 +34,7 @@ struct Subject {
     std::string name;
     std::string json;
     float size;  // about the object-space extent
+    bool convex = false;
 };
 /// Closed solids: every analytic solid and two CSG objects.
 const std::vector<Subject>& solids();
@@ -61,9 +62,10 @@ bool boxStraddlesBoundary(const World& w, const Vec3f& p, const Vec3f& pError);
 
 /// Spawns a ray from `hit` (on a closed solid) in direction `dir` and says whether it went wrong,
 /// judged by the exact inside() test rather than by any distance threshold: up to its next hit
-/// the ray must run through the side `dir` points to (the point halfway there is classified),
-/// and a ray that enters must hit the boundary again. A re-hit of the surface the ray left, or a
-/// spawned origin on the wrong side of it, puts the halfway point on the wrong side.
+/// the ray must run through the side `dir` points to (the point halfway there is classified), a
+/// ray that enters must hit the boundary again, and that next hit must be a real crossing (past
+/// it the ray is on the other side). A spawned origin on the wrong side puts the halfway point
+/// there; a re-hit of the surface the ray left at t ~ 0 is no crossing.
 bool spawnFails(const World& w, const SurfaceHit& hit, const Vec3f& dir);
 
 /// A hit from a ray shot at a random point of the shape (render space), for starting rays on

@@ -345,7 +345,8 @@ TEST(Csg, MergeHasNoInteriorSurfacesUnionKeepsThem) {
         for (int k = 0; k < 4; ++k) EXPECT_LE(std::abs(un[k].t - ref[k]), 1e-6L * ref[k]);
     }
     EXPECT_TRUE(merge->isSolid());
-    EXPECT_TRUE(unite->isSolid());  // a union of solids is one
+    // A union keeps interior surfaces: as an operand of CSG it must be a merge.
+    EXPECT_FALSE(unite->isSolid());
 }
 
 // merge(A, B) minus a slab through the middle: nested CSG, and a CSG child under a transform.
@@ -389,10 +390,10 @@ TEST(Csg, InsideOfEachOperation) {
     };
     auto u = make("union"), m = make("merge"), i = make("intersection"), d = make("difference");
     for (const Point& p : points) {
-        EXPECT_EQ(u->inside(p.p), p.inSphere || p.inBox);
-        EXPECT_EQ(m->inside(p.p), p.inSphere || p.inBox);
-        EXPECT_EQ(i->inside(p.p), p.inSphere && p.inBox);
-        EXPECT_EQ(d->inside(p.p), p.inSphere && !p.inBox);
+        EXPECT_EQ(u->inside(glint::Vec3d(p.p)), p.inSphere || p.inBox);
+        EXPECT_EQ(m->inside(glint::Vec3d(p.p)), p.inSphere || p.inBox);
+        EXPECT_EQ(i->inside(glint::Vec3d(p.p)), p.inSphere && p.inBox);
+        EXPECT_EQ(d->inside(glint::Vec3d(p.p)), p.inSphere && !p.inBox);
     }
 }
 
@@ -734,6 +735,12 @@ TEST(Csg, RejectsBadInput) {
     glint::SceneDescription grouped = glint::test::loadScene(
         sceneWith(R"({"type": "union", "children": [{"type": "sphere"}, {"type": "disk"}]})"));
     EXPECT_FALSE(grouped.shapes[0].shape->isSolid());
+    expectError(R"({"type": "difference", "children": [{"type": "union", "children": [
+                     {"type": "sphere"}, {"type": "box"}]}, {"type": "sphere"}]})",
+                "use merge");
+    expectError(R"({"type": "merge", "children": [{"type": "sphere", "method": "embree"},
+                                                 {"type": "box"}]})",
+                "native spheres");
     // A child's own parameters are checked as usual.
     expectError(R"({"type": "union", "children": [{"type": "sphere", "radius": -1},
                                                  {"type": "box"}]})",

@@ -566,7 +566,7 @@ TEST(Cylinder, InsideClassifiesPointsWithTheBoundaryOutside) {
     for (int i = 0; i < 2000; ++i) {
         Vec3f p = Vec3f{1.5f, 3, 2} + Vec3f{u(rng), u(rng), u(rng)};
         bool expected = ref.inside(toL(p));
-        EXPECT_EQ(o->inside(p), expected);
+        EXPECT_EQ(o->inside(glint::Vec3d(p)), expected);
         in += expected;
     }
     EXPECT_GT(in, 100);

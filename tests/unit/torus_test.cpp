@@ -639,7 +639,7 @@ void randomRays(float R, float r, float distanceScale, int count, uint32_t seed,
         // Alternation and agreement with inside() half-way between crossings (and before the
         // first), for rays where every crossing is well separated.
         std::vector<glint::ShapeHit> hits = enumerate(*s, ray);
-        bool in = s->inside(ray.o);
+        bool in = s->inside(glint::Vec3d(ray.o));
         // Only where every crossing is seen: roots closer than a float of t (a grazing chord
         // of a tiny torus far away) show as one hit, and the count is then odd.
         std::vector<RefRoot> all = refRoots(T, ray);
@@ -657,7 +657,7 @@ void randomRays(float R, float r, float distanceScale, int count, uint32_t seed,
             if ((tNext - ref[k].t) * norm(ray.d) < 1e-4L * L) break;
             RPoint pr = at(ray, (ref[k].t + tNext) / 2);
             Vec3f pm{float(pr.x), float(pr.y), float(pr.z)};
-            EXPECT_EQ(s->inside(pm), in)
+            EXPECT_EQ(s->inside(glint::Vec3d(pm)), in)
                 << "after crossing " << k << " of ray " << i << ", R " << R << " r " << r;
         }
     }

@@ -70,7 +70,8 @@ class Shape : public Object {
     virtual bool isSolid() const { return false; }
     /// Exact point classification of a solid: true when `p` is in its interior, decided on the
     /// implicit function evaluated in double precision (points on the boundary are outside).
-    virtual bool inside(const Vec3f& p) const;
+    /// Double, so that a point mapped through a transform is classified before any rounding.
+    virtual bool inside(const Vec3d& p) const;
 
     /// Non-null for a sphere Embree may intersect natively (RTC_GEOMETRY_TYPE_SPHERE_POINT):
     /// centre in xyz, radius in w, in object space.
