@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Shapes of size 1e-4 placed 1e4 from the origin, where a float ulp is ten times the shape: every
 // hit must stand for a surface point inside its stated error box, i.e. the box must reach both
-// sides of the boundary (checked with the exact inside() test). Placed by a transform (scale
+// sides of the boundary (checked with the exact inside() test), and the box must be tight
+// (within 64 ulps of the coordinates). Placed by a transform (scale
 // 5e-5 of shapes about 2 across, translate to |p| ~ 1e4), so every solid takes part; and, where
 // the shape takes a position, placed by its own parameters (the sphere's centre).
 #include "stability.h"
@@ -30,7 +31,12 @@ void tinyCase(const std::string& name, const std::string& json, const std::strin
             // choose and no spawned ray can start on a defined side: only the bound is tested.
             if (!randomSurfaceHit(reference, centre, size, rng, &hit, &primary, false)) continue;
             // A miss where the robust method hits is a failure too.
-            t.add(!w.intersect(primary, &hit) || !boxStraddlesBoundary(w, hit.p, hit.pError));
+            // A bound is only worth stating if it is tight: within 64 ulps of the coordinates
+            // (a box of any size would contain the surface).
+            bool got = w.intersect(primary, &hit);
+            float scale = maxComponent(abs(hit.p));
+            bool tight = maxComponent(hit.pError) <= 64 * (nextFloatUp(scale) - scale);
+            t.add(!got || !tight || !boxStraddlesBoundary(w, hit.p, hit.pError));
         }
         EXPECT_GT(t.trials, 100) << name << " " << methodName(m) << ": too few hits";
     }
