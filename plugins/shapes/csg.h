@@ -363,10 +363,34 @@ class Csg final : public glint::Shape {
         return any;
     }
 
-    bool intersectRobust(const glint::Ray& ray, float tMin, float tMax,
-                         glint::ShapeHit* hit) const {
+    // Where a walk stopped: a caller stepping tMin from hit to hit along one ray (a parent CSG,
+    // transmissive shadows) resumes it instead of restarting it, which for nested CSG would walk
+    // every operand again for every crossing of its parent: exponential in the depth. One slot
+    // per CSG node per thread, a few dozen nodes deep.
+    struct Resume {
+        const Csg* owner = nullptr;
+        glint::Ray ray;
+        float t = 0;  // the t last reported: a call with tMin == t resumes
+        bool result = false;
+        std::vector<Walk> walks;
+    };
+    Resume* resumeSlot(bool create) const {
+        thread_local Resume slots[64];
+        thread_local unsigned next = 0;
+        for (Resume& r : slots)
+            if (r.owner == this) return &r;
+        if (!create) return nullptr;
+        Resume& r = slots[next++ % 64];
+        r.owner = this;
+        r.walks.clear();
+        return &r;
+    }
+
+    // Each child's state at tMin and its first crossing after it; false when the result is
+    // empty (or fixed) from tMin on.
+    bool startWalk(const glint::Ray& ray, float tMin, float tMax, SmallArray<Walk, 8>& w,
+                   bool* result) const {
         const size_t n = children_.size();
-        SmallArray<Walk, 8> w(n);
         // The state before a child's first crossing after tMin is what that crossing leaves.
         // Without one, a bounded solid is outside (no ray ends inside it), and an unbounded one
         // (a half-space the ray runs parallel to or has already crossed) is classified at a
@@ -386,7 +410,25 @@ class Csg final : public glint::Shape {
         }
         if (settled(w)) return false;
 
-        bool result = combine([&](size_t i) { return w[i].inside; });
+        *result = combine([&](size_t i) { return w[i].inside; });
+        return true;
+    }
+
+    bool intersectRobust(const glint::Ray& ray, float tMin, float tMax,
+                         glint::ShapeHit* hit) const {
+        const size_t n = children_.size();
+        SmallArray<Walk, 8> w(n);
+        Resume* resume = resumeSlot(false);
+        bool resumed = resume && resume->walks.size() == n && resume->t == tMin &&
+                       resume->ray.o == ray.o && resume->ray.d == ray.d;
+        if (resume) resume->walks.clear();  // used up, or stale
+        bool result = false;
+        if (resumed) {
+            for (size_t i = 0; i < n; ++i) w[i] = resume->walks[i];
+            result = resume->result;
+        } else if (!startWalk(ray, tMin, tMax, w, &result)) {
+            return false;
+        }
         for (;;) {
             // The earliest pending crossing opens a group.
             size_t k = n;
@@ -432,6 +474,11 @@ class Csg final : public glint::Shape {
                 // candidate's own t): a caller stepping tMin to it resumes past the whole group,
                 // which a restart could not reassemble from the members after tMin alone.
                 hit->t = groupEnd;
+                Resume* slot = resumeSlot(true);
+                slot->ray = ray;
+                slot->t = groupEnd;
+                slot->result = after;
+                slot->walks.assign(&w[0], &w[0] + n);
                 return true;
             }
             result = after;

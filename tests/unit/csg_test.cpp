@@ -748,3 +748,46 @@ TEST(Csg, RejectsBadInput) {
 }
 
 }  // namespace
+
+namespace {
+
+// A chain of nested differences ((A - B1) - B2) - ... and the same solid as one difference
+// A - B1 - B2 - ...: every crossing along every ray must agree. The nested one resumes each
+// level's walk when its parent steps tMin to the last crossing instead of restarting it (which
+// is what keeps its cost linear in the depth); the flat one needs no resuming.
+TEST(Csg, NestedChainAgreesWithTheFlatDifference) {
+    const int depth = 12;
+    std::string nested = R"({"type": "sphere", "radius": 1})", flat = nested;
+    for (int i = 0; i < depth; ++i) {
+        char b[160];
+        std::snprintf(b, sizeof b,
+                      R"({"type": "sphere", "center": [%.3f, %.3f, 0.9], "radius": 0.2})",
+                      0.25 * ((i * 37) % 7 - 3), 0.3 * ((i * 11) % 5 - 2));
+        nested = std::string(R"({"type": "difference", "children": [)") + nested + ", " + b + "]}";
+        flat += std::string(", ") + b;
+    }
+    flat = std::string(R"({"type": "difference", "children": [)") + flat + "]}";
+    auto a = glint::test::loadScene(sceneWith(nested)), b = glint::test::loadScene(sceneWith(flat));
+    const glint::Shape &sn = *a.shapes[0].shape, &sf = *b.shapes[0].shape;
+    std::mt19937 rng(5);
+    int crossings = 0;
+    for (int i = 0; i < 2000; ++i) {
+        Vec3f o = glint::test::randomUnit(rng) * 4.f;
+        glint::Ray ray{o, glint::normalize(glint::test::randomUnit(rng) * 0.8f - o)};
+        float tn = 0, tf = 0;
+        for (int k = 0; k < 12; ++k) {
+            glint::ShapeHit hn, hf;
+            bool gn = sn.intersect(0, ray, tn, 1e30f, &hn),
+                 gf = sf.intersect(0, ray, tf, 1e30f, &hf);
+            ASSERT_EQ(gn, gf) << "ray " << i << " crossing " << k;
+            if (!gn) break;
+            ++crossings;
+            EXPECT_EQ(hn.t, hf.t);
+            EXPECT_EQ(hn.ng, hf.ng);
+            tn = hn.t, tf = hf.t;
+        }
+    }
+    EXPECT_GT(crossings, 1500);
+}
+
+}  // namespace
