@@ -29,7 +29,7 @@ struct Tally {
 void report(const std::string& failureMode, const std::string& shape, const Tally& naive,
             const Tally& robust);
 
-/// A shape under test: a shape object in JSON whose "{M}" placeholders become the method.
+/// A shape under test: a shape object in JSON in which every "{M}" becomes the method.
 struct Subject {
     std::string name;
     std::string json;
