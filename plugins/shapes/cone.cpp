@@ -184,20 +184,7 @@ class Cone final : public glint::Shape {
         // slab. Within the slab s(y) >= 0, so only this frustum's nappe is there; the other
         // nappe's interval clips away.
         double iv[2][2];
-        int intervals = 0;
-        if (roots == 0) {
-            if (a == 0 ? c < 0 : a < 0) iv[intervals][0] = -kInf, iv[intervals++][1] = kInf;
-        } else if (roots == 1) {
-            if (b > 0)
-                iv[intervals][0] = -kInf, iv[intervals++][1] = q0;
-            else
-                iv[intervals][0] = q0, iv[intervals++][1] = kInf;
-        } else if (a > 0) {
-            iv[intervals][0] = q0, iv[intervals++][1] = q1;
-        } else {
-            iv[intervals][0] = -kInf, iv[intervals++][1] = q0;
-            iv[intervals][0] = q1, iv[intervals++][1] = kInf;
-        }
+        int intervals = glint::quadraticNegativeIntervals(roots, a, b, c, q0, q1, iv);
         for (int i = 0; i < intervals; ++i) {
             double s = iv[i][0], e = iv[i][1];
             int ps = kSide, pe = kSide;

@@ -263,21 +263,7 @@ class QuadricShape : public glint::Shape {
         }
         // The solid: {q < 0} as up to two open intervals, then each clipped by the chord.
         double iv[2][2];
-        int intervals = 0;
-        if (roots == 0) {
-            // No sign change: q keeps the sign of a (no real roots) or of c (q constant).
-            if (a == 0 ? c < 0 : a < 0) iv[intervals][0] = -kInf, iv[intervals++][1] = kInf;
-        } else if (roots == 1) {
-            if (b > 0)
-                iv[intervals][0] = -kInf, iv[intervals++][1] = r0;
-            else
-                iv[intervals][0] = r0, iv[intervals++][1] = kInf;
-        } else if (a > 0) {
-            iv[intervals][0] = r0, iv[intervals++][1] = r1;
-        } else {
-            iv[intervals][0] = -kInf, iv[intervals++][1] = r0;
-            iv[intervals][0] = r1, iv[intervals++][1] = kInf;
-        }
+        int intervals = glint::quadraticNegativeIntervals(roots, a, b, c, r0, r1, iv);
         for (int k = 0; k < intervals; ++k) {
             double s = iv[k][0], e = iv[k][1];
             int sp = kSurface, ep = kSurface;

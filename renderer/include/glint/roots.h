@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace glint {
 
@@ -29,6 +30,30 @@ inline int solveQuadratic(double a, double b, double c, double* t0, double* t1) 
     *t0 = std::min(r0, r1);
     *t1 = std::max(r0, r1);
     return 2;
+}
+
+/// Where a t^2 + b t + c < 0, from the `roots` solveQuadratic found (r0 <= r1): up to two open
+/// intervals (ends may be infinite), written to iv; returns how many. Without roots the sign is
+/// constant: that of a, or of c when the quadratic is constant; with one (linear) root it is
+/// negative on the side b points away from.
+inline int quadraticNegativeIntervals(int roots, double a, double b, double c, double r0, double r1,
+                                      double iv[2][2]) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    int n = 0;
+    if (roots == 0) {
+        if (a == 0 ? c < 0 : a < 0) iv[n][0] = -inf, iv[n++][1] = inf;
+    } else if (roots == 1) {
+        if (b > 0)
+            iv[n][0] = -inf, iv[n++][1] = r0;
+        else
+            iv[n][0] = r0, iv[n++][1] = inf;
+    } else if (a > 0) {
+        iv[n][0] = r0, iv[n++][1] = r1;
+    } else {
+        iv[n][0] = -inf, iv[n++][1] = r0;
+        iv[n][0] = r1, iv[n++][1] = inf;
+    }
+    return n;
 }
 
 /// The textbook formula (-b +- sqrt(b^2 - 4ac)) / 2a in single precision: it cancels
