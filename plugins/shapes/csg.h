@@ -312,7 +312,15 @@ class Csg final : public glint::Shape {
         // moves along the ray by across / |n . d|, which grows without bound at grazing
         // incidence (two coincident spheres seen edge-on).
         double alongRay = dd > 0 ? num / dd : 0;
-        if (nd != 0) alongRay = std::max(alongRay, across / std::abs(nd));
+        if (nd != 0 && dd > 0) {
+            // ... though a curved surface moved by `across` shifts a near-tangent crossing only
+            // by about its sag, sqrt(2 r across), however small |n . d| gets.
+            double grazing = across / std::abs(nd);
+            double r = double(w.next.curvatureRadius);
+            if (r < std::numeric_limits<double>::infinity())
+                grazing = std::min(grazing, (std::sqrt(2 * r * across) + across) / std::sqrt(dd));
+            alongRay = std::max(alongRay, grazing);
+        }
         double e = alongRay + double(glint::gamma(3)) * std::abs(w.next.t);
         w.nextErrT = glint::nextFloatUp(float(e));
     }
@@ -437,10 +445,8 @@ class Csg final : public glint::Shape {
             if (k == n || !(w[k].next.t < tMax)) return false;
             float lo = w[k].next.t - w[k].nextErrT, hi = w[k].next.t + w[k].nextErrT;
             Candidate entering, leaving;
-            float groupEnd = -std::numeric_limits<float>::infinity();
             for (;;) {
                 Walk& wk = w[k];
-                if (wk.next.t < tMax) groupEnd = std::max(groupEnd, wk.next.t);
                 // Record the crossing as the hit to report if the group turns out to enter (or
                 // leave) the result: its normal, as the result sees it, must agree.
                 bool outward = wk.nextLeaving != subtracted(k);
@@ -470,13 +476,13 @@ class Csg final : public glint::Shape {
                 const Candidate& cand = after ? entering : leaving;
                 if (!cand.valid) return false;  // only crossings at or beyond tMax agree
                 report(cand.child, cand.hit, hit);
-                // Reported at the group's last member (within the group's error of the
-                // candidate's own t): a caller stepping tMin to it resumes past the whole group,
-                // which a restart could not reassemble from the members after tMin alone.
-                hit->t = groupEnd;
+                // A caller stepping tMin to this hit resumes past the whole group, which a
+                // restart could not reassemble from the members after tMin alone; a restart
+                // (another ray in between evicted the slot) still starts past the members
+                // before the hit.
                 Resume* slot = resumeSlot(true);
                 slot->ray = ray;
-                slot->t = groupEnd;
+                slot->t = hit->t;
                 slot->result = after;
                 slot->walks.assign(&w[0], &w[0] + n);
                 return true;

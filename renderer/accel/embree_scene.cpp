@@ -215,8 +215,8 @@ Vec3f addCurvatureSag(const Vec3f& pError, float radius) {
 // patch, but where the error box reaches over an edge onto another face it can lie outside that
 // face. Steps of a few error-box diagonals along the ray, doubling, are taken until the exact
 // inside() agrees with the side the ray goes to: the origin stays on the ray, within the error
-// scale of the hit. Gives up (keeping the offset origin) after 2^8 boxes.
-Vec3f settleOnSolid(const SurfaceHit& hit, const Vec3f& origin, const Vec3f& d) {
+// scale of the hit and within `reach`. Gives up (keeping the offset origin) after 2^8 boxes.
+Vec3f settleOnSolid(const SurfaceHit& hit, const Vec3f& origin, const Vec3f& d, float reach) {
     const auto& rec = *static_cast<const GeometryRecord*>(hit.solid);
     bool wantInside = dot(d, hit.ng) < 0;
     auto inside = [&](const Vec3f& o) {
@@ -227,11 +227,12 @@ Vec3f settleOnSolid(const SurfaceHit& hit, const Vec3f& origin, const Vec3f& d) 
     double step = length(Vec3d(hit.pError));
     if (!(step > 0))
         step = double(nextFloatUp(maxComponent(abs(origin)))) - double(maxComponent(abs(origin)));
-    for (int k = 0; k <= 8; ++k, step *= 2) {
+    for (int k = 0; k <= 8 && step < double(reach); ++k, step *= 2) {
         Vec3f o(Vec3d(origin) + dir * step);
         if (inside(o) != wantInside) continue;
         // The first point on the right side may lie within rounding of the boundary: one more
-        // step, when it is still on that side, leaves a margin.
+        // step, when it is still on that side and within reach, leaves a margin.
+        if (2 * step >= double(reach)) return o;
         Vec3f further(Vec3d(origin) + dir * (2 * step));
         return inside(further) == wantInside ? further : o;
     }

@@ -67,7 +67,7 @@ class Loader {
 
     SceneDescription load(const json::Value& root) {
         if (!root.isObject()) throwError(root.loc, "a scene file is a JSON object");
-        ParamBuildOptions topOptions{kTopLevelSections, {}, baseDirectory_};
+        ParamBuildOptions topOptions{kTopLevelSections, {}, baseDirectory_, {}};
         ParamDict top = buildParams(root, "scene", kTopLevelParams, topOptions);
         scene_.background = top.getColour("background");
         scene_.ambientLight = top.getColour("ambient_light");

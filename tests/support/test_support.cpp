@@ -31,7 +31,7 @@ std::shared_ptr<Object> createObject(Kind kind, const std::string& type,
     name.loc = v.loc;
     v.object.insert(v.object.begin(), json::Member{"type", v.loc, name});
     static constexpr std::string_view kReserved[] = {"type"};
-    ParamBuildOptions options{kReserved, {}, "."};
+    ParamBuildOptions options{kReserved, {}, ".", {}};
     return std::shared_ptr<Object>(host().create(kind, v, options));
 }
 

@@ -791,3 +791,40 @@ TEST(Csg, NestedChainAgreesWithTheFlatDifference) {
 }
 
 }  // namespace
+
+namespace {
+
+// A thin spherical shell, sphere minus a concentric sphere, seen along rays tangent to the inner
+// sphere: the near-tangent crossings of the inner sphere are uncertain along the ray by about
+// the sag across their error box, not by the error box over |n . d| (which is unbounded), so
+// they must not swallow the outer sphere's entry, 1e-4 to 1e-5 away.
+TEST(Csg, ThinShellSeenTangentToItsInnerSphere) {
+    for (double outer : {0.5001, 0.50001}) {
+        char json[256];
+        std::snprintf(
+            json, sizeof json,
+            R"({"type": "difference", "children": [{"type": "sphere", "radius": %.9g}, {"type": "sphere", "radius": 0.5}]})",
+            outer);
+        auto scene = glint::test::loadScene(sceneWith(json));
+        const glint::Shape& shell = *scene.shapes[0].shape;
+        std::mt19937 rng(3);
+        int misses = 0;
+        for (int i = 0; i < 20000; ++i) {
+            Vec3f n = glint::test::randomUnit(rng), t1, t2;
+            glint::coordinateSystem(n, &t1, &t2);
+            Vec3f d = t1;
+            glint::Ray ray{n * 0.5f - d * 3.f, d};
+            // The outer sphere's entry, from the rounded ray, in double.
+            glint::Vec3d o(ray.o), dd(ray.d);
+            double b = glint::dot(o, dd) / glint::dot(dd, dd);
+            glint::Vec3d perp = o - dd * b;
+            double tEntry =
+                -b - std::sqrt((outer * outer - glint::dot(perp, perp)) / glint::dot(dd, dd));
+            glint::ShapeHit h;
+            if (!shell.intersect(0, ray, 0, 1e30f, &h) || std::abs(h.t - tEntry) > 1e-5) ++misses;
+        }
+        EXPECT_EQ(misses, 0) << "shell thickness " << outer - 0.5;
+    }
+}
+
+}  // namespace

@@ -5,6 +5,7 @@
 #include <glint/math.h>
 
 #include <cstdint>
+#include <limits>
 #include <span>
 
 namespace glint {
@@ -31,20 +32,23 @@ struct SurfaceHit {
     /// solid's exact inside() test puts it on the side the ray is going to. Near an edge (a
     /// cylinder's rim) the error box crosses onto the other face, and an offset along ng alone
     /// can leave the origin outside that face.
-    Vec3f (*settleOrigin)(const SurfaceHit& hit, const Vec3f& origin, const Vec3f& d) = nullptr;
+    /// It moves the origin by less than `reach` (half the way to a target, so that a shadow
+    /// ray's origin never passes its light).
+    Vec3f (*settleOrigin)(const SurfaceHit& hit, const Vec3f& origin, const Vec3f& d,
+                          float reach) = nullptr;
     const void* solid = nullptr;  // the host's record for settleOrigin
 
     /// A ray leaving the surface in direction `d`, its origin offset by the hit's error bound to
     /// the side `d` points to, so it cannot hit the surface it starts on.
     Ray spawnRay(const Vec3f& d) const {
         Vec3f o = offsetRayOrigin(p, pError, ng, d);
-        if (settleOrigin) o = settleOrigin(*this, o, d);
+        if (settleOrigin) o = settleOrigin(*this, o, d, std::numeric_limits<float>::infinity());
         return {o, d};
     }
     /// A ray towards the point `target`: its direction is target - origin, so t = 1 at target.
     Ray spawnRayTo(const Vec3f& target) const {
         Vec3f o = offsetRayOrigin(p, pError, ng, target - p);
-        if (settleOrigin) o = settleOrigin(*this, o, target - p);
+        if (settleOrigin) o = settleOrigin(*this, o, target - p, 0.5f * length(target - p));
         return {o, target - o};
     }
 };
