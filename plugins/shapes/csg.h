@@ -18,7 +18,9 @@
 #include <glint/glint.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <string>
@@ -376,7 +378,7 @@ class Csg final : public glint::Shape {
     // every operand again for every crossing of its parent: exponential in the depth. One slot
     // per CSG node per thread, a few dozen nodes deep.
     struct Resume {
-        const Csg* owner = nullptr;
+        uint64_t owner = 0;  // the node's id: unlike its address, never reused by a later node
         glint::Ray ray;
         float t = 0;  // the t last reported: a call with tMin == t resumes
         bool result = false;
@@ -386,10 +388,10 @@ class Csg final : public glint::Shape {
         thread_local Resume slots[64];
         thread_local unsigned next = 0;
         for (Resume& r : slots)
-            if (r.owner == this) return &r;
+            if (r.owner == id_) return &r;
         if (!create) return nullptr;
         Resume& r = slots[next++ % 64];
-        r.owner = this;
+        r.owner = id_;
         r.walks.clear();
         return &r;
     }
@@ -529,6 +531,12 @@ class Csg final : public glint::Shape {
     glint::IntersectMethod method_;
     std::vector<glint::ChildShape> children_;
     std::vector<float> curvatureScale_;  // of each child's placement, for curvatureRadius
+    uint64_t id_ = nextId();             // keys this node's resume slots
+
+    static uint64_t nextId() {
+        static std::atomic<uint64_t> counter{0};
+        return ++counter;
+    }
 };
 
 /// The schema every CSG type shares.
