@@ -30,6 +30,7 @@
 #include <glint/glint.h>
 
 #include "axial_frame.h"
+#include "quadratic_crossings.h"
 
 #include <algorithm>
 #include <cmath>
@@ -171,37 +172,12 @@ class Cone final : public glint::Shape {
         double sl0, sl1;
         int f0, f1;
         if (!glint_axial::slabInterval(o, d, height_, &sl0, &sl1, &f0, &f1)) return 0;
-        int n = 0;
-        if (open_) {
-            for (int i = 0; i < roots && i < 2; ++i) {
-                double t = i == 0 ? q0 : q1;
-                if (i == 1 && q1 == q0) break;
-                if (t >= sl0 && t <= sl1) out[n++] = {t, kSide, 2 * a * t + b < 0};
-            }
-            return n;
-        }
-        // The double cone's inside {q < 0} as up to two open intervals, each clipped by the
-        // slab. Within the slab s(y) >= 0, so only this frustum's nappe is there; the other
-        // nappe's interval clips away.
-        double iv[2][2];
-        int intervals = glint::quadraticNegativeIntervals(roots, a, b, c, q0, q1, iv);
-        for (int i = 0; i < intervals; ++i) {
-            double s = iv[i][0], e = iv[i][1];
-            int ps = kSide, pe = kSide;
-            if (sl0 >= s) s = sl0, ps = f0;
-            if (sl1 <= e) e = sl1, pe = f1;
-            // Ends that round to the same float t: a caller stepping tMin would see only one.
-            if (!(s < e) || float(tc + s) == float(tc + e)) continue;
-            // Two intervals that touch (a ray through a cone's apex, inside on both sides of it)
-            // are one for the caller: drop the leaving and entering at the shared point.
-            if (n > 0 && float(tc + out[n - 1].t) == float(tc + s)) {
-                out[n - 1] = {e, pe, false};
-                continue;
-            }
-            out[n++] = {s, ps, true};
-            out[n++] = {e, pe, false};
-        }
-        return n;
+        if (open_)
+            return glint_quadratic::patchCrossings(roots, a, b, q0, q1, sl0, sl1, kSide, out);
+        // The double cone's inside {q < 0}, clipped by the slab. Within the slab s(y) >= 0, so
+        // only this frustum's nappe is there; the other nappe's interval clips away.
+        return glint_quadratic::solidCrossings(roots, a, b, c, q0, q1, sl0, sl1, f0, f1, kSide, tc,
+                                               out);
     }
 
     void resolve(const Vec3d& o, const Vec3d& d, double t, const Crossing& c,

@@ -28,6 +28,8 @@
 
 #include <glint/glint.h>
 
+#include "quadratic_crossings.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -250,38 +252,11 @@ class QuadricShape : public glint::Shape {
         double a = q.quadratic(d), b = glint::dot(q.gradient(o), d), c = q.eval(o);
         double r0, r1;
         int roots = glint::solveQuadratic(a, b, c, &r0, &r1);
-        int n = 0;
-        if (!spec_.solid) {
-            // The open patch: the roots within the chord; q' = 2 a t + b has the sign of
-            // d . grad Q, which says whether the ray goes from Q < 0 to Q > 0.
-            for (int k = 0; k < roots && k < 2; ++k) {
-                double r = k == 0 ? r0 : r1;
-                if (k == 1 && r1 == r0) break;
-                if (r >= tb0 && r <= tb1) out[n++] = {r, kSurface, 2 * a * r + b < 0};
-            }
-            return n;
-        }
-        // The solid: {q < 0} as up to two open intervals, then each clipped by the chord.
-        double iv[2][2];
-        int intervals = glint::quadraticNegativeIntervals(roots, a, b, c, r0, r1, iv);
-        for (int k = 0; k < intervals; ++k) {
-            double s = iv[k][0], e = iv[k][1];
-            int sp = kSurface, ep = kSurface;
-            if (tb0 >= s) s = tb0, sp = face0;
-            if (tb1 <= e) e = tb1, ep = face1;
-            // An interval whose ends round to the same float t is invisible to a caller that
-            // steps tMin from hit to hit: it would see the entry and never the exit.
-            if (!(s < e) || float(tc + s) == float(tc + e)) continue;
-            // Two intervals that touch (a ray through a cone's apex, inside on both sides of it)
-            // are one for the caller: drop the leaving and entering at the shared point.
-            if (n > 0 && float(tc + out[n - 1].t) == float(tc + s)) {
-                out[n - 1] = {e, ep, false};
-                continue;
-            }
-            out[n++] = {s, sp, true};
-            out[n++] = {e, ep, false};
-        }
-        return n;
+        // The open patch: its roots within the chord; the solid: {q < 0} clipped by it.
+        if (!spec_.solid)
+            return glint_quadratic::patchCrossings(roots, a, b, r0, r1, tb0, tb1, kSurface, out);
+        return glint_quadratic::solidCrossings(roots, a, b, c, r0, r1, tb0, tb1, face0, face1,
+                                               kSurface, tc, out);
     }
 
     bool findRobust(const glint::Ray& ray, float tMin, float tMax, bool resolve,
