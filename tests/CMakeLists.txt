@@ -2,17 +2,22 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# A GoogleTest executable that runs scenes and plugins in-process (tests/support).
+function(glint_add_test_executable name)
+  add_executable(${name} support/test_support.cpp ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/renderer
+                                             ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_link_libraries(${name} PRIVATE glint_core embree TBB::tbb GTest::gtest_main
+                        OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+  target_compile_definitions(${name} PRIVATE
+    GLINT_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/${GLINT_PLUGIN_SUBDIR}"
+    GLINT_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+    GLINT_TEST_GLINT_EXE="$<TARGET_FILE:glint>"
+    GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
-add_executable(glint_unit_tests support/test_support.cpp ${unit_sources})
-target_include_directories(glint_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/renderer
-                                                    ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(glint_unit_tests PRIVATE glint_core embree TBB::tbb GTest::gtest_main
-                      OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
-target_compile_definitions(glint_unit_tests PRIVATE
-  GLINT_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/${GLINT_PLUGIN_SUBDIR}"
-  GLINT_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
-  GLINT_TEST_GLINT_EXE="$<TARGET_FILE:glint>"
-  GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+glint_add_test_executable(glint_unit_tests ${unit_sources})
 add_dependencies(glint_unit_tests glint)
 # Tests load plugins from the build tree: build them first.
 get_property(plugin_targets DIRECTORY ${PROJECT_SOURCE_DIR}/plugins PROPERTY BUILDSYSTEM_TARGETS)
@@ -33,16 +38,7 @@ gtest_discover_tests(glint_unit_tests DISCOVERY_TIMEOUT 60)
 
 # The stability suite runs as one test so that it prints one table of failure rates.
 file(GLOB stability_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stability/*.cpp)
-add_executable(glint_stability_tests support/test_support.cpp ${stability_sources})
-target_include_directories(glint_stability_tests PRIVATE ${PROJECT_SOURCE_DIR}/renderer
-                                                         ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(glint_stability_tests PRIVATE glint_core embree TBB::tbb GTest::gtest_main
-                      OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
-target_compile_definitions(glint_stability_tests PRIVATE
-  GLINT_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/${GLINT_PLUGIN_SUBDIR}"
-  GLINT_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
-  GLINT_TEST_GLINT_EXE="$<TARGET_FILE:glint>"
-  GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+glint_add_test_executable(glint_stability_tests ${stability_sources})
 add_dependencies(glint_stability_tests glint ${plugin_targets})
 add_test(NAME stability COMMAND glint_stability_tests)
 set_tests_properties(stability PROPERTIES LABELS stability TIMEOUT 600)

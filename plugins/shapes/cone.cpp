@@ -45,7 +45,6 @@ using glint_axial::Crossing;
 using glint_axial::finiteVec3;
 using glint_axial::Frame;
 using glint_axial::kBottom;
-using glint_axial::kInf;
 using glint_axial::kPiD;
 using glint_axial::kSide;
 using glint_axial::kTop;
