@@ -6,9 +6,14 @@ add_library(glint_core SHARED
   core/shape.cpp
   core/camera_frame.cpp
   core/data_dir.cpp
+  core/param_dict.cpp
   scene/json.cpp
-  scene/params.cpp
-  scene/scene_loader.cpp
+  scene/json_values.cpp
+  scene/param_set.cpp
+  scene/param_builder.cpp
+  scene/scene_builder.cpp
+  scene/importer.cpp
+  scene/json_importer.cpp
   host/plugin_host.cpp
   accel/embree_scene.cpp
   render/renderer.cpp

@@ -21,7 +21,7 @@ class DirectionalLight final : public glint::Light {
   public:
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
         auto l = std::make_unique<DirectionalLight>();
-        glint::Vec3f d = params.getVec3("direction");
+        glint::Vec3f d = params.getRenderVector("direction");
         if (!(glint::length(d) > 0)) params.error("direction", "must not be zero");
         l->towardsLight_ = -glint::normalize(d);
         l->radiance_ = params.getColour("colour") * params.getFloat("intensity");

@@ -25,7 +25,7 @@ class PointLight final : public glint::Light {
   public:
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
         auto l = std::make_unique<PointLight>();
-        l->position_ = params.getVec3("position");
+        l->position_ = params.getRenderPoint("position");
         l->radiance_ = params.getColour("colour") * params.getFloat("intensity");
         l->fadeDistance_ = params.getFloat("fade_distance");
         l->fadePower_ = params.getFloat("fade_power");

@@ -27,8 +27,8 @@ class SpotLight final : public glint::Light {
   public:
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
         auto l = std::make_unique<SpotLight>();
-        l->position_ = params.getVec3("position");
-        glint::Vec3f axis = params.getVec3("point_at") - l->position_;
+        l->position_ = params.getRenderPoint("position");
+        glint::Vec3f axis = params.getRenderPoint("point_at") - l->position_;
         if (!(glint::length(axis) > 0)) params.error("point_at", "must differ from position");
         l->axis_ = glint::normalize(axis);
         l->radiance_ = params.getColour("colour") * params.getFloat("intensity");

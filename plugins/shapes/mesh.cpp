@@ -10,8 +10,9 @@
  * | normals   | vec3[]  | []      | optional per-vertex shading normals                      |
  * | uvs       | float[] | []      | optional per-vertex texture coordinates (u, v pairs)     |
  *
- * Give either `file` or `positions` + `indices`. A mesh placed more than once -- "instances" in
- * the scene, or several shapes naming the same file -- is built once and instanced by Embree.
+ * Give either `file` or `positions` + `indices`. A mesh is an asset: placed more than once --
+ * "instances" in the scene, or several shapes naming the same file, which the scene builder
+ * recognises as one asset -- it is built once and instanced by Embree.
  */
 #include <glint/glint.h>
 
@@ -159,29 +160,10 @@ void normaliseNormals(glint::TriangleMesh& mesh) {
     }
 }
 
-// Meshes read from one file are shared by every shape that names it, so that the Embree layer
-// builds one BVH and instances it. Keyed by the file's identity and modification time.
-std::shared_ptr<const glint::TriangleMesh> loadObjShared(const std::string& path,
-                                                         const FileLoc& paramLoc) {
-    static std::mutex mutex;
-    static std::map<std::string, std::weak_ptr<const glint::TriangleMesh>> cache;
-    std::error_code ec;
-    std::filesystem::path canonical = std::filesystem::canonical(path, ec);
-    std::string key;
-    if (!ec) {
-        auto stamp = std::filesystem::last_write_time(canonical, ec);
-        auto size = std::filesystem::file_size(canonical, ec);
-        key = canonical.string() + '\n' + std::to_string(stamp.time_since_epoch().count()) + '\n' +
-              std::to_string(size);
-    }
-    std::lock_guard lock(mutex);
-    std::erase_if(cache, [](const auto& entry) { return entry.second.expired(); });
-    if (!key.empty())
-        if (auto it = cache.find(key); it != cache.end())
-            if (auto cached = it->second.lock()) return cached;
+std::shared_ptr<const glint::TriangleMesh> loadObj(const std::string& path,
+                                                   const FileLoc& paramLoc) {
     auto mesh = std::make_shared<glint::TriangleMesh>(readObj(path, paramLoc));
     normaliseNormals(*mesh);
-    if (!key.empty()) cache[key] = mesh;
     return mesh;
 }
 
@@ -200,7 +182,7 @@ class Mesh final : public glint::Shape {
             for (const char* inline_ : {"positions", "indices", "normals", "uvs"})
                 if (params.given(inline_))
                     params.error(inline_, "give either \"file\" or inline arrays, not both");
-            return new Mesh(loadObjShared(file, params.loc("file")));
+            return new Mesh(loadObj(file, params.loc("file")));
         } else {
             if (positions.empty()) glint::throwError(loc, "mesh needs \"file\" or \"positions\"");
             if (indices.empty() || indices.size() % 3 != 0)

@@ -428,13 +428,14 @@ void checkBounds(const Bounds3f& b, const ShapeRecord& s) {
 
 void checkBounds(const Shape& shape, const ShapeRecord& s) {
     for (uint32_t prim = 0; prim < shape.primitiveCount(); ++prim)
-        for (const Transform& t : s.renderFromObject) checkBounds(t.bounds(shape.bounds(prim)), s);
+        for (const ShapePlacement& pl : s.placements)
+            checkBounds(pl.renderFromObject.bounds(shape.bounds(prim)), s);
 }
 
 void checkBounds(const TriangleMesh& mesh, const ShapeRecord& s) {
     Bounds3f objectBounds;
     for (const Vec3f& p : mesh.positions) objectBounds.extend(p);
-    for (const Transform& t : s.renderFromObject) checkBounds(t.bounds(objectBounds), s);
+    for (const ShapePlacement& pl : s.placements) checkBounds(pl.renderFromObject.bounds(objectBounds), s);
 }
 
 // A plugin's mesh is data from outside: an index or array size that does not match would be
@@ -639,16 +640,9 @@ EmbreeScene::EmbreeScene(const SceneDescription& desc, Options options)
     im.scene = rtcNewScene(dev.handle);
     rtcSetSceneFlags(im.scene, options.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
 
-    // A mesh is instanced when it is placed more than once, whether by one shape's "instances"
-    // or by several shapes sharing the mesh (the same file): one BVH, one instance a placement.
-    std::map<const TriangleMesh*, size_t> placements;
-    std::map<const TriangleMesh*, bool> anyTransmissive;
-    for (const ShapeRecord& s : desc.shapes)
-        if (const TriangleMesh* mesh = s.shape->triangleMesh()) {
-            placements[mesh] += s.renderFromObject.size();
-            anyTransmissive[mesh] = anyTransmissive[mesh] || s.material->mayTransmit();
-        }
-    std::map<const TriangleMesh*, std::pair<RTCScene, const GeometryRecord*>> shared;
+    // A mesh asset placed more than once is built once and instanced: one BVH, one Embree
+    // instance a placement.
+    int sharedMeshes = 0;
     std::vector<std::unique_ptr<GeometryRecord>> unbounded;
 
     for (const ShapeRecord& s : desc.shapes) {
@@ -657,30 +651,28 @@ EmbreeScene::EmbreeScene(const SceneDescription& desc, Options options)
             checkMesh(*mesh, s);
         else if (s.shape->bounded())
             checkBounds(*s.shape, s);
-        bool transmissive = s.material && s.material->mayTransmit();
-        if (mesh && placements[mesh] > 1) {
-            auto [it, first] = shared.try_emplace(mesh);
-            if (first) {
-                RTCScene child = rtcNewScene(dev.handle);
-                im.childScenes.push_back(child);
-                auto meshRec = std::make_unique<GeometryRecord>();
-                meshRec->shape = s.shape.get();
-                meshRec->material = s.material;
-                meshRec->filtered = anyTransmissive[mesh];
-                RTCGeometry g = im.makeTriangles(*mesh, nullptr, meshRec.get());
-                im.attach(child, g, meshRec.get());
-                rtcCommitScene(child);
-                dev.check(s.loc);
-                it->second = {child, meshRec.get()};
-                im.meshRecords.push_back(std::move(meshRec));  // the child geometry points at it
-            }
-            auto [child, meshRec] = it->second;
-            for (const Transform& t : s.renderFromObject) {
+        if (mesh && s.placements.size() > 1) {
+            bool anyTransmissive = false;
+            for (const ShapePlacement& pl : s.placements)
+                anyTransmissive = anyTransmissive || pl.material->mayTransmit();
+            RTCScene child = rtcNewScene(dev.handle);
+            im.childScenes.push_back(child);
+            auto meshRec = std::make_unique<GeometryRecord>();
+            meshRec->shape = s.shape.get();
+            meshRec->material = s.placements.front().material;
+            meshRec->filtered = anyTransmissive;
+            RTCGeometry meshGeometry = im.makeTriangles(*mesh, nullptr, meshRec.get());
+            im.attach(child, meshGeometry, meshRec.get());
+            rtcCommitScene(child);
+            dev.check(s.loc);
+            ++sharedMeshes;
+            for (const ShapePlacement& pl : s.placements) {
+                const Transform& t = pl.renderFromObject;
                 auto rec = std::make_unique<GeometryRecord>(*meshRec);
                 rec->kind = GeometryKind::Instance;
                 rec->shape = s.shape.get();
-                rec->material = s.material;
-                rec->filtered = transmissive;
+                rec->material = pl.material;
+                rec->filtered = pl.material && pl.material->mayTransmit();
                 rec->renderFromObject = t;
                 rec->objectFromRender = t.inverse();
                 rec->identity = false;
@@ -696,13 +688,15 @@ EmbreeScene::EmbreeScene(const SceneDescription& desc, Options options)
                 im.addRecord(id, std::move(rec));
                 ++instances_;
             }
+            im.meshRecords.push_back(std::move(meshRec));  // the child geometry points at it
             continue;
         }
-        for (const Transform& t : s.renderFromObject) {
+        for (const ShapePlacement& pl : s.placements) {
+            const Transform& t = pl.renderFromObject;
             auto rec = std::make_unique<GeometryRecord>();
             rec->shape = s.shape.get();
-            rec->material = s.material;
-            rec->filtered = transmissive;
+            rec->material = pl.material;
+            rec->filtered = pl.material && pl.material->mayTransmit();
             RTCGeometry g;
             if (!mesh && !s.shape->bounded()) {
                 rec->kind = GeometryKind::User;
@@ -750,7 +744,7 @@ EmbreeScene::EmbreeScene(const SceneDescription& desc, Options options)
             // Geometry IDs are assigned in attach order; records are looked up by them.
             unsigned id = im.attach(im.scene, g, raw);
             im.addRecord(id, std::move(rec));
-            dev.check(s.loc);
+            dev.check(pl.loc);
         }
     }
     for (auto& rec : unbounded) {
@@ -759,7 +753,7 @@ EmbreeScene::EmbreeScene(const SceneDescription& desc, Options options)
     }
     rtcCommitScene(im.scene);
     dev.check(FileLoc{desc.file});
-    sharedMeshes_ = int(shared.size());
+    sharedMeshes_ = sharedMeshes;
     buildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     acceleratorBytes_ = dev.bytes.load() - bytesBefore;
 }

@@ -29,7 +29,8 @@ constexpr int kExitInputError = 2;
 
 const char* kUsage = R"(usage:
   glint render SCENE [-o OUT] [--spp N] [--threads N] [--resolution WxH] [--seed S]
-                     [--integrator TYPE] [--stats FILE.json] [--plugin-path DIRS] [--quiet]
+                     [--integrator TYPE] [--render-space camera|world] [--stats FILE.json]
+                     [--plugin-path DIRS] [--quiet]
   glint plugins [--plugin-path DIRS]
   glint describe TYPE [--plugin-path DIRS]
   glint --version | --help
@@ -88,6 +89,14 @@ Args parseArgs(int argc, char** argv) {
             a.overrides.height = parseNumber<int>("--resolution height", v.substr(x + 1), 1, 65536);
         } else if (arg == "--integrator") {
             a.overrides.integrator = value();
+        } else if (arg == "--render-space") {
+            std::string v = value();
+            if (v == "camera")
+                a.overrides.renderSpace = glint::RenderSpace::Camera;
+            else if (v == "world")
+                a.overrides.renderSpace = glint::RenderSpace::World;
+            else
+                throw UsageError{"--render-space needs camera or world, not '" + v + "'"};
         } else if (arg == "--stats") {
             a.stats = value();
         } else if (arg == "--plugin-path") {

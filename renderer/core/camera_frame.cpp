@@ -4,8 +4,9 @@
 namespace glint {
 
 CameraFrame lookAtFrame(const ParamDict& params) {
-    Vec3f position = params.getVec3("position"), lookAt = params.getVec3("look_at");
-    Vec3f up = params.getVec3("up");
+    Vec3f position = params.getRenderPoint("position"),
+          lookAt = params.getRenderPoint("look_at");
+    Vec3f up = params.getRenderVector("up");
     Vec3f forward = lookAt - position;
     if (!(length(forward) > 0)) params.error("look_at", "must differ from position");
     forward = normalize(forward);

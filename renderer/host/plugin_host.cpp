@@ -160,14 +160,20 @@ const RegisteredType* PluginHost::find(std::string_view name) const {
     return nullptr;
 }
 
-std::unique_ptr<Object> PluginHost::create(Kind kind, const json::Value& object,
+std::unique_ptr<Object> PluginHost::create(Kind kind, const std::string& type,
+                                           const ParamSet& params, const FileLoc& loc,
                                            const ParamBuildOptions& options) const {
-    if (!object.isObject())
-        throwError(object.loc, std::string("expected a ") + kindName(kind) + " object");
-    const json::Value* typeValue = object.find("type");
-    if (!typeValue) throwError(object.loc, std::string(kindName(kind)) + " needs a \"type\"");
-    if (!typeValue->isString()) throwError(typeValue->loc, "\"type\" must be a string");
-    const std::string& typeName = typeValue->string;
+    ObjectDesc desc;
+    desc.type = type;
+    desc.loc = desc.typeLoc = loc;
+    desc.params = params;
+    return create(kind, desc, options);
+}
+
+std::unique_ptr<Object> PluginHost::create(Kind kind, const ObjectDesc& desc,
+                                           const ParamBuildOptions& options) const {
+    const std::string& typeName = desc.type;
+    if (typeName.empty()) throwError(desc.loc, std::string(kindName(kind)) + " needs a \"type\"");
     const RegisteredType* type = find(typeName);
     if (!type || type->descriptor->kind != kind) {
         std::string known;
@@ -177,19 +183,19 @@ std::unique_ptr<Object> PluginHost::create(Kind kind, const json::Value& object,
         std::string message = "unknown " + std::string(kindName(kind)) + " type '" + typeName + "'";
         if (type) message += ": '" + typeName + "' is a " + kindName(type->descriptor->kind);
         message += " (known: " + (known.empty() ? std::string("none") : known) + ")";
-        throwError(typeValue->loc, message);
+        throwError(desc.typeLoc, message);
     }
     const TypeDescriptor& d = *type->descriptor;
-    ParamDict params = buildParams(object, typeName, type->params, options);
+    ParamDict params = buildParams(desc.params, desc.loc, typeName, type->params, options);
     Object* raw = nullptr;
     try {
-        raw = d.create(params, object.loc);
+        raw = d.create(params, desc.loc);
     } catch (const Error&) {
         throw;
     } catch (const std::exception& e) {
-        throwError(object.loc, "'" + typeName + "' could not be created: " + e.what());
+        throwError(desc.loc, "'" + typeName + "' could not be created: " + e.what());
     }
-    if (!raw) throwError(object.loc, "'" + typeName + "' factory returned nothing");
+    if (!raw) throwError(desc.loc, "'" + typeName + "' factory returned nothing");
     std::unique_ptr<Object> result(raw);
     reportUnread(params, typeName);
     return result;

@@ -2,8 +2,8 @@
 // Finds, loads and checks plugin modules, and creates scene objects through their factories.
 #pragma once
 
-#include "scene/json.h"
 #include "scene/param_builder.h"
+#include "scene/param_set.h"
 
 #include <glint/plugin.h>
 
@@ -49,11 +49,14 @@ class PluginHost {
     /// The type named `name` (of any kind), or nullptr.
     const RegisteredType* find(std::string_view name) const;
 
-    /// Creates the object described by the JSON object `object` (its "type" names the type, which
-    /// must be of `kind`): validates its parameters against the schema, runs the factory and
-    /// reports parameters it did not read. Keys in `options.reservedKeys` are the caller's.
-    std::unique_ptr<Object> create(Kind kind, const json::Value& object,
-                                   const ParamBuildOptions& options) const;
+    /// Creates an object of plugin type `desc.type`, which must be of `kind`: checks its
+    /// parameters against the type's schema, runs the factory and reports parameters it did not
+    /// read. Errors about the type point at `desc.typeLoc`, missing parameters at `desc.loc`.
+    std::unique_ptr<Object> create(Kind kind, const ObjectDesc& desc,
+                                   const ParamBuildOptions& options = {}) const;
+    /// The same for a type, parameters and location from any front end.
+    std::unique_ptr<Object> create(Kind kind, const std::string& type, const ParamSet& params,
+                                   const FileLoc& loc, const ParamBuildOptions& options = {}) const;
 
   private:
     struct Module;

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
-// Builds a ParamDict from a JSON object, checking it against a type's schema.
+// Checks a front end's ParamSet against a plugin's schema and builds the typed ParamDict the
+// plugin's factory reads. Every front end goes through here, so every one gets the same checks
+// and the same file:line:col messages.
 #pragma once
 
-#include "scene/json.h"
+#include "scene/param_set.h"
 
 #include <glint/params.h>
 #include <glint/shape.h>
@@ -18,29 +20,31 @@ namespace glint {
 /// there is no such object.
 using ReferenceResolver = std::function<Object*(const std::string& name, const FileLoc& loc)>;
 
-/// Creates a nested shape (a CSG operand) from its JSON object.
-using ShapeFactory = std::function<ChildShape(const json::Value& object)>;
+/// Creates a nested shape (a CSG operand) from its description.
+using ShapeFactory = std::function<ChildShape(const ObjectDesc& object)>;
 
 struct ParamBuildOptions {
-    /// Keys of `object` handled by the caller (e.g. "type", "name", "transform").
-    std::span<const std::string_view> reservedKeys;
     ReferenceResolver resolveReference;
-    /// Directory that relative Path parameters are resolved against.
-    std::string baseDirectory;
     ShapeFactory createShape;
+    /// What the object's world-space positions map to (ParamDict::renderFromWorld).
+    Transform renderFromWorld;
 };
 
-/// Checks every member of `object` against `schema` (unknown key, wrong type, missing required
-/// value are errors at their file:line:col) and returns the typed parameters, with defaults
-/// filled in for those not given. `typeName` is used in messages.
-ParamDict buildParams(const json::Value& object, std::string_view typeName,
+/// Checks every parameter of `params` against `schema` (unknown name, wrong type, missing
+/// required value are errors at their file:line:col) and returns the typed parameters, with
+/// defaults filled in for those not given. Relative Path values resolve against the folder of
+/// the file they were written in. `typeName` is used in messages; `objectLoc` is where the
+/// object was written.
+ParamDict buildParams(const ParamSet& params, const FileLoc& objectLoc, std::string_view typeName,
                       std::span<const ParamSpec> schema, const ParamBuildOptions& options);
 
-/// Parses a transform: one operation object or an array of them, applied in the order written
-/// (the first operation is applied to the object first, as in POV-Ray):
+/// Glint's transform syntax, shared by every front end that has no transforms of its own: one
+/// operation object or a list of them, applied in the order written (the first operation is
+/// applied to the object first, as in POV-Ray):
 ///   {"translate": [x, y, z]}, {"scale": s | [x, y, z]}, {"rotate": [degrees, ax, ay, az]},
 ///   {"rotate_x"|"rotate_y"|"rotate_z": degrees}, {"matrix": [16 numbers, row-major]}.
-Transform parseTransform(const json::Value& value);
+/// A Transform value (a front end's own) is taken as it is.
+Transform transformFromValue(const ParamValue& value);
 
 /// Throws if the parameters given were not all read by the factory.
 void reportUnread(const ParamDict& params, std::string_view typeName);

@@ -14,6 +14,9 @@ namespace glint {
 
 enum class PixelFilter { Box, Gaussian };
 
+/// Where render space is centred (see SceneDescription::renderFromWorld).
+enum class RenderSpace { Camera, World };
+
 struct RenderSettings {
     int width = 640, height = 480;
     int spp = 1;
@@ -24,21 +27,33 @@ struct RenderSettings {
     int tileSize = 16;
     /// 0: as many as the machine has.
     int threads = 0;
+    RenderSpace renderSpace = RenderSpace::Camera;
 };
 
-/// One shape placed in the scene one or more times. Triangle meshes placed more than once
-/// become Embree instances of one shared mesh.
+/// One placement of a shape asset: where it stands and what it is made of.
+struct ShapePlacement {
+    Transform renderFromObject;
+    const Material* material = nullptr;
+    std::string name;
+    FileLoc loc;
+};
+
+/// A shape built once and placed any number of times. Assets are explicit: a mesh, and later a
+/// subdivision cage or a glTF mesh, is one asset however many placements reference it, and a
+/// triangle mesh with more than one placement becomes Embree instances of one shared BVH.
 struct ShapeRecord {
     std::unique_ptr<Shape> shape;
     std::string typeName;
-    std::string name;
-    const Material* material = nullptr;
-    std::vector<Transform> renderFromObject;
     FileLoc loc;
+    std::vector<ShapePlacement> placements;
 };
 
 struct SceneDescription {
     std::string file;
+    /// Maps world space (the importer's, already right-handed) to render space, where every
+    /// record below lives. Camera-relative by default: small objects far from the world's
+    /// origin keep their shape there.
+    Transform renderFromWorld;
     RenderSettings render;
     Colour background{0, 0, 0};
     Colour ambientLight{1, 1, 1};
@@ -52,6 +67,7 @@ struct SceneDescription {
     std::vector<std::unique_ptr<Light>> lights;
     std::vector<std::unique_ptr<Material>> materials;
     std::map<std::string, Material*> namedMaterials;
+    /// Shape assets, each with its placements.
     std::vector<ShapeRecord> shapes;
 };
 
@@ -61,14 +77,17 @@ struct SceneOverrides {
     std::optional<int> width, height;
     std::optional<uint64_t> seed;
     std::optional<std::string> integrator;
+    std::optional<RenderSpace> renderSpace;
 };
 
 class PluginHost;
 
-/// Loads Glint's JSON scene format (see README). Every error is a glint::Error at file:line:col.
+/// Loads a scene file with the importer its extension names (see scene/importer.h). Every error
+/// is a glint::Error at file:line:col.
 SceneDescription loadScene(const std::string& path, const PluginHost& host,
                            const SceneOverrides& overrides = {});
-/// The same from text; `fileName` is used in messages and paths resolve relative to its folder.
+/// Glint's JSON scene format from text; `fileName` is used in messages and paths resolve
+/// relative to its folder.
 SceneDescription loadSceneText(std::string_view text, const std::string& fileName,
                                const PluginHost& host, const SceneOverrides& overrides = {});
 

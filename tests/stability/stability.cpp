@@ -127,7 +127,7 @@ World makeWorld(const std::string& shapeJson, Method method, const std::string& 
     World w;
     w.desc = test::loadScene(R"({"camera": {"type": "perspective"}, )" + materials +
                              R"("shapes": [)" + shape + "]}");
-    w.renderFromObject = w.desc.shapes[0].renderFromObject[0];
+    w.renderFromObject = w.desc.shapes[0].placements[0].renderFromObject;
     w.accel = std::make_unique<EmbreeScene>(w.desc);
     configureThreadForEmbree();
     return w;

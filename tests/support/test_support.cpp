@@ -2,6 +2,7 @@
 #include "test_support.h"
 
 #include "scene/json.h"
+#include "scene/json_values.h"
 
 #include <sys/wait.h>
 
@@ -23,16 +24,9 @@ const PluginHost& host() {
 
 std::shared_ptr<Object> createObject(Kind kind, const std::string& type,
                                      const std::string& paramsJson) {
-    json::Value v = json::parse(paramsJson, "<test>");
-    if (!v.isObject()) throwError(v.loc, "expected an object");
-    json::Value name;
-    name.type = json::Type::String;
-    name.string = type;
-    name.loc = v.loc;
-    v.object.insert(v.object.begin(), json::Member{"type", v.loc, name});
-    static constexpr std::string_view kReserved[] = {"type"};
-    ParamBuildOptions options{kReserved, {}, ".", {}};
-    return std::shared_ptr<Object>(host().create(kind, v, options));
+    ObjectDesc desc = objectFromJson(json::parse(paramsJson, "<test>"), kindName(kind), {}, false);
+    desc.type = type;
+    return std::shared_ptr<Object>(host().create(kind, desc));
 }
 
 SceneDescription loadScene(const std::string& json, const std::string& directory) {

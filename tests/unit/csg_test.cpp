@@ -574,7 +574,7 @@ template <typename From, typename To, typename OnSurface, typename IsFalse>
 SpawnResult spawnFrom(const std::string& shapeJson, int primaries, std::mt19937& rng, From from,
                       To to, OnSurface onSurface, IsFalse isFalse) {
     glint::SceneDescription scene = glint::test::loadScene(sceneWith(shapeJson));
-    const glint::Transform xf = scene.shapes[0].renderFromObject[0];
+    const glint::Transform xf = scene.shapes[0].placements[0].renderFromObject;
     const glint::Transform inv = xf.inverse();
     glint::EmbreeScene accel(scene);
     glint::configureThreadForEmbree();
@@ -674,7 +674,7 @@ TEST(Csg, UnderNonUniformScaleAndShear) {
         std::string json = notched(notch);
         json.insert(json.size() - 1, std::string(R"(, "transform": )") + kShearScale);
         glint::SceneDescription scene = glint::test::loadScene(sceneWith(json));
-        const glint::Transform xf = scene.shapes[0].renderFromObject[0];
+        const glint::Transform xf = scene.shapes[0].placements[0].renderFromObject;
         glint::EmbreeScene accel(scene);
         glint::configureThreadForEmbree();
         Vec3f n = glint::normalize(xf.normal(Vec3f{1, 0, 0}));

@@ -192,7 +192,7 @@ TEST(Plane, ThroughEmbreeUnderAShear) {
         GTEST_SKIP() << "the Embree layer does not take unbounded shapes yet: " << e.what();
     }
     glint::configureThreadForEmbree();
-    const glint::Transform& xf = scene.shapes[0].renderFromObject[0];
+    const glint::Transform& xf = scene.shapes[0].placements[0].renderFromObject;
     glint::Transform inv = xf.inverse();
     Vec3d n = glint::normalize(Vec3d{0, 1, 0.5});
     std::mt19937 rng(2);
@@ -381,7 +381,7 @@ TEST(Disk, ThroughEmbreeUnderScaleAndShear) {
     glint::SceneDescription scene = glint::test::loadScene(sceneWith(shape));
     glint::EmbreeScene accel(scene);
     glint::configureThreadForEmbree();
-    const glint::Transform& xf = scene.shapes[0].renderFromObject[0];
+    const glint::Transform& xf = scene.shapes[0].placements[0].renderFromObject;
     glint::Transform inv = xf.inverse();
     Vec3d c{0.5, -0.25, 1}, n = glint::normalize(Vec3d{0.3, 1, -0.2});
     Vec3f centre = xf.point(Vec3f(c));
@@ -458,7 +458,7 @@ TEST(Disk, SpawnedRaysNeverHitTheDiskAgain) {
         glint::SceneDescription scene =
             glint::test::loadScene(sceneWith(std::string(R"({"type": "disk", )") + c.params +
                                              R"(, "transform": )" + c.transform + "}"));
-        const glint::Transform& xf = scene.shapes[0].renderFromObject[0];
+        const glint::Transform& xf = scene.shapes[0].placements[0].renderFromObject;
         Vec3f centre = xf.point(c.c);
         float size = glint::length(xf.vector(Vec3f{c.size, c.size, c.size}));
         int spawned = 0;
@@ -785,7 +785,7 @@ TEST(Polygon, ThroughEmbreeUnderScaleAndShear) {
     glint::SceneDescription scene = glint::test::loadScene(sceneWith(shape));
     glint::EmbreeScene accel(scene);
     glint::configureThreadForEmbree();
-    const glint::Transform& xf = scene.shapes[0].renderFromObject[0];
+    const glint::Transform& xf = scene.shapes[0].placements[0].renderFromObject;
     glint::Transform inv = xf.inverse();
     Vec3f centre = xf.point(Vec3f{1, 1, 1});
     Vec3f ngRef = Vec3f(glint::normalize(xf.normal(Vec3d{0, 0, 1})));
@@ -862,7 +862,7 @@ TEST(Polygon, SpawnedRaysNeverHitThePolygonAgain) {
     for (const Case& c : cases) {
         glint::SceneDescription scene = glint::test::loadScene(sceneWith(
             R"({"type": "polygon", )" + c.params + R"(, "transform": )" + c.transform + "}"));
-        const glint::Transform& xf = scene.shapes[0].renderFromObject[0];
+        const glint::Transform& xf = scene.shapes[0].placements[0].renderFromObject;
         Vec3f centre = xf.point(c.c);
         float size = glint::length(xf.vector(Vec3f{c.size, c.size, c.size})) / 1.7f;
         int spawned = 0;

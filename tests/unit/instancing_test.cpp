@@ -34,7 +34,9 @@ TEST(Instancing, ShapesNamingTheSameFileShareOneMesh) {
     glint::EmbreeScene accel(scene);
     EXPECT_EQ(accel.sharedMeshes(), 1);
     EXPECT_EQ(accel.instances(), 2);
-    EXPECT_EQ(scene.shapes[0].shape->triangleMesh(), scene.shapes[1].shape->triangleMesh());
+    // One asset (the file), placed twice.
+    ASSERT_EQ(scene.shapes.size(), 1u);
+    EXPECT_EQ(scene.shapes[0].placements.size(), 2u);
 
     glint::RenderResult r = glint::test::render(scene);
     EXPECT_EQ(pixel(r.image, 0, 0), Colour(1, 0, 0));  // left placement: its own material

@@ -25,7 +25,7 @@ TEST(NativeSphere, AgreesWithTheAnalyticSphere) {
     glint::SceneDescription native = sphereScene("embree", transform);
     glint::EmbreeScene a(analytic), n(native);
     glint::configureThreadForEmbree();
-    const glint::Transform& xf = analytic.shapes[0].renderFromObject[0];
+    const glint::Transform& xf = analytic.shapes[0].placements[0].renderFromObject;
     Vec3f centre = xf.point(Vec3f{1, 2, 3});
     std::mt19937 rng(11);
     int hits = 0;

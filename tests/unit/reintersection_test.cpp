@@ -75,7 +75,7 @@ TEST(Reintersection, SpheresAtManyScalesNeverHitThemselves) {
             R"({"type": "sphere", "center": [%.9g, %.9g, %.9g], "radius": %.9g, "transform": %s})",
             c.c.x, c.c.y, c.c.z, c.r, c.transform);
         glint::SceneDescription scene = glint::test::loadScene(sceneWith(buf));
-        const glint::Transform& xf = scene.shapes[0].renderFromObject[0];
+        const glint::Transform& xf = scene.shapes[0].placements[0].renderFromObject;
         bool transformed = !xf.isIdentity();
         Vec3f centre = xf.point(c.c);
         float size = glint::length(xf.vector(Vec3f{c.r, c.r, c.r})) * 2;

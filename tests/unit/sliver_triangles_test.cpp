@@ -48,7 +48,7 @@ TEST(SliverTriangles, ShadowRaysDoNotHitTheTriangleTheyLeave) {
     int tested = 0, blocked = 0;
     for (int i = 0; i < 20000; ++i) {
         float a = 2 * glint::kPi * u(rng);
-        Vec3f target = scene.shapes[0].renderFromObject[0].point(
+        Vec3f target = scene.shapes[0].placements[0].renderFromObject.point(
             Vec3f{0.6f * std::cos(a), 1.4f * u(rng), 0.6f * std::sin(a)});
         Vec3f o = target * 3.f + Vec3f{0, 0.3f, 0};
         glint::SurfaceHit h;
@@ -87,7 +87,7 @@ TEST(SliverTriangles, RaysLeavingNeedleTrianglesDoNotHitThemAgain) {
         R"(], "indices": [)" + idx + R"(], "transform": [{"rotate": [37, 1, 2, 3]}]}]})");
     glint::EmbreeScene accel(scene);
     glint::configureThreadForEmbree();
-    const glint::Transform& xf = scene.shapes[0].renderFromObject[0];
+    const glint::Transform& xf = scene.shapes[0].placements[0].renderFromObject;
     std::mt19937 rng(9);
     std::uniform_real_distribution<float> u(0, 1);
     int tested = 0, again = 0;
@@ -119,7 +119,7 @@ TEST(SliverTriangles, RaysLeavingALargeTiltedQuadNearItsMiddleDoNotHitItAgain) {
         R"({"camera": {"type": "perspective"}, "shapes": [{"type": "mesh", "positions": [[-100, 0, -100], [100, 0, -100], [100, 0, 100], [-100, 0, 100]], "indices": [0, 2, 1, 0, 3, 2], "transform": [{"rotate": [33, 1, 2, 3]}]}]})");
     glint::EmbreeScene accel(scene);
     glint::configureThreadForEmbree();
-    const glint::Transform& xf = scene.shapes[0].renderFromObject[0];
+    const glint::Transform& xf = scene.shapes[0].placements[0].renderFromObject;
     std::mt19937 rng(13);
     std::uniform_real_distribution<float> u(-1, 1);
     int tested = 0, again = 0;

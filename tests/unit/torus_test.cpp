@@ -698,7 +698,7 @@ TEST(Torus, ShearedAndScaledInstanceMatchesTheReference) {
         R"({"type": "torus", "major_radius": 1.5, "minor_radius": 0.5, "transform": [)"
         R"({"scale": [2, 0.5, 1.25]}, {"matrix": [1, 0.4, 0, 0, 0, 1, 0.3, 0, 0.2, 0, 1, 0, 0, 0, 0, 1]},)"
         R"({"rotate": [30, 1, 1, 0]}, {"translate": [3, -4, 5]}]})"));
-    const glint::Transform& renderFromObject = scene.shapes[0].renderFromObject[0];
+    const glint::Transform& renderFromObject = scene.shapes[0].placements[0].renderFromObject;
     glint::Transform objectFromRender = renderFromObject.inverse();
     glint::EmbreeScene accel(scene);
     glint::configureThreadForEmbree();
@@ -780,7 +780,7 @@ TEST(Torus, SpawnedRaysNeverHitTheSurfaceNextToTheirOrigin) {
             R"({"type": "torus", "major_radius": %.9g, "minor_radius": %.9g, "transform": %s})",
             c.R, c.r, c.transform);
         glint::SceneDescription scene = glint::test::loadScene(sceneWith(buf));
-        const glint::Transform& xf = scene.shapes[0].renderFromObject[0];
+        const glint::Transform& xf = scene.shapes[0].placements[0].renderFromObject;
         bool transformed =
             !xf.isIdentity() && std::string(c.transform).find("scale") != std::string::npos;
         glint::EmbreeScene accel(scene);

@@ -65,8 +65,13 @@ class ParamDict {
 
     bool getBool(std::string_view name) const;
     int getInt(std::string_view name) const;
+    /// Float parameters are kept in double as written; getFloat rounds once.
     float getFloat(std::string_view name) const;
+    double getDouble(std::string_view name) const;
     Vec3f getVec3(std::string_view name) const;
+    /// A Vec3 parameter in double, as written: positions far from the origin keep their
+    /// digits until the host maps them into render space.
+    Vec3d getVec3d(std::string_view name) const;
     Colour getColour(std::string_view name) const;
     std::string getString(std::string_view name) const;
     /// A Path parameter, already resolved against the scene file's directory.
@@ -75,6 +80,7 @@ class ParamDict {
     std::vector<float> getFloats(std::string_view name) const;
     std::vector<int> getInts(std::string_view name) const;
     std::vector<Vec3f> getVec3s(std::string_view name) const;
+    std::vector<Vec3d> getVec3ds(std::string_view name) const;
     std::vector<std::string> getStrings(std::string_view name) const;
     /// The object a Reference parameter names; nullptr when it has no value and no default.
     Object* getReference(std::string_view name) const;
@@ -82,6 +88,15 @@ class ParamDict {
     std::vector<ChildShape> getShapes(std::string_view name) const;
     /// Reads a String parameter "method" that must be "robust" or "naive" (error otherwise).
     IntersectMethod getMethod(std::string_view name = "method") const;
+
+    /// Maps the world space that positions and directions in these parameters are written in to
+    /// render space. Cameras and lights apply it to their positions (in double); shapes do not
+    /// need it: the host places them.
+    const glint::Transform& renderFromWorld() const;
+    /// A Vec3 position written in world space, mapped to render space in double and rounded once.
+    Vec3f getRenderPoint(std::string_view name) const;
+    /// A Vec3 direction written in world space, mapped to render space (not renormalised).
+    Vec3f getRenderVector(std::string_view name) const;
 
     /// True when the scene gave this parameter explicitly (defaults do not count).
     bool given(std::string_view name) const;
