@@ -4,8 +4,8 @@
  *
  * | parameter | type   | default      | meaning                                              |
  * |-----------|--------|--------------|------------------------------------------------------|
- * | min       | vec3   | [-1, -1, -1] | lower corner in object space                         |
- * | max       | vec3   | [1, 1, 1]    | upper corner (each component greater than min's)     |
+ * | min       | point  | [-1, -1, -1] | lower corner in object space                         |
+ * | max       | point  | [1, 1, 1]    | upper corner (each component greater than min's)     |
  * | method    | string | "robust"     | "robust" or "naive" (textbook float slab test)       |
  *
  * A closed solid, so it can be a CSG operand: both the entering and the leaving crossing are
@@ -198,8 +198,8 @@ class Box final : public glint::Shape {
 };
 
 constexpr glint::ParamSpec kParams[] = {
-    {"min", glint::ParamType::Vec3, "[-1, -1, -1]", "lower corner in object space"},
-    {"max", glint::ParamType::Vec3, "[1, 1, 1]", "upper corner (each component > min's)"},
+    {"min", glint::ParamType::Point, "[-1, -1, -1]", "lower corner in object space"},
+    {"max", glint::ParamType::Point, "[1, 1, 1]", "upper corner (each component > min's)"},
     {"method", glint::ParamType::String, "\"robust\"",
      "\"robust\" or \"naive\" (textbook float slab test)"},
 };

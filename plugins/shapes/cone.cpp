@@ -4,9 +4,9 @@
  *
  * | parameter   | type   | default   | meaning                                            |
  * |-------------|--------|-----------|----------------------------------------------------|
- * | base        | vec3   | [0, 0, 0] | centre of the base disc                            |
+ * | base        | point  | [0, 0, 0] | centre of the base disc                            |
  * | base_radius | float  | 1         | radius at the base (>= 0)                          |
- * | cap         | vec3   | [0, 1, 0] | centre of the cap disc (!= base)                   |
+ * | cap         | point  | [0, 1, 0] | centre of the cap disc (!= base)                   |
  * | cap_radius  | float  | 0         | radius at the cap (>= 0; not both radii zero)      |
  * | open        | bool   | false     | true: no end caps (not a solid)                    |
  * | method      | string | "robust"  | "robust" or "naive" (textbook float quadratic)     |
@@ -306,9 +306,9 @@ class Cone final : public glint::Shape {
 };
 
 constexpr glint::ParamSpec kParams[] = {
-    {"base", glint::ParamType::Vec3, "[0, 0, 0]", "centre of the base disc"},
+    {"base", glint::ParamType::Point, "[0, 0, 0]", "centre of the base disc"},
     {"base_radius", glint::ParamType::Float, "1", "radius at the base (>= 0)"},
-    {"cap", glint::ParamType::Vec3, "[0, 1, 0]", "centre of the cap disc (!= base)"},
+    {"cap", glint::ParamType::Point, "[0, 1, 0]", "centre of the cap disc (!= base)"},
     {"cap_radius", glint::ParamType::Float, "0", "radius at the cap (>= 0; not both radii zero)"},
     {"open", glint::ParamType::Bool, "false", "true: no end caps (not a solid)"},
     {"method", glint::ParamType::String, "\"robust\"",

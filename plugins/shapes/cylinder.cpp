@@ -4,8 +4,8 @@
  *
  * | parameter | type   | default   | meaning                                                |
  * |-----------|--------|-----------|--------------------------------------------------------|
- * | base      | vec3   | [0, 0, 0] | centre of the base disc                                |
- * | cap       | vec3   | [0, 1, 0] | centre of the cap disc (!= base)                       |
+ * | base      | point  | [0, 0, 0] | centre of the base disc                                |
+ * | cap       | point  | [0, 1, 0] | centre of the cap disc (!= base)                       |
  * | radius    | float  | 1         | radius (> 0)                                           |
  * | open      | bool   | false     | true: no end caps (a tube, not a solid)                |
  * | method    | string | "robust"  | "robust" or "naive" (textbook float quadratic)         |
@@ -279,8 +279,8 @@ class Cylinder final : public glint::Shape {
 };
 
 constexpr glint::ParamSpec kParams[] = {
-    {"base", glint::ParamType::Vec3, "[0, 0, 0]", "centre of the base disc"},
-    {"cap", glint::ParamType::Vec3, "[0, 1, 0]", "centre of the cap disc (!= base)"},
+    {"base", glint::ParamType::Point, "[0, 0, 0]", "centre of the base disc"},
+    {"cap", glint::ParamType::Point, "[0, 1, 0]", "centre of the cap disc (!= base)"},
     {"radius", glint::ParamType::Float, "1", "radius (> 0)"},
     {"open", glint::ParamType::Bool, "false", "true: no end caps (a tube, not a solid)"},
     {"method", glint::ParamType::String, "\"robust\"",

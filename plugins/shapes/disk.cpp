@@ -4,7 +4,7 @@
  *
  * | parameter    | type   | default   | meaning                                            |
  * |--------------|--------|-----------|----------------------------------------------------|
- * | center       | vec3   | [0, 0, 0] | centre in object space                             |
+ * | center       | point  | [0, 0, 0] | centre in object space                             |
  * | normal       | vec3   | [0, 1, 0] | normal of the disk's plane (non-zero; normalised)  |
  * | radius       | float  | 1         | outer radius (> 0)                                 |
  * | inner_radius | float  | 0         | radius of the hole (0 <= inner_radius < radius)    |
@@ -176,7 +176,7 @@ class Disk final : public glint::Shape {
 };
 
 constexpr glint::ParamSpec kParams[] = {
-    {"center", glint::ParamType::Vec3, "[0, 0, 0]", "centre in object space"},
+    {"center", glint::ParamType::Point, "[0, 0, 0]", "centre in object space"},
     {"normal", glint::ParamType::Vec3, "[0, 1, 0]",
      "normal of the disk's plane (non-zero; normalised)"},
     {"radius", glint::ParamType::Float, "1", "outer radius (> 0)"},

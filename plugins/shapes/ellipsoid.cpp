@@ -4,7 +4,7 @@
  *
  * | parameter | type   | default   | meaning                                       |
  * |-----------|--------|-----------|-----------------------------------------------|
- * | center    | vec3   | [0, 0, 0] | centre in object space                        |
+ * | center    | point  | [0, 0, 0] | centre in object space                        |
  * | radii     | vec3   | [1, 1, 1] | semi-axes along x, y and z (each > 0)         |
  * | method    | string | "robust"  | "robust" or "naive" (textbook float quadratic) |
  *
@@ -63,7 +63,7 @@ class Ellipsoid final : public QuadricShape {
 };
 
 constexpr glint::ParamSpec kParams[] = {
-    {"center", glint::ParamType::Vec3, "[0, 0, 0]", "centre in object space"},
+    {"center", glint::ParamType::Point, "[0, 0, 0]", "centre in object space"},
     {"radii", glint::ParamType::Vec3, "[1, 1, 1]", "semi-axes along x, y and z (each > 0)"},
     {"method", glint::ParamType::String, "\"robust\"",
      "\"robust\" or \"naive\" (textbook float quadratic)"},

@@ -4,7 +4,7 @@
  *
  * | parameter | type  | default   | meaning                   |
  * |-----------|-------|-----------|---------------------------|
- * | center    | vec3  | [0, 0, 0] | centre in object space    |
+ * | center    | point | [0, 0, 0] | centre in object space    |
  * | radius    | float | 1         | radius (> 0)              |
  * | method    | string | "robust" | "robust", "naive" (textbook float quadratic) or "embree"
  * (Embree's native sphere points) |
@@ -165,7 +165,7 @@ class Sphere final : public glint::Shape {
 };
 
 constexpr glint::ParamSpec kParams[] = {
-    {"center", glint::ParamType::Vec3, "[0, 0, 0]", "centre in object space"},
+    {"center", glint::ParamType::Point, "[0, 0, 0]", "centre in object space"},
     {"radius", glint::ParamType::Float, "1", "radius (> 0)"},
     {"method", glint::ParamType::String, "\"robust\"",
      "\"robust\", \"naive\" (textbook float quadratic) or \"embree\" (native sphere points)"},

@@ -52,6 +52,8 @@ const char* paramTypeName(ParamType type) {
             return "path";
         case ParamType::ShapeArray:
             return "shape[]";
+        case ParamType::Point:
+            return "point";
     }
     return "unknown";
 }

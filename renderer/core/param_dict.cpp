@@ -9,7 +9,9 @@ namespace glint {
 const ParamEntry& ParamDict::Impl::lookup(std::string_view name, ParamType type) const {
     for (const ParamEntry& e : entries)
         if (e.name == name) {
-            if (e.type != type)
+            // A Point is a vec3 (relative to the pivot): getVec3 reads it too.
+            bool compatible = e.type == type || (type == ParamType::Vec3 && e.type == ParamType::Point);
+            if (!compatible)
                 throwError(objectLoc, "plugin '" + typeName + "' read parameter '" +
                                           std::string(name) + "' as " + paramTypeName(type) +
                                           " but declares it " + paramTypeName(e.type));
@@ -62,6 +64,7 @@ Vec3f ParamDict::getVec3(std::string_view n) const {
 Vec3d ParamDict::getVec3d(std::string_view n) const {
     return valueOf<Vec3d>(*impl_, n, ParamType::Vec3);
 }
+// getVec3 of a Point parameter: relative to the pivot, like getPoint.
 Colour ParamDict::getColour(std::string_view n) const {
     return valueOf<Colour>(*impl_, n, ParamType::Colour);
 }
@@ -90,6 +93,9 @@ std::vector<Vec3f> ParamDict::getVec3s(std::string_view n) const {
 }
 std::vector<Vec3d> ParamDict::getVec3ds(std::string_view n) const {
     return valueOf<std::vector<Vec3d>>(*impl_, n, ParamType::Vec3Array);
+}
+Vec3d ParamDict::getPoint(std::string_view n) const {
+    return valueOf<Vec3d>(*impl_, n, ParamType::Point);
 }
 std::vector<std::string> ParamDict::getStrings(std::string_view n) const {
     return valueOf<std::vector<std::string>>(*impl_, n, ParamType::StringArray);

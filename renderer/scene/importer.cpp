@@ -40,16 +40,16 @@ const SceneImporter& importerFor(const std::string& path) {
 SceneDescription loadScene(const std::string& path, const PluginHost& host,
                            const SceneOverrides& overrides) {
     const SceneImporter& importer = importerFor(path);
-    SceneBuilder builder(host, path);
+    SceneBuilder builder(host, path, overrides);
     importer.import(path, builder);
-    return builder.finish(overrides);
+    return builder.finish();
 }
 
 SceneDescription loadSceneText(std::string_view text, const std::string& fileName,
                                const PluginHost& host, const SceneOverrides& overrides) {
-    SceneBuilder builder(host, fileName);
+    SceneBuilder builder(host, fileName, overrides);
     importJsonText(text, builder);
-    return builder.finish(overrides);
+    return builder.finish();
 }
 
 }  // namespace glint

@@ -45,12 +45,12 @@ void importShapes(const json::Value* v, const json::Value& root, SceneBuilder& b
     for (const json::Value& s : list) {
         std::string name = nameOf(s);
         size_t asset = builder.addShape(objectFromJson(s, "shape", kShapeKeys));
-        const Material* material = nullptr;
+        std::string material;
+        FileLoc materialLoc = s.loc;
         if (const json::Value* m = s.find("material")) {
             if (!m->isString()) throwError(m->loc, "\"material\" must name a material");
-            material = builder.material(m->string, m->loc);
-        } else {
-            material = builder.defaultMaterial(s.loc);
+            material = m->string;
+            materialLoc = m->loc;
         }
         const json::Value* transform = s.find("transform");
         const json::Value* instances = s.find("instances");
@@ -61,10 +61,12 @@ void importShapes(const json::Value* v, const json::Value& root, SceneBuilder& b
             if (!instances->isArray() || instances->array.empty())
                 throwError(instances->loc, "\"instances\" must be a non-empty list of transforms");
             for (const json::Value& t : instances->array)
-                builder.placeShape(asset, transformFromValue(fromJson(t)), material, name, s.loc);
+                builder.placeShape(asset, transformFromValue(fromJson(t)), material, materialLoc, name,
+                                   s.loc);
         } else {
-            builder.placeShape(asset, transform ? transformFromValue(fromJson(*transform)) : Transform{},
-                               material, name, s.loc);
+            builder.placeShape(asset,
+                               transform ? transformFromValue(fromJson(*transform)) : Transform{},
+                               material, materialLoc, name, s.loc);
         }
     }
 }

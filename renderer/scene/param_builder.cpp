@@ -154,6 +154,9 @@ ParamEntry convert(const ParamValue& v, const ParamSpec& spec, const ParamBuildO
         case ParamType::Vec3:
             e.value = toVec3(v, key, spec.type);
             break;
+        case ParamType::Point:
+            e.value = toVec3(v, key, spec.type) - options.pivot;
+            break;
         case ParamType::Colour:
             if (v.isNumber()) {
                 e.value = Colour(float(toDouble(v, key, spec.type)));

@@ -28,6 +28,8 @@ struct ParamBuildOptions {
     ShapeFactory createShape;
     /// What the object's world-space positions map to (ParamDict::renderFromWorld).
     Transform renderFromWorld;
+    /// Subtracted from every Point parameter, given or default (see ParamType::Point).
+    Vec3d pivot;
 };
 
 /// Checks every parameter of `params` against `schema` (unknown name, wrong type, missing

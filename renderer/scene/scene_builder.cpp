@@ -3,7 +3,9 @@
 
 #include <glint/camera.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace glint {
 
@@ -39,7 +41,8 @@ ObjectDesc typeOnly(const std::string& type, const FileLoc& loc) {
 
 }  // namespace
 
-SceneBuilder::SceneBuilder(const PluginHost& host, std::string sceneFile) : host_(host) {
+SceneBuilder::SceneBuilder(const PluginHost& host, std::string sceneFile, SceneOverrides overrides)
+    : host_(host), overrides_(std::move(overrides)) {
     scene_.file = std::move(sceneFile);
 }
 
@@ -47,17 +50,18 @@ void SceneBuilder::setGlintFromWorld(const Transform& glintFromWorld) {
     glintFromWorld_ = glintFromWorld;
 }
 
-ParamBuildOptions SceneBuilder::options(const Transform& renderFromWorld) const {
+ParamBuildOptions SceneBuilder::options(const Transform& renderFromWorld, const Vec3d& pivot) const {
     return {[this](const std::string& name, const FileLoc& loc) -> Object* {
                 return const_cast<Material*>(material(name, loc));
             },
-            [this](const ObjectDesc& desc) { return createChild(desc); }, renderFromWorld};
+            [this](const ObjectDesc& desc) { return createChild(desc); }, renderFromWorld, pivot};
 }
 
 template <typename T>
 std::unique_ptr<T> SceneBuilder::createAs(Kind kind, const ObjectDesc& desc,
-                                          const Transform& renderFromWorld) const {
-    std::unique_ptr<Object> obj = host_.create(kind, desc, options(renderFromWorld));
+                                          const Transform& renderFromWorld,
+                                          const Vec3d& pivot) const {
+    std::unique_ptr<Object> obj = host_.create(kind, desc, options(renderFromWorld, pivot));
     T* typed = dynamic_cast<T*>(obj.get());
     if (!typed)
         throwError(desc.loc, std::string("plugin type does not implement the ") + kindName(kind) +
@@ -112,13 +116,10 @@ void SceneBuilder::setRenderParams(const ParamSet& params, const FileLoc& loc) {
     reportUnread(p, "render");
 }
 
-void SceneBuilder::addMaterial(const std::string& name, const FileLoc& nameLoc,
-                               const ObjectDesc& desc) {
-    if (scene_.namedMaterials.count(name))
-        throwError(nameLoc, "material '" + name + "' is defined twice");
-    auto mat = createAs<Material>(Kind::Material, desc);
-    scene_.namedMaterials[name] = mat.get();
-    scene_.materials.push_back(std::move(mat));
+void SceneBuilder::addMaterial(const std::string& name, const FileLoc& nameLoc, ObjectDesc desc) {
+    for (const auto& [n, d] : materials_)
+        if (n == name) throwError(nameLoc, "material '" + name + "' is defined twice");
+    materials_.emplace_back(name, std::move(desc));
 }
 
 const Material* SceneBuilder::material(const std::string& name, const FileLoc& loc) const {
@@ -132,17 +133,58 @@ const Material* SceneBuilder::material(const std::string& name, const FileLoc& l
     return it->second;
 }
 
-const Material* SceneBuilder::defaultMaterial(const FileLoc& loc) {
-    if (!defaultMaterial_) {
-        auto mat = createAs<Material>(Kind::Material, typeOnly("classic", loc));
-        defaultMaterial_ = mat.get();
-        scene_.materials.push_back(std::move(mat));
+size_t SceneBuilder::addShape(ObjectDesc desc) {
+    bool fromFile = false;
+    for (const Param& p : desc.params.items())
+        if (p.name == "file" && p.value.isString() && !p.value.string.empty()) fromFile = true;
+    if (fromFile)
+        for (size_t i = 0; i < assets_.size(); ++i)
+            if (assets_[i].fromFile && assets_[i].desc.type == desc.type &&
+                sameParams(assets_[i].desc.params, desc.params))
+                return i;
+    assets_.push_back({std::move(desc), fromFile, {}});
+    return assets_.size() - 1;
+}
+
+void SceneBuilder::placeShape(size_t asset, const Transform& worldFromObject, std::string material,
+                              const FileLoc& materialLoc, std::string name, const FileLoc& loc) {
+    assets_[asset].placements.push_back(
+        {worldFromObject, std::move(material), std::move(name), materialLoc, loc});
+}
+
+namespace {
+
+// Whether the builder can move the shape's object space: it is written by Point parameters
+// (which are handed over relative to the pivot) or by nested shapes (whose placements absorb it).
+bool movable(const ObjectDesc& desc, const PluginHost& host) {
+    const RegisteredType* type = host.find(desc.type);
+    if (!type) return false;
+    for (const ParamSpec& spec : type->params)
+        if ((spec.type == ParamType::Point || spec.type == ParamType::ShapeArray) &&
+            desc.params.find(spec.name))
+            return true;
+    return false;
+}
+
+}  // namespace
+
+std::unique_ptr<Shape> SceneBuilder::createShape(const ObjectDesc& desc, const Vec3d& pivot) const {
+    Vec3d saved = parentPivot_;
+    parentPivot_ = pivot;
+    try {
+        auto shape = createAs<Shape>(Kind::Shape, desc, {}, pivot);
+        parentPivot_ = saved;
+        return shape;
+    } catch (...) {
+        parentPivot_ = saved;
+        throw;
     }
-    return defaultMaterial_;
 }
 
 // A CSG operand: a shape with its own transform but no material or placements (the CSG object
-// has one material and is placed as a whole).
+// has one material and is placed as a whole). When the enclosing shape was moved to a pivot,
+// the operand moves with it: to the same point in its own space if it can, otherwise its
+// placement absorbs the parent's move.
 ChildShape SceneBuilder::createChild(const ObjectDesc& desc) const {
     ObjectDesc own = desc;
     own.params = {};
@@ -151,17 +193,23 @@ ChildShape SceneBuilder::createChild(const ObjectDesc& desc) const {
         if (p.name == "material" || p.name == "instances" || p.name == "name")
             throwError(p.value.loc, "a nested shape cannot have \"" + p.name +
                                         "\": the enclosing shape's applies");
-        if (p.name == "transform") {
+        if (p.name == "transform")
             child.parentFromChild = transformFromValue(p.value);
-            child.childFromParent = child.parentFromChild.inverse();
-            child.identity = child.parentFromChild.isIdentity();
-        } else {
+        else
             own.params.add(p.name, p.nameLoc, p.value);
-        }
     }
+    Vec3d parentPivot = parentPivot_;
+    Vec3d pivot;
+    if (parentPivot != Vec3d{} && movable(own, host_))
+        pivot = child.parentFromChild.inverse().point(parentPivot);
+    if (parentPivot != Vec3d{} || pivot != Vec3d{})
+        child.parentFromChild = Transform::translate(-parentPivot) * child.parentFromChild *
+                                Transform::translate(pivot);
+    child.childFromParent = child.parentFromChild.inverse();
+    child.identity = child.parentFromChild.isIdentity();
     child.loc = desc.loc;
     child.typeName = desc.type;
-    child.shape = std::shared_ptr<Shape>(createAs<Shape>(Kind::Shape, own));
+    child.shape = std::shared_ptr<Shape>(createShape(own, pivot));
     // Embree intersects native spheres itself, at the top level: inside CSG it cannot.
     if (child.shape->nativeSphere()) {
         const Param* method = desc.params.find("method");
@@ -176,47 +224,96 @@ ChildShape SceneBuilder::createChild(const ObjectDesc& desc) const {
     return child;
 }
 
-size_t SceneBuilder::addShape(const ObjectDesc& desc) {
-    bool fromFile = false;
-    for (const Param& p : desc.params.items())
-        if (p.name == "file" && p.value.isString() && !p.value.string.empty()) fromFile = true;
-    if (fromFile)
-        for (size_t i = 0; i < assetSources_.size(); ++i)
-            if (assetSources_[i].type == desc.type &&
-                sameParams(assetSources_[i].params, desc.params))
-                return i;
-    ShapeRecord rec;
-    rec.loc = desc.loc;
-    rec.typeName = desc.type;
-    rec.shape = createAs<Shape>(Kind::Shape, desc);
-    scene_.shapes.push_back(std::move(rec));
-    assetSources_.push_back(fromFile ? desc : ObjectDesc{});
-    worldFromObject_.emplace_back();
-    return scene_.shapes.size() - 1;
+namespace {
+
+// A box in double, for choosing pivots before anything is rounded.
+struct Bounds3d {
+    static constexpr double kInf = std::numeric_limits<double>::infinity();
+    Vec3d lower{kInf, kInf, kInf}, upper{-kInf, -kInf, -kInf};
+    void extend(const Vec3d& p) {
+        lower = min(lower, p);
+        upper = max(upper, p);
+    }
+    bool empty() const { return lower.x > upper.x || lower.y > upper.y || lower.z > upper.z; }
+    bool contains(const Vec3d& p) const {
+        return p.x >= lower.x && p.x <= upper.x && p.y >= lower.y && p.y <= upper.y &&
+               p.z >= lower.z && p.z <= upper.z;
+    }
+};
+
+// The box of the Point values `desc` gives (empty when it gives none or they are malformed:
+// the shape's own checks report that).
+Bounds3d givenPoints(const ObjectDesc& desc, const PluginHost& host) {
+    Bounds3d box;
+    const RegisteredType* type = host.find(desc.type);
+    if (!type) return box;
+    for (const ParamSpec& spec : type->params) {
+        const Param* p = spec.type == ParamType::Point ? desc.params.find(spec.name) : nullptr;
+        if (!p || !p->value.isList() || p->value.list.size() != 3) continue;
+        Vec3d v;
+        for (int i = 0; i < 3; ++i) v[i] = p->value.list[size_t(i)].number;
+        if (std::isfinite(v.x + v.y + v.z)) box.extend(v);
+    }
+    return box;
 }
 
-void SceneBuilder::placeShape(size_t asset, const Transform& worldFromObject,
-                              const Material* material, std::string name, const FileLoc& loc) {
-    ShapePlacement placement;
-    placement.material = material;
-    placement.name = std::move(name);
-    placement.loc = loc;
-    scene_.shapes[asset].placements.push_back(std::move(placement));
-    worldFromObject_[asset].push_back(worldFromObject);
+Vec3d nearestPoint(const Bounds3d& box, const Vec3d& p) {
+    return {std::clamp(p.x, box.lower.x, box.upper.x), std::clamp(p.y, box.lower.y, box.upper.y),
+            std::clamp(p.z, box.lower.z, box.upper.z)};
 }
 
-SceneDescription SceneBuilder::finish(const SceneOverrides& overrides) {
+}  // namespace
+
+// In camera render space a shape whose bounds lie away from its own origin (a sphere written at
+// 1e4 by its centre) is moved to the point of its bounds nearest the camera, the render-space
+// origin, so that its coordinates are small where rays meet it. A shape whose bounds contain its
+// origin (a box around it, a sphere of radius 1e6 under the camera) is already as well placed as
+// its size allows and stays. The first placement decides for an asset placed several times.
+std::unique_ptr<Shape> SceneBuilder::createPlacedShape(const Asset& asset,
+                                                       const Transform& renderFromObject,
+                                                       Vec3d* pivot) const {
+    *pivot = {};
+    if (scene_.render.renderSpace != RenderSpace::Camera || !movable(asset.desc, host_))
+        return createShape(asset.desc, {});
+    Vec3d eye = renderFromObject.inverse().point(Vec3d{});
+    // A first guess from the written positions, so that a shape whose corners are 1e-4 apart at
+    // 1e4 (equal in float) can be created at all.
+    Bounds3d written = givenPoints(asset.desc, host_);
+    Vec3d guess = written.empty() || written.contains(Vec3d{}) ? Vec3d{} : nearestPoint(written, eye);
+    std::unique_ptr<Shape> shape = createShape(asset.desc, guess);
+    if (!shape->bounded()) return guess == Vec3d{} ? std::move(shape) : createShape(asset.desc, {});
+    Bounds3d bounds;
+    for (uint32_t prim = 0; prim < shape->primitiveCount(); ++prim) {
+        Bounds3f b = shape->bounds(prim);
+        if (b.empty()) continue;
+        bounds.extend(Vec3d(b.lower) + guess);
+        bounds.extend(Vec3d(b.upper) + guess);
+    }
+    Vec3d chosen = bounds.empty() || bounds.contains(Vec3d{}) ? Vec3d{} : nearestPoint(bounds, eye);
+    if (!std::isfinite(chosen.x + chosen.y + chosen.z)) chosen = {};
+    *pivot = chosen;
+    return chosen == guess ? std::move(shape) : createShape(asset.desc, chosen);
+}
+
+SceneDescription SceneBuilder::finish() {
     RenderSettings& s = scene_.render;
-    if (overrides.spp) s.spp = *overrides.spp;
-    if (overrides.width) s.width = *overrides.width;
-    if (overrides.height) s.height = *overrides.height;
-    if (overrides.seed) s.seed = *overrides.seed;
-    if (overrides.threads) s.threads = *overrides.threads;
-    if (overrides.renderSpace) s.renderSpace = *overrides.renderSpace;
+    const SceneOverrides& o = overrides_;
+    if (o.spp) s.spp = *o.spp;
+    if (o.width) s.width = *o.width;
+    if (o.height) s.height = *o.height;
+    if (o.seed) s.seed = *o.seed;
+    if (o.threads) s.threads = *o.threads;
+    if (o.renderSpace) s.renderSpace = *o.renderSpace;
 
     FileLoc sceneLoc{scene_.file};
     if (!camera_) throwError(sceneLoc, "the scene has no \"camera\"");
-    if (scene_.shapes.empty()) throwError(sceneLoc, "the scene has no shapes");
+    if (assets_.empty()) throwError(sceneLoc, "the scene has no shapes");
+
+    for (const auto& [name, desc] : materials_) {
+        auto mat = createAs<Material>(Kind::Material, desc);
+        scene_.namedMaterials[name] = mat.get();
+        scene_.materials.push_back(std::move(mat));
+    }
 
     // Render space is centred on the camera's eye so that what the camera sees is near the
     // origin, where floats are dense. The eye is where the camera's central ray starts.
@@ -226,7 +323,7 @@ SceneDescription SceneBuilder::finish(const SceneOverrides& overrides) {
         Ray centre = probe->generateRay({0.5f * float(s.width), 0.5f * float(s.height)}, s.width,
                                         s.height);
         Vec3d eye(centre.o);
-        if (std::isfinite(eye.x + eye.y + eye.z))
+        if (std::isfinite(eye.x + eye.y + eye.z) && eye != Vec3d{})
             renderFromWorld = Transform::translate(-eye) * glintFromWorld_;
     }
     scene_.renderFromWorld = renderFromWorld;
@@ -237,8 +334,8 @@ SceneDescription SceneBuilder::finish(const SceneOverrides& overrides) {
     ObjectDesc integrator = integrator_ ? *integrator_ : typeOnly("whitted", sceneLoc);
     // Another integrator than the scene's gets its own defaults: the scene's parameters belong
     // to the scene's type.
-    if (overrides.integrator && integrator.type != *overrides.integrator)
-        integrator = typeOnly(*overrides.integrator, FileLoc{"<command line --integrator>"});
+    if (o.integrator && integrator.type != *o.integrator)
+        integrator = typeOnly(*o.integrator, FileLoc{"<command line --integrator>"});
     scene_.integratorType = integrator.type;
     scene_.integrator = createAs<Integrator>(Kind::Integrator, integrator);
 
@@ -246,10 +343,34 @@ SceneDescription SceneBuilder::finish(const SceneOverrides& overrides) {
     scene_.outputType = output.type;
     scene_.output = createAs<Output>(Kind::Output, output);
 
-    for (size_t a = 0; a < scene_.shapes.size(); ++a) {
-        ShapeRecord& rec = scene_.shapes[a];
-        for (size_t i = 0; i < rec.placements.size(); ++i)
-            rec.placements[i].renderFromObject = renderFromWorld * worldFromObject_[a][i];
+    for (const Asset& asset : assets_) {
+        ShapeRecord rec;
+        rec.loc = asset.desc.loc;
+        rec.typeName = asset.desc.type;
+        for (const Placement& p : asset.placements) {
+            ShapePlacement placement;
+            placement.renderFromObject = renderFromWorld * p.worldFromObject;
+            if (!p.material.empty()) {
+                placement.material = material(p.material, p.materialLoc);
+            } else {
+                // Shapes without a material get the classic finish's defaults: one shared object.
+                if (!defaultMaterial_) {
+                    auto mat = createAs<Material>(Kind::Material, typeOnly("classic", p.loc));
+                    defaultMaterial_ = mat.get();
+                    scene_.materials.push_back(std::move(mat));
+                }
+                placement.material = defaultMaterial_;
+            }
+            placement.name = p.name;
+            placement.loc = p.loc;
+            rec.placements.push_back(std::move(placement));
+        }
+        Vec3d pivot;
+        rec.shape = createPlacedShape(asset, rec.placements.front().renderFromObject, &pivot);
+        if (pivot != Vec3d{})
+            for (ShapePlacement& p : rec.placements)
+                p.renderFromObject = p.renderFromObject * Transform::translate(pivot);
+        scene_.shapes.push_back(std::move(rec));
     }
     return std::move(scene_);
 }

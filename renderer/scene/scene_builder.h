@@ -18,15 +18,16 @@ namespace glint {
 
 class SceneBuilder {
   public:
-    SceneBuilder(const PluginHost& host, std::string sceneFile);
+    /// `overrides` are the command line's, applied in finish().
+    SceneBuilder(const PluginHost& host, std::string sceneFile, SceneOverrides overrides = {});
 
     /// Maps the front end's world to Glint's right-handed one: a left-handed format (POV-Ray)
     /// gives its mirror here, once, instead of converting every value. Identity by default.
     void setGlintFromWorld(const Transform& glintFromWorld);
 
-    /// Scene-wide values ("background", "ambient_light").
+    /// Scene-wide values ("background", "ambient_light"), checked at once.
     void setSceneParams(const ParamSet& params, const FileLoc& loc);
-    /// Render settings (the JSON "render" section's parameters).
+    /// Render settings (the JSON "render" section's parameters), checked at once.
     void setRenderParams(const ParamSet& params, const FileLoc& loc);
 
     void setCamera(ObjectDesc desc) { camera_ = std::move(desc); }
@@ -34,42 +35,60 @@ class SceneBuilder {
     void setOutput(ObjectDesc desc) { output_ = std::move(desc); }
     void addLight(ObjectDesc desc) { lights_.push_back(std::move(desc)); }
 
-    /// Creates a named material; a name defined twice is an error at `nameLoc`.
-    void addMaterial(const std::string& name, const FileLoc& nameLoc, const ObjectDesc& desc);
-    /// The material named `name`; an error at `loc` listing the defined ones when there is none.
-    const Material* material(const std::string& name, const FileLoc& loc) const;
-    /// The classic finish's defaults, for shapes that name no material: one shared object.
-    const Material* defaultMaterial(const FileLoc& loc);
+    /// A named material; a name defined twice is an error at `nameLoc`.
+    void addMaterial(const std::string& name, const FileLoc& nameLoc, ObjectDesc desc);
 
-    /// Creates a shape asset and returns its index. Shapes read from the same file with the same
+    /// A shape asset; returns its index. Shapes read from the same file with the same
     /// parameters are one asset (a file names an asset); inline data is an asset of its own.
-    size_t addShape(const ObjectDesc& desc);
-    /// Places asset `asset` in world space.
-    void placeShape(size_t asset, const Transform& worldFromObject, const Material* material,
-                    std::string name, const FileLoc& loc);
+    size_t addShape(ObjectDesc desc);
+    /// Places asset `asset` in world space, made of the material named `material` (empty: the
+    /// classic finish's defaults); the name is resolved in finish(), errors at `materialLoc`.
+    void placeShape(size_t asset, const Transform& worldFromObject, std::string material,
+                    const FileLoc& materialLoc, std::string name, const FileLoc& loc);
 
-    /// Applies `overrides` and the defaults (whitted, oiio), creates the camera, lights,
-    /// integrator and output, and maps every placement into render space. The builder is spent.
-    SceneDescription finish(const SceneOverrides& overrides);
+    /// Applies the overrides and the defaults (whitted, oiio), decides render space, and
+    /// creates every object: materials, camera, lights, integrator, output, then the shapes
+    /// with their placements in render space. The builder is spent.
+    SceneDescription finish();
 
     const std::string& sceneFile() const { return scene_.file; }
 
   private:
-    ParamBuildOptions options(const Transform& renderFromWorld = {}) const;
-    ChildShape createChild(const ObjectDesc& desc) const;
+    struct Placement {
+        Transform worldFromObject;
+        std::string material, name;
+        FileLoc materialLoc, loc;
+    };
+    struct Asset {
+        ObjectDesc desc;
+        bool fromFile = false;
+        std::vector<Placement> placements;
+    };
+
+    ParamBuildOptions options(const Transform& renderFromWorld = {}, const Vec3d& pivot = {}) const;
     template <typename T>
     std::unique_ptr<T> createAs(Kind kind, const ObjectDesc& desc,
-                                const Transform& renderFromWorld = {}) const;
+                                const Transform& renderFromWorld = {},
+                                const Vec3d& pivot = {}) const;
+    const Material* material(const std::string& name, const FileLoc& loc) const;
+    ChildShape createChild(const ObjectDesc& desc) const;
+    std::unique_ptr<Shape> createShape(const ObjectDesc& desc, const Vec3d& pivot) const;
+    /// A top-level shape with its pivot chosen for render space (see ParamType::Point).
+    std::unique_ptr<Shape> createPlacedShape(const Asset& asset, const Transform& renderFromObject,
+                                             Vec3d* pivot) const;
 
     const PluginHost& host_;
+    SceneOverrides overrides_;
     SceneDescription scene_;
     Transform glintFromWorld_;
     std::optional<ObjectDesc> camera_, integrator_, output_;
     std::vector<ObjectDesc> lights_;
+    std::vector<std::pair<std::string, ObjectDesc>> materials_;
+    std::vector<Asset> assets_;
     const Material* defaultMaterial_ = nullptr;
-    /// Per asset: where it came from, to recognise the same file named again.
-    std::vector<ObjectDesc> assetSources_;
-    std::vector<std::vector<Transform>> worldFromObject_;  // per asset, per placement
+    /// The pivot of the shape being created, in its object space: CSG operands created during
+    /// its factory take theirs from it.
+    mutable Vec3d parentPivot_;
 };
 
 }  // namespace glint

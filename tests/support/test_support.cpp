@@ -29,9 +29,12 @@ std::shared_ptr<Object> createObject(Kind kind, const std::string& type,
     return std::shared_ptr<Object>(host().create(kind, desc));
 }
 
-SceneDescription loadScene(const std::string& json, const std::string& directory) {
+SceneDescription loadScene(const std::string& json, const std::string& directory,
+                           std::optional<RenderSpace> space) {
+    SceneOverrides overrides;
+    overrides.renderSpace = space;
     return loadSceneText(json, (std::filesystem::path(directory) / "test-scene.json").string(),
-                         host());
+                         host(), overrides);
 }
 
 RenderResult render(const SceneDescription& scene, int threads) {

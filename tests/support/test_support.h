@@ -10,6 +10,7 @@
 #include <glint/glint.h>
 
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -23,8 +24,11 @@ const PluginHost& host();
 std::shared_ptr<Object> createObject(Kind kind, const std::string& type,
                                      const std::string& paramsJson);
 
-/// Loads a scene from JSON text; relative paths resolve against `directory`.
-SceneDescription loadScene(const std::string& json, const std::string& directory = ".");
+/// Loads a scene from JSON text; relative paths resolve against `directory`. In-process tests
+/// shoot rays in world coordinates at the render-space scene, so render space is the world
+/// unless `space` says otherwise (nullopt: as the scene says, camera by default).
+SceneDescription loadScene(const std::string& json, const std::string& directory = ".",
+                           std::optional<RenderSpace> space = RenderSpace::World);
 
 /// Builds the Embree scene and renders; `threads` overrides the scene's setting when > 0.
 RenderResult render(const SceneDescription& scene, int threads = 0);

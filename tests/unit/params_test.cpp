@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The JSON reader's positions and the typed parameter checks the scene loader relies on.
 #include "scene/json.h"
+#include "scene/json_values.h"
 #include "scene/param_builder.h"
 
 #include <gtest/gtest.h>
@@ -60,8 +61,8 @@ constexpr ParamSpec kSchema[] = {
 glint::ParamDict build(const std::string& text) {
     // The dictionary copies what it needs: the JSON may go away.
     glint::json::Value v = glint::json::parse(text, "p.json");
-    static constexpr std::string_view kReserved[] = {"type"};
-    return glint::buildParams(v, "thing", kSchema, {kReserved, {}, "."});
+    glint::ObjectDesc desc = glint::objectFromJson(v, "thing", {}, false);
+    return glint::buildParams(desc.params, desc.loc, "thing", kSchema, {});
 }
 
 TEST(Params, DefaultsTypesAndGivenValues) {
@@ -105,7 +106,7 @@ TEST(Params, AParameterGivenButNeverReadIsAnError) {
 TEST(Params, TransformsApplyInTheOrderWritten) {
     auto v = glint::json::parse(R"([{"scale": 2}, {"rotate_z": 90}, {"translate": [1, 0, 0]}])",
                                 "t.json");
-    glint::Transform t = glint::parseTransform(v);
+    glint::Transform t = glint::transformFromValue(glint::fromJson(v));
     glint::Vec3d p = t.point(glint::Vec3d{1, 0, 0});  // scale -> (2,0,0), rotate -> (0,2,0), +x
     EXPECT_NEAR(p.x, 1, 1e-12);
     EXPECT_NEAR(p.y, 2, 1e-12);

@@ -36,6 +36,12 @@ enum class ParamType : uint32_t {
     /// A list of nested shape objects ({"type": ..., "transform": ..., parameters}), created by
     /// the host before the factory runs (the operands of CSG).
     ShapeArray = 13,
+    /// A position in the shape's object space (a sphere's centre, a box's corners). The scene
+    /// builder moves the object space of a shape with Point parameters to the first one given
+    /// and hands every Point to the plugin relative to it, in double, while the placement takes
+    /// the translation: a small shape written far from the origin is intersected in coordinates
+    /// near zero. Read with getPoint().
+    Point = 14,
 };
 
 /// Human-readable name of a parameter type ("float", "vec3[]", ...).
@@ -81,6 +87,9 @@ class ParamDict {
     std::vector<int> getInts(std::string_view name) const;
     std::vector<Vec3f> getVec3s(std::string_view name) const;
     std::vector<Vec3d> getVec3ds(std::string_view name) const;
+    /// A Point parameter, relative to the shape's pivot (see ParamType::Point). getVec3 and
+    /// getVec3d read Point parameters too.
+    Vec3d getPoint(std::string_view name) const;
     std::vector<std::string> getStrings(std::string_view name) const;
     /// The object a Reference parameter names; nullptr when it has no value and no default.
     Object* getReference(std::string_view name) const;
