@@ -11,6 +11,7 @@
 #include <glint/object.h>
 #include <glint/output.h>
 #include <glint/params.h>
+#include <glint/placement.h>
 #include <glint/plugin.h>
 #include <glint/rng.h>
 #include <glint/roots.h>

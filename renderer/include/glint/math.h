@@ -282,7 +282,9 @@ inline float curvatureRadiusScale(const Transform& t) {
     return nextFloatDown(float(sigmaMin * sigmaMin / sigmaMax));
 }
 
+/// pi in float, and in double for intersectors that compute angles in double (uv).
 constexpr float kPi = 3.14159265358979323846f;
+inline constexpr double kPiD = 3.14159265358979323846;
 constexpr float radians(float deg) {
     return deg * (kPi / 180.f);
 }

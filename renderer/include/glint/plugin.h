@@ -16,6 +16,7 @@
 #include <glint/shape.h>
 
 #include <cstdint>
+#include <iterator>
 
 #define GLINT_VERSION_STRING "0.1.0"
 /// Bumped when a change breaks plugins built against an older SDK (layouts, virtual tables).
@@ -58,20 +59,45 @@ struct PluginInfo {
 
 #define GLINT_PLUGIN_EXPORT extern "C" __attribute__((visibility("default")))
 
+/// The entry point every plugin defines (through GLINT_PLUGIN or GLINT_PLUGIN_MODULE) and the
+/// host looks up by name.
+GLINT_PLUGIN_EXPORT const glint::PluginInfo* glint_plugin_entry();
+
+/// The descriptor of one type, for the macros below: the parameter count and ParamSpec stride are
+/// taken from the schema array itself.
+#define GLINT_TYPE_DESCRIPTOR(KIND, NAME, DOC, PARAMS, FACTORY)                                 \
+    glint::TypeDescriptor {                                                                     \
+        KIND, NAME, DOC, uint32_t(std::size(PARAMS)), sizeof(glint::ParamSpec), PARAMS, FACTORY \
+    }
+
+/// Defines the entry point of a plugin module registering the types whose descriptors follow
+/// its name (a module built from several sources; see GLINT_TYPE).
+#define GLINT_PLUGIN_MODULE(NAME, ...)                                        \
+    GLINT_PLUGIN_EXPORT const glint::PluginInfo* glint_plugin_entry() {       \
+        static const glint::TypeDescriptor types[] = {__VA_ARGS__};           \
+        static const glint::PluginInfo info = {sizeof(glint::PluginInfo),     \
+                                               GLINT_ABI_MAJOR,               \
+                                               GLINT_ABI_MINOR,               \
+                                               NAME,                          \
+                                               GLINT_VERSION_STRING,          \
+                                               uint32_t(std::size(types)),    \
+                                               sizeof(glint::TypeDescriptor), \
+                                               types};                        \
+        return &info;                                                         \
+    }
+
 /// Defines the entry point of a plugin registering one type, the common case:
 ///   GLINT_PLUGIN(glint::Kind::Shape, "sphere", "Analytic sphere", kParams, Sphere::create)
-#define GLINT_PLUGIN(KIND, NAME, DOC, PARAMS, FACTORY)                                       \
-    GLINT_PLUGIN_EXPORT const glint::PluginInfo* glint_plugin_entry() {                      \
-        static const glint::TypeDescriptor types[] = {                                       \
-            {KIND, NAME, DOC, uint32_t(std::size(PARAMS)), sizeof(glint::ParamSpec), PARAMS, \
-             FACTORY}};                                                                      \
-        static const glint::PluginInfo info = {sizeof(glint::PluginInfo),                    \
-                                               GLINT_ABI_MAJOR,                              \
-                                               GLINT_ABI_MINOR,                              \
-                                               NAME,                                         \
-                                               GLINT_VERSION_STRING,                         \
-                                               1,                                            \
-                                               sizeof(glint::TypeDescriptor),                \
-                                               types};                                       \
-        return &info;                                                                        \
-    }
+#define GLINT_PLUGIN(KIND, NAME, DOC, PARAMS, FACTORY) \
+    GLINT_PLUGIN_MODULE(NAME, GLINT_TYPE_DESCRIPTOR(KIND, NAME, DOC, PARAMS, FACTORY))
+
+/// For a module of several types, one source each: each type's source defines its descriptor,
+///   GLINT_TYPE(kUnionType, glint::Kind::Shape, "union", "CSG union", kParams, create)
+/// and one more source of the module declares them and defines the entry point:
+///   extern const glint::TypeDescriptor kUnionType, kMergeType;
+///   GLINT_PLUGIN_MODULE("csg", kUnionType, kMergeType)
+/// The descriptors are visible only inside the module (plugins are built with hidden visibility;
+/// glint_add_plugin does that).
+#define GLINT_TYPE(ID, KIND, NAME, DOC, PARAMS, FACTORY) \
+    extern const glint::TypeDescriptor ID;               \
+    const glint::TypeDescriptor ID = GLINT_TYPE_DESCRIPTOR(KIND, NAME, DOC, PARAMS, FACTORY);

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // Polynomial root helpers shared by the analytic intersectors: the stable quadratic every
-// quadric uses, its textbook counterpart (for "method": "naive"), and the test that decides
-// whether a root lies in a ray's (tMin, tMax) exactly as the caller will see it.
+// quadric uses, its textbook counterpart (for "method": "naive"), Horner evaluation and a
+// safeguarded bracketed root search for higher degrees (the torus' quartic, implicit surfaces),
+// and the test that decides whether a root lies in a ray's (tMin, tMax) exactly as the caller
+// will see it.
 #pragma once
 
 #include <glint/math.h>
@@ -69,6 +71,54 @@ inline int solveQuadraticNaive(float a, float b, float c, float* t0, float* t1) 
     return 2;
 }
 
+/// Horner evaluation of c[0] + c[1] x + ... + c[N-1] x^(N-1): N - 1 multiply-adds, each rounded
+/// once, and no powers of x formed on their own.
+template <size_t N>
+double horner(const double (&c)[N], double x) {
+    double v = c[N - 1];
+    for (size_t i = N - 1; i-- > 0;) v = v * x + c[i];
+    return v;
+}
+
+/// The one root of f in [a, b], where the sign predicate f < 0 differs at a and b (`negA` is
+/// whether f(a) < 0), with df its derivative: safeguarded Newton iteration (Numerical Recipes'
+/// rtsafe). Newton from the middle converges quadratically at simple roots; a step that leaves
+/// the bracket or does not halve the step before it is replaced by bisection, so near-double
+/// roots (a ray tangent to a surface), where Newton crawls or jumps, still converge linearly.
+/// Only the sign of f is trusted to shrink the bracket, so f may be evaluated in any form that
+/// gets its sign right (on factors rather than from expanded coefficients, say), while df only
+/// steers. It stops when the bracket or the Newton step is no wider than `tol`, which the caller
+/// sets at the double resolution of its problem (a few ulps of a unit-sized interval), not at a
+/// tuned tolerance; the iteration cap only guards against a `tol` below that resolution, where
+/// the bracket could stop shrinking. The result is then within `tol` of a simple root (the last
+/// Newton step bounds the error that quadratic convergence leaves) and within (m - 1) tol of a
+/// root of multiplicity m, where each Newton step removes only 1/m of the error.
+template <typename F, typename DF>
+double bracketedRoot(F f, DF df, double a, double b, bool negA, double tol) {
+    double x = 0.5 * (a + b), dxOld = b - a, dx = dxOld;
+    for (int iter = 0; iter < 200; ++iter) {
+        double fx = f(x);
+        if ((fx < 0) == negA)
+            a = x;
+        else
+            b = x;
+        if (!(b - a > tol)) return 0.5 * (a + b);
+        double d = df(x);
+        double xn = d != 0 ? x - fx / d : a;
+        if (!(xn > a && xn < b) || std::abs(2 * fx) > std::abs(dxOld * d)) {
+            dxOld = dx;
+            dx = 0.5 * (b - a);
+            x = a + dx;
+        } else {
+            dxOld = dx;
+            dx = xn - x;
+            x = xn;
+            if (std::abs(dx) <= tol) return x;
+        }
+    }
+    return x;
+}
+
 /// Whether root `t` lies in (tMin, tMax) once rounded to the float the hit will report. Testing
 /// the rounded value keeps the contract exact for a caller that steps tMin from hit to hit
 /// (transmissive shadows, CSG): it always sees progress and never the same hit twice.
@@ -104,8 +154,8 @@ inline Vec3f planarHitError(const Vec3d& n, double offset, const Vec3d& o, const
     Vec3d along = abs(d - n * dot(n, d));
     Vec3f e;
     for (int i = 0; i < 3; ++i)
-        e[i] =
-            nextFloatUp(float(gamma(1) * std::abs(p[i]) + across + along[i] * tError + extra[i]));
+        e[i] = nextFloatUp(
+            float(double(gamma(1) * std::abs(p[i])) + across + along[i] * tError + extra[i]));
     return e;
 }
 
