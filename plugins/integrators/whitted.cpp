@@ -78,17 +78,17 @@ class Whitted final : public glint::Integrator {
             kt *= 1 - F;
         }
         if (depth < maxDepth_) {
-            float wr = weight * kr.maxComponent();
-            if (wr >= minWeight_ && wr > 0) {
+            float reflectedWeight = weight * kr.maxComponent();
+            if (reflectedWeight >= minWeight_ && reflectedWeight > 0) {
                 ++ctx.stats->reflection;
                 glint::Ray r = hit.spawnRay(glint::reflect(wo, n));
-                L += kr * trace(r, depth + 1, wr, ctx);
+                L += kr * trace(r, depth + 1, reflectedWeight, ctx);
             }
-            float wtw = weight * kt.maxComponent();
-            if (refracts && wtw >= minWeight_ && wtw > 0) {
+            float transmittedWeight = weight * kt.maxComponent();
+            if (refracts && transmittedWeight >= minWeight_ && transmittedWeight > 0) {
                 ++ctx.stats->refraction;
                 glint::Ray r = hit.spawnRay(wt);
-                L += kt * trace(r, depth + 1, wtw, ctx);
+                L += kt * trace(r, depth + 1, transmittedWeight, ctx);
             }
         }
         return L;

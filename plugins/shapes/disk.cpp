@@ -35,8 +35,6 @@ namespace {
 using glint::Vec3d;
 using glint::Vec3f;
 
-constexpr double kTwoPi = 6.28318530717958647692;
-
 class Disk final : public glint::Shape {
   public:
     Disk(Vec3f center, const Vec3d& n, float radius, float inner, glint::IntersectMethod method)
@@ -75,7 +73,8 @@ class Disk final : public glint::Shape {
         double scale = double(radius_) + glint::maxComponent(glint::abs(c_));
         for (int i = 0; i < 3; ++i) {
             double extent = double(radius_) * std::sqrt(std::max(0.0, 1 - n_[i] * n_[i]));
-            double pad = glint::gamma(4) * (std::abs(c_[i]) + extent) + glint::gamma(2) * scale;
+            double pad = double(glint::gamma(4)) * (std::abs(c_[i]) + extent) +
+                         double(glint::gamma(2)) * scale;
             b.lower[i] = glint::nextFloatDown(float(c_[i] - extent - pad));
             b.upper[i] = glint::nextFloatUp(float(c_[i] + extent + pad));
         }
@@ -142,10 +141,10 @@ class Disk final : public glint::Shape {
 
     glint::Vec2f uv(double x, double y) const {
         double phi = std::atan2(y, x);
-        if (phi < 0) phi += kTwoPi;
+        if (phi < 0) phi += 2 * glint::kPiD;
         double r = std::sqrt(x * x + y * y);
-        double v = (r - inner_) / (double(radius_) - inner_);
-        return {std::min(float(phi / kTwoPi), 1.f), float(std::clamp(v, 0.0, 1.0))};
+        double v = (r - double(inner_)) / (double(radius_) - double(inner_));
+        return {std::min(float(phi / (2 * glint::kPiD)), 1.f), float(std::clamp(v, 0.0, 1.0))};
     }
 
     // The textbook version in float: t, p = o + t d and the radial test all in single precision,

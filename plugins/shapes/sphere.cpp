@@ -16,7 +16,9 @@
  */
 #include <glint/glint.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace {
 
@@ -25,24 +27,29 @@ using glint::Vec3f;
 
 class Sphere final : public glint::Shape {
   public:
-    enum class Method { Robust, Naive, Embree };
-    Sphere(Vec3f center, float radius, Method method)
-        : center_(center), radius_(radius), method_(method), native_{center, radius} {}
+    /// `embreeNative`: Embree intersects the sphere itself (nativeSphere()), and the analytic
+    /// intersector below is never called.
+    Sphere(Vec3f center, float radius, glint::IntersectMethod method, bool embreeNative)
+        : center_(center),
+          radius_(radius),
+          method_(method),
+          embreeNative_(embreeNative),
+          native_{center, radius} {}
 
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
         Vec3f center = params.getVec3("center");
         float radius = params.getFloat("radius");
         if (!(radius > 0)) params.error("radius", "must be positive");
+        // Besides the two intersectors every analytic shape has, "embree" hands the sphere to
+        // Embree's native sphere points.
         std::string m = params.getString("method");
-        Method method = m == "robust"   ? Method::Robust
-                        : m == "naive"  ? Method::Naive
-                        : m == "embree" ? Method::Embree
-                                        : (params.error("method",
-                                                        "must be \"robust\", \"naive\" or "
-                                                        "\"embree\", not \"" +
-                                                            m + "\""),
-                                           Method::Robust);
-        return new Sphere(center, radius, method);
+        bool embreeNative = m == "embree";
+        if (m != "robust" && m != "naive" && !embreeNative)
+            params.error("method",
+                         "must be \"robust\", \"naive\" or \"embree\", not \"" + m + "\"");
+        glint::IntersectMethod method =
+            m == "naive" ? glint::IntersectMethod::Naive : glint::IntersectMethod::Robust;
+        return new Sphere(center, radius, method, embreeNative);
     }
 
     bool isSolid() const override { return true; }
@@ -50,9 +57,7 @@ class Sphere final : public glint::Shape {
         Vec3d f = Vec3d(p) - Vec3d(center_);
         return glint::dot(f, f) < double(radius_) * double(radius_);
     }
-    const NativeSphere* nativeSphere() const override {
-        return method_ == Method::Embree ? &native_ : nullptr;
-    }
+    const NativeSphere* nativeSphere() const override { return embreeNative_ ? &native_ : nullptr; }
 
     glint::Bounds3f bounds(uint32_t) const override {
         // Pad by the hit points' error bound so that the box contains every hit's error box.
@@ -67,7 +72,7 @@ class Sphere final : public glint::Shape {
     bool intersect(uint32_t, const glint::Ray& ray, float tMin, float tMax,
                    glint::ShapeHit* hit) const override {
         double t;
-        if (method_ == Method::Naive) return intersectNaive(ray, tMin, tMax, hit);
+        if (method_ == glint::IntersectMethod::Naive) return intersectNaive(ray, tMin, tMax, hit);
         if (!solve(ray, tMin, tMax, &t)) return false;
         Vec3d o = Vec3d(ray.o) - Vec3d(center_), d(ray.d);
         // Reproject onto the surface: the point is then exact to double precision whatever the
@@ -83,15 +88,14 @@ class Sphere final : public glint::Shape {
         hit->ng = n;
         hit->ns = n;
         double phi = std::atan2(local.z, local.x);
-        if (phi < 0) phi += 2 * 3.14159265358979323846;
+        if (phi < 0) phi += 2 * glint::kPiD;
         double cosTheta = std::clamp(local.y / double(radius_), -1.0, 1.0);
-        hit->uv = {float(phi / (2 * 3.14159265358979323846)),
-                   float(std::acos(cosTheta) / 3.14159265358979323846)};
+        hit->uv = {float(phi / (2 * glint::kPiD)), float(std::acos(cosTheta) / glint::kPiD)};
         return true;
     }
 
     bool occluded(uint32_t, const glint::Ray& ray, float tMin, float tMax) const override {
-        if (method_ == Method::Naive) {
+        if (method_ == glint::IntersectMethod::Naive) {
             glint::ShapeHit hit;
             return intersectNaive(ray, tMin, tMax, &hit);
         }
@@ -160,7 +164,8 @@ class Sphere final : public glint::Shape {
 
     Vec3f center_;
     float radius_;
-    Method method_;
+    glint::IntersectMethod method_;
+    bool embreeNative_;
     NativeSphere native_;
 };
 

@@ -26,6 +26,7 @@
  */
 #include <glint/glint.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -33,48 +34,6 @@ namespace {
 
 using glint::Vec3d;
 using glint::Vec3f;
-
-constexpr double kTwoPi = 6.28318530717958647692;
-
-// Horner evaluation of c[0] + c[1] x + ... + c[n] x^n.
-template <int N>
-double horner(const double (&c)[N], double x) {
-    double v = c[N - 1];
-    for (int i = N - 2; i >= 0; --i) v = v * x + c[i];
-    return v;
-}
-
-// Safeguarded Newton iteration (Numerical Recipes' rtsafe) for the one root of f in [a, b],
-// where the sign predicate neg(f) differs at a and b (negA says which side a is). Newton from
-// the middle converges quadratically at simple roots; a step that leaves the bracket or does not
-// halve the previous one is replaced by bisection, so near-double roots (tangent rays), where
-// Newton crawls or jumps, still converge linearly. It stops when the bracket or the step is at
-// the double resolution of the unit-sized problem (tol), not at a tuned tolerance.
-template <typename F, typename DF>
-double bracketedRoot(F f, DF df, double a, double b, bool negA, double tol) {
-    double x = 0.5 * (a + b), dxOld = b - a, dx = dxOld;
-    for (int iter = 0; iter < 200; ++iter) {
-        double fx = f(x);
-        if ((fx < 0) == negA)
-            a = x;
-        else
-            b = x;
-        if (!(b - a > tol)) return 0.5 * (a + b);
-        double d = df(x);
-        double xn = d != 0 ? x - fx / d : a;
-        if (!(xn > a && xn < b) || std::abs(2 * fx) > std::abs(dxOld * d)) {
-            dxOld = dx;
-            dx = 0.5 * (b - a);
-            x = a + dx;
-        } else {
-            dxOld = dx;
-            dx = xn - x;
-            x = xn;
-            if (std::abs(dx) <= tol) return x;
-        }
-    }
-    return x;
-}
 
 // ---- The textbook solver, in float (for "method": "naive") ------------------------------------
 // Jochen Schwarze, "Cubic and Quartic Roots", Graphics Gems I (1990), written out again in single
@@ -183,12 +142,13 @@ int solveQuarticF(const float c[5], float s[4]) {
 class Torus final : public glint::Shape {
   public:
     Torus(float major, float minor, glint::IntersectMethod method)
-        : R_(major), r_(minor), method_(method) {
+        : majorRadius_(major), minorRadius_(minor), method_(method) {
         // Work in units of L = R + r, the bounding sphere's radius: the problem is then of unit
-        // size whatever the torus' size and proportions, so one absolute tolerance serves.
-        L_ = double(R_) + double(r_);
-        M_ = double(R_) / L_;
-        m_ = double(r_) / L_;
+        // size whatever the torus' size and proportions, so one absolute tolerance serves. The
+        // comments below write M = R / L and m = r / L for the radii in those units.
+        outerRadius_ = double(majorRadius_) + double(minorRadius_);
+        normMajor_ = double(majorRadius_) / outerRadius_;
+        normMinor_ = double(minorRadius_) / outerRadius_;
     }
 
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
@@ -215,7 +175,7 @@ class Torus final : public glint::Shape {
     // within a few eps_double * (R + r) of the surface, 2^-29 of the spacing of floats there; float
     // points exactly on the surface ((R + r, 0, 0), ...) give f1 == 0 exactly: outside.
     bool inside(const glint::Vec3d& p) const override {
-        double x = p.x, y = p.y, z = p.z, R = R_, r = r_;
+        double x = p.x, y = p.y, z = p.z, R = majorRadius_, r = minorRadius_;
         double rho = std::sqrt(x * x + z * z);
         double f1 = (rho - R) * (rho - R) + y * y - r * r;
         double f2 = (rho + R) * (rho + R) + y * y - r * r;
@@ -226,9 +186,9 @@ class Torus final : public glint::Shape {
         // Every hit point lies within gammaD(16) (R + r) of the surface before rounding to float,
         // and its error box adds gamma(1) |p| + gammaD(16) (R + r) (see intersect): gamma(4)
         // (R + r) covers both roundings and the double terms with room to spare.
-        double pad = double(glint::gamma(4)) * L_;
-        float xz = glint::nextFloatUp(float(L_ + pad));
-        float y = glint::nextFloatUp(float(double(r_) + pad));
+        double pad = double(glint::gamma(4)) * outerRadius_;
+        float xz = glint::nextFloatUp(float(outerRadius_ + pad));
+        float y = glint::nextFloatUp(float(double(minorRadius_) + pad));
         glint::Bounds3f b;
         b.extend(Vec3f{-xz, -y, -xz});
         b.extend(Vec3f{xz, y, xz});
@@ -275,9 +235,9 @@ class Torus final : public glint::Shape {
     double evalF(const Vec3d& o, const Vec3d& u, double s) const {
         Vec3d p = o + u * s;
         double rho = std::sqrt(p.x * p.x + p.z * p.z);
-        double yy = p.y * p.y - m_ * m_;
-        double f1 = (rho - M_) * (rho - M_) + yy;
-        double f2 = (rho + M_) * (rho + M_) + yy;
+        double yy = p.y * p.y - normMinor_ * normMinor_;
+        double f1 = (rho - normMajor_) * (rho - normMajor_) + yy;
+        double f2 = (rho + normMajor_) * (rho + normMajor_) + yy;
         return f1 * f2;
     }
 
@@ -294,11 +254,11 @@ class Torus final : public glint::Shape {
         double dn = glint::length(d);
         if (!(dn > 0) || std::isinf(dn)) return false;
         Vec3d u = d / dn;
-        Vec3d o0 = Vec3d(ray.o) / L_;
+        Vec3d o0 = Vec3d(ray.o) / outerRadius_;
         double t0 = -glint::dot(o0, u) / glint::dot(u, u);
         Vec3d o = o0 + u * t0;
         // t0 + s is the distance along u in units of L; the caller's t is in units of |d|.
-        double tScale = L_ / dn;
+        double tScale = outerRadius_ / dn;
 
         // Search interval: the ray within the bounding sphere |p| <= 1 and the slab |y| <= m,
         // each widened by mu = 2^-20. No torus point is outside the exact sphere or slab, so the
@@ -312,7 +272,7 @@ class Torus final : public glint::Shape {
         double rs = 1 + kMu;
         if (glint::solveQuadratic(a, 2 * b, glint::dot(o, o) - rs * rs, &sLo, &sHi) < 2)
             return false;
-        double ys = m_ + kMu;
+        double ys = normMinor_ + kMu;
         if (u.y != 0) {
             double y0 = (-ys - o.y) / u.y, y1 = (ys - o.y) / u.y;
             if (y0 > y1) std::swap(y0, y1);
@@ -327,9 +287,9 @@ class Torus final : public glint::Shape {
         if ((t0 + sHi) * tScale < double(tMin) || (t0 + sLo) * tScale > double(tMax)) return false;
 
         // F(s) = G^2 - 4 M^2 H with G = |p|^2 + M^2 - m^2, H = x^2 + z^2 along the ray.
-        double k = glint::dot(o, o) + M_ * M_ - m_ * m_;
+        double k = glint::dot(o, o) + normMajor_ * normMajor_ - normMinor_ * normMinor_;
         double A = u.x * u.x + u.z * u.z, B = o.x * u.x + o.z * u.z, C = o.x * o.x + o.z * o.z;
-        double M2 = M_ * M_;
+        double M2 = normMajor_ * normMajor_;
         double c[5] = {k * k - 4 * M2 * C, 4 * b * k - 8 * M2 * B,
                        4 * b * b + 2 * a * k - 4 * M2 * A, 4 * a * b, a * a};
         double d3[4] = {c[1], 2 * c[2], 3 * c[3], 4 * c[4]};  // F'
@@ -348,27 +308,27 @@ class Torus final : public glint::Shape {
         part[np++] = sHi;
         double crit[5] = {sLo};
         int nc = 1;
-        auto f3 = [&](double s) { return horner(d3, s); };
+        auto f3 = [&](double s) { return glint::horner(d3, s); };
         auto f2 = [&](double s) { return d3[1] + s * (2 * d3[2] + s * 3 * d3[3]); };
         double va = f3(part[0]);
         for (int i = 0; i + 1 < np; ++i) {
             double vb = f3(part[i + 1]);
             if ((va < 0) != (vb < 0))
-                crit[nc++] = bracketedRoot(f3, f2, part[i], part[i + 1], va < 0, tol);
+                crit[nc++] = glint::bracketedRoot(f3, f2, part[i], part[i + 1], va < 0, tol);
             va = vb;
         }
         crit[nc++] = sHi;
 
         // Roots of F: one per monotonic piece whose ends lie on different sides of the surface.
         auto fq = [&](double s) { return evalF(o, u, s); };
-        auto dq = [&](double s) { return horner(d3, s); };
+        auto dq = [&](double s) { return glint::horner(d3, s); };
         bool negA = fq(crit[0]) < 0;
         for (int i = 0; i + 1 < nc; ++i) {
             if ((t0 + crit[i]) * tScale > double(tMax)) return false;
             bool negB = fq(crit[i + 1]) < 0;
             if (negA != negB) {
                 if ((t0 + crit[i + 1]) * tScale >= double(tMin)) {
-                    double s = bracketedRoot(fq, dq, crit[i], crit[i + 1], negA, tol);
+                    double s = glint::bracketedRoot(fq, dq, crit[i], crit[i + 1], negA, tol);
                     double t = (t0 + s) * tScale;
                     if (glint::inOpenRange(t, tMin, tMax)) {
                         out->o = o;
@@ -398,16 +358,16 @@ class Torus final : public glint::Shape {
         double rho = std::sqrt(p.x * p.x + p.z * p.z);
         // On the axis (only the spindle's cusps) any azimuth will do.
         double cx = rho > 0 ? p.x / rho : 1, cz = rho > 0 ? p.z / rho : 0;
-        double yy = p.y * p.y - m_ * m_;
-        double f1 = (rho - M_) * (rho - M_) + yy;
-        double f2 = (rho + M_) * (rho + M_) + yy;
+        double yy = p.y * p.y - normMinor_ * normMinor_;
+        double f1 = (rho - normMajor_) * (rho - normMajor_) + yy;
+        double f2 = (rho + normMajor_) * (rho + normMajor_) + yy;
         bool lemon = std::abs(f2) < std::abs(f1);
         double side = lemon ? -1 : 1;
-        Vec3d c{side * M_ * cx, 0, side * M_ * cz};
+        Vec3d c{side * normMajor_ * cx, 0, side * normMajor_ * cz};
         Vec3d v = p - c;
         double lv = glint::length(v);
         Vec3d n = lv > 0 ? v / lv : Vec3d{cx, 0, cz};
-        Vec3d q = (c + n * m_) * L_;
+        Vec3d q = (c + n * normMinor_) * outerRadius_;
         hit->t = float(sv.t);
         hit->p = Vec3f(q);
         // Error bound. Rounding in the projection: rho and the circle point carry a relative
@@ -417,21 +377,23 @@ class Torus final : public glint::Shape {
         // projection's error is relative to the problem's size, not to |q| (q.y ~ 0 at the
         // equators). Rounding q to float adds gamma(1) |p| per axis. The error of the root s
         // does not enter: the projection lands on the surface wherever p(s) is.
-        double abs16 = glint::gammaD(16) * L_;
+        double abs16 = glint::gammaD(16) * outerRadius_;
         for (int i = 0; i < 3; ++i)
-            hit->pError[i] =
-                glint::nextFloatUp(float(abs16 + double(glint::gamma(1)) * std::abs(hit->p[i])));
+            hit->pError[i] = glint::nextFloatUp(
+                float(abs16 + double(glint::gamma(1)) * double(std::abs(hit->p[i]))));
         Vec3f nf(lemon ? -n : n);
         hit->ng = hit->ns = nf;
         // Principal radii: the tube's r, and rho / |cos| >= rho round the axis (the distance of
         // the hit from the axis), for the host's curvature sag term.
         double qRho = std::sqrt(q.x * q.x + q.z * q.z);
-        hit->curvatureRadius = glint::nextFloatDown(float(std::min(m_ * L_, qRho)));
+        hit->curvatureRadius =
+            glint::nextFloatDown(float(std::min(normMinor_ * outerRadius_, qRho)));
         double phi = std::atan2(p.z, p.x);
-        if (phi < 0) phi += kTwoPi;
-        double theta = std::atan2(p.y, rho - M_);
-        if (theta < 0) theta += kTwoPi;
-        hit->uv = {std::min(float(phi / kTwoPi), 1.f), std::min(float(theta / kTwoPi), 1.f)};
+        if (phi < 0) phi += 2 * glint::kPiD;
+        double theta = std::atan2(p.y, rho - normMajor_);
+        if (theta < 0) theta += 2 * glint::kPiD;
+        hit->uv = {std::min(float(phi / (2 * glint::kPiD)), 1.f),
+                   std::min(float(theta / (2 * glint::kPiD)), 1.f)};
     }
 
     // The textbook: the quartic's coefficients for the raw ray in float, Ferrari's closed form
@@ -439,9 +401,9 @@ class Torus final : public glint::Shape {
     bool intersectNaive(const glint::Ray& ray, float tMin, float tMax, glint::ShapeHit* hit) const {
         const Vec3f& o = ray.o;
         const Vec3f& d = ray.d;
-        float R2 = R_ * R_;
+        float R2 = majorRadius_ * majorRadius_;
         float a = glint::dot(d, d), m = glint::dot(o, d);
-        float k = glint::dot(o, o) + R2 - r_ * r_;
+        float k = glint::dot(o, o) + R2 - minorRadius_ * minorRadius_;
         float c[5] = {k * k - 4 * R2 * (o.x * o.x + o.z * o.z),
                       4 * m * k - 8 * R2 * (o.x * d.x + o.z * d.z),
                       4 * m * m + 2 * a * k - 4 * R2 * (d.x * d.x + d.z * d.z), 4 * a * m, a * a};
@@ -453,7 +415,7 @@ class Torus final : public glint::Shape {
             if (s[i] > tMin && s[i] < tMax && s[i] < t) t = s[i];
         if (!(t < tMax)) return false;
         Vec3f p = o + d * t;
-        float G = glint::dot(p, p) + R2 - r_ * r_;
+        float G = glint::dot(p, p) + R2 - minorRadius_ * minorRadius_;
         Vec3f grad = p * (4 * G) - Vec3f{p.x, 0, p.z} * (8 * R2);
         Vec3f nrm = glint::normalize(grad);
         hit->t = t;
@@ -462,15 +424,16 @@ class Torus final : public glint::Shape {
         hit->ng = hit->ns = nrm;
         float phi = std::atan2(p.z, p.x);
         if (phi < 0) phi += 2 * glint::kPi;
-        float theta = std::atan2(p.y, std::sqrt(p.x * p.x + p.z * p.z) - R_);
+        float theta = std::atan2(p.y, std::sqrt(p.x * p.x + p.z * p.z) - majorRadius_);
         if (theta < 0) theta += 2 * glint::kPi;
         hit->uv = {phi / (2 * glint::kPi), theta / (2 * glint::kPi)};
         return true;
     }
 
-    float R_, r_;
+    float majorRadius_, minorRadius_;  // R and r, as given
     glint::IntersectMethod method_;
-    double L_, M_, m_;
+    double outerRadius_;            // L = R + r
+    double normMajor_, normMinor_;  // M = R / L and m = r / L
 };
 
 constexpr glint::ParamSpec kParams[] = {

@@ -20,9 +20,9 @@ const char* kCavity =
     R"({"type": "difference", "method": "{M}", "children": [{"type": "box", "min": [-2, -2, -2], "max": [2, 2, 2], "method": "{M}"}, {"type": "sphere", "radius": 1, "method": "{M}"}, {"type": "cylinder", "base": [0, 0, 0], "cap": [0, 3, 0], "radius": 0.4, "method": "{M}"}]})";
 
 TEST(Stability, CsgCoincidentFaces) {
-    Tally notch[2], merged[2];
+    PerMethod<Tally> notch, merged;
     for (const char* transform : {"", R"([{"rotate": [25, 1, 2, 3]}, {"translate": [7, -3, 2]}])"})
-        for (Method m : kMethods) {
+        for (IntersectMethod m : kMethods) {
             World w = makeWorld(kNotch, m, transform);
             World wm = makeWorld(kMergedBoxes, m, transform);
             std::mt19937 rng(47);
@@ -41,47 +41,46 @@ TEST(Stability, CsgCoincidentFaces) {
                     Vec3f nObj = normalize(w.renderFromObject.inverse().vector(h.ng));
                     ok = std::abs(pObj.x) < 1e-4f && nObj.x > 0.999f;
                 }
-                notch[int(m)].add(!ok);
+                notch[m].add(!ok);
                 // Merged boxes: from inside the left box along +x the first hit is the far face.
                 Vec3f o2{-0.5f, u(rng), u(rng)};
                 Ray ray2{wm.renderFromObject.point(o2), wm.renderFromObject.vector(dObj * -1.f)};
                 ok = wm.intersect(ray2, &h);
                 if (ok) ok = std::abs(wm.renderFromObject.inverse().point(h.p).x - 1) < 1e-4f;
-                merged[int(m)].add(!ok);
+                merged[m].add(!ok);
             }
         }
-    report("CSG coincident faces", "box minus box", notch[0], notch[1]);
-    report("CSG coincident faces", "merge of boxes", merged[0], merged[1]);
-    EXPECT_EQ(notch[1].failures, 0);
-    EXPECT_EQ(merged[1].failures, 0);
+    report("CSG coincident faces", "box minus box", notch);
+    report("CSG coincident faces", "merge of boxes", merged);
+    EXPECT_EQ(notch.robust.failures, 0);
+    EXPECT_EQ(merged.robust.failures, 0);
 }
 
 TEST(Stability, CsgRaysFromSubtractedSurfaces) {
-    Tally floor[2], cavity[2];
-    for (Method m : kMethods) {
+    PerMethod<Tally> floor, cavity;
+    for (IntersectMethod m : kMethods) {
         World w = makeWorld(kNotch, m);
         World wc = makeWorld(kCavity, m);
         std::mt19937 rng(53);
         std::uniform_real_distribution<float> u(-0.45f, 0.45f);
-        while (floor[int(m)].trials < 50000) {
+        while (floor[m].trials < 50000) {
             SurfaceHit h;
             if (!w.intersect({{5, u(rng), u(rng)}, {-1, 0, 0}}, &h)) continue;
-            for (int k = 0; k < 10; ++k) floor[int(m)].add(spawnFails(w, h, test::randomUnit(rng)));
+            for (int k = 0; k < 10; ++k) floor[m].add(spawnFails(w, h, test::randomUnit(rng)));
         }
         // Into the cavity through the cylindrical shaft: hits on the sphere's inner surface.
-        while (cavity[int(m)].trials < 50000) {
+        while (cavity[m].trials < 50000) {
             Vec3f o{u(rng) * 0.6f, 5, u(rng) * 0.6f};
             Vec3f target = test::randomUnit(rng) * 0.9f;
             SurfaceHit h;
             if (!wc.intersect({o, normalize(target - o)}, &h)) continue;
-            for (int k = 0; k < 10; ++k)
-                cavity[int(m)].add(spawnFails(wc, h, test::randomUnit(rng)));
+            for (int k = 0; k < 10; ++k) cavity[m].add(spawnFails(wc, h, test::randomUnit(rng)));
         }
     }
-    report("CSG rays from subtracted surface", "notch floor", floor[0], floor[1]);
-    report("CSG rays from subtracted surface", "spherical cavity", cavity[0], cavity[1]);
-    EXPECT_EQ(floor[1].failures, 0);
-    EXPECT_EQ(cavity[1].failures, 0);
+    report("CSG rays from subtracted surface", "notch floor", floor);
+    report("CSG rays from subtracted surface", "spherical cavity", cavity);
+    EXPECT_EQ(floor.robust.failures, 0);
+    EXPECT_EQ(cavity.robust.failures, 0);
 }
 
 }  // namespace
@@ -117,8 +116,8 @@ TEST(Stability, CsgCoincidentCurvedSurfaces) {
             ", " + turned + "]}";
         std::string same = std::string(R"({"type": "merge", "method": "{M}", "children": [)") +
                            sv.json + ", " + turned + "]}";
-        Tally speckles[2], crossings[2];
-        for (Method m : kMethods) {
+        PerMethod<Tally> speckles, crossings;
+        for (IntersectMethod m : kMethods) {
             World we = makeWorld(empty, m), ws = makeWorld(same, m);
             const Shape& merged = *ws.desc.shapes[0].shape;
             std::mt19937 rng(71);
@@ -129,7 +128,7 @@ TEST(Stability, CsgCoincidentCurvedSurfaces) {
                 Vec3f target = Vec3f{u(rng), u(rng), u(rng)} * sv.size;
                 Ray ray{o, normalize(target - o)};
                 SurfaceHit h;
-                speckles[int(m)].add(we.intersect(ray, &h));
+                speckles[m].add(we.intersect(ray, &h));
                 // Every crossing of the merge, in order: entering and leaving must alternate.
                 float tMin = 0;
                 bool inside = false, broken = false;
@@ -142,15 +141,15 @@ TEST(Stability, CsgCoincidentCurvedSurfaces) {
                     tMin = sh.t;
                     ++count;
                 }
-                crossings[int(m)].add(broken || inside);
+                crossings[m].add(broken || inside);
             }
         }
         report("CSG coincident curved faces", std::string(sv.name) + " minus itself turned",
-               speckles[0], speckles[1]);
+               speckles);
         report("CSG coincident curved faces", std::string(sv.name) + " merged with itself turned",
-               crossings[0], crossings[1]);
-        EXPECT_EQ(speckles[1].failures, 0) << sv.name;
-        EXPECT_EQ(crossings[1].failures, 0) << sv.name;
+               crossings);
+        EXPECT_EQ(speckles.robust.failures, 0) << sv.name;
+        EXPECT_EQ(crossings.robust.failures, 0) << sv.name;
     }
 }
 

@@ -16,10 +16,10 @@ namespace {
 TEST(Stability, CsgLensWithTotalInternalReflection) {
     const std::string lens = solids()[9].json;  // csg-lens
     ASSERT_EQ(solids()[9].name, "csg-lens");
-    Tally tally[2];
-    long long tirPaths[2] = {0, 0};
+    PerMethod<Tally> tally;
+    PerMethod<long long> tirPaths{};
     const float eta = 1.5f;
-    for (Method m : kMethods) {
+    for (IntersectMethod m : kMethods) {
         World w = makeWorld(lens, m);
         std::mt19937 rng(59);
         for (int path = 0; path < 20000; ++path) {
@@ -52,15 +52,15 @@ TEST(Stability, CsgLensWithTotalInternalReflection) {
                     break;
                 }
             }
-            tally[int(m)].add(failed);
-            tirPaths[int(m)] += tir;
+            tally[m].add(failed);
+            tirPaths[m] += tir;
         }
     }
-    report("CSG lens, refraction + TIR", "csg-lens", tally[0], tally[1]);
+    report("CSG lens, refraction + TIR", "csg-lens", tally);
     std::printf("[stability] lens paths with total internal reflection: naive %lld, robust %lld\n",
-                tirPaths[0], tirPaths[1]);
-    EXPECT_EQ(tally[1].failures, 0);
-    EXPECT_GT(tirPaths[1], 500);
+                tirPaths.naive, tirPaths.robust);
+    EXPECT_EQ(tally.robust.failures, 0);
+    EXPECT_GT(tirPaths.robust, 500);
 }
 
 }  // namespace

@@ -92,8 +92,8 @@ TEST(Stability, NearlyDegenerateQuadrics) {
             R"({"type": "quadric", "coefficients": [%.17Lg, %.17Lg, %.17Lg, %.17Lg, %.17Lg, %.17Lg, %.17Lg, %.17Lg, %.17Lg, %.17Lg], "bounds_min": [%g, %g, %g], "bounds_max": [%g, %g, %g], "method": "{M}"})",
             cs.q[0], cs.q[1], cs.q[2], cs.q[3], cs.q[4], cs.q[5], cs.q[6], cs.q[7], cs.q[8],
             cs.q[9], cs.lo.x, cs.lo.y, cs.lo.z, cs.hi.x, cs.hi.y, cs.hi.z);
-        Tally tally[2];
-        for (Method m : kMethods) {
+        PerMethod<Tally> tally;
+        for (IntersectMethod m : kMethods) {
             World w = makeWorld(json, m);
             std::mt19937 rng(43);
             std::uniform_real_distribution<double> u(0, 1);
@@ -128,11 +128,11 @@ TEST(Stability, NearlyDegenerateQuadrics) {
                 if (refHit && margin < 1e-5 * (1 + length(pRef))) continue;
                 SurfaceHit h;
                 bool got = w.intersect({o, d}, &h);
-                tally[int(m)].add(got != refHit || (got && !pointInBox(h, pRef)));
+                tally[m].add(got != refHit || (got && !pointInBox(h, pRef)));
             }
         }
-        report("near-degenerate quadric", cs.name, tally[0], tally[1]);
-        EXPECT_EQ(tally[1].failures, 0) << cs.name;
+        report("near-degenerate quadric", cs.name, tally);
+        EXPECT_EQ(tally.robust.failures, 0) << cs.name;
     }
 }
 

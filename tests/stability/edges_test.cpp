@@ -49,9 +49,9 @@ TEST(Stability, SpawnedRaysAtEdges) {
         R"([{"scale": [2, 0.5, 1]}, {"matrix": [1, 0.4, 0, 0, 0, 1, 0.3, 0, 0, 0, 1, 0, 0, 0, 0, 1]}, {"translate": [3, 4, 5]}])",
     };
     for (const Edge& e : kEdges) {
-        Tally tally[2];
+        PerMethod<Tally> tally;
         for (const char* transform : transforms)
-            for (Method m : kMethods) {
+            for (IntersectMethod m : kMethods) {
                 World w = makeWorld(e.json, m, transform);
                 const Transform& xf = w.renderFromObject;
                 std::mt19937 rng(61);
@@ -87,12 +87,12 @@ TEST(Stability, SpawnedRaysAtEdges) {
                         Vec3d half = Vec3d(ray.o) + Vec3d(ray.d) * (0.5 * double(next.t));
                         failed = w.inside(half) != in;
                     }
-                    tally[int(m)].add(failed);
+                    tally[m].add(failed);
                 }
             }
-        report("spawned at edges", e.name, tally[0], tally[1]);
-        EXPECT_GT(tally[1].trials, 500) << e.name;
-        EXPECT_EQ(tally[1].failures, 0) << e.name;
+        report("spawned at edges", e.name, tally);
+        EXPECT_GT(tally.robust.trials, 500) << e.name;
+        EXPECT_EQ(tally.robust.failures, 0) << e.name;
     }
 }
 

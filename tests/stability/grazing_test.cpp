@@ -31,13 +31,13 @@ TEST(Stability, GrazingRaysAtSilhouettes) {
         for (const Placement& pl : placements) {
             // Rays are built from the robust method's surface points and then shot with both
             // methods; their validity rests only on inside().
-            World reference = makeWorld(s.json, Method::Robust, pl.transform);
+            World reference = makeWorld(s.json, IntersectMethod::Robust, pl.transform);
             const Shape& shape = *reference.desc.shapes[0].shape;
             Transform objectFromRender = reference.renderFromObject.inverse();
-            World worlds[2] = {makeWorld(s.json, Method::Naive, pl.transform),
-                               makeWorld(s.json, Method::Robust, pl.transform)};
+            PerMethod<World> worlds{makeWorld(s.json, IntersectMethod::Naive, pl.transform),
+                                    makeWorld(s.json, IntersectMethod::Robust, pl.transform)};
             std::mt19937 rng(31);
-            Tally tally[2];
+            PerMethod<Tally> tally;
             float size = s.size * pl.scale;
             int built = 0;
             for (int attempt = 0; attempt < 200000 && built < 6000; ++attempt) {
@@ -63,8 +63,8 @@ TEST(Stability, GrazingRaysAtSilhouettes) {
                 Vec3d mExact = Vec3d(objectRay.o) + Vec3d(objectRay.d) * reach;
                 if (shape.inside(mExact) != !above || shape.inside(Vec3d(objectRay.o))) continue;
                 ++built;
-                for (Method meth : kMethods) {
-                    const World& world = worlds[int(meth)];
+                for (IntersectMethod meth : kMethods) {
+                    const World& world = worlds[meth];
                     SurfaceHit h;
                     bool hit = world.intersect({o, w}, &h);
                     bool failed;
@@ -77,20 +77,20 @@ TEST(Stability, GrazingRaysAtSilhouettes) {
                         failed = !hit || double(h.t) >= reach ||
                                  !boxStraddlesBoundary(world, h.p, h.pError);
                     }
-                    tally[int(meth)].add(failed);
+                    tally[meth].add(failed);
                 }
             }
             EXPECT_GT(built, 1000) << s.name << pl.name;
-            report("grazing at silhouette", s.name + pl.name, tally[0], tally[1]);
-            EXPECT_EQ(tally[1].failures, 0) << s.name << pl.name;
+            report("grazing at silhouette", s.name + pl.name, tally);
+            EXPECT_EQ(tally.robust.failures, 0) << s.name << pl.name;
         }
 }
 
 // Rays from 1 unit above the plane y = 0 at angles down to 1e-7 radians: they must hit at the
 // distance 1 / tan(angle), up to 10^7 away, within the hit's error bound.
 TEST(Stability, GrazingRaysOnThePlane) {
-    Tally tally[2];
-    for (Method m : kMethods) {
+    PerMethod<Tally> tally;
+    for (IntersectMethod m : kMethods) {
         World w = makeWorld(R"({"type": "plane", "method": "{M}"})", m);
         std::mt19937 rng(37);
         std::uniform_real_distribution<double> u(0, 1);
@@ -111,11 +111,11 @@ TEST(Stability, GrazingRaysOnThePlane) {
                     if (fabsl(ref - h.p[k]) > h.pError[k] + slack) failed = true;
                 }
             }
-            tally[int(m)].add(failed);
+            tally[m].add(failed);
         }
     }
-    report("grazing on the plane", "plane", tally[0], tally[1]);
-    EXPECT_EQ(tally[1].failures, 0);
+    report("grazing on the plane", "plane", tally);
+    EXPECT_EQ(tally.robust.failures, 0);
 }
 
 // Even-odd point-in-polygon in double over (x, z) loops: the test's own reference.
@@ -149,12 +149,12 @@ TEST(Stability, GrazingRaysOnPlanarShapes) {
         coordinateSystem(Vec3f(nu), &t1f, &t2f);
         Vec3d t1 = normalize(Vec3d(t1f) - nu * dot(Vec3d(t1f), nu));
         Vec3d t2 = cross(nu, t1);
-        Tally tally[2];
-        for (Method m : kMethods) {
+        PerMethod<Tally> tally;
+        for (IntersectMethod m : kMethods) {
             World w = makeWorld(s.json, m);
             std::mt19937 rng(67);
             std::uniform_real_distribution<double> u(0, 1);
-            while (tally[int(m)].trials < 20000) {
+            while (tally[m].trials < 20000) {
                 // A target point well inside the shape, in the plane.
                 Vec3d q;
                 if (shape == 0) {
@@ -193,11 +193,11 @@ TEST(Stability, GrazingRaysOnPlanarShapes) {
                     long double slack = 4 * LDBL_EPSILON * (fabsl(o[k]) + fabsl(t * d[k]));
                     if (fabsl(ref[k] - h.p[k]) > h.pError[k] + slack) failed = true;
                 }
-                tally[int(m)].add(failed);
+                tally[m].add(failed);
             }
         }
-        report("grazing on planar shapes", s.name, tally[0], tally[1]);
-        EXPECT_EQ(tally[1].failures, 0) << s.name;
+        report("grazing on planar shapes", s.name, tally);
+        EXPECT_EQ(tally.robust.failures, 0) << s.name;
     }
 }
 

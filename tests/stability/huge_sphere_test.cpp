@@ -34,12 +34,12 @@ TEST(Stability, HugeGroundSphere) {
     const Vec3f eye{0, 1, 0}, light{0, 100, 0};
     std::string json =
         R"({"type": "sphere", "center": [0, -1e6, 0], "radius": 1e6, "method": "{M}"})";
-    Tally tally[2];
-    for (Method m : kMethods) {
+    PerMethod<Tally> tally;
+    for (IntersectMethod m : kMethods) {
         World w = makeWorld(json, m);
         std::mt19937 rng(23);
         std::uniform_real_distribution<float> u(0, 1);
-        Tally& t = tally[int(m)];
+        Tally& t = tally[m];
         for (int i = 0; i < 100000; ++i) {
             // Ground points from 1 to 1000 units away (log-uniform), up to the horizon's third.
             float dist = std::pow(10.f, 3 * u(rng)), phi = 2 * kPi * u(rng);
@@ -61,8 +61,8 @@ TEST(Stability, HugeGroundSphere) {
             t.add(failed);
         }
     }
-    report("huge sphere (r=1e6, eye 1 up)", "sphere", tally[0], tally[1]);
-    EXPECT_EQ(tally[1].failures, 0);
+    report("huge sphere (r=1e6, eye 1 up)", "sphere", tally);
+    EXPECT_EQ(tally.robust.failures, 0);
 }
 
 }  // namespace

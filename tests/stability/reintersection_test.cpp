@@ -31,12 +31,12 @@ TEST(Stability, ReintersectionFromSurfacePoints) {
     long long robustTotal = 0;
     auto run = [&](const Subject& s, bool planar) {
         for (const Placement& pl : kPlacements) {
-            Tally tally[2];
-            for (Method m : kMethods) {
+            PerMethod<Tally> tally;
+            for (IntersectMethod m : kMethods) {
                 World w = makeWorld(s.json, m, pl.transform);
-                World reference = makeWorld(s.json, Method::Robust, pl.transform);
+                World reference = makeWorld(s.json, IntersectMethod::Robust, pl.transform);
                 std::mt19937 rng(17);
-                Tally& t = tally[int(m)];
+                Tally& t = tally[m];
                 float size = s.size * pl.scale;
                 long long attempts = 0;
                 while (t.trials < kSpawnsPerSubjectPlacement) {
@@ -58,9 +58,9 @@ TEST(Stability, ReintersectionFromSurfacePoints) {
                     }
                 }
             }
-            report("reintersection", s.name + pl.name, tally[0], tally[1]);
-            EXPECT_EQ(tally[1].failures, 0) << s.name << pl.name;
-            robustTotal += tally[1].trials;
+            report("reintersection", s.name + pl.name, tally);
+            EXPECT_EQ(tally.robust.failures, 0) << s.name << pl.name;
+            robustTotal += tally.robust.trials;
         }
     };
     for (const Subject& s : solids()) run(s, false);

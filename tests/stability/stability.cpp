@@ -52,15 +52,14 @@ std::string replaceAll(std::string s, const std::string& from, const std::string
 
 }  // namespace
 
-const char* methodName(Method m) {
-    return m == Method::Naive ? "naive" : "robust";
+const char* methodName(IntersectMethod m) {
+    return m == IntersectMethod::Naive ? "naive" : "robust";
 }
 
-void report(const std::string& mode, const std::string& shape, const Tally& naive,
-            const Tally& robust) {
-    rows().push_back({mode, shape, naive, robust});
+void report(const std::string& mode, const std::string& shape, const PerMethod<Tally>& tally) {
+    rows().push_back({mode, shape, tally.naive, tally.robust});
     std::printf("[stability] %-28s %-14s naive %-26s robust %s\n", mode.c_str(), shape.c_str(),
-                rate(naive).c_str(), rate(robust).c_str());
+                rate(tally.naive).c_str(), rate(tally.robust).c_str());
 }
 
 const std::vector<Subject>& solids() {
@@ -114,8 +113,8 @@ bool World::inside(const Vec3d& renderPoint) const {
     return desc.shapes[0].shape->inside(q);
 }
 
-World makeWorld(const std::string& shapeJson, Method method, const std::string& transformJson,
-                const std::string& materialJson) {
+World makeWorld(const std::string& shapeJson, IntersectMethod method,
+                const std::string& transformJson, const std::string& materialJson) {
     std::string shape = replaceAll(shapeJson, "{M}", methodName(method));
     if (!transformJson.empty())
         shape = shape.substr(0, shape.rfind('}')) + R"(, "transform": )" + transformJson + "}";

@@ -13,9 +13,10 @@
 
 namespace glint::stability {
 
-enum class Method { Naive, Robust };
-inline constexpr Method kMethods[] = {Method::Naive, Method::Robust};
-const char* methodName(Method m);
+/// The methods compared, in the table's column order.
+inline constexpr IntersectMethod kMethods[] = {IntersectMethod::Naive, IntersectMethod::Robust};
+/// The method as a shape's "method" parameter (and the table's heading) names it.
+const char* methodName(IntersectMethod m);
 
 struct Tally {
     long long trials = 0, failures = 0;
@@ -25,9 +26,19 @@ struct Tally {
     }
 };
 
+/// One T per method (a tally, a world), indexed by the method.
+template <typename T>
+struct PerMethod {
+    T naive, robust;
+    T& operator[](IntersectMethod m) { return m == IntersectMethod::Naive ? naive : robust; }
+    const T& operator[](IntersectMethod m) const {
+        return m == IntersectMethod::Naive ? naive : robust;
+    }
+};
+
 /// Adds a row to the table printed when the suite ends.
-void report(const std::string& failureMode, const std::string& shape, const Tally& naive,
-            const Tally& robust);
+void report(const std::string& failureMode, const std::string& shape,
+            const PerMethod<Tally>& tally);
 
 /// A shape under test: a shape object in JSON in which every "{M}" becomes the method.
 struct Subject {
@@ -53,8 +64,8 @@ struct World {
         return accel->intersect(ray, tMax, hit);
     }
 };
-World makeWorld(const std::string& shapeJson, Method method, const std::string& transformJson = "",
-                const std::string& materialJson = "");
+World makeWorld(const std::string& shapeJson, IntersectMethod method,
+                const std::string& transformJson = "", const std::string& materialJson = "");
 
 /// True when the error box p +- pError straddles the solid's boundary (some corner or the
 /// centre is inside and some outside), i.e. the surface point the hit stands for can lie in it.

@@ -17,12 +17,12 @@ namespace {
 void tinyCase(const std::string& name, const std::string& json, const std::string& transform,
               float size) {
     const Vec3f centre{6000, 5000, -6000};
-    Tally tally[2];
-    for (Method m : kMethods) {
+    PerMethod<Tally> tally;
+    for (IntersectMethod m : kMethods) {
         World w = makeWorld(json, m, transform);
-        World reference = makeWorld(json, Method::Robust, transform);
+        World reference = makeWorld(json, IntersectMethod::Robust, transform);
         std::mt19937 rng(29);
-        Tally& t = tally[int(m)];
+        Tally& t = tally[m];
         long long attempts = 0;
         while (t.trials < 1000 && ++attempts < 100000) {
             SurfaceHit hit;
@@ -40,8 +40,8 @@ void tinyCase(const std::string& name, const std::string& json, const std::strin
         }
         EXPECT_GT(t.trials, 100) << name << " " << methodName(m) << ": too few hits";
     }
-    report("tiny (1e-4) at 1e4", name, tally[0], tally[1]);
-    EXPECT_EQ(tally[1].failures, 0) << name;
+    report("tiny (1e-4) at 1e4", name, tally);
+    EXPECT_EQ(tally.robust.failures, 0) << name;
 }
 
 TEST(Stability, TinyShapesFarFromTheOrigin) {

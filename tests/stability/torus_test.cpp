@@ -54,7 +54,7 @@ bool matches(const std::vector<SurfaceHit>& hits, const std::vector<Vec3d>& expe
 }
 
 TEST(Stability, TorusTangentAndAxisRays) {
-    Tally tangent[2], parallel[2], axis[2];
+    PerMethod<Tally> tangent, parallel, axis;
     for (double major : {1e-3, 1.0, 1e4}) {
         // The torus holds its radii as floats: the reference must use exactly those.
         double R = double(float(major)), r = double(float(0.3 * major));
@@ -63,7 +63,7 @@ TEST(Stability, TorusTangentAndAxisRays) {
             json, sizeof json,
             R"({"type": "torus", "major_radius": %.17g, "minor_radius": %.17g, "method": "{M}"})",
             R, r);
-        for (Method m : kMethods) {
+        for (IntersectMethod m : kMethods) {
             World w = makeWorld(json, m);
             std::mt19937 rng(41);
             std::uniform_real_distribution<double> u(0, 1);
@@ -95,7 +95,7 @@ TEST(Stability, TorusTangentAndAxisRays) {
                     for (double s : {-a, -b, b, a}) pts.push_back(c + du * s);
                 }
                 if (pts.size() != 4) continue;
-                tangent[int(m)].add(!matches(allHits(w, {o, d}), pts));
+                tangent[m].add(!matches(allHits(w, {o, d}), pts));
             }
             for (int i = 0; i < 2000; ++i) {
                 // Parallel to the axis at distance rho0 in (R - r, R + r): y = +-sqrt(r^2 - (rho0 -
@@ -106,21 +106,21 @@ TEST(Stability, TorusTangentAndAxisRays) {
                 double rho = std::sqrt(double(o.x) * o.x + double(o.z) * o.z);
                 double h = std::sqrt(r * r - (rho - R) * (rho - R));
                 std::vector<Vec3d> pts = {{o.x, -h, o.z}, {o.x, h, o.z}};
-                parallel[int(m)].add(!matches(allHits(w, {o, {0, 1, 0}}), pts));
+                parallel[m].add(!matches(allHits(w, {o, {0, 1, 0}}), pts));
                 // Along the axis itself, and a hair off it: no crossing at all.
                 float off = float((R - r) * std::pow(10.0, -1 - 6 * u(rng)));
                 Vec3f oa{off * float(std::cos(phi)), float(-3 * R), off * float(std::sin(phi))};
-                axis[int(m)].add(!allHits(w, {oa, {0, 1, 0}}).empty());
+                axis[m].add(!allHits(w, {oa, {0, 1, 0}}).empty());
             }
         }
     }
-    report("torus tangent to inner equator", "torus", tangent[0], tangent[1]);
-    report("torus parallel to axis", "torus", parallel[0], parallel[1]);
-    report("torus along the axis", "torus", axis[0], axis[1]);
-    EXPECT_EQ(tangent[1].failures, 0);
-    EXPECT_EQ(parallel[1].failures, 0);
-    EXPECT_EQ(axis[1].failures, 0);
-    EXPECT_GT(tangent[1].trials, 3000);
+    report("torus tangent to inner equator", "torus", tangent);
+    report("torus parallel to axis", "torus", parallel);
+    report("torus along the axis", "torus", axis);
+    EXPECT_EQ(tangent.robust.failures, 0);
+    EXPECT_EQ(parallel.robust.failures, 0);
+    EXPECT_EQ(axis.robust.failures, 0);
+    EXPECT_GT(tangent.robust.trials, 3000);
 }
 
 }  // namespace
