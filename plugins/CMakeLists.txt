@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
-# One line per plugin; each builds a module glint_<name>.so into lib/glint/plugins.
+# One line per plugin module; each builds glint_<name>.so into lib/glint/plugins.
 include(GlintPlugin)
 set(GLINT_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/${GLINT_PLUGIN_SUBDIR})
 set(GLINT_PLUGIN_INSTALL_DIR ${GLINT_PLUGIN_SUBDIR})
@@ -12,15 +12,16 @@ glint_add_plugin(disk shapes/disk.cpp)
 glint_add_plugin(polygon shapes/polygon.cpp)
 glint_add_plugin(cylinder shapes/cylinder.cpp)
 glint_add_plugin(cone shapes/cone.cpp)
-glint_add_plugin(quadric shapes/quadric.cpp)
-glint_add_plugin(ellipsoid shapes/ellipsoid.cpp)
-glint_add_plugin(paraboloid shapes/paraboloid.cpp)
-glint_add_plugin(hyperboloid shapes/hyperboloid.cpp)
 glint_add_plugin(box shapes/box.cpp)
-glint_add_plugin(union shapes/union.cpp)
-glint_add_plugin(intersection shapes/intersection.cpp)
-glint_add_plugin(difference shapes/difference.cpp)
-glint_add_plugin(merge shapes/merge.cpp)
+# Types sharing one shape implementation: one module each, one source per type and the module's
+# list of them (shapes/modules/).
+glint_add_plugin(quadrics shapes/quadric.cpp shapes/ellipsoid.cpp shapes/paraboloid.cpp shapes/hyperboloid.cpp shapes/modules/quadrics.cpp)
+glint_add_plugin(csg shapes/union.cpp shapes/intersection.cpp shapes/difference.cpp shapes/merge.cpp shapes/modules/csg.cpp)
+# Those types were one module each before: a build tree from then still holds those modules,
+# which the host would load besides (or instead of) the new ones.
+foreach(retired quadric ellipsoid paraboloid hyperboloid union intersection difference merge)
+  file(REMOVE ${GLINT_PLUGIN_OUTPUT_DIR}/glint_${retired}${CMAKE_SHARED_MODULE_SUFFIX})
+endforeach()
 glint_add_plugin(perspective cameras/perspective.cpp)
 glint_add_plugin(orthographic cameras/orthographic.cpp)
 glint_add_plugin(point lights/point.cpp)

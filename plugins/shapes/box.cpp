@@ -49,8 +49,8 @@ class Box final : public glint::Shape {
     bool isSolid() const override { return true; }
     bool inside(const glint::Vec3d& p) const override {
         // Comparisons with the float corners are exact in double.
-        return p.x > lo_.x && p.x < hi_.x && p.y > lo_.y && p.y < hi_.y && p.z > lo_.z &&
-               p.z < hi_.z;
+        Vec3d lo(lo_), hi(hi_);
+        return p.x > lo.x && p.x < hi.x && p.y > lo.y && p.y < hi.y && p.z > lo.z && p.z < hi.z;
     }
 
     glint::Bounds3f bounds(uint32_t) const override {
@@ -101,7 +101,7 @@ class Box final : public glint::Shape {
             if (d == 0) {  // true for -0 too: parallel to this slab, no division
                 // On a face plane (or outside the slab) the ray never enters the open interior:
                 // it only touches the boundary, which belongs to the outside.
-                if (!(o > lo_[i] && o < hi_[i])) return false;
+                if (!(o > double(lo_[i]) && o < double(hi_[i]))) return false;
                 continue;
             }
             double t0 = (double(lo_[i]) - o) / d, t1 = (double(hi_[i]) - o) / d;
@@ -138,7 +138,7 @@ class Box final : public glint::Shape {
             // t carries gammaD(2) relative error, the product and the sum one rounding each:
             // gammaD(4)(|o| + |t d|) with one to spare; then the rounding to float, half an ulp.
             double e = glint::gammaD(5) * (std::abs(oj) + std::abs(tdj)) +
-                       glint::kMachineEpsilon * std::abs(float(p[j]));
+                       double(glint::kMachineEpsilon * std::abs(float(p[j])));
             err[j] = glint::nextFloatUp(float(e));
         }
         hit->t = float(t);

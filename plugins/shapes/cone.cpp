@@ -29,8 +29,7 @@
  */
 #include <glint/glint.h>
 
-#include "axial_frame.h"
-#include "quadratic_crossings.h"
+#include "common/axial_frame.h"
 
 #include <algorithm>
 #include <cmath>
@@ -41,13 +40,12 @@ namespace {
 using glint::Vec3d;
 using glint::Vec3f;
 
-using glint_axial::Crossing;
-using glint_axial::finiteVec3;
-using glint_axial::Frame;
-using glint_axial::kBottom;
-using glint_axial::kPiD;
-using glint_axial::kSide;
-using glint_axial::kTop;
+using glint::shapes::AxialFrame;
+using glint::shapes::Crossing;
+using glint::shapes::finiteVec3;
+using glint::shapes::kBottom;
+using glint::shapes::kSide;
+using glint::shapes::kTop;
 
 class Cone final : public glint::Shape {
   public:
@@ -107,8 +105,8 @@ class Cone final : public glint::Shape {
             double wi = frame_.w[i];
             double s = std::sqrt(std::max(0.0, (1 - wi) * (1 + wi)));
             double e0 = r0_ * s, e1 = r1_ * s;
-            lo[i] = std::min(base_[i] - e0, cap_[i] - e1);
-            hi[i] = std::max(base_[i] + e0, cap_[i] + e1);
+            lo[i] = std::min(double(base_[i]) - e0, double(cap_[i]) - e1);
+            hi[i] = std::max(double(base_[i]) + e0, double(cap_[i]) + e1);
             m = std::max({m, std::abs(lo[i]), std::abs(hi[i])});
         }
         float pad = glint::nextFloatUp(glint::gamma(5) * float(m) + doubleError_);
@@ -164,19 +162,20 @@ class Cone final : public glint::Shape {
         double a = d.x * d.x + d.z * d.z - sd * sd;
         double b = 2 * (o.x * d.x + o.z * d.z - s0 * sd);
         double c = o.x * o.x + o.z * o.z - s0 * s0;
-        double q0, q1;
+        // Read only for the roots solveQuadratic reports (zeroed for the compiler, which cannot
+        // tell).
+        double q0 = 0, q1 = 0;
         int roots = glint::solveQuadratic(a, b, c, &q0, &q1);
 
         // The slab 0 <= y <= h, [sl0, sl1], and the caps it enters and leaves by.
         double sl0, sl1;
         int f0, f1;
-        if (!glint_axial::slabInterval(o, d, height_, &sl0, &sl1, &f0, &f1)) return 0;
-        if (open_)
-            return glint_quadratic::patchCrossings(roots, a, b, q0, q1, sl0, sl1, kSide, out);
+        if (!glint::shapes::slabInterval(o, d, height_, &sl0, &sl1, &f0, &f1)) return 0;
+        if (open_) return glint::shapes::patchCrossings(roots, a, b, q0, q1, sl0, sl1, kSide, out);
         // The double cone's inside {q < 0}, clipped by the slab. Within the slab s(y) >= 0, so
         // only this frustum's nappe is there; the other nappe's interval clips away.
-        return glint_quadratic::solidCrossings(roots, a, b, c, q0, q1, sl0, sl1, f0, f1, kSide, tc,
-                                               out);
+        return glint::shapes::solidCrossings(roots, a, b, c, q0, q1, sl0, sl1, f0, f1, kSide, tc,
+                                             out);
     }
 
     void resolve(const Vec3d& o, const Vec3d& d, double t, const Crossing& c,
@@ -246,8 +245,8 @@ class Cone final : public glint::Shape {
 
     glint::Vec2f uv(const Vec3d& l, int part) const {
         double phi = std::atan2(l.z, l.x);
-        if (phi < 0) phi += 2 * kPiD;
-        float u = float(std::min(phi / (2 * kPiD), double(glint::nextFloatDown(1.f))));
+        if (phi < 0) phi += 2 * glint::kPiD;
+        float u = float(std::min(phi / (2 * glint::kPiD), double(glint::nextFloatDown(1.f))));
         if (part == kSide) return {u, float(std::clamp(l.y / height_, 0.0, 1.0))};
         double r = part == kTop ? r1_ : r0_;
         double rho = std::sqrt(l.x * l.x + l.z * l.z);
@@ -299,7 +298,7 @@ class Cone final : public glint::Shape {
     bool open_;
     glint::IntersectMethod method_;
     double height_;
-    Frame frame_;
+    AxialFrame frame_;
     double slope_;
     double normalScale_ = 1;
     float doubleError_ = 0;

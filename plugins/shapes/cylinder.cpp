@@ -24,7 +24,7 @@
  */
 #include <glint/glint.h>
 
-#include "axial_frame.h"
+#include "common/axial_frame.h"
 
 #include <algorithm>
 #include <cmath>
@@ -35,14 +35,13 @@ namespace {
 using glint::Vec3d;
 using glint::Vec3f;
 
-using glint_axial::Crossing;
-using glint_axial::finiteVec3;
-using glint_axial::Frame;
-using glint_axial::kBottom;
-using glint_axial::kInf;
-using glint_axial::kPiD;
-using glint_axial::kSide;
-using glint_axial::kTop;
+using glint::shapes::AxialFrame;
+using glint::shapes::Crossing;
+using glint::shapes::finiteVec3;
+using glint::shapes::kBottom;
+using glint::shapes::kInf;
+using glint::shapes::kSide;
+using glint::shapes::kTop;
 
 class Cylinder final : public glint::Shape {
   public:
@@ -59,7 +58,7 @@ class Cylinder final : public glint::Shape {
         // to spare and is still 2^-24 of float resolution.
         double magnitude = std::max(glint::maxComponent(glint::abs(Vec3d(base))),
                                     glint::maxComponent(glint::abs(Vec3d(cap)))) +
-                           radius + height_;
+                           double(radius) + height_;
         doubleError_ = glint::nextFloatUp(float(glint::gammaD(32) * magnitude));
     }
 
@@ -92,9 +91,9 @@ class Cylinder final : public glint::Shape {
         Vec3d lo, hi;
         for (int i = 0; i < 3; ++i) {
             double wi = frame_.w[i];
-            double e = radius_ * std::sqrt(std::max(0.0, (1 - wi) * (1 + wi)));
-            lo[i] = std::min(base_[i], cap_[i]) - e;
-            hi[i] = std::max(base_[i], cap_[i]) + e;
+            double e = double(radius_) * std::sqrt(std::max(0.0, (1 - wi) * (1 + wi)));
+            lo[i] = double(std::min(base_[i], cap_[i])) - e;
+            hi[i] = double(std::max(base_[i], cap_[i])) + e;
             m = std::max({m, std::abs(lo[i]), std::abs(hi[i])});
         }
         float pad = glint::nextFloatUp(glint::gamma(5) * float(m) + doubleError_);
@@ -158,7 +157,7 @@ class Cylinder final : public glint::Shape {
         // The slab 0 <= y <= h, [s0, s1], and the caps it enters and leaves by.
         double s0, s1;
         int f0, f1;
-        if (!glint_axial::slabInterval(o, d, height_, &s0, &s1, &f0, &f1)) return 0;
+        if (!glint::shapes::slabInterval(o, d, height_, &s0, &s1, &f0, &f1)) return 0;
         int n = 0;
         if (open_) {
             for (double t : {l0, l1})
@@ -229,10 +228,10 @@ class Cylinder final : public glint::Shape {
 
     glint::Vec2f uv(const Vec3d& l, int part) const {
         double phi = std::atan2(l.z, l.x);
-        if (phi < 0) phi += 2 * kPiD;
-        float u = float(std::min(phi / (2 * kPiD), double(glint::nextFloatDown(1.f))));
+        if (phi < 0) phi += 2 * glint::kPiD;
+        float u = float(std::min(phi / (2 * glint::kPiD), double(glint::nextFloatDown(1.f))));
         if (part == kSide) return {u, float(l.y / height_)};
-        return {u, float(std::min(std::sqrt(l.x * l.x + l.z * l.z) / radius_, 1.0))};
+        return {u, float(std::min(std::sqrt(l.x * l.x + l.z * l.z) / double(radius_), 1.0))};
     }
 
     // The textbook version: the frame in float, b^2 - 4ac in float, candidate hits tested one
@@ -274,7 +273,7 @@ class Cylinder final : public glint::Shape {
     bool open_;
     glint::IntersectMethod method_;
     double height_;
-    Frame frame_;
+    AxialFrame frame_;
     float doubleError_ = 0;
 };
 

@@ -15,18 +15,19 @@
  * child's, bounded when it is.
  *
  * The whole tree is one primitive: Embree bounds it once and the plugin classifies the ray
- * against the children (plugins/shapes/csg.h explains how). Children take no "material",
+ * against the children (common/csg.h explains how). Children take no "material",
  * "name" or "instances": the CSG object's own apply to all of its surfaces. CSG objects nest.
  */
-#include "csg.h"
+#include "common/csg.h"
 
 namespace {
 
 glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
-    return glint_csg::Csg::create(glint_csg::Operation::Difference, params);
+    return glint::shapes::Csg::create(glint::shapes::Operation::Difference, params);
 }
 
 }  // namespace
 
-GLINT_PLUGIN(glint::Kind::Shape, "difference", "CSG difference: the first child minus the others",
-             glint_csg::kParams, create)
+// Registered by the csg module (modules/csg.cpp).
+GLINT_TYPE(kDifferenceType, glint::Kind::Shape, "difference",
+           "CSG difference: the first child minus the others", glint::shapes::kCsgParams, create)

@@ -9,12 +9,12 @@
  * | method    | string | "robust"  | "robust" or "naive" (textbook float quadratic) |
  *
  * (x-cx)^2/rx^2 + (y-cy)^2/ry^2 + (z-cz)^2/rz^2 = 1: a closed solid (a CSG operand), intersected
- * by the shared quadric solver (quadric_surface.h) with its coefficients written about the
+ * by the shared quadric solver (common/quadric_surface.h) with its coefficients written about the
  * centre, so that an ellipsoid far from the origin is as well conditioned as one at it. Rotate
  * or shear it with the shape's transform. uv: those of a unit sphere on (x/rx, y/ry, z/rz):
  * u = azimuth about +y / 2pi, v = polar angle from +y / pi.
  */
-#include "quadric_surface.h"
+#include "common/quadric_surface.h"
 
 #include <glint/glint.h>
 
@@ -24,8 +24,8 @@ namespace {
 
 using glint::Vec3d;
 using glint::Vec3f;
-using glint_quadric::QuadricShape;
-using glint_quadric::QuadricSpec;
+using glint::shapes::QuadricShape;
+using glint::shapes::QuadricSpec;
 
 class Ellipsoid final : public QuadricShape {
   public:
@@ -33,8 +33,8 @@ class Ellipsoid final : public QuadricShape {
         : QuadricShape(spec, method), radii_(radii) {}
 
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
-        Vec3f center = glint_quadric::finiteVec3(params, "center");
-        Vec3f radii = glint_quadric::finiteVec3(params, "radii");
+        Vec3f center = glint::shapes::finiteVec3(params, "center");
+        Vec3f radii = glint::shapes::finiteVec3(params, "radii");
         glint::IntersectMethod method = params.getMethod();
         if (!(radii.x > 0 && radii.y > 0 && radii.z > 0))
             params.error("radii", "each radius must be positive");
@@ -71,5 +71,6 @@ constexpr glint::ParamSpec kParams[] = {
 
 }  // namespace
 
-GLINT_PLUGIN(glint::Kind::Shape, "ellipsoid", "axis-aligned ellipsoid (a named quadric)", kParams,
-             Ellipsoid::create)
+// Registered by the quadrics module (modules/quadrics.cpp).
+GLINT_TYPE(kEllipsoidType, glint::Kind::Shape, "ellipsoid",
+           "axis-aligned ellipsoid (a named quadric)", kParams, Ellipsoid::create)

@@ -17,10 +17,10 @@
  * capped at y = +-height, and the two-sheet one is the two bowls, each capped: solids, so CSG
  * operands. Open, the surface's normal points away from that solid (away from the axis for one
  * sheet, towards the gap between the sheets for two). Intersected by the shared quadric solver
- * (quadric_surface.h). uv: u = azimuth about +y / 2pi; v = (y + height) / (2 height) on the
+ * (common/quadric_surface.h). uv: u = azimuth about +y / 2pi; v = (y + height) / (2 height) on the
  * surface, distance from the axis / the cap's radius on the caps.
  */
-#include "quadric_surface.h"
+#include "common/quadric_surface.h"
 
 #include <glint/glint.h>
 
@@ -30,8 +30,8 @@ namespace {
 
 using glint::Vec3d;
 using glint::Vec3f;
-using glint_quadric::QuadricShape;
-using glint_quadric::QuadricSpec;
+using glint::shapes::QuadricShape;
+using glint::shapes::QuadricSpec;
 
 class Hyperboloid final : public QuadricShape {
   public:
@@ -41,9 +41,9 @@ class Hyperboloid final : public QuadricShape {
 
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
         int sheets = params.getInt("sheets");
-        float radius = glint_quadric::positiveFloat(params, "radius");
-        float halfAxis = glint_quadric::positiveFloat(params, "half_axis");
-        float height = glint_quadric::positiveFloat(params, "height");
+        float radius = glint::shapes::positiveFloat(params, "radius");
+        float halfAxis = glint::shapes::positiveFloat(params, "half_axis");
+        float height = glint::shapes::positiveFloat(params, "height");
         bool closed = params.getBool("closed");
         glint::IntersectMethod method = params.getMethod();
         if (sheets != 1 && sheets != 2) params.error("sheets", "must be 1 or 2");
@@ -74,7 +74,7 @@ class Hyperboloid final : public QuadricShape {
   protected:
     glint::Vec2f uvAt(const Vec3d& u, int part) const override {
         float az = azimuth(u);
-        if (part == glint_quadric::kSurface)
+        if (part == glint::shapes::kSurface)
             return {az, float(std::clamp((u.y + height_) / (2 * height_), 0.0, 1.0))};
         return {az, float(std::min(std::hypot(u.x, u.z) / capRadius_, 1.0))};
     }
@@ -97,5 +97,6 @@ constexpr glint::ParamSpec kParams[] = {
 
 }  // namespace
 
-GLINT_PLUGIN(glint::Kind::Shape, "hyperboloid",
-             "hyperboloid of one or two sheets (a named quadric)", kParams, Hyperboloid::create)
+// Registered by the quadrics module (modules/quadrics.cpp).
+GLINT_TYPE(kHyperboloidType, glint::Kind::Shape, "hyperboloid",
+           "hyperboloid of one or two sheets (a named quadric)", kParams, Hyperboloid::create)

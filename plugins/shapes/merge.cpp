@@ -14,18 +14,20 @@
  * Bounded when every child is.
  *
  * The whole tree is one primitive: Embree bounds it once and the plugin classifies the ray
- * against the children (plugins/shapes/csg.h explains how). Children take no "material",
+ * against the children (common/csg.h explains how). Children take no "material",
  * "name" or "instances": the CSG object's own apply to all of its surfaces. CSG objects nest.
  */
-#include "csg.h"
+#include "common/csg.h"
 
 namespace {
 
 glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
-    return glint_csg::Csg::create(glint_csg::Operation::Merge, params);
+    return glint::shapes::Csg::create(glint::shapes::Operation::Merge, params);
 }
 
 }  // namespace
 
-GLINT_PLUGIN(glint::Kind::Shape, "merge", "CSG merge: union of solids without interior surfaces",
-             glint_csg::kParams, create)
+// Registered by the csg module (modules/csg.cpp).
+GLINT_TYPE(kMergeType, glint::Kind::Shape, "merge",
+           "CSG merge: union of solids without interior surfaces", glint::shapes::kCsgParams,
+           create)

@@ -14,11 +14,11 @@
  * Closed, the cap makes it a solid (a CSG operand); open, it is a surface whose normal points out
  * of the solid the cap would close (away from the axis, and down). Its coefficients are written
  * about (0, height/2, 0), the middle of the bowl, for the shared quadric solver
- * (quadric_surface.h). A ray along the axis makes the ray's quadratic linear; the solver's linear
- * branch takes it. uv: u = azimuth about +y / 2pi; v = y / height on the bowl, distance from the
- * axis / radius on the cap.
+ * (common/quadric_surface.h). A ray along the axis makes the ray's quadratic linear; the
+ * solver's linear branch takes it. uv: u = azimuth about +y / 2pi; v = y / height on the bowl,
+ * distance from the axis / radius on the cap.
  */
-#include "quadric_surface.h"
+#include "common/quadric_surface.h"
 
 #include <glint/glint.h>
 
@@ -28,8 +28,8 @@ namespace {
 
 using glint::Vec3d;
 using glint::Vec3f;
-using glint_quadric::QuadricShape;
-using glint_quadric::QuadricSpec;
+using glint::shapes::QuadricShape;
+using glint::shapes::QuadricSpec;
 
 class Paraboloid final : public QuadricShape {
   public:
@@ -37,8 +37,8 @@ class Paraboloid final : public QuadricShape {
         : QuadricShape(spec, method), radius_(radius), height_(height) {}
 
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
-        float radius = glint_quadric::positiveFloat(params, "radius");
-        float height = glint_quadric::positiveFloat(params, "height");
+        float radius = glint::shapes::positiveFloat(params, "radius");
+        float height = glint::shapes::positiveFloat(params, "height");
         bool closed = params.getBool("closed");
         glint::IntersectMethod method = params.getMethod();
         double r = radius, h = height;
@@ -60,7 +60,7 @@ class Paraboloid final : public QuadricShape {
   protected:
     glint::Vec2f uvAt(const Vec3d& u, int part) const override {
         float az = azimuth(u);
-        if (part == glint_quadric::kSurface)
+        if (part == glint::shapes::kSurface)
             return {az, float(std::clamp(u.y / height_ + 0.5, 0.0, 1.0))};
         return {az, float(std::min(std::hypot(u.x, u.z) / radius_, 1.0))};
     }
@@ -80,5 +80,6 @@ constexpr glint::ParamSpec kParams[] = {
 
 }  // namespace
 
-GLINT_PLUGIN(glint::Kind::Shape, "paraboloid", "paraboloid of revolution (a named quadric)",
-             kParams, Paraboloid::create)
+// Registered by the quadrics module (modules/quadrics.cpp).
+GLINT_TYPE(kParaboloidType, glint::Kind::Shape, "paraboloid",
+           "paraboloid of revolution (a named quadric)", kParams, Paraboloid::create)

@@ -115,7 +115,8 @@ class Polygon final : public glint::Shape {
         Vec3d newell;
         double perimeter = 0;
         for (int i = 0; i < first; ++i) {
-            Vec3d a = Vec3d(points[i]) - v0, b = Vec3d(points[(i + 1) % first]) - v0;
+            Vec3d a = Vec3d(points[size_t(i)]) - v0,
+                  b = Vec3d(points[size_t((i + 1) % first)]) - v0;
             newell.x += (a.y - b.y) * (a.z + b.z);
             newell.y += (a.z - b.z) * (a.x + b.x);
             newell.z += (a.x - b.x) * (a.y + b.y);
@@ -126,7 +127,7 @@ class Polygon final : public glint::Shape {
         for (const Vec3f& p : points)
             maxCoord = std::max(maxCoord, double(glint::maxComponent(glint::abs(p))));
         // How far rounding to float may have moved each point (see the doc block).
-        double delta = std::sqrt(3.0) * glint::kMachineEpsilon * maxCoord;
+        double delta = std::sqrt(3.0) * double(glint::kMachineEpsilon) * maxCoord;
         if (!(area > perimeter * delta))
             params.error("points",
                          "the first loop is degenerate (its points are collinear or repeated), "
@@ -159,8 +160,8 @@ class Polygon final : public glint::Shape {
         for (int size : sizes) {
             std::vector<Point2f> loop;
             for (int i = 0; i < size; ++i) {
-                const Vec3f& a = points[start + i];
-                const Vec3f& b = points[start + (i + 1) % size];
+                const Vec3f& a = points[start + size_t(i)];
+                const Vec3f& b = points[start + size_t((i + 1) % size)];
                 loop.push_back({a[ax], a[ay]});
                 // Horizontal edges are never crossed under the half-open rule: drop them.
                 if (a[ay] == b[ay]) continue;
@@ -177,7 +178,7 @@ class Polygon final : public glint::Shape {
         // plane, and the normal crossed with it.
         g.s = {};
         for (int i = 0; i < first && glint::length(g.s) == 0; ++i) {
-            Vec3d e = Vec3d(points[(i + 1) % first]) - Vec3d(points[i]);
+            Vec3d e = Vec3d(points[size_t((i + 1) % first)]) - Vec3d(points[size_t(i)]);
             e = e - g.n * glint::dot(g.n, e);
             if (glint::length(e) > 0) g.s = glint::normalize(e);
         }
@@ -216,7 +217,8 @@ class Polygon final : public glint::Shape {
         }
         for (const Vec3d& q : moved)
             for (int i = 0; i < 3; ++i) {
-                double pad = glint::gamma(4) * std::abs(q[i]) + glint::gamma(2) * scale;
+                double pad =
+                    double(glint::gamma(4)) * std::abs(q[i]) + double(glint::gamma(2)) * scale;
                 g.bounds.lower[i] =
                     std::min(g.bounds.lower[i], glint::nextFloatDown(float(q[i] - pad)));
                 g.bounds.upper[i] =

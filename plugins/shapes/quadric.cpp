@@ -17,15 +17,15 @@
  * solid {Q < 0} within the box -- where the box faces lie inside Q < 0 they close it -- and it can
  * be a CSG operand. Flip the signs of all coefficients to swap inside and outside.
  *
- * The robust intersector (quadric_surface.h) recentres the coefficients about the box centre,
- * solves the ray's quadratic in double with the stable formula (a ray along the axis of a
- * cylinder, where the quadratic degenerates to linear, takes its linear branch), refines the hit
- * point onto Q = 0 with Newton steps along the gradient and bounds its error by the residual over
- * the gradient. Where the gradient vanishes on the surface (a cone's apex) the normal is the
- * ray's direction, oriented by whether the ray enters or leaves. uv: azimuth about the box
+ * The robust intersector (common/quadric_surface.h) recentres the coefficients about the box
+ * centre, solves the ray's quadratic in double with the stable formula (a ray along the axis of
+ * a cylinder, where the quadratic degenerates to linear, takes its linear branch), refines the
+ * hit point onto Q = 0 with Newton steps along the gradient and bounds its error by the residual
+ * over the gradient. Where the gradient vanishes on the surface (a cone's apex) the normal is
+ * the ray's direction, oriented by whether the ray enters or leaves. uv: azimuth about the box
  * centre's +y axis / 2pi, and polar angle from +y / pi, as seen from the box centre.
  */
-#include "quadric_surface.h"
+#include "common/quadric_surface.h"
 
 #include <glint/glint.h>
 
@@ -37,8 +37,8 @@ namespace {
 
 using glint::Vec3d;
 using glint::Vec3f;
-using glint_quadric::QuadricShape;
-using glint_quadric::QuadricSpec;
+using glint::shapes::QuadricShape;
+using glint::shapes::QuadricSpec;
 
 class Quadric final : public QuadricShape {
   public:
@@ -46,16 +46,16 @@ class Quadric final : public QuadricShape {
 
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
         std::vector<float> k = params.getFloats("coefficients");
-        Vec3f lo = glint_quadric::finiteVec3(params, "bounds_min");
-        Vec3f hi = glint_quadric::finiteVec3(params, "bounds_max");
+        Vec3f lo = glint::shapes::finiteVec3(params, "bounds_min");
+        Vec3f hi = glint::shapes::finiteVec3(params, "bounds_max");
         bool closed = params.getBool("closed");
         glint::IntersectMethod method = params.getMethod();
         if (k.size() != 10)
             params.error("coefficients",
                          "needs 10 numbers (A..J), got " + std::to_string(k.size()));
-        glint_quadric::Coefficients q;
+        glint::shapes::Coefficients q;
         bool anyVariable = false;
-        for (int i = 0; i < 10; ++i) {
+        for (size_t i = 0; i < 10; ++i) {
             if (!std::isfinite(k[i])) params.error("coefficients", "must be finite");
             q.k[i] = k[i];
             if (i < 9 && k[i] != 0) anyVariable = true;
@@ -100,5 +100,6 @@ constexpr glint::ParamSpec kParams[] = {
 
 }  // namespace
 
-GLINT_PLUGIN(glint::Kind::Shape, "quadric", "general quadric surface clipped by a box", kParams,
-             Quadric::create)
+// Registered by the quadrics module (modules/quadrics.cpp).
+GLINT_TYPE(kQuadricType, glint::Kind::Shape, "quadric", "general quadric surface clipped by a box",
+           kParams, Quadric::create)

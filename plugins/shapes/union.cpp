@@ -15,18 +15,19 @@
  * methods give the same hits.
  *
  * The whole tree is one primitive: Embree bounds it once and the plugin classifies the ray
- * against the children (plugins/shapes/csg.h explains how). Children take no "material",
+ * against the children (common/csg.h explains how). Children take no "material",
  * "name" or "instances": the CSG object's own apply to all of its surfaces. CSG objects nest.
  */
-#include "csg.h"
+#include "common/csg.h"
 
 namespace {
 
 glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
-    return glint_csg::Csg::create(glint_csg::Operation::Union, params);
+    return glint::shapes::Csg::create(glint::shapes::Operation::Union, params);
 }
 
 }  // namespace
 
-GLINT_PLUGIN(glint::Kind::Shape, "union", "CSG union: all surfaces of all children",
-             glint_csg::kParams, create)
+// Registered by the csg module (modules/csg.cpp).
+GLINT_TYPE(kUnionType, glint::Kind::Shape, "union", "CSG union: all surfaces of all children",
+           glint::shapes::kCsgParams, create)

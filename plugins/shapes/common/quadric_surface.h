@@ -28,6 +28,7 @@
 
 #include <glint/glint.h>
 
+#include "checked_params.h"
 #include "quadratic_crossings.h"
 
 #include <algorithm>
@@ -35,13 +36,7 @@
 #include <limits>
 #include <string>
 
-namespace glint_quadric {
-
-using glint::Vec3d;
-using glint::Vec3f;
-
-inline constexpr double kInf = std::numeric_limits<double>::infinity();
-inline constexpr double kPiD = 3.14159265358979323846;
+namespace glint::shapes {
 
 /// A x^2 + B y^2 + C z^2 + D xy + E xz + F yz + G x + H y + I z + J, coefficients in POV-Ray's
 /// order A..J.
@@ -97,12 +92,6 @@ struct Coefficients {
 /// Which part of the boundary a crossing lies on: the quadric, or a face of the clip box
 /// (2 * axis for the lower face, 2 * axis + 1 for the upper).
 inline constexpr int kSurface = -1;
-
-struct Crossing {
-    double t;  // in the shifted ray parameter
-    int part;
-    bool entering;  // for solids: whether the ray enters the solid here
-};
 
 /// Everything a named parameterisation decides; the intersector does the rest.
 struct QuadricSpec {
@@ -211,17 +200,17 @@ class QuadricShape : public glint::Shape {
     /// origin: a parameterisation that covers any closed quadric.
     static glint::Vec2f sphericalUv(const Vec3d& u) {
         double phi = std::atan2(u.z, u.x);
-        if (phi < 0) phi += 2 * kPiD;
+        if (phi < 0) phi += 2 * glint::kPiD;
         double r = glint::length(u);
         double cosTheta = r > 0 ? std::clamp(u.y / r, -1.0, 1.0) : 1.0;
-        return {float(std::min(phi / (2 * kPiD), double(glint::nextFloatDown(1.f)))),
-                float(std::acos(cosTheta) / kPiD)};
+        return {float(std::min(phi / (2 * glint::kPiD), double(glint::nextFloatDown(1.f)))),
+                float(std::acos(cosTheta) / glint::kPiD)};
     }
     /// Azimuth about +y in [0, 1).
     static float azimuth(const Vec3d& u) {
         double phi = std::atan2(u.z, u.x);
-        if (phi < 0) phi += 2 * kPiD;
-        return float(std::min(phi / (2 * kPiD), double(glint::nextFloatDown(1.f))));
+        if (phi < 0) phi += 2 * glint::kPiD;
+        return float(std::min(phi / (2 * glint::kPiD), double(glint::nextFloatDown(1.f))));
     }
 
   private:
@@ -253,10 +242,8 @@ class QuadricShape : public glint::Shape {
         double r0, r1;
         int roots = glint::solveQuadratic(a, b, c, &r0, &r1);
         // The open patch: its roots within the chord; the solid: {q < 0} clipped by it.
-        if (!spec_.solid)
-            return glint_quadratic::patchCrossings(roots, a, b, r0, r1, tb0, tb1, kSurface, out);
-        return glint_quadratic::solidCrossings(roots, a, b, c, r0, r1, tb0, tb1, face0, face1,
-                                               kSurface, tc, out);
+        if (!spec_.solid) return patchCrossings(roots, a, b, r0, r1, tb0, tb1, kSurface, out);
+        return solidCrossings(roots, a, b, c, r0, r1, tb0, tb1, face0, face1, kSurface, tc, out);
     }
 
     bool findRobust(const glint::Ray& ray, float tMin, float tMax, bool resolve,
@@ -463,19 +450,4 @@ class QuadricShape : public glint::Shape {
     float doubleError_ = 0, singularError_ = 0;
 };
 
-/// Reads and checks a finite vec3 parameter.
-inline Vec3f finiteVec3(const glint::ParamDict& params, const char* name) {
-    Vec3f v = params.getVec3(name);
-    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
-        params.error(name, "must be finite");
-    return v;
-}
-
-/// Reads a float parameter that must be finite and positive.
-inline float positiveFloat(const glint::ParamDict& params, const char* name) {
-    float v = params.getFloat(name);
-    if (!(v > 0) || !std::isfinite(v)) params.error(name, "must be positive and finite");
-    return v;
-}
-
-}  // namespace glint_quadric
+}  // namespace glint::shapes

@@ -1,18 +1,28 @@
 // SPDX-License-Identifier: Apache-2.0
-// What the cone and the quadric family share: the crossings of a ray with a quadric surface
+// What the cylinder, the cone and the quadric family share: a ray's crossing of a shape's
+// boundary as (t, part, entering), and the crossings of a ray with a quadric surface
 // q(t) = a t^2 + b t + c = 0 within a chord [lo, hi] of the clipping volume, for open patches and
 // for solids ({q < 0} clipped by the volume, entering and leaving through its faces).
 #pragma once
 
 #include <glint/glint.h>
 
-namespace glint_quadratic {
+#include <limits>
+
+namespace glint::shapes {
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Crossing {
+    double t;       // ray parameter (the shape may shift it to a nearer origin)
+    int part;       // which part of the boundary: the shape's own numbering
+    bool entering;  // for solids: whether the ray enters the solid here
+};
 
 /// An open patch: the roots within the chord. q' = 2 a t + b < 0 says the ray goes from q > 0
-/// into q < 0 there. `Crossing` is {double t; int part; bool entering;}.
-template <typename Crossing>
-int patchCrossings(int roots, double a, double b, double r0, double r1, double lo, double hi,
-                   int surfacePart, Crossing* out) {
+/// into q < 0 there.
+inline int patchCrossings(int roots, double a, double b, double r0, double r1, double lo, double hi,
+                          int surfacePart, Crossing* out) {
     int n = 0;
     for (int k = 0; k < roots && k < 2; ++k) {
         double r = k == 0 ? r0 : r1;
@@ -25,9 +35,9 @@ int patchCrossings(int roots, double a, double b, double r0, double r1, double l
 /// A solid: {q < 0} as up to two open intervals, each clipped by the chord [lo, hi] whose ends
 /// are the faces loPart and hiPart. `tc` is the shift of the ray parameter, for rounding to the
 /// float t a caller will see.
-template <typename Crossing>
-int solidCrossings(int roots, double a, double b, double c, double r0, double r1, double lo,
-                   double hi, int loPart, int hiPart, int surfacePart, double tc, Crossing* out) {
+inline int solidCrossings(int roots, double a, double b, double c, double r0, double r1, double lo,
+                          double hi, int loPart, int hiPart, int surfacePart, double tc,
+                          Crossing* out) {
     double iv[2][2];
     int intervals = glint::quadraticNegativeIntervals(roots, a, b, c, r0, r1, iv);
     int n = 0;
@@ -51,4 +61,4 @@ int solidCrossings(int roots, double a, double b, double c, double r0, double r1
     return n;
 }
 
-}  // namespace glint_quadratic
+}  // namespace glint::shapes
