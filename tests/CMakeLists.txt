@@ -34,6 +34,13 @@ target_compile_definitions(glint_wrong_major PRIVATE WRONG_ABI_MAJOR=GLINT_ABI_M
                                                      WRONG_ABI_MINOR=0)
 target_compile_definitions(glint_wrong_minor PRIVATE WRONG_ABI_MAJOR=GLINT_ABI_MAJOR
                                                      WRONG_ABI_MINOR=GLINT_ABI_MINOR+1)
+# A light whose factory never reads one declared parameter, for the host's unused-parameter
+# check (not in the plugin directory, so no other test or tool sees it).
+add_library(glint_forgetful_light MODULE plugins/forgetful_light.cpp)
+target_link_libraries(glint_forgetful_light PRIVATE glint_core)
+set_target_properties(glint_forgetful_light PROPERTIES PREFIX ""
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_dependencies(glint_unit_tests glint_forgetful_light)
 gtest_discover_tests(glint_unit_tests DISCOVERY_TIMEOUT 60)
 
 # The stability suite runs as one test so that it prints one table of failure rates.
