@@ -157,8 +157,9 @@ TEST(Stability, TinySceneFarFromTheOrigin) {
         runChecks(t, rng, &tally[m]);
         EXPECT_EQ(tally[m].trials, kChecks);
     }
-    report("tiny scene (1e-4) at 1e4", "2 spheres + box (world vs camera render space)", tally[0],
-           tally[1]);
+    // The table's naive column holds world render space, its robust column camera render space.
+    report("tiny scene (1e-4) at 1e4", "2 spheres + box (world vs camera render space)",
+           PerMethod<Tally>{tally[0], tally[1]});
     EXPECT_EQ(tally[1].failures, 0);
 }
 
