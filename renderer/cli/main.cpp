@@ -131,7 +131,7 @@ int cmdPlugins(const Args& a) {
     }
     int tw = int(typeWidth), dw = int(docWidth);
     std::printf("%-10s  %-*s  %-*s  %s\n", "KIND", tw, "TYPE", dw, "DESCRIPTION", "PLUGIN");
-    for (int k = 0; k <= int(glint::Kind::Material); ++k)
+    for (int k = 0; k < int(glint::kKindCount); ++k)
         for (const glint::RegisteredType& t : host.types())
             if (int(t.descriptor->kind) == k)
                 std::printf("%-10s  %-*s  %-*s  %s\n", glint::kindName(t.descriptor->kind), tw,

@@ -133,7 +133,7 @@ void PluginHost::load(const std::string& file) {
     for (uint32_t i = 0; i < info->typeCount; ++i) {
         const TypeDescriptor& t = *descriptor(i);
         if (!t.name || !t.create || (t.paramCount > 0 && !t.params) ||
-            uint32_t(t.kind) > uint32_t(Kind::Material) || t.paramSpecSize < sizeof(ParamSpec))
+            uint32_t(t.kind) >= kKindCount || t.paramSpecSize < sizeof(ParamSpec))
             throwError(loc, "plugin type descriptor " + std::to_string(i) + " is malformed");
         for (uint32_t k = 0; k < t.paramCount; ++k)
             if (!paramSpec(t, k).name)
