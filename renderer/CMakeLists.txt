@@ -6,6 +6,7 @@ add_library(glint_core SHARED
   core/shape.cpp
   core/camera_frame.cpp
   core/data_dir.cpp
+  core/atomic_file.cpp
   scene/json.cpp
   scene/params.cpp
   scene/scene_loader.cpp
@@ -19,8 +20,11 @@ add_library(Glint::core ALIAS glint_core)
 set_target_properties(glint_core PROPERTIES OUTPUT_NAME glint VERSION ${PROJECT_VERSION}
                       SOVERSION ${PROJECT_VERSION_MAJOR}
                       EXPORT_NAME core)
+# glint/version.h: the version of project(), for the program and for every plugin's PluginInfo.
+configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/glint/version.h @ONLY)
 target_include_directories(glint_core
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(glint_core PRIVATE
@@ -43,6 +47,8 @@ install(TARGETS glint_core EXPORT GlintTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS glint RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/glint DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/glint/version.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/glint)
 install(EXPORT GlintTargets NAMESPACE Glint:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Glint)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/GlintConfig.cmake.in

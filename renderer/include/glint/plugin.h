@@ -14,10 +14,10 @@
 #include <glint/output.h>
 #include <glint/params.h>
 #include <glint/shape.h>
+#include <glint/version.h>  // GLINT_VERSION_STRING, generated from project(VERSION) by CMake
 
 #include <cstdint>
 
-#define GLINT_VERSION_STRING "0.1.0"
 /// Bumped when a change breaks plugins built against an older SDK (layouts, virtual tables).
 #define GLINT_ABI_MAJOR 2
 /// Bumped when the SDK grows compatibly; a plugin needing a newer minor is refused.
