@@ -59,13 +59,15 @@
  * firefly stays visibly bright. Depth (Z) is the exception: a camera ray that hits nothing has
  * depth infinity, written as 0 ("no hit"; real hits have depth > 0).
  *
- * A file is encoded in memory, written to a hidden temporary in the destination directory
- * (".<name>.tmp-<pid>-<n>.<ext>"), flushed to disk and renamed onto the target, so a failed or
- * interrupted write never leaves a truncated file and never touches an existing one. Writing the
- * bytes here rather than in OpenImageIO is what makes a full disk an error: OpenImageIO 2.4's PNG
- * writer reports success when its writes fail, and libjpeg calls exit().
+ * A file is encoded in memory and written with the core's glint::writeFileAtomically (a hidden
+ * temporary in the destination directory, flushed to disk and renamed onto the target), so a
+ * failed or interrupted write never leaves a truncated file and never touches an existing one.
+ * Writing the bytes through the core rather than in OpenImageIO is what makes a full disk an
+ * error: OpenImageIO 2.4's PNG writer reports success when its writes fail, and libjpeg calls
+ * exit().
  */
 #include <glint/error.h>
+#include <glint/files.h>
 #include <glint/output.h>
 #include <glint/params.h>
 #include <glint/plugin.h>
@@ -74,12 +76,9 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
-#include <fcntl.h>
-#include <limits.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -140,83 +139,6 @@ struct AovNames {
     static constexpr std::string_view kDepth = "depth";
 };
 
-/// Removes the temporary file unless the write completed and renamed it.
-class TempFile {
-  public:
-    TempFile() = default;
-    ~TempFile() {
-        if (fd_ >= 0) ::close(fd_);
-        if (!path_.empty()) {
-            std::error_code ec;
-            fs::remove(path_, ec);
-        }
-    }
-    TempFile(const TempFile&) = delete;
-    TempFile& operator=(const TempFile&) = delete;
-
-    /// Creates the file; O_EXCL so that a name collision fails instead of sharing a file.
-    std::error_code create(fs::path path) {
-        constexpr mode_t kMode = 0666;  // narrowed by the umask, as for any new file
-        fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, kMode);
-        if (fd_ < 0) return {errno, std::generic_category()};
-        path_ = std::move(path);
-        return {};
-    }
-    int fd() const { return fd_; }
-    const fs::path& path() const { return path_; }
-    /// Closes the descriptor, reporting the errors that close() can still find.
-    std::error_code close() {
-        const int fd = std::exchange(fd_, -1);
-        if (::close(fd) != 0) return {errno, std::generic_category()};
-        return {};
-    }
-    void release() { path_.clear(); }
-
-  private:
-    int fd_ = -1;
-    fs::path path_;
-};
-
-/// A temporary name beside `target`: "dir/out.png" -> "dir/.out.tmp-<pid>-<n>.png". The counter
-/// keeps concurrent writes from one process apart; the leading dot hides it from listings.
-fs::path temporaryPathFor(const fs::path& target) {
-    static std::atomic<uint64_t> counter{0};
-    const std::string tag = ".tmp-" + std::to_string(::getpid()) + "-" +
-                            std::to_string(counter.fetch_add(1)) + target.extension().string();
-    std::string stem = target.stem().string();
-    // A target name near the file-name limit must not fail only because its temporary is longer.
-    const size_t room = NAME_MAX - 1 - tag.size();
-    if (stem.size() > room) stem.resize(room);
-    return target.parent_path() / ("." + stem + tag);
-}
-
-/// Writes `bytes` to `target` all or nothing: into a temporary in the same directory (so that
-/// rename() is atomic), flushed to disk before the rename (so that a crash cannot expose an
-/// empty file under the target's name), every system call checked.
-void writeFileAtomically(const std::vector<unsigned char>& bytes, const std::string& target) {
-    auto fail = [&](const std::string& what, std::error_code ec) {
-        throw glint::Error(glint::FileLoc{target}, what + ": " + ec.message());
-    };
-    TempFile temp;
-    const fs::path tempPath = temporaryPathFor(fs::path(target));
-    if (std::error_code ec = temp.create(tempPath))
-        fail("cannot create temporary file '" + tempPath.string() + "'", ec);
-    for (size_t done = 0; done < bytes.size();) {
-        const ssize_t n = ::write(temp.fd(), bytes.data() + done, bytes.size() - done);
-        if (n < 0 && errno == EINTR) continue;
-        if (n < 0)
-            fail("cannot write '" + tempPath.string() + "'", {errno, std::generic_category()});
-        done += size_t(n);
-    }
-    if (::fsync(temp.fd()) != 0)
-        fail("cannot flush '" + tempPath.string() + "' to disk", {errno, std::generic_category()});
-    if (std::error_code ec = temp.close()) fail("cannot close '" + tempPath.string() + "'", ec);
-    std::error_code ec;
-    fs::rename(tempPath, target, ec);
-    if (ec) fail("cannot rename '" + tempPath.string() + "' onto the output", ec);
-    temp.release();
-}
-
 /// Encodes an image in memory. Writing the bytes ourselves is what makes I/O errors visible:
 /// OpenImageIO 2.4's PNG writer reports success when the disk fills up, and libjpeg calls exit().
 /// `name` only picks the format by its extension; nothing is written under it.
@@ -237,8 +159,6 @@ std::vector<unsigned char> encode(const std::string& name, const OIIO::ImageSpec
         fail(out->geterror());
     return bytes;
 }
-
-}  // namespace
 
 class OiioOutput : public glint::Output {
   public:
@@ -272,7 +192,7 @@ class OiioOutput : public glint::Output {
     OCIO::ConstCPUProcessorRcPtr processor_;
 };
 
-static const glint::ParamSpec kParams[] = {
+constexpr glint::ParamSpec kParams[] = {
     {"display", glint::ParamType::String, R"("sRGB")", "OpenColorIO display for PNG/JPEG/TIFF"},
     {"view", glint::ParamType::String, R"("Standard")",
      "view of the display: Standard, ACES or Raw in Glint's config"},
@@ -542,12 +462,12 @@ void OiioOutput::write(const glint::Image& image, const glint::RenderMetadata& m
     validate(image, path);
     const Format format = *formatForPath(path);
 
-    writeFileAtomically(format == Format::Exr ? encodeExr(image, meta, path)
-                                              : encodeDisplay(image, meta, format, path),
-                        path);
+    glint::writeFileAtomically(path, format == Format::Exr
+                                         ? encodeExr(image, meta, path)
+                                         : encodeDisplay(image, meta, format, path));
 }
 
-GLINT_PLUGIN(
-    glint::Kind::Output, "oiio",
-    "EXR, PNG, JPEG, TIFF via OpenImageIO and OpenColorIO",
-    kParams, OiioOutput::create)
+}  // namespace
+
+GLINT_PLUGIN(glint::Kind::Output, "oiio", "EXR, PNG, JPEG, TIFF via OpenImageIO and OpenColorIO",
+             kParams, OiioOutput::create)

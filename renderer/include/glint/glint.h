@@ -4,6 +4,7 @@
 
 #include <glint/camera.h>
 #include <glint/error.h>
+#include <glint/files.h>
 #include <glint/integrator.h>
 #include <glint/light.h>
 #include <glint/material.h>
@@ -17,3 +18,4 @@
 #include <glint/scene.h>
 #include <glint/shading.h>
 #include <glint/shape.h>
+#include <glint/version.h>

@@ -19,7 +19,7 @@ struct Image {
 };
 
 struct RenderMetadata {
-    std::string software;  // "Glint 0.1.0"
+    std::string software;  // "Glint " GLINT_VERSION_STRING
     std::string sceneFile;
     std::string integrator;
     int spp = 1;
@@ -33,13 +33,9 @@ class Output : public Object {
     /// before rendering so that a bad name fails fast.
     virtual void checkPath(const std::string& path) const = 0;
     /// Writes the image. Must never leave a truncated file at `path` or replace an existing one
-    /// unless the new file is complete (write to a temporary and rename).
+    /// unless the new file is complete: write through glint::AtomicFile (glint/files.h).
     virtual void write(const Image& image, const RenderMetadata& meta,
                        const std::string& path) const = 0;
 };
-
-/// The directory of data files Glint installs (share/glint), found relative to the core library;
-/// in a build tree, the source tree's data directory.
-std::string dataDirectory();
 
 }  // namespace glint
