@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
-# Finds the image libraries, working around Debian 12's packaging traps
-# (see ../shared/notes/embree3-notes.md).
+# Finds the image libraries, working around two packaging traps of Debian 12 (OpenImageIO 2.4,
+# OpenColorIO 2.1), each explained where it is handled.
 find_package(OpenImageIO REQUIRED)
 # Debian's OpenImageIO target lists /usr/include/opencv4 even when OpenCV is not installed;
 # CMake refuses non-existent include directories, so keep only the ones that exist.
@@ -19,6 +19,7 @@ foreach(target OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
   endif()
 endforeach()
 
-# Debian's OpenColorIOConfig.cmake computes a wrong prefix; pkg-config is right.
+# Debian's OpenColorIOConfig.cmake lies in /usr/share/cmake, where find_package does not look, and
+# computes a wrong prefix ("/include"); pkg-config is right.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OpenColorIO REQUIRED IMPORTED_TARGET OpenColorIO)
