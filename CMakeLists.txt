@@ -23,6 +23,7 @@ set(GLINT_DATA_SUBDIR ${CMAKE_INSTALL_DATADIR}/glint)
 
 option(GLINT_BUILD_TESTS "Build the test suite" ON)
 option(GLINT_BUILD_BENCHMARKS "Build the benchmarks" ON)
+include(GlintWarnings)    # Glint::warnings, GLINT_WERROR
 
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)

@@ -33,15 +33,13 @@ target_compile_definitions(glint_core PRIVATE
   GLINT_LIB_SUBDIR="${CMAKE_INSTALL_LIBDIR}"
   GLINT_BUILD_PLUGIN_DIR="${CMAKE_BINARY_DIR}/${GLINT_PLUGIN_SUBDIR}")
 target_link_libraries(glint_core PRIVATE embree TBB::tbb nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
-                                         Threads::Threads)
-target_compile_options(glint_core PRIVATE -Wall -Wextra)
+                                         Threads::Threads $<BUILD_INTERFACE:Glint::warnings>)
 target_compile_features(glint_core PUBLIC cxx_std_20)
 
 add_executable(glint cli/main.cpp)
-target_link_libraries(glint PRIVATE glint_core TBB::tbb)
+target_link_libraries(glint PRIVATE glint_core TBB::tbb Glint::warnings)
 target_include_directories(glint PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(glint PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-target_compile_options(glint PRIVATE -Wall -Wextra)
 
 install(TARGETS glint_core EXPORT GlintTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
@@ -60,4 +58,5 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/GlintConfigVersion.
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/GlintConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/GlintConfigVersion.cmake
               cmake/GlintPlugin.cmake
+              cmake/GlintWarnings.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Glint)

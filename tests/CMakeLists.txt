@@ -8,7 +8,8 @@ function(glint_add_test_executable name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/renderer
                                              ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(${name} PRIVATE glint_core embree TBB::tbb GTest::gtest_main
-                        OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+                        OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
+                        Glint::warnings)
   target_compile_definitions(${name} PRIVATE
     GLINT_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/${GLINT_PLUGIN_SUBDIR}"
     GLINT_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
@@ -25,7 +26,7 @@ add_dependencies(glint_unit_tests ${plugin_targets})
 # Plugins that claim a foreign ABI, for the host's refusal tests (not in the plugin directory).
 foreach(variant major minor)
   add_library(glint_wrong_${variant} MODULE plugins/wrong_abi.cpp)
-  target_link_libraries(glint_wrong_${variant} PRIVATE glint_core)
+  target_link_libraries(glint_wrong_${variant} PRIVATE glint_core Glint::warnings)
   set_target_properties(glint_wrong_${variant} PROPERTIES PREFIX ""
                         LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   add_dependencies(glint_unit_tests glint_wrong_${variant})

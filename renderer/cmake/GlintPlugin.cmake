@@ -1,17 +1,14 @@
 # SPDX-License-Identifier: Apache-2.0
 # glint_add_plugin(NAME SOURCE... [LIBS lib...]) builds one plugin module, glint_NAME.so.
-# Used by Glint's own plugins and, through find_package(Glint), by out-of-tree plugins.
+# Used by Glint's own plugins and, through find_package(Glint), by out-of-tree plugins. Plugins
+# get Glint's warning flags (Glint::warnings; errors with -DGLINT_WERROR=ON).
 function(glint_add_plugin name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LIBS")
   set(target glint_${name})
   add_library(${target} MODULE ${arg_UNPARSED_ARGUMENTS})
   set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME glint_${name}
                         CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-  if(TARGET Glint::core)
-    target_link_libraries(${target} PRIVATE Glint::core ${arg_LIBS})
-  else()
-    target_link_libraries(${target} PRIVATE glint_core ${arg_LIBS})
-  endif()
+  target_link_libraries(${target} PRIVATE Glint::core Glint::warnings ${arg_LIBS})
   if(DEFINED GLINT_PLUGIN_OUTPUT_DIR)
     set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${GLINT_PLUGIN_OUTPUT_DIR})
   endif()

@@ -23,7 +23,7 @@ struct Entry {
     std::variant<std::monostate, bool, int, float, Vec3f, Colour, std::string, Transform,
                  std::vector<float>, std::vector<int>, std::vector<Vec3f>, std::vector<std::string>,
                  Object*, std::vector<ChildShape>>
-        value;
+        value{};
 };
 
 }  // namespace
@@ -361,7 +361,7 @@ Entry convert(const json::Value& v, const ParamSpec& spec, const ParamBuildOptio
 
 // Each operation is checked on its own, but a product of fine ones can still underflow to a
 // singular matrix or leave the range that render space (single precision) can hold.
-void checkComposed(const Transform& t, const json::Value& value) {
+static void checkComposed(const Transform& t, const json::Value& value) {
     double det = t.determinant();
     bool finite = std::isfinite(det) && det != 0;
     for (const Matrix4* m : {&t.matrix(), &t.inverseMatrix()})

@@ -39,8 +39,14 @@ trap cleanup EXIT
 # Nothing from the environment may point the installed glint at other plugins or configs.
 unset GLINT_PLUGIN_PATH OCIO
 
-libdir=$(sed -n 's/^CMAKE_INSTALL_LIBDIR:[A-Z]*=//p' "$build/CMakeCache.txt")
+cached() { sed -n "s/^$1:[A-Z]*=//p" "$build/CMakeCache.txt"; }
+libdir=$(cached CMAKE_INSTALL_LIBDIR)
 libdir=${libdir:-lib}
+# The example is held to the same warnings as Glint itself, as errors when Glint's are.
+case $(cached GLINT_WERROR | tr '[:lower:]' '[:upper:]') in
+    ON | TRUE | YES | Y | 1) werror=ON ;;
+    *) werror=OFF ;;
+esac
 prefix=$tmp/prefix
 plugindir=$prefix/$libdir/glint/plugins
 
@@ -72,7 +78,7 @@ step "configuring the example against $prefix"
 cxx_arg=()
 [[ -n ${GLINT_TEST_CXX:-} ]] && cxx_arg=("-DCMAKE_CXX_COMPILER=$GLINT_TEST_CXX")
 "$cmake" -S "$exsrc" -B "$ex" -G Ninja "-DCMAKE_PREFIX_PATH=$prefix" "${cxx_arg[@]}" \
-    -DCMAKE_EXPORT_COMPILE_COMMANDS=ON \
+    -DCMAKE_EXPORT_COMPILE_COMMANDS=ON "-DGLINT_WERROR=$werror" \
     -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF -DCMAKE_FIND_USE_SYSTEM_PACKAGE_REGISTRY=OFF \
     >"$tmp/configure.log" 2>&1 || { cat "$tmp/configure.log" >&2; fail "configuring the example failed"; }
 glint_dir=$(sed -n 's/^Glint_DIR:[A-Z]*=//p' "$ex/CMakeCache.txt")
@@ -87,6 +93,14 @@ grep -q -- "$prefix/include" "$ex/compile_commands.json" ||
     fail "the example is not compiled with $prefix/include on its include path"
 if grep -q -- "$src/renderer" "$ex/compile_commands.json"; then
     fail "the example's compile command names the source tree ($src/renderer)"
+fi
+# glint_add_plugin gives an out-of-tree plugin the installed Glint::warnings.
+for flag in -Wall -Wextra -Wshadow -Wmissing-declarations; do
+    grep -q -- " $flag " "$ex/compile_commands.json" ||
+        fail "the example is not compiled with Glint's warning flags (no $flag): Glint::warnings"
+done
+if [[ $werror == ON ]] && ! grep -q -- " -Werror " "$ex/compile_commands.json"; then
+    fail "GLINT_WERROR=ON, but the example is not compiled with -Werror"
 fi
 deps=$(ninja -C "$ex" -t deps)
 grep -q "$prefix/include/glint/glint.h" <<<"$deps" ||

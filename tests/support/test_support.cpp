@@ -5,6 +5,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <filesystem>
 #include <fstream>
@@ -29,7 +30,10 @@ std::shared_ptr<Object> createObject(Kind kind, const std::string& type,
     name.type = json::Type::String;
     name.string = type;
     name.loc = v.loc;
-    v.object.insert(v.object.begin(), json::Member{"type", v.loc, name});
+    // "type" first, as a scene writes it. Not insert(begin()): GCC 12 sees a null dereference
+    // that cannot happen in vector::insert's reallocation path (-Wnull-dereference).
+    v.object.push_back(json::Member{"type", v.loc, name});
+    std::rotate(v.object.begin(), v.object.end() - 1, v.object.end());
     static constexpr std::string_view kReserved[] = {"type"};
     ParamBuildOptions options{kReserved, {}, ".", {}};
     return std::shared_ptr<Object>(host().create(kind, v, options));

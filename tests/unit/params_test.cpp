@@ -61,7 +61,7 @@ glint::ParamDict build(const std::string& text) {
     // The dictionary copies what it needs: the JSON may go away.
     glint::json::Value v = glint::json::parse(text, "p.json");
     static constexpr std::string_view kReserved[] = {"type"};
-    return glint::buildParams(v, "thing", kSchema, {kReserved, {}, "."});
+    return glint::buildParams(v, "thing", kSchema, {kReserved, {}, ".", {}});
 }
 
 TEST(Params, DefaultsTypesAndGivenValues) {

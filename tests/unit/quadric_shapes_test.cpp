@@ -194,7 +194,7 @@ void compareRay(const glint::Shape& s, const Reference& ref, const glint::Ray& r
         const glint::ShapeHit& h = got[i];
         const RefHit& e = expect[i];
         Real tTol = kRelativeT * std::max(e.t, ref.size / dl);
-        EXPECT_NEAR(h.t, e.t, tTol) << "crossing " << i << " " << where();
+        EXPECT_NEAR(h.t, double(e.t), double(tTol)) << "crossing " << i << " " << where();
         Real dn = distance(h.ng, e.n);
         EXPECT_LE(dn, 1e-5L) << "normal of crossing " << i << " " << where();
         EXPECT_EQ(h.ng, h.ns);
@@ -398,7 +398,8 @@ void checkTransformed(const std::string& shapeJson, const Reference& ref, int co
         ++hits;
         // The float object-space ray differs from the exact one by its rounding: a relative
         // 2^-24 of the coordinates, which moves t by about that much of the distance.
-        EXPECT_NEAR(hit.t, expect[0].t, 1e-5L * std::max(expect[0].t, Real(size))) << "ray " << i;
+        EXPECT_NEAR(hit.t, double(expect[0].t), double(1e-5L * std::max(expect[0].t, Real(size))))
+            << "ray " << i;
         VL n = expect[0].n, nr;
         for (int r = 0; r < 3; ++r)
             nr[r] = Real(inv[0][r]) * n.x + Real(inv[1][r]) * n.y + Real(inv[2][r]) * n.z;
@@ -584,8 +585,8 @@ TEST(Cylinder, GrazingRaysAtTheSilhouetteHit) {
                                       : glint::Ray{{z0, -0.5f, dist}, {0, 0, -1}};
             auto h = walk(*s, ray);
             ASSERT_EQ(h.size(), 2u) << "distance " << dist;
-            EXPECT_NEAR(h[0].t, dist - half, 0x1p-21L * dist);
-            EXPECT_NEAR(h[1].t, dist + half, 0x1p-21L * dist);
+            EXPECT_NEAR(h[0].t, double(dist - half), double(0x1p-21L * dist));
+            EXPECT_NEAR(h[1].t, double(dist + half), double(0x1p-21L * dist));
             EXPECT_LT(h[0].t, h[1].t);
             EXPECT_TRUE(finite(h[0].ng) && finite(h[1].ng));
         }

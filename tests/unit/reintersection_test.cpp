@@ -116,7 +116,7 @@ TEST(Reintersection, TrianglesNeverHitThemselves) {
     float sizes[] = {200, 0.02f, 2};
     for (int i = 0; i < 3; ++i) {
         glint::SceneDescription scene = glint::test::loadScene(sceneWith(quads[i]));
-        Result r = reintersect(scene, centres[i], sizes[i], i == 2 ? 20000 : 20000, rng,
+        Result r = reintersect(scene, centres[i], sizes[i], 20000, rng,
                                [](const glint::SurfaceHit&, Vec3f, float) { return false; });
         total += r.spawned;
         falseHits += r.falseHits;

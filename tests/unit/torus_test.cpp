@@ -735,8 +735,9 @@ TEST(Torus, ShearedAndScaledInstanceMatchesTheReference) {
             glint::normalize(renderFromObject.normal(Vec3f{float(n.x), float(n.y), float(n.z)}));
         EXPECT_GT(glint::dot(nr, h.ng), 1 - 1e-5f) << "ray " << i;
         // The normal is outward in render space too: the ray enters where the reference says.
-        if (std::abs(glint::dot(nr, ray.d)) > 1e-3f)
+        if (std::abs(glint::dot(nr, ray.d)) > 1e-3f) {
             EXPECT_EQ(glint::dot(h.ng, ray.d) < 0, ref[0].entering) << "ray " << i;
+        }
     }
     EXPECT_GT(hits, 800);
 }

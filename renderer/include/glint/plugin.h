@@ -58,6 +58,9 @@ struct PluginInfo {
 
 #define GLINT_PLUGIN_EXPORT extern "C" __attribute__((visibility("default")))
 
+/// The entry point every plugin defines (GLINT_PLUGIN writes it) and the host looks up by name.
+GLINT_PLUGIN_EXPORT const glint::PluginInfo* glint_plugin_entry();
+
 /// Defines the entry point of a plugin registering one type, the common case:
 ///   GLINT_PLUGIN(glint::Kind::Shape, "sphere", "Analytic sphere", kParams, Sphere::create)
 #define GLINT_PLUGIN(KIND, NAME, DOC, PARAMS, FACTORY)                                       \
