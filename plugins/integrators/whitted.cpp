@@ -2,10 +2,12 @@
 /**
  * whitted — Whitted-style recursive ray tracer over POV-Ray's classic finish.
  *
- * | parameter  | type  | default  | meaning                                                    |
- * |------------|-------|----------|------------------------------------------------------------|
- * | max_depth  | int   | 5        | deepest ray level (camera rays are level 1), 1..64          |
- * | min_weight | float | 1/255    | stop when a ray's accumulated weight falls below this       |
+ * | parameter  | type  | default             | meaning                                      |
+ * |------------|-------|---------------------|----------------------------------------------|
+ * | max_depth  | int   | 5                   | deepest ray level (camera rays are level 1), |
+ * |            |       |                     | 1..64                                        |
+ * | min_weight | float | 0.00392156862745098 | stop when a ray's accumulated weight falls   |
+ * |            |       |                     | below this (1/255)                           |
  *
  * Local illumination: ambient, Lambert diffuse with brilliance, Phong and Blinn highlights, one
  * shadow ray per light (opaque occluders block it, transmissive ones attenuate it). Mirror
