@@ -7,6 +7,7 @@ add_library(glint_core SHARED
   core/camera_frame.cpp
   core/data_dir.cpp
   core/param_dict.cpp
+  core/atomic_file.cpp
   scene/json.cpp
   scene/json_values.cpp
   scene/param_set.cpp
@@ -24,8 +25,11 @@ add_library(Glint::core ALIAS glint_core)
 set_target_properties(glint_core PROPERTIES OUTPUT_NAME glint VERSION ${PROJECT_VERSION}
                       SOVERSION ${PROJECT_VERSION_MAJOR}
                       EXPORT_NAME core)
+# glint/version.h: the version of project(), for the program and for every plugin's PluginInfo.
+configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/glint/version.h @ONLY)
 target_include_directories(glint_core
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(glint_core PRIVATE
@@ -34,20 +38,20 @@ target_compile_definitions(glint_core PRIVATE
   GLINT_LIB_SUBDIR="${CMAKE_INSTALL_LIBDIR}"
   GLINT_BUILD_PLUGIN_DIR="${CMAKE_BINARY_DIR}/${GLINT_PLUGIN_SUBDIR}")
 target_link_libraries(glint_core PRIVATE embree TBB::tbb nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
-                                         Threads::Threads)
-target_compile_options(glint_core PRIVATE -Wall -Wextra)
+                                         Threads::Threads $<BUILD_INTERFACE:Glint::warnings>)
 target_compile_features(glint_core PUBLIC cxx_std_20)
 
 add_executable(glint cli/main.cpp)
-target_link_libraries(glint PRIVATE glint_core TBB::tbb)
+target_link_libraries(glint PRIVATE glint_core TBB::tbb Glint::warnings)
 target_include_directories(glint PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(glint PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-target_compile_options(glint PRIVATE -Wall -Wextra)
 
 install(TARGETS glint_core EXPORT GlintTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS glint RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/glint DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/glint/version.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/glint)
 install(EXPORT GlintTargets NAMESPACE Glint:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Glint)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/GlintConfig.cmake.in
@@ -59,4 +63,5 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/GlintConfigVersion.
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/GlintConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/GlintConfigVersion.cmake
               cmake/GlintPlugin.cmake
+              cmake/GlintWarnings.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Glint)

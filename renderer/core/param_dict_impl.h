@@ -22,7 +22,7 @@ struct ParamEntry {
     std::variant<std::monostate, bool, int, double, Vec3d, Colour, std::string, Transform,
                  std::vector<double>, std::vector<int>, std::vector<Vec3d>,
                  std::vector<std::string>, Object*, std::vector<ChildShape>>
-        value;
+        value{};
 };
 
 struct ParamDict::Impl {
