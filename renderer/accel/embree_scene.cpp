@@ -6,9 +6,9 @@
 #include <glint/shape.h>
 
 #include <pmmintrin.h>
-#include <tbb/enumerable_thread_specific.h>
 #include <xmmintrin.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -514,16 +514,10 @@ struct EmbreeScene::Impl {
     // Shapes without finite bounds (infinite planes), outside the BVH: their IDs follow the
     // Embree geometry IDs in `records`.
     std::vector<unsigned> unbounded;
-    std::atomic<bool> recording{false};
-    mutable tbb::enumerable_thread_specific<std::vector<RecordedRay>> log;
 
     ~Impl() {
         for (RTCScene s : childScenes) rtcReleaseScene(s);
         if (scene) rtcReleaseScene(scene);
-    }
-
-    void record(const Ray& ray, float tMax, bool shadow) const {
-        if (recording.load(std::memory_order_relaxed)) log.local().push_back({ray, tMax, shadow});
     }
 
     // Creates a triangle geometry in `target` with vertices mapped by `bake` (identity when
@@ -767,7 +761,6 @@ EmbreeScene::EmbreeScene(const SceneDescription& desc, Options options)
 EmbreeScene::~EmbreeScene() = default;
 
 bool EmbreeScene::intersect(const Ray& ray, float tMax, SurfaceHit* hit) const {
-    impl_->record(ray, tMax, false);
     if (!isValid(ray, tMax)) return false;
     QueryContext ctx;
     rtcInitIntersectContext(&ctx.rtc);
@@ -839,7 +832,6 @@ bool EmbreeScene::intersect(const Ray& ray, float tMax, SurfaceHit* hit) const {
 }
 
 Colour EmbreeScene::transmittance(const Ray& ray, float tMax) const {
-    impl_->record(ray, tMax, true);
     if (!isValid(ray, tMax)) return Colour(0.f);
     Colour through = impl_->unboundedTransmittance(ray, tMax);
     if (through.isBlack()) return through;
@@ -878,19 +870,6 @@ bool EmbreeScene::rawOccluded(const Ray& ray, float tMax) const {
     initRay(r, ray, tMax);
     rtcOccluded1(impl_->scene, &ctx.rtc, &r);
     return r.tfar == -kInfinity;
-}
-
-void EmbreeScene::setRecording(bool on) {
-    impl_->recording = on;
-}
-
-std::vector<RecordedRay> EmbreeScene::takeRecording() {
-    std::vector<RecordedRay> all;
-    for (auto& v : impl_->log) {
-        all.insert(all.end(), v.begin(), v.end());
-        v.clear();
-    }
-    return all;
 }
 
 void configureThreadForEmbree() {

@@ -11,19 +11,11 @@
 
 #include <embree3/rtcore.h>
 
-#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace glint {
-
-/// A ray as an integrator asked for it, for replaying through bare Embree in benchmarks.
-struct RecordedRay {
-    Ray ray;
-    float tMax;
-    bool shadow;
-};
 
 class EmbreeScene final : public SceneView {
   public:
@@ -57,10 +49,6 @@ class EmbreeScene final : public SceneView {
     /// the benchmarks compare integrators against.
     bool rawIntersect(const Ray& ray, float tMax) const;
     bool rawOccluded(const Ray& ray, float tMax) const;
-
-    /// When on, every query is recorded (per thread) for replay; off by default.
-    void setRecording(bool on);
-    std::vector<RecordedRay> takeRecording();
 
     struct Impl;
 

@@ -8,19 +8,22 @@
 //
 // Method, per scene (one EmbreeScene is built and used for everything):
 //   1. warm-up renders at 1 and 2 threads (page faults, TBB workers, caches);
-//   2. one 1-thread render with recording on: every intersect/transmittance query is logged;
+//   2. one 1-thread render through a RecordingSceneView (recording_scene_view.h), which logs every
+//      intersect/transmittance query on its way to the EmbreeScene;
 //   3. N rounds (default 5), each one: a 1-thread render, a replay of the log through
 //      rawIntersect / rawOccluded on 1 thread, a 2-thread render, and the replay on 2 threads;
 //      the order inside a round alternates so that drifts in machine speed hit every
 //      measurement alike. The best of N of each is kept.
-//   Whitted rays/s = RayStats::total() / best 1-thread render time (recording off: the log is
-//   not the integrator's cost); raw rays/s = log size / best replay time; ratio = whitted / raw.
+//   Whitted rays/s = RayStats::total() / best 1-thread render time (on the EmbreeScene itself:
+//   the log is not the integrator's cost); raw rays/s = log size / best replay time;
+//   ratio = whitted / raw.
 //   Speed-up = best 1-thread time / best 2-thread time. As references for it, the same rounds
 //   measure what bare Embree (the 2-thread replay) and a compute-only loop get from the second
 //   thread, and the CPU utilisation and preemptions of the 2-thread renders: on a machine shared
 //   with other work these tell a busy machine from a render loop that does not scale.
 #include "accel/embree_scene.h"
 #include "host/plugin_host.h"
+#include "recording_scene_view.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
 
@@ -47,6 +50,8 @@
 namespace fs = std::filesystem;
 
 namespace {
+
+using glint::bench::RecordedRay;
 
 constexpr double kRatioTarget = 0.5;
 constexpr double kSpeedupTarget = 1.8;
@@ -350,12 +355,12 @@ struct SceneResult {
 enum class Replay { All, IntersectOnly, OccludedOnly };
 
 // Replays the log through bare Embree on the calling thread; returns seconds.
-double replay(const glint::EmbreeScene& scene, const std::vector<glint::RecordedRay>& rays,
-              Replay which, uint64_t* hits) {
+double replay(const glint::EmbreeScene& scene, const std::vector<RecordedRay>& rays, Replay which,
+              uint64_t* hits) {
     glint::configureThreadForEmbree();
     uint64_t n = 0;
     auto t0 = Clock::now();
-    for (const glint::RecordedRay& r : rays) {
+    for (const RecordedRay& r : rays) {
         if (r.shadow) {
             if (which != Replay::IntersectOnly) n += scene.rawOccluded(r.ray, r.tMax);
         } else {
@@ -369,7 +374,7 @@ double replay(const glint::EmbreeScene& scene, const std::vector<glint::Recorded
 
 // The same replay on two threads, which take chunks of the log in turn: the speed-up bare Embree
 // itself gets from the second core on this machine, a ceiling for the render's.
-double replay2(const glint::EmbreeScene& scene, const std::vector<glint::RecordedRay>& rays,
+double replay2(const glint::EmbreeScene& scene, const std::vector<RecordedRay>& rays,
                uint64_t* hits) {
     constexpr size_t kChunk = 4096;
     std::atomic<size_t> next{0};
@@ -382,7 +387,7 @@ double replay2(const glint::EmbreeScene& scene, const std::vector<glint::Recorde
             if (begin >= rays.size()) break;
             size_t end = std::min(begin + kChunk, rays.size());
             for (size_t i = begin; i < end; ++i) {
-                const glint::RecordedRay& r = rays[i];
+                const RecordedRay& r = rays[i];
                 n += r.shadow ? scene.rawOccluded(r.ray, r.tMax) : scene.rawIntersect(r.ray, r.tMax);
             }
         }
@@ -417,21 +422,21 @@ SceneResult measure(const std::string& name, const std::string& path, const glin
     std::fprintf(stderr, "glint_bench: %s: loaded in %.2fs, BVH built in %.2fs; measuring\n",
                  name.c_str(), res.loadSeconds, res.buildSeconds);
 
-    auto render = [&](int threads) {
+    auto renderOn = [&](const glint::SceneView& view, int threads) {
         glint::RenderSettings s = desc.render;
         s.threads = threads;
-        return glint::renderImage(*desc.camera, *desc.integrator, accel, s, false);
+        return glint::renderImage(*desc.camera, *desc.integrator, view, s, false);
     };
+    auto render = [&](int threads) { return renderOn(accel, threads); };
 
     // 1. Warm-up.
     render(1);
     render(2);
 
     // 2. Record the rays of one 1-thread render.
-    accel.setRecording(true);
-    glint::RenderResult rec = render(1);
-    accel.setRecording(false);
-    std::vector<glint::RecordedRay> rays = accel.takeRecording();
+    glint::bench::RecordingSceneView recorder(accel);
+    glint::RenderResult rec = renderOn(recorder, 1);
+    std::vector<RecordedRay> rays = recorder.take();
     res.stats = rec.stats;
     res.recordSeconds = rec.seconds;
     res.recorded = rays.size();
