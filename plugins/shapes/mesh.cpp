@@ -227,7 +227,9 @@ class Mesh final : public glint::Shape {
         return new Mesh(std::make_shared<glint::TriangleMesh>(std::move(mesh)));
     }
 
-    const glint::TriangleMesh* triangleMesh() const override { return mesh_.get(); }
+    glint::NativeGeometry nativeGeometry() const override {
+        return glint::NativeGeometry::triangles(mesh_.get());
+    }
 
   private:
     std::shared_ptr<const glint::TriangleMesh> mesh_;

@@ -27,7 +27,7 @@ class Sphere final : public glint::Shape {
   public:
     enum class Method { Robust, Naive, Embree };
     Sphere(Vec3f center, float radius, Method method)
-        : center_(center), radius_(radius), method_(method), native_{center, radius} {}
+        : center_(center), radius_(radius), method_(method) {}
 
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
         Vec3f center = params.getVec3("center");
@@ -50,8 +50,9 @@ class Sphere final : public glint::Shape {
         Vec3d f = Vec3d(p) - Vec3d(center_);
         return glint::dot(f, f) < double(radius_) * double(radius_);
     }
-    const NativeSphere* nativeSphere() const override {
-        return method_ == Method::Embree ? &native_ : nullptr;
+    glint::NativeGeometry nativeGeometry() const override {
+        if (method_ != Method::Embree) return {};
+        return glint::NativeGeometry::spherePoint(center_, radius_);
     }
 
     glint::Bounds3f bounds(uint32_t) const override {
@@ -161,7 +162,6 @@ class Sphere final : public glint::Shape {
     Vec3f center_;
     float radius_;
     Method method_;
-    NativeSphere native_;
 };
 
 constexpr glint::ParamSpec kParams[] = {

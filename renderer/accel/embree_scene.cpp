@@ -637,16 +637,19 @@ EmbreeScene::EmbreeScene(const SceneDescription& desc, Options options)
     // or by several shapes sharing the mesh (the same file): one BVH, one instance a placement.
     std::map<const TriangleMesh*, size_t> placements;
     std::map<const TriangleMesh*, bool> anyTransmissive;
-    for (const ShapeRecord& s : desc.shapes)
-        if (const TriangleMesh* mesh = s.shape->triangleMesh()) {
-            placements[mesh] += s.renderFromObject.size();
-            anyTransmissive[mesh] = anyTransmissive[mesh] || s.material->mayTransmit();
-        }
+    for (const ShapeRecord& s : desc.shapes) {
+        NativeGeometry native = s.shape->nativeGeometry();
+        if (native.type != NativeGeometry::Type::Triangles) continue;
+        placements[native.mesh] += s.renderFromObject.size();
+        anyTransmissive[native.mesh] = anyTransmissive[native.mesh] || s.material->mayTransmit();
+    }
     std::map<const TriangleMesh*, std::pair<RTCScene, const GeometryRecord*>> shared;
     std::vector<std::unique_ptr<GeometryRecord>> unbounded;
 
     for (const ShapeRecord& s : desc.shapes) {
-        const TriangleMesh* mesh = s.shape->triangleMesh();
+        NativeGeometry native = s.shape->nativeGeometry();
+        const TriangleMesh* mesh =
+            native.type == NativeGeometry::Type::Triangles ? native.mesh : nullptr;
         if (mesh)
             checkMesh(*mesh, s);
         else if (s.shape->bounded())
@@ -708,15 +711,15 @@ EmbreeScene::EmbreeScene(const SceneDescription& desc, Options options)
                 unbounded.push_back(std::move(rec));
                 continue;
             }
-            if (const Shape::NativeSphere* ns = mesh ? nullptr : s.shape->nativeSphere()) {
+            if (native.type == NativeGeometry::Type::SpherePoints) {
                 double scale = 1;
                 if (!uniformScale(t, &scale))
                     throwError(s.loc, "shape '" + s.typeName +
                                           "': Embree's native spheres need a transform without "
                                           "non-uniform scale or shear");
                 rec->kind = GeometryKind::NativeSphere;
-                rec->sphereCenter = t.point(ns->center);
-                rec->sphereRadius = float(ns->radius * scale);
+                rec->sphereCenter = t.point(native.center);
+                rec->sphereRadius = float(native.radius * scale);
                 g = rtcNewGeometry(dev.handle, RTC_GEOMETRY_TYPE_SPHERE_POINT);
                 auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
                     g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), 1));

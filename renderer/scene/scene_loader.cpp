@@ -104,11 +104,11 @@ class Loader {
         child.typeName = typeNameOf(v);
         child.shape = std::shared_ptr<Shape>(createAs<Shape>(Kind::Shape, v, kChildShapeKeys));
         // Embree intersects native spheres itself, at the top level: inside CSG it cannot.
-        if (child.shape->nativeSphere())
+        if (child.shape->nativeGeometry().type == NativeGeometry::Type::SpherePoints)
             throwError(v.find("method") ? v.find("method")->loc : v.loc,
                        "a nested shape cannot use Embree's native spheres (\"method\": "
                        "\"embree\"): CSG intersects its operands itself");
-        if (child.shape->triangleMesh())
+        if (child.shape->nativeGeometry().type == NativeGeometry::Type::Triangles)
             throwError(v.loc, "shape '" + child.typeName +
                                   "' is a triangle mesh, not an analytic solid: it cannot be "
                                   "nested here");

@@ -34,7 +34,8 @@ TEST(Instancing, ShapesNamingTheSameFileShareOneMesh) {
     glint::EmbreeScene accel(scene);
     EXPECT_EQ(accel.sharedMeshes(), 1);
     EXPECT_EQ(accel.instances(), 2);
-    EXPECT_EQ(scene.shapes[0].shape->triangleMesh(), scene.shapes[1].shape->triangleMesh());
+    EXPECT_EQ(scene.shapes[0].shape->nativeGeometry().mesh,
+              scene.shapes[1].shape->nativeGeometry().mesh);
 
     glint::RenderResult r = glint::test::render(scene);
     EXPECT_EQ(pixel(r.image, 0, 0), Colour(1, 0, 0));  // left placement: its own material

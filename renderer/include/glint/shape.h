@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Shapes: analytic ones are intersected by the plugin in object space (the host wraps them in
-// Embree user geometry); mesh shapes hand the host triangles, which Embree intersects natively.
+// Embree user geometry); others hand the host a native-geometry description (triangles, sphere
+// points), which Embree intersects itself.
 #pragma once
 
 #include <glint/error.h>
@@ -42,11 +43,41 @@ struct TriangleMesh {
     uint32_t triangleCount() const { return uint32_t(indices.size() / 3); }
 };
 
+/// Geometry a shape hands the host for Embree to intersect natively, in object space. `type`
+/// says which of the fields below describe it; the others keep their defaults. A shape whose
+/// type is not None is placed and intersected by Embree itself: its analytic intersect() and
+/// occluded() are never called, and it cannot be nested in CSG.
+///
+/// One case per kind of Embree geometry. A new kind (Catmull-Clark subdivision: a cage of face
+/// vertex counts, indices, creases and a tessellation rate) takes a Type, a pointer to its data
+/// here, and in the Embree layer one builder and one hit resolver.
+struct NativeGeometry {
+    enum class Type {
+        None,          ///< analytic: the host calls the shape's intersect() (Embree user geometry)
+        Triangles,     ///< `mesh` (RTC_GEOMETRY_TYPE_TRIANGLE)
+        SpherePoints,  ///< a sphere of `radius` about `center` (RTC_GEOMETRY_TYPE_SPHERE_POINT)
+    };
+    Type type = Type::None;
+    /// Triangles. Owned by the shape and alive as long as it is; shapes that return the same
+    /// mesh share one Embree BVH, placed once per shape and transform (Embree instancing).
+    const TriangleMesh* mesh = nullptr;
+    /// SpherePoints.
+    Vec3f center;
+    float radius = 0;
+
+    static NativeGeometry triangles(const TriangleMesh* mesh) {
+        return {Type::Triangles, mesh, {}, 0};
+    }
+    static NativeGeometry spherePoint(const Vec3f& center, float radius) {
+        return {Type::SpherePoints, nullptr, center, radius};
+    }
+};
+
 class Shape : public Object {
   public:
-    /// Non-null for shapes Embree intersects natively as triangles; the analytic interface below
-    /// is then never called.
-    virtual const TriangleMesh* triangleMesh() const { return nullptr; }
+    /// What Embree intersects natively for this shape; Type::None (the default) for analytic
+    /// shapes, which implement the interface below.
+    virtual NativeGeometry nativeGeometry() const { return {}; }
 
     /// Number of independently bounded primitives (a sphere has one, a patch mesh one per patch).
     virtual uint32_t primitiveCount() const { return 1; }
@@ -72,14 +103,6 @@ class Shape : public Object {
     /// implicit function evaluated in double precision (points on the boundary are outside).
     /// Double, so that a point mapped through a transform is classified before any rounding.
     virtual bool inside(const Vec3d& p) const;
-
-    /// Non-null for a sphere Embree may intersect natively (RTC_GEOMETRY_TYPE_SPHERE_POINT):
-    /// centre in xyz, radius in w, in object space.
-    struct NativeSphere {
-        Vec3f center;
-        float radius;
-    };
-    virtual const NativeSphere* nativeSphere() const { return nullptr; }
 };
 
 /// Which intersector an analytic shape uses. Every analytic shape takes a "method" parameter:
