@@ -10,6 +10,11 @@ add_library(glint_core SHARED
   scene/params.cpp
   scene/scene_loader.cpp
   host/plugin_host.cpp
+  accel/device.cpp
+  accel/hit_error.cpp
+  accel/user_geometry.cpp
+  accel/transmission_filter.cpp
+  accel/scene_build.cpp
   accel/embree_scene.cpp
   render/renderer.cpp
   render/progress.cpp

@@ -1,21 +1,24 @@
 // SPDX-License-Identifier: Apache-2.0
-// The Embree layer: the only code in Glint that calls Embree. It owns the device (with an error
-// callback), builds one scene from the scene records -- native triangles, instances for meshes
-// placed more than once, and user geometry that adapts analytic shape plugins -- and answers
-// the SceneView queries integrators make.
+// The Embree layer: the only code in Glint that calls Embree. EmbreeScene builds one scene from
+// the scene records (scene_build.h) and answers the SceneView queries integrators make; the
+// device, the hit-error numerics, the user-geometry adapter and the transmission filter are in
+// the files beside this one.
 #pragma once
 
+#include "accel/device.h"
 #include "scene/scene.h"
 
 #include <glint/scene.h>
 
-#include <embree3/rtcore.h>
-
+#include <cstdint>
 #include <memory>
-#include <string>
 #include <vector>
 
 namespace glint {
+
+namespace accel {
+struct BuiltScene;
+}
 
 class EmbreeScene final : public SceneView {
   public:
@@ -40,8 +43,8 @@ class EmbreeScene final : public SceneView {
 
     double buildSeconds() const { return buildSeconds_; }
     /// Meshes built once and instanced, and the Embree instances placing them.
-    int sharedMeshes() const { return sharedMeshes_; }
-    int instances() const { return instances_; }
+    int sharedMeshes() const;
+    int instances() const;
     /// Bytes Embree allocated for the scene (its memory monitor), after the build.
     int64_t acceleratorBytes() const { return acceleratorBytes_; }
 
@@ -50,18 +53,12 @@ class EmbreeScene final : public SceneView {
     bool rawIntersect(const Ray& ray, float tMax) const;
     bool rawOccluded(const Ray& ray, float tMax) const;
 
-    struct Impl;
-
   private:
-    std::unique_ptr<Impl> impl_;
+    std::unique_ptr<accel::BuiltScene> built_;
     std::vector<const Light*> lights_;
     Colour background_, ambientLight_;
     double buildSeconds_ = 0;
-    int sharedMeshes_ = 0, instances_ = 0;
     int64_t acceleratorBytes_ = 0;
 };
-
-/// Sets flush-to-zero and denormals-are-zero on the calling thread, as Embree requires for speed.
-void configureThreadForEmbree();
 
 }  // namespace glint

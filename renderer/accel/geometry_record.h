@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: Apache-2.0
+// What an Embree geometry ID stands for: the shape, its material and placement, and the data
+// its hit resolver reads. Its own header because the scene build writes records, and the
+// user-geometry callbacks, the transmission filter and the queries all read them.
+#pragma once
+
+#include <glint/math.h>
+#include <glint/shape.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace glint {
+
+class Material;
+
+namespace accel {
+
+struct GeometryRecord {
+    /// How Embree intersects the geometry, and so which hit resolver reads the fields below:
+    /// Type::None is user geometry, intersected by the shape itself.
+    NativeGeometry::Type type = NativeGeometry::Type::None;
+    /// An Embree instance of a shared child scene; its fields are a copy of the child's
+    /// geometry record with this placement's shape, material and transform.
+    bool instance = false;
+    const Shape* shape = nullptr;
+    const Material* material = nullptr;
+    /// Object to render space; identity for meshes whose vertices were baked into render space.
+    Transform renderFromObject;
+    Transform objectFromRender;
+    bool identity = true;
+    /// curvatureRadiusScale(renderFromObject).
+    float curvatureScale = 1;
+    bool solid = false;     // an analytic solid: spawned origins are settled with its inside()
+    bool filtered = false;  // has an occlusion filter for transmissive surfaces
+
+    // Triangles: Embree's own buffers, in the space of renderFromObject.
+    const Vec3f* positions = nullptr;  // stride 3 floats (RTC_FORMAT_FLOAT3)
+    const uint32_t* indices = nullptr;
+    const Vec3f* normals = nullptr;
+    const Vec2f* uvs = nullptr;
+
+    // SpherePoints: centre and radius in render space.
+    Vec3f sphereCenter;
+    float sphereRadius = 0;
+};
+
+/// Records by top-level geometry ID (those of the shapes outside the BVH follow Embree's).
+using RecordTable = std::vector<std::unique_ptr<GeometryRecord>>;
+
+}  // namespace accel
+}  // namespace glint

@@ -1,0 +1,361 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "accel/scene_build.h"
+
+#include "accel/device.h"
+#include "accel/hit_error.h"
+#include "accel/transmission_filter.h"
+#include "accel/user_geometry.h"
+
+#include <glint/material.h>
+#include <glint/shape.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <span>
+#include <string>
+#include <utility>
+
+namespace glint::accel {
+
+namespace {
+
+using Type = NativeGeometry::Type;
+
+// What messages about a shape name: where it was written and its type.
+struct ShapeOrigin {
+    const FileLoc& loc;
+    const std::string& typeName;
+};
+
+// Embree's builders square box extents (surface areas), so boxes beyond sqrt(FLT_MAX) overflow
+// and the shape silently drops out of the BVH; NaN bounds do the same. Refuse both.
+const float kMaxRenderExtent = 0.5f * std::sqrt(std::numeric_limits<float>::max());
+
+void checkBounds(const Bounds3f& b, const ShapeOrigin& s) {
+    for (int i = 0; i < 3; ++i)
+        if (!(std::abs(b.lower[i]) <= kMaxRenderExtent &&
+              std::abs(b.upper[i]) <= kMaxRenderExtent)) {
+            char limit[32];
+            std::snprintf(limit, sizeof limit, "%.3g", double(kMaxRenderExtent));
+            throwError(s.loc, "shape '" + s.typeName +
+                                  "' does not fit in render space: its bounds "
+                                  "reach beyond " +
+                                  limit + " (Embree works in single precision)");
+        }
+}
+
+void checkBounds(const Shape& shape, std::span<const Transform> placements, const ShapeOrigin& s) {
+    for (uint32_t prim = 0; prim < shape.primitiveCount(); ++prim)
+        for (const Transform& t : placements) checkBounds(t.bounds(shape.bounds(prim)), s);
+}
+
+// A plugin's mesh is data from outside: an index or array size that does not match would be
+// an out-of-bounds read deep inside a render.
+void checkMesh(const TriangleMesh* mesh, std::span<const Transform> placements,
+               const ShapeOrigin& s) {
+    auto fail = [&](const std::string& what) {
+        throwError(s.loc, "shape '" + s.typeName + "' gave an invalid mesh: " + what);
+    };
+    if (!mesh) fail("the mesh pointer is null");
+    if (mesh->indices.size() % 3 != 0) fail("the index count is not a multiple of 3");
+    for (uint32_t i : mesh->indices)
+        if (i >= mesh->positions.size())
+            fail("index " + std::to_string(i) + " exceeds the " +
+                 std::to_string(mesh->positions.size()) + " vertices");
+    if (!mesh->normals.empty() && mesh->normals.size() != mesh->positions.size())
+        fail("it has " + std::to_string(mesh->normals.size()) + " normals for " +
+             std::to_string(mesh->positions.size()) + " vertices");
+    if (!mesh->uvs.empty() && mesh->uvs.size() != mesh->positions.size())
+        fail("it has " + std::to_string(mesh->uvs.size()) + " uvs for " +
+             std::to_string(mesh->positions.size()) + " vertices");
+    for (const Vec3f& p : mesh->positions)
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+            fail("a vertex position is not finite");
+    Bounds3f objectBounds;
+    for (const Vec3f& p : mesh->positions) objectBounds.extend(p);
+    for (const Transform& t : placements) checkBounds(t.bounds(objectBounds), s);
+}
+
+// Embree's native spheres are round in render space: their transform may rotate, translate and
+// scale uniformly, but not stretch or shear.
+bool uniformScale(const Transform& t, double* scale) {
+    Vec3d c[3];
+    for (int i = 0; i < 3; ++i) c[i] = {t.matrix().m[0][i], t.matrix().m[1][i], t.matrix().m[2][i]};
+    double s0 = length(c[0]);
+    // The columns of a similarity are orthogonal and of equal length. Embree keeps the radius
+    // as a float: a stretch below a few float ulps of it cannot show, anything above would.
+    double tol = 4 * double(std::numeric_limits<float>::epsilon()) * s0;
+    for (int i = 0; i < 3; ++i) {
+        if (std::abs(length(c[i]) - s0) > tol) return false;
+        if (std::abs(dot(c[i], c[(i + 1) % 3])) > tol * s0) return false;
+    }
+    *scale = s0;
+    return true;
+}
+
+// A record's placement: the transform, its inverse, and how it scales curvature radii.
+void place(GeometryRecord& rec, const Transform& renderFromObject) {
+    rec.renderFromObject = renderFromObject;
+    rec.objectFromRender = renderFromObject.inverse();
+    rec.identity = renderFromObject.isIdentity();
+    rec.curvatureScale = curvatureRadiusScale(renderFromObject);
+}
+
+// The record of an analytic shape, whether it is user geometry or outside the BVH.
+void setUpAnalytic(GeometryRecord& rec, const Shape& shape, const Transform& renderFromObject) {
+    place(rec, renderFromObject);
+    rec.solid = shape.isSolid();
+}
+
+class SceneBuilder {
+  public:
+    SceneBuilder(BuiltScene& out, const SceneDescription& desc);
+    void add(const ShapeRecord& s);
+    /// Commits the scene, once every shape was added.
+    void finish(const FileLoc& sceneLoc);
+
+  private:
+    // Places a shared mesh once per placement, each an Embree instance of the one child scene
+    // every shape with this mesh uses, with the placement's material.
+    void instanceMesh(const Shape& shape, const TriangleMesh& mesh, const Material* material,
+                      std::span<const Transform> placements, const ShapeOrigin& origin);
+    // Adds `shape` at one placement as a geometry of its own.
+    void addPlaced(const Shape& shape, const NativeGeometry& native, const Material* material,
+                   const Transform& renderFromObject, const ShapeOrigin& origin);
+
+    // One builder per NativeGeometry type: creates the Embree geometry of the shape placed by
+    // `renderFromObject` and fills the record fields its hit resolver reads.
+    RTCGeometry build(const Shape& shape, const NativeGeometry& native,
+                      const Transform& renderFromObject, const ShapeOrigin& origin,
+                      GeometryRecord* rec);
+    RTCGeometry buildUserGeometry(const Shape& shape, const Transform& renderFromObject,
+                                  GeometryRecord* rec);
+    RTCGeometry buildTriangles(const TriangleMesh& mesh, const Transform& renderFromObject,
+                               GeometryRecord* rec);
+    RTCGeometry buildSpherePoint(const NativeGeometry& sphere, const Transform& renderFromObject,
+                                 const ShapeOrigin& origin, GeometryRecord* rec);
+
+    unsigned attach(RTCScene target, RTCGeometry geom, GeometryRecord* rec);
+    void addRecord(unsigned id, std::unique_ptr<GeometryRecord> rec);
+
+    BuiltScene& out_;
+    Device& dev_;
+    // A mesh is instanced when it is placed more than once, whether by one shape's "instances"
+    // or by several shapes sharing the mesh (the same file): one BVH, one instance a placement.
+    std::map<const TriangleMesh*, size_t> placementCount_;
+    std::map<const TriangleMesh*, bool> anyTransmissive_;
+    std::map<const TriangleMesh*, std::pair<RTCScene, const GeometryRecord*>> shared_;
+    RecordTable unboundedRecords_;
+};
+
+SceneBuilder::SceneBuilder(BuiltScene& out, const SceneDescription& desc)
+    : out_(out), dev_(device()) {
+    for (const ShapeRecord& s : desc.shapes) {
+        NativeGeometry native = s.shape->nativeGeometry();
+        if (native.type != Type::Triangles) continue;
+        placementCount_[native.mesh] += s.renderFromObject.size();
+        anyTransmissive_[native.mesh] = anyTransmissive_[native.mesh] || s.material->mayTransmit();
+    }
+}
+
+void SceneBuilder::add(const ShapeRecord& s) {
+    const Shape& shape = *s.shape;
+    NativeGeometry native = shape.nativeGeometry();
+    ShapeOrigin origin{s.loc, s.typeName};
+    if (native.type == Type::Triangles)
+        checkMesh(native.mesh, s.renderFromObject, origin);
+    else if (shape.bounded())
+        checkBounds(shape, s.renderFromObject, origin);
+    if (native.type == Type::Triangles && placementCount_[native.mesh] > 1) {
+        instanceMesh(shape, *native.mesh, s.material, s.renderFromObject, origin);
+        return;
+    }
+    for (const Transform& t : s.renderFromObject) addPlaced(shape, native, s.material, t, origin);
+}
+
+void SceneBuilder::instanceMesh(const Shape& shape, const TriangleMesh& mesh,
+                                const Material* material, std::span<const Transform> placements,
+                                const ShapeOrigin& origin) {
+    auto [it, first] = shared_.try_emplace(&mesh);
+    if (first) {
+        RTCScene child = rtcNewScene(dev_.handle());
+        out_.childScenes.push_back(child);
+        auto meshRec = std::make_unique<GeometryRecord>();
+        meshRec->type = Type::Triangles;
+        meshRec->shape = &shape;
+        meshRec->material = material;
+        meshRec->filtered = anyTransmissive_[&mesh];
+        attach(child, buildTriangles(mesh, Transform{}, meshRec.get()), meshRec.get());
+        rtcCommitScene(child);
+        dev_.check(origin.loc);
+        it->second = {child, meshRec.get()};
+        out_.meshRecords.push_back(std::move(meshRec));  // the child geometry points at it
+    }
+    auto [child, meshRec] = it->second;
+    for (const Transform& t : placements) {
+        auto rec = std::make_unique<GeometryRecord>(*meshRec);
+        rec->instance = true;
+        rec->shape = &shape;
+        rec->material = material;
+        rec->filtered = material && material->mayTransmit();
+        place(*rec, t);
+        RTCGeometry inst = rtcNewGeometry(dev_.handle(), RTC_GEOMETRY_TYPE_INSTANCE);
+        rtcSetGeometryInstancedScene(inst, child);
+        float xfm[12];
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 4; ++c) xfm[r * 4 + c] = float(t.matrix().m[r][c]);
+        rtcSetGeometryTransform(inst, 0, RTC_FORMAT_FLOAT3X4_ROW_MAJOR, xfm);
+        rtcCommitGeometry(inst);
+        unsigned id = rtcAttachGeometry(out_.scene, inst);
+        rtcReleaseGeometry(inst);
+        addRecord(id, std::move(rec));
+        ++out_.instances;
+    }
+}
+
+void SceneBuilder::addPlaced(const Shape& shape, const NativeGeometry& native,
+                             const Material* material, const Transform& renderFromObject,
+                             const ShapeOrigin& origin) {
+    auto rec = std::make_unique<GeometryRecord>();
+    rec->type = native.type;
+    rec->shape = &shape;
+    rec->material = material;
+    rec->filtered = material && material->mayTransmit();
+    if (native.type == Type::None && !shape.bounded()) {
+        setUpAnalytic(*rec, shape, renderFromObject);
+        unboundedRecords_.push_back(std::move(rec));
+        return;
+    }
+    RTCGeometry g = build(shape, native, renderFromObject, origin, rec.get());
+    // Geometry IDs are assigned in attach order; records are looked up by them.
+    unsigned id = attach(out_.scene, g, rec.get());
+    addRecord(id, std::move(rec));
+    dev_.check(origin.loc);
+}
+
+RTCGeometry SceneBuilder::build(const Shape& shape, const NativeGeometry& native,
+                                const Transform& renderFromObject, const ShapeOrigin& origin,
+                                GeometryRecord* rec) {
+    switch (native.type) {
+        case Type::None:
+            return buildUserGeometry(shape, renderFromObject, rec);
+        case Type::Triangles:
+            return buildTriangles(*native.mesh, renderFromObject, rec);
+        case Type::SpherePoints:
+            return buildSpherePoint(native, renderFromObject, origin, rec);
+    }
+    // A plugin built against another SDK may name a type this host does not know.
+    throwError(origin.loc, "shape '" + origin.typeName + "' gave an unknown native geometry type " +
+                               std::to_string(int(native.type)));
+}
+
+RTCGeometry SceneBuilder::buildUserGeometry(const Shape& shape, const Transform& renderFromObject,
+                                            GeometryRecord* rec) {
+    setUpAnalytic(*rec, shape, renderFromObject);
+    return newUserGeometry(dev_.handle(), shape.primitiveCount());
+}
+
+// The vertices are baked into render space unless the placement is the identity (which it is
+// for the mesh of a child scene, placed by its instances).
+RTCGeometry SceneBuilder::buildTriangles(const TriangleMesh& mesh,
+                                         const Transform& renderFromObject, GeometryRecord* rec) {
+    const Transform* bake = renderFromObject.isIdentity() ? nullptr : &renderFromObject;
+    RTCGeometry geom = rtcNewGeometry(dev_.handle(), RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* pos = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                            RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                            mesh.positions.size()));
+    auto* idx = static_cast<uint32_t*>(
+        rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                3 * sizeof(uint32_t), mesh.triangleCount()));
+    if (!pos || !idx) return geom;
+    for (size_t i = 0; i < mesh.positions.size(); ++i) {
+        Vec3f p = bake ? bake->point(mesh.positions[i]) : mesh.positions[i];
+        pos[3 * i] = p.x, pos[3 * i + 1] = p.y, pos[3 * i + 2] = p.z;
+    }
+    std::copy(mesh.indices.begin(), mesh.indices.begin() + 3 * mesh.triangleCount(), idx);
+    // A mirroring transform reverses the winding of baked triangles, and the geometric normal
+    // follows the winding: swap two corners to keep it pointing outward.
+    if (bake && bake->determinant() < 0)
+        for (size_t t = 0; t < mesh.triangleCount(); ++t) std::swap(idx[3 * t + 1], idx[3 * t + 2]);
+    rec->positions = reinterpret_cast<const Vec3f*>(pos);
+    rec->indices = idx;
+    putWidestAngleFirst(rec->positions, idx, mesh.triangleCount());
+    if (!mesh.normals.empty()) {
+        auto* normals = new Vec3f[mesh.normals.size()];
+        out_.ownedNormals.emplace_back(normals);
+        for (size_t i = 0; i < mesh.normals.size(); ++i)
+            normals[i] = bake ? normalize(bake->normal(mesh.normals[i])) : mesh.normals[i];
+        rec->normals = normals;
+    }
+    if (!mesh.uvs.empty()) rec->uvs = mesh.uvs.data();
+    return geom;
+}
+
+RTCGeometry SceneBuilder::buildSpherePoint(const NativeGeometry& sphere,
+                                           const Transform& renderFromObject,
+                                           const ShapeOrigin& origin, GeometryRecord* rec) {
+    double scale = 1;
+    if (!uniformScale(renderFromObject, &scale))
+        throwError(origin.loc, "shape '" + origin.typeName +
+                                   "': Embree's native spheres need a transform without "
+                                   "non-uniform scale or shear");
+    rec->sphereCenter = renderFromObject.point(sphere.center);
+    rec->sphereRadius = float(sphere.radius * scale);
+    RTCGeometry g = rtcNewGeometry(dev_.handle(), RTC_GEOMETRY_TYPE_SPHERE_POINT);
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                          RTC_FORMAT_FLOAT4, 4 * sizeof(float), 1));
+    if (v) {
+        v[0] = rec->sphereCenter.x, v[1] = rec->sphereCenter.y;
+        v[2] = rec->sphereCenter.z, v[3] = rec->sphereRadius;
+    }
+    return g;
+}
+
+unsigned SceneBuilder::attach(RTCScene target, RTCGeometry geom, GeometryRecord* rec) {
+    rtcSetGeometryUserData(geom, rec);
+    if (rec->filtered) rtcSetGeometryOccludedFilterFunction(geom, &transmissionFilter);
+    rtcCommitGeometry(geom);
+    unsigned id = rtcAttachGeometry(target, geom);
+    rtcReleaseGeometry(geom);
+    return id;
+}
+
+void SceneBuilder::addRecord(unsigned id, std::unique_ptr<GeometryRecord> rec) {
+    if (out_.records.size() <= id) out_.records.resize(id + 1);
+    out_.records[id] = std::move(rec);
+}
+
+void SceneBuilder::finish(const FileLoc& sceneLoc) {
+    for (auto& rec : unboundedRecords_) {
+        out_.unbounded.push_back(unsigned(out_.records.size()));
+        out_.records.push_back(std::move(rec));
+    }
+    rtcCommitScene(out_.scene);
+    dev_.check(sceneLoc);
+    out_.sharedMeshes = int(shared_.size());
+}
+
+}  // namespace
+
+BuiltScene::~BuiltScene() {
+    for (RTCScene s : childScenes) rtcReleaseScene(s);
+    if (scene) rtcReleaseScene(scene);
+}
+
+std::unique_ptr<BuiltScene> buildScene(const SceneDescription& desc, bool robust) {
+    auto built = std::make_unique<BuiltScene>();
+    Device& dev = device();
+    FileLoc sceneLoc{desc.file};
+    dev.check(sceneLoc);
+    built->scene = rtcNewScene(dev.handle());
+    rtcSetSceneFlags(built->scene, robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
+    SceneBuilder builder(*built, desc);
+    for (const ShapeRecord& s : desc.shapes) builder.add(s);
+    builder.finish(sceneLoc);
+    return built;
+}
+
+}  // namespace glint::accel
