@@ -16,6 +16,11 @@ add_library(glint_core SHARED
   scene/importer.cpp
   scene/json_importer.cpp
   host/plugin_host.cpp
+  accel/device.cpp
+  accel/hit_error.cpp
+  accel/user_geometry.cpp
+  accel/transmission_filter.cpp
+  accel/scene_build.cpp
   accel/embree_scene.cpp
   render/renderer.cpp
   render/progress.cpp

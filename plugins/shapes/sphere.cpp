@@ -27,14 +27,10 @@ using glint::Vec3f;
 
 class Sphere final : public glint::Shape {
   public:
-    /// `embreeNative`: Embree intersects the sphere itself (nativeSphere()), and the analytic
+    /// `embreeNative`: Embree intersects the sphere itself (nativeGeometry()), and the analytic
     /// intersector below is never called.
     Sphere(Vec3f center, float radius, glint::IntersectMethod method, bool embreeNative)
-        : center_(center),
-          radius_(radius),
-          method_(method),
-          embreeNative_(embreeNative),
-          native_{center, radius} {}
+        : center_(center), radius_(radius), method_(method), embreeNative_(embreeNative) {}
 
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
         Vec3f center = params.getVec3("center");
@@ -57,7 +53,10 @@ class Sphere final : public glint::Shape {
         Vec3d f = Vec3d(p) - Vec3d(center_);
         return glint::dot(f, f) < double(radius_) * double(radius_);
     }
-    const NativeSphere* nativeSphere() const override { return embreeNative_ ? &native_ : nullptr; }
+    glint::NativeGeometry nativeGeometry() const override {
+        if (!embreeNative_) return {};
+        return glint::NativeGeometry::spherePoint(center_, radius_);
+    }
 
     glint::Bounds3f bounds(uint32_t) const override {
         // Pad by the hit points' error bound so that the box contains every hit's error box.
@@ -166,7 +165,6 @@ class Sphere final : public glint::Shape {
     float radius_;
     glint::IntersectMethod method_;
     bool embreeNative_;
-    NativeSphere native_;
 };
 
 constexpr glint::ParamSpec kParams[] = {

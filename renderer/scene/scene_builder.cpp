@@ -211,13 +211,13 @@ ChildShape SceneBuilder::createChild(const ObjectDesc& desc) const {
     child.typeName = desc.type;
     child.shape = std::shared_ptr<Shape>(createShape(own, pivot));
     // Embree intersects native spheres itself, at the top level: inside CSG it cannot.
-    if (child.shape->nativeSphere()) {
+    if (child.shape->nativeGeometry().type == NativeGeometry::Type::SpherePoints) {
         const Param* method = desc.params.find("method");
         throwError(method ? method->value.loc : desc.loc,
                    "a nested shape cannot use Embree's native spheres (\"method\": "
                    "\"embree\"): CSG intersects its operands itself");
     }
-    if (child.shape->triangleMesh())
+    if (child.shape->nativeGeometry().type == NativeGeometry::Type::Triangles)
         throwError(desc.loc, "shape '" + child.typeName +
                                  "' is a triangle mesh, not an analytic solid: it cannot be "
                                  "nested here");
