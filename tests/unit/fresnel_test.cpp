@@ -11,6 +11,10 @@
 #include <cfloat>
 #include <cmath>
 
+// EXPECT_NEAR in long double: gtest's would round both sides to double first.
+#define EXPECT_NEAR_REAL(a, b, tolerance) \
+    EXPECT_LE(std::abs((long double)(a) - (long double)(b)), (long double)(tolerance)) << #a " vs " #b
+
 namespace {
 
 using Real = long double;
@@ -60,21 +64,21 @@ TEST(Fresnel, GlassAtFortyFiveDegreesAndBrewstersAngle) {
     Real rs45 = (2 * std::sqrt(Real(14)) - 9) / 5;
     Real r45 = (rs45 * rs45 + rs45 * rs45 * rs45 * rs45) / 2;
     float cos45 = float(std::cos(radians(45)));
-    EXPECT_NEAR(glint::fresnelDielectric(cos45, 1.5f), r45, tolerance(cos45, 1.5f));
-    EXPECT_NEAR(r45, 0.050240L, 5e-7L);  // the published value, to its six decimals
+    EXPECT_NEAR_REAL(glint::fresnelDielectric(cos45, 1.5f), r45, tolerance(cos45, 1.5f));
+    EXPECT_NEAR_REAL(r45, 0.050240L, 5e-7L);  // the published value, to its six decimals
     float cosBrewster = float(std::cos(std::atan(Real(1.5))));
-    EXPECT_NEAR(glint::fresnelDielectric(cosBrewster, 1.5f), Real(25) / 338,
+    EXPECT_NEAR_REAL(glint::fresnelDielectric(cosBrewster, 1.5f), Real(25) / 338,
                 tolerance(cosBrewster, 1.5f));
     // The sine/tangent reference agrees with both closed forms.
-    EXPECT_NEAR(textbookReflectance(radians(45), 1.5L), r45, 1e-15L);
-    EXPECT_NEAR(textbookReflectance(std::atan(Real(1.5)), 1.5L), Real(25) / 338, 1e-15L);
+    EXPECT_NEAR_REAL(textbookReflectance(radians(45), 1.5L), r45, 1e-15L);
+    EXPECT_NEAR_REAL(textbookReflectance(std::atan(Real(1.5)), 1.5L), Real(25) / 338, 1e-15L);
 }
 
 TEST(Fresnel, MatchesTheTextbookFormulaEnteringGlass) {
     for (float eta : {1.5f, 1.33f, 2.4f})
         for (int degrees = 1; degrees < 90; ++degrees) {
             float cosI = float(std::cos(radians(degrees)));
-            EXPECT_NEAR(glint::fresnelDielectric(cosI, eta), referenceAt(cosI, eta),
+            EXPECT_NEAR_REAL(glint::fresnelDielectric(cosI, eta), referenceAt(cosI, eta),
                         tolerance(cosI, eta))
                 << "eta " << eta << " at " << degrees << " degrees";
         }
@@ -89,7 +93,7 @@ TEST(Fresnel, MatchesTheTextbookFormulaLeavingGlass) {
     for (int tenths = 1; tenths < 900; ++tenths) {
         float cosI = float(std::cos(radians(Real(tenths) / 10)));
         if (std::acos(Real(cosI)) < critical) {
-            EXPECT_NEAR(glint::fresnelDielectric(cosI, eta), referenceAt(cosI, eta),
+            EXPECT_NEAR_REAL(glint::fresnelDielectric(cosI, eta), referenceAt(cosI, eta),
                         tolerance(cosI, eta))
                 << "leaving at " << tenths / 10.0 << " degrees";
             ++refracted;
@@ -104,18 +108,18 @@ TEST(Fresnel, MatchesTheTextbookFormulaLeavingGlass) {
     // Leaving glass at the internal Brewster angle atan(1 / 1.5): the parallel term vanishes
     // here too, R = 25/338, as outside (the two Brewster angles are a refracted pair).
     float cosBrewster = float(std::cos(std::atan(Real(eta))));
-    EXPECT_NEAR(glint::fresnelDielectric(cosBrewster, eta), Real(25) / 338,
+    EXPECT_NEAR_REAL(glint::fresnelDielectric(cosBrewster, eta), Real(25) / 338,
                 tolerance(cosBrewster, eta));
 }
 
 TEST(Fresnel, NormalIncidenceIsTheSquaredIndexContrast) {
     for (float eta : {1.5f, 1 / 1.5f, 2.f, 0.5f, 1.33f}) {
         Real r = (Real(eta) - 1) / (Real(eta) + 1);
-        EXPECT_NEAR(glint::fresnelDielectric(1, eta), r * r, tolerance(1, eta)) << "eta " << eta;
+        EXPECT_NEAR_REAL(glint::fresnelDielectric(1, eta), r * r, tolerance(1, eta)) << "eta " << eta;
     }
     // No boundary, no reflection, at any angle.
     for (int degrees = 0; degrees < 90; degrees += 10)
-        EXPECT_NEAR(glint::fresnelDielectric(float(std::cos(radians(degrees))), 1), 0.f,
+        EXPECT_NEAR_REAL(glint::fresnelDielectric(float(std::cos(radians(degrees))), 1), 0.f,
                     tolerance(1, 1))
             << degrees;
 }
@@ -133,9 +137,9 @@ TEST(Fresnel, ReflectanceIsTheSameFromBothSidesOfARefractedPair) {
         ASSERT_EQ(Real(cosI) * cosI, 1 - Real(eta) * eta * (1 - Real(cosT) * cosT)) << k;
         float entering = glint::fresnelDielectric(cosI, eta);
         float leaving = glint::fresnelDielectric(cosT, 1 / eta);
-        EXPECT_NEAR(entering, leaving, tolerance(cosI, eta) + tolerance(cosT, 1 / eta))
+        EXPECT_NEAR_REAL(entering, leaving, tolerance(cosI, eta) + tolerance(cosT, 1 / eta))
             << "eta " << eta;
-        EXPECT_NEAR(entering, referenceAt(cosI, eta), tolerance(cosI, eta)) << "eta " << eta;
+        EXPECT_NEAR_REAL(entering, referenceAt(cosI, eta), tolerance(cosI, eta)) << "eta " << eta;
     }
 }
 
@@ -149,12 +153,12 @@ TEST(Fresnel, TotalInternalReflectionStartsAtTheCriticalAngle) {
     // Just inside the critical angle R climbs steeply but continuously towards 1.
     for (Real hundredths : {1, 2, 5, 10}) {
         float cosI = float(std::cos(std::asin(Real(eta)) - radians(hundredths / 100)));
-        EXPECT_NEAR(glint::fresnelDielectric(cosI, eta), referenceAt(cosI, eta),
+        EXPECT_NEAR_REAL(glint::fresnelDielectric(cosI, eta), referenceAt(cosI, eta),
                     tolerance(cosI, eta))
             << hundredths / 100 << " degrees inside";
     }
     // Grazing from outside reflects everything.
-    EXPECT_NEAR(glint::fresnelDielectric(0, 1.5f), 1.f, tolerance(0, 1.5f));
+    EXPECT_NEAR_REAL(glint::fresnelDielectric(0, 1.5f), 1.f, tolerance(0, 1.5f));
 }
 
 }  // namespace

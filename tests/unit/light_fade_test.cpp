@@ -18,7 +18,9 @@ glint::LightSample sampleLight(const std::string& type, const std::string& param
     auto* light = dynamic_cast<const glint::Light*>(object.get());
     EXPECT_NE(light, nullptr) << type;
     glint::LightSample s;
-    if (light) EXPECT_TRUE(light->sample(p, &s)) << type << " does not reach " << p.x;
+    if (light) {
+        EXPECT_TRUE(light->sample(p, &s)) << type << " does not reach " << p.x;
+    }
     return s;
 }
 
