@@ -20,6 +20,7 @@ namespace {
 struct ThreadState {
     RayStats stats;
     uint64_t nonFinite = 0;
+    uint64_t tiles = 0;
 };
 
 bool finite(const Colour& c) {
@@ -117,6 +118,7 @@ RenderResult renderImage(const Camera& camera, const Integrator& integrator, con
                 img.depth[index] = depthWeight > 0 ? depthSum / depthWeight
                                                    : std::numeric_limits<float>::infinity();
             }
+        ++ts.tiles;
         progress.advance();
     };
 
@@ -139,6 +141,7 @@ RenderResult renderImage(const Camera& camera, const Integrator& integrator, con
     for (const ThreadState& ts : threadState) {
         result.stats.merge(ts.stats);
         result.nonFiniteSamples += ts.nonFinite;
+        if (ts.tiles > 0) ++result.tileThreads;
     }
     return result;
 }

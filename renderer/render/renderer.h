@@ -15,6 +15,9 @@ struct RenderResult {
     double seconds = 0;
     /// Samples whose radiance was NaN or infinite and were dropped (counted, never written).
     uint64_t nonFiniteSamples = 0;
+    /// How many distinct threads rendered at least one tile. Tests of thread-count independence
+    /// need it: a second worker that never joined makes a "two-thread" render a one-thread one.
+    int tileThreads = 0;
 };
 
 /// Renders `camera` through `integrator` on `scene`. Each pixel's samples are drawn from a
