@@ -17,6 +17,14 @@ function(glint_add_test_executable name)
 endfunction()
 
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+# The optics helpers of glint/shading.h are header-only and tested without plugins or scenes, in
+# an executable of their own: a change to the header (or a mutant of it, tools/mutate) is then
+# checked by rebuilding one source file instead of every plugin and test.
+list(FILTER unit_sources EXCLUDE REGEX "/shading_test\\.cpp$")
+add_executable(glint_shading_tests unit/shading_test.cpp)
+target_include_directories(glint_shading_tests PRIVATE ${PROJECT_SOURCE_DIR}/renderer/include)
+target_link_libraries(glint_shading_tests PRIVATE GTest::gtest_main)
+gtest_discover_tests(glint_shading_tests DISCOVERY_TIMEOUT 60)
 glint_add_test_executable(glint_unit_tests ${unit_sources})
 add_dependencies(glint_unit_tests glint)
 # Tests load plugins from the build tree: build them first.
