@@ -209,8 +209,8 @@ void GeometryBuilder::instanceMesh(const Shape& shape, const TriangleMesh& mesh,
 }
 
 void GeometryBuilder::addPlaced(const Shape& shape, const NativeGeometry& native,
-                             const Material* material, const Transform& renderFromObject,
-                             const ShapeOrigin& origin) {
+                                const Material* material, const Transform& renderFromObject,
+                                const ShapeOrigin& origin) {
     auto rec = std::make_unique<GeometryRecord>();
     rec->type = native.type;
     rec->shape = &shape;
@@ -229,8 +229,8 @@ void GeometryBuilder::addPlaced(const Shape& shape, const NativeGeometry& native
 }
 
 RTCGeometry GeometryBuilder::build(const Shape& shape, const NativeGeometry& native,
-                                const Transform& renderFromObject, const ShapeOrigin& origin,
-                                GeometryRecord* rec) {
+                                   const Transform& renderFromObject, const ShapeOrigin& origin,
+                                   GeometryRecord* rec) {
     switch (native.type) {
         case Type::None:
             return buildUserGeometry(shape, renderFromObject, rec);
@@ -244,8 +244,9 @@ RTCGeometry GeometryBuilder::build(const Shape& shape, const NativeGeometry& nat
                                std::to_string(int(native.type)));
 }
 
-RTCGeometry GeometryBuilder::buildUserGeometry(const Shape& shape, const Transform& renderFromObject,
-                                            GeometryRecord* rec) {
+RTCGeometry GeometryBuilder::buildUserGeometry(const Shape& shape,
+                                               const Transform& renderFromObject,
+                                               GeometryRecord* rec) {
     setUpAnalytic(*rec, shape, renderFromObject);
     return newUserGeometry(dev_.handle(), shape.primitiveCount());
 }
@@ -253,7 +254,8 @@ RTCGeometry GeometryBuilder::buildUserGeometry(const Shape& shape, const Transfo
 // The vertices are baked into render space unless the placement is the identity (which it is
 // for the mesh of a child scene, placed by its instances).
 RTCGeometry GeometryBuilder::buildTriangles(const TriangleMesh& mesh,
-                                         const Transform& renderFromObject, GeometryRecord* rec) {
+                                            const Transform& renderFromObject,
+                                            GeometryRecord* rec) {
     const Transform* bake = renderFromObject.isIdentity() ? nullptr : &renderFromObject;
     RTCGeometry geom = rtcNewGeometry(dev_.handle(), RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* pos = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
@@ -287,8 +289,8 @@ RTCGeometry GeometryBuilder::buildTriangles(const TriangleMesh& mesh,
 }
 
 RTCGeometry GeometryBuilder::buildSpherePoint(const NativeGeometry& sphere,
-                                           const Transform& renderFromObject,
-                                           const ShapeOrigin& origin, GeometryRecord* rec) {
+                                              const Transform& renderFromObject,
+                                              const ShapeOrigin& origin, GeometryRecord* rec) {
     double scale = 1;
     if (!uniformScale(renderFromObject, &scale))
         throwError(origin.loc, "shape '" + origin.typeName +

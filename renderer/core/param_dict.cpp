@@ -10,7 +10,8 @@ const ParamEntry& ParamDict::Impl::lookup(std::string_view name, ParamType type)
     for (const ParamEntry& e : entries)
         if (e.name == name) {
             // A Point is a vec3 (relative to the pivot): getVec3 reads it too.
-            bool compatible = e.type == type || (type == ParamType::Vec3 && e.type == ParamType::Point);
+            bool compatible =
+                e.type == type || (type == ParamType::Vec3 && e.type == ParamType::Point);
             if (!compatible)
                 throwError(objectLoc, "plugin '" + typeName + "' read parameter '" +
                                           std::string(name) + "' as " + paramTypeName(type) +

@@ -61,8 +61,8 @@ void importShapes(const json::Value* v, const json::Value& root, SceneBuilder& b
             if (!instances->isArray() || instances->array.empty())
                 throwError(instances->loc, "\"instances\" must be a non-empty list of transforms");
             for (const json::Value& t : instances->array)
-                builder.placeShape(asset, transformFromValue(fromJson(t)), material, materialLoc, name,
-                                   s.loc);
+                builder.placeShape(asset, transformFromValue(fromJson(t)), material, materialLoc,
+                                   name, s.loc);
         } else {
             builder.placeShape(asset,
                                transform ? transformFromValue(fromJson(*transform)) : Transform{},
@@ -90,7 +90,8 @@ void importRoot(const json::Value& root, SceneBuilder& builder) {
     builder.setCamera(objectFromJson(*camera, "camera", {}));
     if (const json::Value* v = root.find("integrator"))
         builder.setIntegrator(objectFromJson(*v, "integrator", {}));
-    if (const json::Value* v = root.find("output")) builder.setOutput(objectFromJson(*v, "output", {}));
+    if (const json::Value* v = root.find("output"))
+        builder.setOutput(objectFromJson(*v, "output", {}));
     importShapes(root.find("shapes"), root, builder);
 }
 

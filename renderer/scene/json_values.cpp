@@ -63,8 +63,7 @@ ObjectDesc objectFromJson(const json::Value& v, std::string_view kind,
         throwError(v.loc, std::string(kind) + " needs a \"type\"");
     }
     for (const json::Member& m : v.object) {
-        if (m.key == "type" ||
-            std::find(skipKeys.begin(), skipKeys.end(), m.key) != skipKeys.end())
+        if (m.key == "type" || std::find(skipKeys.begin(), skipKeys.end(), m.key) != skipKeys.end())
             continue;
         desc.params.add(m.key, m.keyLoc, fromJson(m.value));
     }

@@ -47,8 +47,9 @@ int toInt(const ParamValue& v, std::string_view key, ParamType type) {
 Vec3d toVec3(const ParamValue& v, std::string_view key, ParamType type) {
     if (!v.isList() || v.list.size() != 3)
         typeError(v, key, type,
-                  v.isList() ? "got an array of " + std::to_string(v.list.size()) + " values, need 3"
-                             : std::string("got ") + valueTypeName(v.type));
+                  v.isList()
+                      ? "got an array of " + std::to_string(v.list.size()) + " values, need 3"
+                      : std::string("got ") + valueTypeName(v.type));
     return {toDouble(v.list[0], key, type), toDouble(v.list[1], key, type),
             toDouble(v.list[2], key, type)};
 }
@@ -128,8 +129,7 @@ void checkComposed(const Transform& t, const ParamValue& value) {
 std::string resolvePath(const ParamValue& v) {
     std::filesystem::path p(v.string);
     // Relative to the file that wrote it, wherever the front end found that file.
-    if (p.is_relative() && !v.string.empty() && !v.loc.file.empty() &&
-        v.loc.file.front() != '<')
+    if (p.is_relative() && !v.string.empty() && !v.loc.file.empty() && v.loc.file.front() != '<')
         p = std::filesystem::absolute(v.loc.file).parent_path() / p;
     return p.lexically_normal().string();
 }
@@ -302,8 +302,8 @@ ParamDict buildParams(const ParamSet& params, const FileLoc& objectLoc, std::str
             e.loc = objectLoc;
             impl.entries.push_back(std::move(e));
         } else {
-            throwError(objectLoc, "'" + std::string(typeName) + "' needs parameter '" +
-                                      spec.name + "' (" + paramTypeName(spec.type) + ")");
+            throwError(objectLoc, "'" + std::string(typeName) + "' needs parameter '" + spec.name +
+                                      "' (" + paramTypeName(spec.type) + ")");
         }
     }
     return dict;

@@ -99,7 +99,8 @@ bool sameValue(const ParamValue& a, const ParamValue& b) {
             return std::equal(a.list.begin(), a.list.end(), b.list.begin(), b.list.end(),
                               sameValue);
         case ParamValue::Type::Object:
-            return a.object->type == b.object->type && sameParams(a.object->params, b.object->params);
+            return a.object->type == b.object->type &&
+                   sameParams(a.object->params, b.object->params);
         case ParamValue::Type::Transform:
             return a.transform == b.transform;
     }

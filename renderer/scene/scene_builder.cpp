@@ -50,7 +50,8 @@ void SceneBuilder::setGlintFromWorld(const Transform& glintFromWorld) {
     glintFromWorld_ = glintFromWorld;
 }
 
-ParamBuildOptions SceneBuilder::options(const Transform& renderFromWorld, const Vec3d& pivot) const {
+ParamBuildOptions SceneBuilder::options(const Transform& renderFromWorld,
+                                        const Vec3d& pivot) const {
     return {[this](const std::string& name, const FileLoc& loc) -> Object* {
                 return const_cast<Material*>(material(name, loc));
             },
@@ -127,8 +128,8 @@ const Material* SceneBuilder::material(const std::string& name, const FileLoc& l
     if (it == scene_.namedMaterials.end()) {
         std::string known;
         for (const auto& [n, m] : scene_.namedMaterials) known += (known.empty() ? "" : ", ") + n;
-        throwError(loc, "no material named '" + name + "' (defined: " +
-                            (known.empty() ? std::string("none") : known) + ")");
+        throwError(loc, "no material named '" + name +
+                            "' (defined: " + (known.empty() ? std::string("none") : known) + ")");
     }
     return it->second;
 }
@@ -279,7 +280,8 @@ std::unique_ptr<Shape> SceneBuilder::createPlacedShape(const Asset& asset,
     // A first guess from the written positions, so that a shape whose corners are 1e-4 apart at
     // 1e4 (equal in float) can be created at all.
     Bounds3d written = givenPoints(asset.desc, host_);
-    Vec3d guess = written.empty() || written.contains(Vec3d{}) ? Vec3d{} : nearestPoint(written, eye);
+    Vec3d guess =
+        written.empty() || written.contains(Vec3d{}) ? Vec3d{} : nearestPoint(written, eye);
     std::unique_ptr<Shape> shape = createShape(asset.desc, guess);
     if (!shape->bounded()) return guess == Vec3d{} ? std::move(shape) : createShape(asset.desc, {});
     Bounds3d bounds;
@@ -320,8 +322,8 @@ SceneDescription SceneBuilder::finish() {
     Transform renderFromWorld = glintFromWorld_;
     if (s.renderSpace == RenderSpace::Camera) {
         auto probe = createAs<Camera>(Kind::Camera, *camera_, glintFromWorld_);
-        Ray centre = probe->generateRay({0.5f * float(s.width), 0.5f * float(s.height)}, s.width,
-                                        s.height);
+        Ray centre =
+            probe->generateRay({0.5f * float(s.width), 0.5f * float(s.height)}, s.width, s.height);
         Vec3d eye(centre.o);
         if (std::isfinite(eye.x + eye.y + eye.z) && eye != Vec3d{})
             renderFromWorld = Transform::translate(-eye) * glintFromWorld_;

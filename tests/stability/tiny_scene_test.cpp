@@ -21,19 +21,18 @@ namespace {
 
 using Real = long double;
 
-constexpr double kC = 10000;       // where everything is
-constexpr double kR = 1e-4;        // sphere radius
+constexpr double kC = 10000;         // where everything is
+constexpr double kR = 1e-4;          // sphere radius
 constexpr double kHalfGap = 1.1e-4;  // centre x offsets
-constexpr double kLift = 1.1e-4;   // centre height above the box top (1e-5 clearance)
+constexpr double kLift = 1.1e-4;     // centre height above the box top (1e-5 clearance)
 const Vec3d kSphere[2] = {{kC - kHalfGap, kC + kLift, kC}, {kC + kHalfGap, kC + kLift, kC}};
 const Vec3d kEye{kC, kC + 3e-4, kC + 8e-4};
 const Vec3d kLight{kC + 3e-4, kC + 2e-3, kC + 6e-4};
 
 std::string sceneJson(const std::string& renderSpace) {
     char buf[2048];
-    std::snprintf(
-        buf, sizeof buf,
-        R"({"render": {"resolution": [64, 48], "render_space": "%s"},
+    std::snprintf(buf, sizeof buf,
+                  R"({"render": {"resolution": [64, 48], "render_space": "%s"},
   "camera": {"type": "perspective", "position": [%.17g, %.17g, %.17g],
              "look_at": [%.17g, %.17g, %.17g], "fov": 40},
   "lights": [{"type": "point", "position": [%.17g, %.17g, %.17g]}],
@@ -41,9 +40,10 @@ std::string sceneJson(const std::string& renderSpace) {
     {"type": "box", "min": [%.17g, %.17g, %.17g], "max": [%.17g, %.17g, %.17g]},
     {"type": "sphere", "center": [%.17g, %.17g, %.17g], "radius": %.17g},
     {"type": "sphere", "center": [%.17g, %.17g, %.17g], "radius": %.17g}]})",
-        renderSpace.c_str(), kEye.x, kEye.y, kEye.z, kC, kC + 1e-4, kC, kLight.x, kLight.y,
-        kLight.z, kC - 4e-4, kC - 2e-5, kC - 4e-4, kC + 4e-4, kC, kC + 4e-4, kSphere[0].x,
-        kSphere[0].y, kSphere[0].z, kR, kSphere[1].x, kSphere[1].y, kSphere[1].z, kR);
+                  renderSpace.c_str(), kEye.x, kEye.y, kEye.z, kC, kC + 1e-4, kC, kLight.x,
+                  kLight.y, kLight.z, kC - 4e-4, kC - 2e-5, kC - 4e-4, kC + 4e-4, kC, kC + 4e-4,
+                  kSphere[0].x, kSphere[0].y, kSphere[0].z, kR, kSphere[1].x, kSphere[1].y,
+                  kSphere[1].z, kR);
     return buf;
 }
 
@@ -136,7 +136,8 @@ void runChecks(const Trial& t, std::mt19937& rng, Tally* tally) {
             tally->add(!t.accel->transmittance(shot.hit.spawnRayTo(light), 1).isBlack());
         }
     }
-    for (const SurfaceHit& h : lit) tally->add(t.accel->transmittance(h.spawnRayTo(light), 1) != Colour(1.f));
+    for (const SurfaceHit& h : lit)
+        tally->add(t.accel->transmittance(h.spawnRayTo(light), 1) != Colour(1.f));
 }
 
 TEST(Stability, TinySceneFarFromTheOrigin) {
@@ -146,7 +147,8 @@ TEST(Stability, TinySceneFarFromTheOrigin) {
         std::mt19937 rng(41);
         Trial t;
         try {
-            t.desc = std::make_unique<SceneDescription>(test::loadScene(sceneJson(spaces[m]), ".", std::nullopt));
+            t.desc = std::make_unique<SceneDescription>(
+                test::loadScene(sceneJson(spaces[m]), ".", std::nullopt));
             t.accel = std::make_unique<EmbreeScene>(*t.desc);
         } catch (const Error& e) {
             // Refused: every check fails.
@@ -168,7 +170,8 @@ TEST(Stability, TinySceneFarFromTheOrigin) {
 // renders without a NaN.
 TEST(Stability, TinySceneKeepsItsShape) {
     Trial t;
-    t.desc = std::make_unique<SceneDescription>(test::loadScene(sceneJson("camera"), ".", std::nullopt));
+    t.desc =
+        std::make_unique<SceneDescription>(test::loadScene(sceneJson("camera"), ".", std::nullopt));
     t.accel = std::make_unique<EmbreeScene>(*t.desc);
     for (int k = 0; k < 2; ++k) {
         Shot s = shoot(t, kSphere[k]);

@@ -45,6 +45,15 @@ RenderResult render(const SceneDescription& scene, int threads) {
     return renderImage(*scene.camera, *scene.integrator, accel, settings, false);
 }
 
+std::string errorOf(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
 Colour pixel(const Image& image, int x, int y) {
     const float* p = &image.rgba[4 * (size_t(y) * size_t(image.width) + size_t(x))];
     return {p[0], p[1], p[2]};

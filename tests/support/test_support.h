@@ -9,6 +9,7 @@
 
 #include <glint/glint.h>
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <random>
@@ -32,6 +33,9 @@ SceneDescription loadScene(const std::string& json, const std::string& directory
 
 /// Builds the Embree scene and renders; `threads` overrides the scene's setting when > 0.
 RenderResult render(const SceneDescription& scene, int threads = 0);
+
+/// The message of the glint::Error that `f` throws, or "no error".
+std::string errorOf(const std::function<void()>& f);
 
 /// Linear RGB of pixel (x, y).
 Colour pixel(const Image& image, int x, int y);

@@ -4,6 +4,8 @@
 #include "scene/json_values.h"
 #include "scene/param_builder.h"
 
+#include "test_support.h"
+
 #include <gtest/gtest.h>
 
 namespace {
@@ -11,14 +13,7 @@ namespace {
 using glint::ParamSpec;
 using glint::ParamType;
 
-std::string errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const glint::Error& e) {
-        return e.what();
-    }
-    return "no error";
-}
+using glint::test::errorOf;
 
 TEST(Json, KeepsLineAndColumnOfValuesAndKeys) {
     auto v = glint::json::parse("{\n  \"a\": [1, 2.5e3],\n    \"b\": \"x\\u00e9\"\n}", "f.json");

@@ -18,14 +18,7 @@ using glint::ObjectDesc;
 using glint::ParamSet;
 using glint::ParamValue;
 
-std::string errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const glint::Error& e) {
-        return e.what();
-    }
-    return "no error";
-}
+using glint::test::errorOf;
 
 ParamValue vec3(double x, double y, double z, const FileLoc& loc) {
     const double v[] = {x, y, z};
@@ -100,11 +93,12 @@ TEST(ScenePipeline, AHandBuiltSceneRendersLikeItsJsonTwin) {
       "materials": [{"name": "red", "type": "classic", "pigment": [1, 0, 0]}],
       "shapes": [{"type": "sphere", "radius": 1, "material": "red",
                   "transform": {"translate": [0.5, 0, -0.5]}}]})",
-                                                                 ".", std::nullopt);
+                                                          ".", std::nullopt);
     glint::RenderResult a = glint::test::render(byHand), b = glint::test::render(json);
     EXPECT_EQ(a.image.rgba, b.image.rgba);
     float brightest = 0;
-    for (size_t i = 0; i < a.image.rgba.size(); i += 4) brightest = std::max(brightest, a.image.rgba[i]);
+    for (size_t i = 0; i < a.image.rgba.size(); i += 4)
+        brightest = std::max(brightest, a.image.rgba[i]);
     EXPECT_GT(brightest, 0.5f);  // the sphere is there and lit
 }
 
@@ -121,7 +115,8 @@ TEST(ScenePipeline, SchemaErrorsPointIntoTheFrontEndsFile) {
     glint::SceneBuilder b(glint::test::host(), "scene.fmt");
     FileLoc at{"scene.fmt", 7, 3};
     ObjectDesc camera = object("perspective", at);
-    camera.params.add("fov", FileLoc{"scene.fmt", 8, 5}, ParamValue::ofString("wide", {"scene.fmt", 8, 9}));
+    camera.params.add("fov", FileLoc{"scene.fmt", 8, 5},
+                      ParamValue::ofString("wide", {"scene.fmt", 8, 9}));
     b.setCamera(camera);
     ObjectDesc sphere = object("sphere", at);
     sphere.params.add("radius", at, ParamValue::ofNumber(1, at));
