@@ -25,7 +25,7 @@ using VT = ParamValue::Type;
                                           : ", " + detail));
 }
 
-double toDouble(const ParamValue& v, std::string_view key, ParamType type) {
+double numberIn(const ParamValue& v, std::string_view key, ParamType type) {
     if (!v.isNumber()) typeError(v, key, type, std::string("got ") + valueTypeName(v.type));
     // Kept in double, but a plugin may read it as float: it must fit.
     if (std::abs(v.number) > double(std::numeric_limits<float>::max()))
@@ -50,8 +50,8 @@ Vec3d toVec3(const ParamValue& v, std::string_view key, ParamType type) {
                   v.isList()
                       ? "got an array of " + std::to_string(v.list.size()) + " values, need 3"
                       : std::string("got ") + valueTypeName(v.type));
-    return {toDouble(v.list[0], key, type), toDouble(v.list[1], key, type),
-            toDouble(v.list[2], key, type)};
+    return {numberIn(v.list[0], key, type), numberIn(v.list[1], key, type),
+            numberIn(v.list[2], key, type)};
 }
 
 Vec3d numbers3(const ParamValue& v, const std::string& op) {
@@ -149,7 +149,7 @@ ParamEntry convert(const ParamValue& v, const ParamSpec& spec, const ParamBuildO
             e.value = toInt(v, key, spec.type);
             break;
         case ParamType::Float:
-            e.value = toDouble(v, key, spec.type);
+            e.value = numberIn(v, key, spec.type);
             break;
         case ParamType::Vec3:
             e.value = toVec3(v, key, spec.type);
@@ -159,7 +159,7 @@ ParamEntry convert(const ParamValue& v, const ParamSpec& spec, const ParamBuildO
             break;
         case ParamType::Colour:
             if (v.isNumber()) {
-                e.value = Colour(float(toDouble(v, key, spec.type)));
+                e.value = Colour(float(numberIn(v, key, spec.type)));
             } else {
                 Vec3f c(toVec3(v, key, spec.type));
                 e.value = Colour(c.x, c.y, c.z);
@@ -180,7 +180,7 @@ ParamEntry convert(const ParamValue& v, const ParamSpec& spec, const ParamBuildO
             if (!v.isList()) typeError(v, key, spec.type);
             std::vector<double> out;
             out.reserve(v.list.size());
-            for (const ParamValue& x : v.list) out.push_back(toDouble(x, key, spec.type));
+            for (const ParamValue& x : v.list) out.push_back(numberIn(x, key, spec.type));
             e.value = std::move(out);
             break;
         }
@@ -203,9 +203,9 @@ ParamEntry convert(const ParamValue& v, const ParamSpec& spec, const ParamBuildO
                                   std::to_string(v.list.size()));
                 out.reserve(v.list.size() / 3);
                 for (size_t i = 0; i < v.list.size(); i += 3)
-                    out.push_back({toDouble(v.list[i], key, spec.type),
-                                   toDouble(v.list[i + 1], key, spec.type),
-                                   toDouble(v.list[i + 2], key, spec.type)});
+                    out.push_back({numberIn(v.list[i], key, spec.type),
+                                   numberIn(v.list[i + 1], key, spec.type),
+                                   numberIn(v.list[i + 2], key, spec.type)});
             } else {
                 out.reserve(v.list.size());
                 for (const ParamValue& x : v.list) out.push_back(toVec3(x, key, spec.type));
