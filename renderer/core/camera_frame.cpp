@@ -4,8 +4,7 @@
 namespace glint {
 
 CameraFrame lookAtFrame(const ParamDict& params) {
-    Vec3f position = params.getRenderPoint("position"),
-          lookAt = params.getRenderPoint("look_at");
+    Vec3f position = params.getRenderPoint("position"), lookAt = params.getRenderPoint("look_at");
     Vec3f up = params.getRenderVector("up");
     Vec3f forward = lookAt - position;
     if (!(length(forward) > 0)) params.error("look_at", "must differ from position");

@@ -305,8 +305,8 @@ void writeBigScene(const fs::path& dir, const Options& o) {
   "shapes": [
     {"type": "mesh", "material": "ground", "file": "terrain.obj"})";
     SplitMix rng{42};
-    const char* materials[] = {"matte", "matte", "mirror", "mirror", "gold", "gold", "matte",
-                               "mirror", "gold", "glass"};
+    const char* materials[] = {"matte", "matte", "mirror", "mirror", "gold",
+                               "gold",  "matte", "mirror", "gold",   "glass"};
     for (int k = 0; k < o.spheres; ++k) {
         float x = rng.range(-kTerrainW / 2 * 0.95f, kTerrainW / 2 * 0.95f);
         float z = rng.range(-kTerrainD / 2 * 0.95f, kTerrainD / 2 * 0.95f);
@@ -388,7 +388,8 @@ double replay2(const glint::EmbreeScene& scene, const std::vector<RecordedRay>& 
             size_t end = std::min(begin + kChunk, rays.size());
             for (size_t i = begin; i < end; ++i) {
                 const RecordedRay& r = rays[i];
-                n += r.shadow ? scene.rawOccluded(r.ray, r.tMax) : scene.rawIntersect(r.ray, r.tMax);
+                n +=
+                    r.shadow ? scene.rawOccluded(r.ray, r.tMax) : scene.rawIntersect(r.ray, r.tMax);
             }
         }
         total += n;
@@ -415,7 +416,8 @@ SceneResult measure(const std::string& name, const std::string& path, const glin
     res.loadSeconds = secondsSince(t0);
     if (!desc.camera || !desc.integrator) throw std::runtime_error(path + ": no camera/integrator");
     if (desc.integratorType != "whitted")
-        throw std::runtime_error(path + ": integrator is '" + desc.integratorType + "', not whitted");
+        throw std::runtime_error(path + ": integrator is '" + desc.integratorType +
+                                 "', not whitted");
     glint::EmbreeScene accel(desc);
     res.buildSeconds = accel.buildSeconds();
     res.label = name + " (" + fmtRes(desc.render) + ")";
@@ -453,7 +455,8 @@ SceneResult measure(const std::string& name, const std::string& path, const glin
         auto oneThread = [&] {
             glint::RenderResult r = render(1);
             if (r.stats.total() != res.stats.total())
-                std::fprintf(stderr, "glint_bench: warning: %s: ray count changed between renders\n",
+                std::fprintf(stderr,
+                             "glint_bench: warning: %s: ray count changed between renders\n",
                              name.c_str());
             res.t1 = std::min(res.t1, r.seconds);
         };
@@ -476,7 +479,8 @@ SceneResult measure(const std::string& name, const std::string& path, const glin
         auto rawTwo = [&] {
             res.raw2 = std::min(res.raw2, replay2(accel, rays, &hits));
             if (hits != hitsAll)
-                std::fprintf(stderr, "glint_bench: warning: %s: 2-thread replay hit count changed\n",
+                std::fprintf(stderr,
+                             "glint_bench: warning: %s: 2-thread replay hit count changed\n",
                              name.c_str());
         };
         res.machine = std::max(res.machine, machineSpeedup());
@@ -494,8 +498,10 @@ SceneResult measure(const std::string& name, const std::string& path, const glin
     }
     // Per-type split of the bare Embree time (each type alone, in recorded order).
     for (int k = 0; k < std::max(1, repeats / 2); ++k) {
-        res.rawIntersect = std::min(res.rawIntersect, replay(accel, rays, Replay::IntersectOnly, &hits));
-        res.rawOccluded = std::min(res.rawOccluded, replay(accel, rays, Replay::OccludedOnly, &hits));
+        res.rawIntersect =
+            std::min(res.rawIntersect, replay(accel, rays, Replay::IntersectOnly, &hits));
+        res.rawOccluded =
+            std::min(res.rawOccluded, replay(accel, rays, Replay::OccludedOnly, &hits));
     }
     return res;
 }
@@ -536,9 +542,10 @@ int main(int argc, char** argv) {
 
         unsigned cores = std::thread::hardware_concurrency();
         std::string loadEnd = loadAverage();
-        std::printf("\nglint_bench: Whitted vs bare Embree (rtcIntersect1/rtcOccluded1) on the same "
-                    "rays; best of %d interleaved runs; %u hardware threads%s\n\n",
-                    o.repeats, cores, o.smoke ? "; SMOKE MODE (tiny, numbers not meaningful)" : "");
+        std::printf(
+            "\nglint_bench: Whitted vs bare Embree (rtcIntersect1/rtcOccluded1) on the same "
+            "rays; best of %d interleaved runs; %u hardware threads%s\n\n",
+            o.repeats, cores, o.smoke ? "; SMOKE MODE (tiny, numbers not meaningful)" : "");
         size_t w = 0;
         for (const auto& r : results) w = std::max(w, r.label.size());
         std::printf("%-*s  %15s  %18s  %6s  %10s  %10s  %8s\n", int(w), "scene", "whitted Mrays/s",
@@ -553,27 +560,31 @@ int main(int argc, char** argv) {
             size_t nonShadow = r.recorded - r.recordedShadow;
             std::printf("  %s\n", r.label.c_str());
             std::printf("    load %.2fs, BVH build %.2fs\n", r.loadSeconds, r.buildSeconds);
-            std::printf("    rays: %llu total = camera %llu + shadow %llu + reflection %llu + "
-                        "refraction %llu (max depth %u)\n",
-                        (unsigned long long)r.stats.total(), (unsigned long long)r.stats.camera,
-                        (unsigned long long)r.stats.shadow, (unsigned long long)r.stats.reflection,
-                        (unsigned long long)r.stats.refraction, r.stats.maxDepth);
-            std::printf("    raw rtcIntersect1: %zu rays in %.3fs = %.3f Mrays/s; "
-                        "raw rtcOccluded1: %zu rays in %.3fs = %.3f Mrays/s\n",
-                        nonShadow, r.rawIntersect, double(nonShadow) / r.rawIntersect / 1e6,
-                        r.recordedShadow, r.rawOccluded,
-                        double(r.recordedShadow) / r.rawOccluded / 1e6);
-            std::printf("    Whitted render %.3fs, of which bare Embree traversal %.3fs (%.0f%%), "
-                        "the rest (%.3fs) is hit resolution, shading, camera rays, render loop\n",
-                        r.t1, r.raw, 100 * r.raw / r.t1, r.t1 - r.raw);
+            std::printf(
+                "    rays: %llu total = camera %llu + shadow %llu + reflection %llu + "
+                "refraction %llu (max depth %u)\n",
+                (unsigned long long)r.stats.total(), (unsigned long long)r.stats.camera,
+                (unsigned long long)r.stats.shadow, (unsigned long long)r.stats.reflection,
+                (unsigned long long)r.stats.refraction, r.stats.maxDepth);
+            std::printf(
+                "    raw rtcIntersect1: %zu rays in %.3fs = %.3f Mrays/s; "
+                "raw rtcOccluded1: %zu rays in %.3fs = %.3f Mrays/s\n",
+                nonShadow, r.rawIntersect, double(nonShadow) / r.rawIntersect / 1e6,
+                r.recordedShadow, r.rawOccluded, double(r.recordedShadow) / r.rawOccluded / 1e6);
+            std::printf(
+                "    Whitted render %.3fs, of which bare Embree traversal %.3fs (%.0f%%), "
+                "the rest (%.3fs) is hit resolution, shading, camera rays, render loop\n",
+                r.t1, r.raw, 100 * r.raw / r.t1, r.t1 - r.raw);
             std::printf("    recording on: %.3fs (%.0f%% over the render without it)\n",
                         r.recordSeconds, 100 * (r.recordSeconds / r.t1 - 1));
-            std::printf("    2 threads: render CPU utilisation %.2f of 2.00, %.0f involuntary "
-                        "context switches/s\n",
-                        r.cpu2 / r.wall2, double(r.preempted2) / r.wall2);
-            std::printf("    2-thread speed-up: render %.3f; bare Embree replay of the same rays "
-                        "%.3f (%.3fs -> %.3fs); compute-only loop %.3f\n",
-                        r.speedup(), r.rawSpeedup(), r.raw, r.raw2, r.machine);
+            std::printf(
+                "    2 threads: render CPU utilisation %.2f of 2.00, %.0f involuntary "
+                "context switches/s\n",
+                r.cpu2 / r.wall2, double(r.preempted2) / r.wall2);
+            std::printf(
+                "    2-thread speed-up: render %.3f; bare Embree replay of the same rays "
+                "%.3f (%.3fs -> %.3fs); compute-only loop %.3f\n",
+                r.speedup(), r.rawSpeedup(), r.raw, r.raw2, r.machine);
         }
 
         bool ratioOk = true, speedupOk = true;
@@ -594,15 +605,17 @@ int main(int argc, char** argv) {
         }
         std::printf("load average at start: %s, at end: %s\n", loadStart.c_str(), loadEnd.c_str());
         if (machine < 1.8)
-            std::printf("note: this machine gave only %.2fx to two compute-only threads during the "
-                        "run (other processes, or shared cores): the speed-up cannot reach 1.8 "
-                        "here; rerun on an idle machine\n",
-                        machine);
+            std::printf(
+                "note: this machine gave only %.2fx to two compute-only threads during the "
+                "run (other processes, or shared cores): the speed-up cannot reach 1.8 "
+                "here; rerun on an idle machine\n",
+                machine);
         else if (!speedupOk && rawSpeedup < 1.8)
-            std::printf("note: bare Embree itself got only %.2fx from the second thread on the same "
-                        "rays: the shortfall is the machine's (shared caches, memory, or cores "
-                        "shared by the hypervisor), not the render loop's\n",
-                        rawSpeedup);
+            std::printf(
+                "note: bare Embree itself got only %.2fx from the second thread on the same "
+                "rays: the shortfall is the machine's (shared caches, memory, or cores "
+                "shared by the hypervisor), not the render loop's\n",
+                rawSpeedup);
         if (cores < 2) std::printf("note: fewer than 2 hardware threads; the speed-up is moot\n");
         std::fflush(stdout);
         return o.check && !(ratioOk && speedupOk) ? 1 : 0;

@@ -12,8 +12,9 @@
 #include <cmath>
 
 // EXPECT_NEAR in long double: gtest's would round both sides to double first.
-#define EXPECT_NEAR_REAL(a, b, tolerance) \
-    EXPECT_LE(std::abs((long double)(a) - (long double)(b)), (long double)(tolerance)) << #a " vs " #b
+#define EXPECT_NEAR_REAL(a, b, tolerance)                                              \
+    EXPECT_LE(std::abs((long double)(a) - (long double)(b)), (long double)(tolerance)) \
+        << #a " vs " #b
 
 namespace {
 
@@ -68,7 +69,7 @@ TEST(Fresnel, GlassAtFortyFiveDegreesAndBrewstersAngle) {
     EXPECT_NEAR_REAL(r45, 0.050240L, 5e-7L);  // the published value, to its six decimals
     float cosBrewster = float(std::cos(std::atan(Real(1.5))));
     EXPECT_NEAR_REAL(glint::fresnelDielectric(cosBrewster, 1.5f), Real(25) / 338,
-                tolerance(cosBrewster, 1.5f));
+                     tolerance(cosBrewster, 1.5f));
     // The sine/tangent reference agrees with both closed forms.
     EXPECT_NEAR_REAL(textbookReflectance(radians(45), 1.5L), r45, 1e-15L);
     EXPECT_NEAR_REAL(textbookReflectance(std::atan(Real(1.5)), 1.5L), Real(25) / 338, 1e-15L);
@@ -79,7 +80,7 @@ TEST(Fresnel, MatchesTheTextbookFormulaEnteringGlass) {
         for (int degrees = 1; degrees < 90; ++degrees) {
             float cosI = float(std::cos(radians(degrees)));
             EXPECT_NEAR_REAL(glint::fresnelDielectric(cosI, eta), referenceAt(cosI, eta),
-                        tolerance(cosI, eta))
+                             tolerance(cosI, eta))
                 << "eta " << eta << " at " << degrees << " degrees";
         }
 }
@@ -94,7 +95,7 @@ TEST(Fresnel, MatchesTheTextbookFormulaLeavingGlass) {
         float cosI = float(std::cos(radians(Real(tenths) / 10)));
         if (std::acos(Real(cosI)) < critical) {
             EXPECT_NEAR_REAL(glint::fresnelDielectric(cosI, eta), referenceAt(cosI, eta),
-                        tolerance(cosI, eta))
+                             tolerance(cosI, eta))
                 << "leaving at " << tenths / 10.0 << " degrees";
             ++refracted;
         } else {
@@ -109,18 +110,19 @@ TEST(Fresnel, MatchesTheTextbookFormulaLeavingGlass) {
     // here too, R = 25/338, as outside (the two Brewster angles are a refracted pair).
     float cosBrewster = float(std::cos(std::atan(Real(eta))));
     EXPECT_NEAR_REAL(glint::fresnelDielectric(cosBrewster, eta), Real(25) / 338,
-                tolerance(cosBrewster, eta));
+                     tolerance(cosBrewster, eta));
 }
 
 TEST(Fresnel, NormalIncidenceIsTheSquaredIndexContrast) {
     for (float eta : {1.5f, 1 / 1.5f, 2.f, 0.5f, 1.33f}) {
         Real r = (Real(eta) - 1) / (Real(eta) + 1);
-        EXPECT_NEAR_REAL(glint::fresnelDielectric(1, eta), r * r, tolerance(1, eta)) << "eta " << eta;
+        EXPECT_NEAR_REAL(glint::fresnelDielectric(1, eta), r * r, tolerance(1, eta))
+            << "eta " << eta;
     }
     // No boundary, no reflection, at any angle.
     for (int degrees = 0; degrees < 90; degrees += 10)
         EXPECT_NEAR_REAL(glint::fresnelDielectric(float(std::cos(radians(degrees))), 1), 0.f,
-                    tolerance(1, 1))
+                         tolerance(1, 1))
             << degrees;
 }
 
@@ -154,7 +156,7 @@ TEST(Fresnel, TotalInternalReflectionStartsAtTheCriticalAngle) {
     for (Real hundredths : {1, 2, 5, 10}) {
         float cosI = float(std::cos(std::asin(Real(eta)) - radians(hundredths / 100)));
         EXPECT_NEAR_REAL(glint::fresnelDielectric(cosI, eta), referenceAt(cosI, eta),
-                    tolerance(cosI, eta))
+                         tolerance(cosI, eta))
             << hundredths / 100 << " degrees inside";
     }
     // Grazing from outside reflects everything.
