@@ -24,7 +24,7 @@ file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 list(FILTER unit_sources EXCLUDE REGEX "/shading_test\\.cpp$")
 add_executable(glint_shading_tests unit/shading_test.cpp)
 target_include_directories(glint_shading_tests PRIVATE ${PROJECT_SOURCE_DIR}/renderer/include)
-target_link_libraries(glint_shading_tests PRIVATE GTest::gtest_main)
+target_link_libraries(glint_shading_tests PRIVATE GTest::gtest_main Glint::warnings)
 gtest_discover_tests(glint_shading_tests DISCOVERY_TIMEOUT 60)
 glint_add_test_executable(glint_unit_tests ${unit_sources})
 add_dependencies(glint_unit_tests glint)
@@ -46,7 +46,7 @@ target_compile_definitions(glint_wrong_minor PRIVATE WRONG_ABI_MAJOR=GLINT_ABI_M
 # A light whose factory never reads one declared parameter, for the host's unused-parameter
 # check (not in the plugin directory, so no other test or tool sees it).
 add_library(glint_forgetful_light MODULE plugins/forgetful_light.cpp)
-target_link_libraries(glint_forgetful_light PRIVATE glint_core)
+target_link_libraries(glint_forgetful_light PRIVATE glint_core Glint::warnings)
 set_target_properties(glint_forgetful_light PROPERTIES PREFIX ""
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(glint_unit_tests glint_forgetful_light)
