@@ -4,7 +4,10 @@
 # the tests and the benchmarks. Installed with the package, so a plugin built against an
 # installed Glint gets the same flags.
 #
-#   GLINT_WERROR=ON  turns every warning into an error (CI sets it: tools/setup with CI=true).
+#   GLINT_WERROR=ON  turns every warning into an error. CI builds with it: .ci/run exports
+#                    CI=true, which tools/setup turns into -DGLINT_WERROR=ON (as it does
+#                    GLINT_WERROR=ON in the environment), re-configuring a build/ that differs;
+#                    the CMake preset `ci` sets it too.
 #
 # Chosen beyond -Wall -Wextra -Wpedantic (each one has caught a real bug class somewhere):
 #   -Wshadow                 a local hiding a member or an outer local
