@@ -1,4 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
+# libglint (Glint::core): the SDK that plugins link against, and nothing else. It is built with
+# hidden visibility and exports only what the SDK headers mark GLINT_API (glint/api.h); the
+# tests sdk.exports and the plugins' --no-undefined links hold it to that.
 add_library(glint_core SHARED
   core/error.cpp
   core/names.cpp
@@ -8,6 +11,35 @@ add_library(glint_core SHARED
   core/data_dir.cpp
   core/param_dict.cpp
   core/atomic_file.cpp
+)
+add_library(Glint::core ALIAS glint_core)
+set_target_properties(glint_core PROPERTIES OUTPUT_NAME glint VERSION ${PROJECT_VERSION}
+                      SOVERSION ${PROJECT_VERSION_MAJOR}
+                      EXPORT_NAME core
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+# glint/version.h: the version of project(), for the program and for every plugin's PluginInfo.
+configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/glint/version.h @ONLY)
+target_include_directories(glint_core
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+set(glint_layout_definitions
+  GLINT_PLUGIN_SUBDIR="${GLINT_PLUGIN_SUBDIR}"
+  GLINT_DATA_SUBDIR="${GLINT_DATA_SUBDIR}"
+  GLINT_LIB_SUBDIR="${CMAKE_INSTALL_LIBDIR}"
+  GLINT_BUILD_PLUGIN_DIR="${CMAKE_BINARY_DIR}/${GLINT_PLUGIN_SUBDIR}")
+target_compile_definitions(glint_core PRIVATE ${glint_layout_definitions})
+target_link_libraries(glint_core PRIVATE ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:Glint::warnings>)
+target_compile_features(glint_core PUBLIC cxx_std_20)
+if(NOT GLINT_SANITIZE)
+  # Every symbol libglint uses is resolved at link time (the sanitizers' runtimes are not).
+  target_link_options(glint_core PRIVATE -Wl,--no-undefined)
+endif()
+
+# The engine: scene import, plugin host, Embree layer, render loop. A static library linked into
+# the program, the tests and the benchmarks, never into plugins.
+add_library(glint_engine STATIC
   scene/json.cpp
   scene/json_values.cpp
   scene/param_set.cpp
@@ -26,29 +58,15 @@ add_library(glint_core SHARED
   render/progress.cpp
   render/stats.cpp
 )
-add_library(Glint::core ALIAS glint_core)
-set_target_properties(glint_core PROPERTIES OUTPUT_NAME glint VERSION ${PROJECT_VERSION}
-                      SOVERSION ${PROJECT_VERSION_MAJOR}
-                      EXPORT_NAME core)
-# glint/version.h: the version of project(), for the program and for every plugin's PluginInfo.
-configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/glint/version.h @ONLY)
-target_include_directories(glint_core
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-         $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
-         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(glint_core PRIVATE
-  GLINT_PLUGIN_SUBDIR="${GLINT_PLUGIN_SUBDIR}"
-  GLINT_DATA_SUBDIR="${GLINT_DATA_SUBDIR}"
-  GLINT_LIB_SUBDIR="${CMAKE_INSTALL_LIBDIR}"
-  GLINT_BUILD_PLUGIN_DIR="${CMAKE_BINARY_DIR}/${GLINT_PLUGIN_SUBDIR}")
-target_link_libraries(glint_core PRIVATE embree TBB::tbb nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
-                                         Threads::Threads $<BUILD_INTERFACE:Glint::warnings>)
-target_compile_features(glint_core PUBLIC cxx_std_20)
+target_include_directories(glint_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(glint_engine PRIVATE ${glint_layout_definitions})
+target_link_libraries(glint_engine
+  PUBLIC glint_core
+  PRIVATE embree TBB::tbb nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads
+          Glint::warnings)
 
 add_executable(glint cli/main.cpp)
-target_link_libraries(glint PRIVATE glint_core TBB::tbb Glint::warnings)
-target_include_directories(glint PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glint PRIVATE glint_engine TBB::tbb Glint::warnings)
 set_target_properties(glint PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 install(TARGETS glint_core EXPORT GlintTargets

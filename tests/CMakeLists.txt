@@ -7,7 +7,7 @@ function(glint_add_test_executable name)
   add_executable(${name} support/test_support.cpp ${ARGN})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/renderer
                                              ${CMAKE_CURRENT_SOURCE_DIR}/support)
-  target_link_libraries(${name} PRIVATE glint_core embree TBB::tbb GTest::gtest_main
+  target_link_libraries(${name} PRIVATE glint_engine embree TBB::tbb GTest::gtest_main
                         OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
                         Glint::warnings)
   target_compile_definitions(${name} PRIVATE
@@ -61,8 +61,20 @@ set_tests_properties(stability PROPERTIES LABELS stability TIMEOUT 600)
 add_subdirectory(bench)  # builds only when GLINT_BUILD_BENCHMARKS is ON (checked inside)
 add_subdirectory(outoftree)
 
-# Tool tests: every plugin's doc block lists exactly the parameters of its schema.
+# The SDK boundary: libglint exports only what the SDK headers mark GLINT_API, and every plugin
+# imports only that (tests/sdk/check_exports.py).
+set(plugin_files)
+foreach(target IN LISTS plugin_targets)
+  list(APPEND plugin_files $<TARGET_FILE:${target}>)
+endforeach()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME sdk.exports
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sdk/check_exports.py
+                 $<TARGET_FILE:glint_core> ${PROJECT_SOURCE_DIR}/renderer/include/glint
+                 ${plugin_files})
+set_tests_properties(sdk.exports PROPERTIES LABELS sdk)
+
+# Tool tests: every plugin's doc block lists exactly the parameters of its schema.
 add_test(NAME tools.plugin_docs
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/plugin-docs --check $<TARGET_FILE:glint>)
 set_tests_properties(tools.plugin_docs PROPERTIES LABELS tool)

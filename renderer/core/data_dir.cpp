@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "core/library_location.h"
-
 #include <glint/files.h>
+
+#include <dlfcn.h>
 
 #include <filesystem>
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "host/plugin_host.h"
 
-#include "core/library_location.h"
+#include <glint/files.h>
 
 #include <dlfcn.h>
 

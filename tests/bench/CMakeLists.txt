@@ -7,7 +7,7 @@ endif()
 
 add_executable(glint_bench glint_bench.cpp)
 target_include_directories(glint_bench PRIVATE ${PROJECT_SOURCE_DIR}/renderer)
-target_link_libraries(glint_bench PRIVATE glint_core embree TBB::tbb Glint::warnings)
+target_link_libraries(glint_bench PRIVATE glint_engine embree TBB::tbb Glint::warnings)
 target_compile_definitions(glint_bench PRIVATE
   GLINT_BENCH_PLUGIN_DIR="${CMAKE_BINARY_DIR}/${GLINT_PLUGIN_SUBDIR}"
   GLINT_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -17,7 +17,7 @@ add_dependencies(glint_bench ${glint_bench_plugins})
 
 add_executable(glint_bench_spheres sphere_bench.cpp)
 target_include_directories(glint_bench_spheres PRIVATE ${PROJECT_SOURCE_DIR}/renderer)
-target_link_libraries(glint_bench_spheres PRIVATE glint_core embree TBB::tbb Glint::warnings)
+target_link_libraries(glint_bench_spheres PRIVATE glint_engine embree TBB::tbb Glint::warnings)
 target_compile_definitions(glint_bench_spheres PRIVATE
   GLINT_BENCH_PLUGIN_DIR="${CMAKE_BINARY_DIR}/${GLINT_PLUGIN_SUBDIR}")
 add_dependencies(glint_bench_spheres ${glint_bench_plugins})

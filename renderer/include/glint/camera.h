@@ -14,9 +14,9 @@ struct CameraFrame {
 
 /// Builds the frame from the parameters "position", "look_at" and "up" (all vec3), reporting a
 /// degenerate combination at the parameter responsible.
-CameraFrame lookAtFrame(const ParamDict& params);
+GLINT_API CameraFrame lookAtFrame(const ParamDict& params);
 
-class Camera : public Object {
+class GLINT_API Camera : public Object {
   public:
     /// The ray through the continuous raster position `pRaster` (x right, y down, pixel (i, j)
     /// covers [i, i+1) x [j, j+1)) of an image `width` x `height` pixels. Directions are unit.

@@ -2,13 +2,15 @@
 // Errors that point at the input that caused them.
 #pragma once
 
+#include <glint/api.h>
+
 #include <stdexcept>
 #include <string>
 
 namespace glint {
 
 /// A place in an input file. `line` and `column` count from 1; 0 means unknown.
-struct FileLoc {
+struct GLINT_API FileLoc {
     std::string file;
     int line = 0;
     int column = 0;
@@ -18,7 +20,7 @@ struct FileLoc {
 
 /// The one exception type Glint reports to users. Its message is printed as
 /// `file:line:col: error: message` and makes the program exit with status 2.
-class Error : public std::runtime_error {
+class GLINT_API Error : public std::runtime_error {
   public:
     Error(FileLoc loc, const std::string& message);
     const FileLoc& loc() const { return loc_; }
@@ -30,6 +32,6 @@ class Error : public std::runtime_error {
     std::string message_;
 };
 
-[[noreturn]] void throwError(const FileLoc& loc, const std::string& message);
+[[noreturn]] GLINT_API void throwError(const FileLoc& loc, const std::string& message);
 
 }  // namespace glint

@@ -3,6 +3,8 @@
 // or nothing.
 #pragma once
 
+#include <glint/api.h>
+
 #include <cstddef>
 #include <string>
 #include <system_error>
@@ -12,7 +14,10 @@ namespace glint {
 
 /// The directory of data files Glint installs (share/glint), found relative to the core library;
 /// in a build tree, the build tree's share/glint (the build tree mirrors the install tree).
-std::string dataDirectory();
+GLINT_API std::string dataDirectory();
+/// The directory holding the loaded core library (libglint.so), where the host looks for the
+/// plugin directory and dataDirectory() for share/glint.
+GLINT_API std::string coreLibraryDirectory();
 
 /// A file written all or nothing, as every Output must write (output.h). The bytes go to a hidden
 /// temporary beside the target, ".<stem>.tmp-<pid>-<n><ext>": in the same directory so that the
@@ -21,7 +26,7 @@ std::string dataDirectory();
 /// empty file under the target's name). Until then an existing file at the target is untouched,
 /// and destroying an uncommitted AtomicFile (an error, an exception while encoding) removes the
 /// temporary. Every failing system call throws glint::Error located at the target.
-class AtomicFile {
+class GLINT_API AtomicFile {
   public:
     /// Creates the temporary for `target`; the target itself is not touched.
     explicit AtomicFile(std::string target);
@@ -48,6 +53,7 @@ class AtomicFile {
 };
 
 /// Writes `bytes` to `target` all or nothing: an AtomicFile written once and committed.
-void writeFileAtomically(const std::string& target, const std::vector<unsigned char>& bytes);
+GLINT_API void writeFileAtomically(const std::string& target,
+                                   const std::vector<unsigned char>& bytes);
 
 }  // namespace glint

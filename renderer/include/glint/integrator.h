@@ -44,7 +44,7 @@ struct TraceContext {
     AovSample* aov = nullptr;
 };
 
-class Integrator : public Object {
+class GLINT_API Integrator : public Object {
   public:
     /// Radiance along a camera ray. Must never return NaN or infinity.
     virtual Colour radiance(const Ray& cameraRay, TraceContext& ctx) const = 0;

@@ -15,7 +15,7 @@ struct LightSample {
     Colour radiance;
 };
 
-class Light : public Object {
+class GLINT_API Light : public Object {
   public:
     /// False when the light does not reach `p` at all (outside a spot cone, say).
     virtual bool sample(const Vec3f& p, LightSample* sample) const = 0;

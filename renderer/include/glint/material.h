@@ -27,7 +27,7 @@ struct ClassicFinish {
     bool fresnel = false;
 };
 
-class Material : public Object {
+class GLINT_API Material : public Object {
   public:
     virtual ClassicFinish classic(const SurfaceHit& hit) const = 0;
     /// How much light a shadow ray keeps when it crosses this surface (zero: opaque).

@@ -3,6 +3,8 @@
 // transforms, plus the floating-point error-bound helpers every intersector needs.
 #pragma once
 
+#include <glint/api.h>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -210,7 +212,7 @@ struct Matrix4 {
 
 /// An affine transform with its inverse. Names of transforms say their direction, e.g.
 /// `renderFromObject` maps object-space points into render space (pbrt-v4 convention).
-class Transform {
+class GLINT_API Transform {
   public:
     Transform() = default;
     /// Throws std::domain_error when `m` is singular.

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
+#include <glint/api.h>
+
 #include <cstdint>
 
 namespace glint {
@@ -18,11 +20,11 @@ enum class Kind : uint32_t {
 /// kind changes both at once; code that walks or checks kinds uses this, not the last kind.
 inline constexpr uint32_t kKindCount = uint32_t(Kind::Material) + 1;
 
-const char* kindName(Kind kind);
+GLINT_API const char* kindName(Kind kind);
 
 /// Base of every object a plugin factory creates. The host owns the object and deletes it
 /// through this virtual destructor while the plugin is still loaded.
-class Object {
+class GLINT_API Object {
   public:
     virtual ~Object() = default;
 };

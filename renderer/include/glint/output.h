@@ -27,7 +27,7 @@ struct RenderMetadata {
     double renderSeconds = 0;
 };
 
-class Output : public Object {
+class GLINT_API Output : public Object {
   public:
     /// Throws glint::Error if `path` cannot be written in any format this output knows. Called
     /// before rendering so that a bad name fails fast.

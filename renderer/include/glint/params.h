@@ -45,7 +45,7 @@ enum class ParamType : uint32_t {
 };
 
 /// Human-readable name of a parameter type ("float", "vec3[]", ...).
-const char* paramTypeName(ParamType type);
+GLINT_API const char* paramTypeName(ParamType type);
 
 /// One entry of a type's parameter schema: a plain struct so that it can cross the C boundary.
 struct ParamSpec {
@@ -62,7 +62,7 @@ struct ParamSpec {
 /// declared and every value has its declared type. Getters return the value given in the scene
 /// or the schema's default, and record that the parameter was read: after the factory returns,
 /// any parameter given but never read is reported as an error at its file:line.
-class ParamDict {
+class GLINT_API ParamDict {
   public:
     ParamDict();
     ~ParamDict();

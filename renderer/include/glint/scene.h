@@ -53,7 +53,7 @@ struct SurfaceHit {
     }
 };
 
-class SceneView {
+class GLINT_API SceneView {
   public:
     virtual ~SceneView() = default;
     /// Closest hit with t in (0, tMax).

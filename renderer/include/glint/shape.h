@@ -73,7 +73,7 @@ struct NativeGeometry {
     }
 };
 
-class Shape : public Object {
+class GLINT_API Shape : public Object {
   public:
     /// What Embree intersects natively for this shape; Type::None (the default) for analytic
     /// shapes, which implement the interface below.
