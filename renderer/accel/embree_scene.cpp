@@ -89,9 +89,10 @@ void resolveTriangleHit(const GeometryRecord& rec, const RTCHit& rtcHit, Surface
     }
     hit->uv = uv;
     if (rec.instance) {
-        hit->p = rec.renderFromObject.point(p, pError, &hit->pError);
-        hit->ng = normalize(rec.renderFromObject.normal(ng));
-        hit->ns = normalize(rec.renderFromObject.normal(ns));
+        const Transform& renderFromObject = rec.placement.parentFromChild();
+        hit->p = renderFromObject.point(p, pError, &hit->pError);
+        hit->ng = normalize(renderFromObject.normal(ng));
+        hit->ns = normalize(renderFromObject.normal(ns));
     } else {
         hit->p = p;
         hit->pError = pError;
@@ -148,7 +149,7 @@ int closestUnbounded(const BuiltScene& built, const Ray& ray, float tMax, Surfac
     int best = -1;
     for (unsigned id : built.unbounded) {
         const GeometryRecord& rec = *built.records[id];
-        Ray objRay = toObject(rec, ray);
+        Ray objRay = rec.placement.toChild(ray);
         for (uint32_t prim = 0; prim < rec.shape->primitiveCount(); ++prim) {
             ShapeHit sh;
             if (!rec.shape->intersect(prim, objRay, 0.f, tMax, &sh)) continue;
@@ -168,7 +169,7 @@ Colour unboundedTransmittance(const BuiltScene& built, const Ray& ray, float tMa
     Colour through(1.f);
     for (unsigned id : built.unbounded) {
         const GeometryRecord& rec = *built.records[id];
-        Ray objRay = toObject(rec, ray);
+        Ray objRay = rec.placement.toChild(ray);
         for (uint32_t prim = 0; prim < rec.shape->primitiveCount(); ++prim) {
             if (!rec.material->mayTransmit()) {
                 if (rec.shape->occluded(prim, objRay, 0.f, tMax)) return Colour(0.f);

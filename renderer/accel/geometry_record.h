@@ -5,6 +5,7 @@
 #pragma once
 
 #include <glint/math.h>
+#include <glint/placement.h>
 #include <glint/shape.h>
 
 #include <cstdint>
@@ -26,12 +27,10 @@ struct GeometryRecord {
     bool instance = false;
     const Shape* shape = nullptr;
     const Material* material = nullptr;
-    /// Object to render space; identity for meshes whose vertices were baked into render space.
-    Transform renderFromObject;
-    Transform objectFromRender;
-    bool identity = true;
-    /// curvatureRadiusScale(renderFromObject).
-    float curvatureScale = 1;
+    /// Object to render space (parentFromChild) and the ray and hit mappings through it, the
+    /// ones CSG uses for its operands; identity for meshes whose vertices were baked into render
+    /// space.
+    Placement placement;
     bool solid = false;     // an analytic solid: spawned origins are settled with its inside()
     bool filtered = false;  // has an occlusion filter for transmissive surfaces
 

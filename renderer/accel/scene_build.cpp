@@ -95,17 +95,9 @@ bool uniformScale(const Transform& t, double* scale) {
     return true;
 }
 
-// A record's placement: the transform, its inverse, and how it scales curvature radii.
-void place(GeometryRecord& rec, const Transform& renderFromObject) {
-    rec.renderFromObject = renderFromObject;
-    rec.objectFromRender = renderFromObject.inverse();
-    rec.identity = renderFromObject.isIdentity();
-    rec.curvatureScale = curvatureRadiusScale(renderFromObject);
-}
-
 // The record of an analytic shape, whether it is user geometry or outside the BVH.
 void setUpAnalytic(GeometryRecord& rec, const Shape& shape, const Transform& renderFromObject) {
-    place(rec, renderFromObject);
+    rec.placement = Placement(renderFromObject);
     rec.solid = shape.isSolid();
 }
 
@@ -193,7 +185,7 @@ void GeometryBuilder::instanceMesh(const Shape& shape, const TriangleMesh& mesh,
         rec->shape = &shape;
         rec->material = p.material;
         rec->filtered = p.material && p.material->mayTransmit();
-        place(*rec, t);
+        rec->placement = Placement(t);
         RTCGeometry inst = rtcNewGeometry(dev_.handle(), RTC_GEOMETRY_TYPE_INSTANCE);
         rtcSetGeometryInstancedScene(inst, child);
         float xfm[12];

@@ -16,14 +16,14 @@ constexpr float kInfinity = std::numeric_limits<float>::infinity();
 Vec3f settleOnSolid(const SurfaceHit& hit, const Vec3f& origin, const Vec3f& d, float reach) {
     const auto& rec = *static_cast<const GeometryRecord*>(hit.solid);
     return settleOnSide(origin, d, hit.ng, hit.pError, reach, [&](const Vec3d& p) {
-        return rec.shape->inside(rec.identity ? p : rec.objectFromRender.point(p));
+        return rec.shape->inside(rec.placement.toChild(p));
     });
 }
 
 void userBounds(const RTCBoundsFunctionArguments* args) {
     const auto& rec = *static_cast<const GeometryRecord*>(args->geometryUserPtr);
     Bounds3f b = rec.shape->bounds(args->primID);
-    if (!rec.identity) b = rec.renderFromObject.bounds(b);
+    if (!rec.placement.identity()) b = rec.placement.parentFromChild().bounds(b);
     RTCBounds* o = args->bounds_o;
     o->lower_x = b.lower.x;
     o->lower_y = b.lower.y;
@@ -79,7 +79,7 @@ void userIntersect(const RTCIntersectFunctionNArguments* args) {
     const auto& rec = *static_cast<const GeometryRecord*>(args->geometryUserPtr);
     auto* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
     ShapeHit sh;
-    if (!rec.shape->intersect(args->primID, toObject(rec, rayOf(rh->ray)), rh->ray.tnear,
+    if (!rec.shape->intersect(args->primID, rec.placement.toChild(rayOf(rh->ray)), rh->ray.tnear,
                               rh->ray.tfar, &sh))
         return;
     SurfaceHit h = toRender(rec, sh);
@@ -94,7 +94,7 @@ void userOccluded(const RTCOccludedFunctionNArguments* args) {
     if (args->N != 1 || !args->valid[0]) return;
     const auto& rec = *static_cast<const GeometryRecord*>(args->geometryUserPtr);
     auto* r = reinterpret_cast<RTCRay*>(args->ray);
-    Ray objRay = toObject(rec, rayOf(*r));
+    Ray objRay = rec.placement.toChild(rayOf(*r));
     if (!rec.filtered) {
         if (rec.shape->occluded(args->primID, objRay, r->tnear, r->tfar)) r->tfar = -kInfinity;
         return;
@@ -121,21 +121,15 @@ void userOccluded(const RTCOccludedFunctionNArguments* args) {
 }  // namespace
 
 SurfaceHit toRender(const GeometryRecord& rec, const ShapeHit& sh) {
+    const ShapeHit renderHit = rec.placement.toParent(sh);
     SurfaceHit h;
-    h.t = sh.t;
-    h.uv = sh.uv;
+    h.t = renderHit.t;
+    h.uv = renderHit.uv;
     h.material = rec.material;
-    if (rec.identity) {
-        h.p = sh.p;
-        h.pError = sh.pError;
-        h.ng = sh.ng;
-        h.ns = sh.ns;
-    } else {
-        h.p = rec.renderFromObject.point(sh.p, sh.pError, &h.pError);
-        h.ng = normalize(rec.renderFromObject.normal(sh.ng));
-        h.ns = normalize(rec.renderFromObject.normal(sh.ns));
-    }
-    h.pError = addCurvatureSag(h.pError, sh.curvatureRadius * rec.curvatureScale);
+    h.p = renderHit.p;
+    h.pError = addCurvatureSag(renderHit.pError, renderHit.curvatureRadius);
+    h.ng = renderHit.ng;
+    h.ns = renderHit.ns;
     if (rec.solid) {
         h.settleOrigin = &settleOnSolid;
         h.solid = &rec;

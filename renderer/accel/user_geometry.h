@@ -31,13 +31,6 @@ struct QueryContext {
 };
 static_assert(offsetof(QueryContext, rtc) == 0);
 
-/// A render-space ray in the record's object space. The direction is not renormalised, so t
-/// means the same in both spaces.
-inline Ray toObject(const GeometryRecord& rec, const Ray& ray) {
-    if (rec.identity) return ray;
-    return {rec.objectFromRender.point(ray.o), rec.objectFromRender.vector(ray.d)};
-}
-
 /// An object-space shape hit in render space: the point's error bound is propagated through the
 /// transform and grown by the surface's sag across it; hits on solids get settleOrigin.
 SurfaceHit toRender(const GeometryRecord& rec, const ShapeHit& sh);
