@@ -119,9 +119,9 @@ void resolveSpherePointHit(const GeometryRecord& rec, const Ray& ray, float t, S
     Vec3f n(local / double(rec.sphereRadius));
     hit->ng = hit->ns = n;
     double phi = std::atan2(double(n.z), double(n.x));
-    if (phi < 0) phi += 2 * 3.14159265358979323846;
-    hit->uv = {float(phi / (2 * 3.14159265358979323846)),
-               float(std::acos(std::clamp(double(n.y), -1.0, 1.0)) / 3.14159265358979323846)};
+    if (phi < 0) phi += 2 * kPiD;
+    hit->uv = {float(phi / (2 * kPiD)),
+               float(std::acos(std::clamp(double(n.y), -1.0, 1.0)) / kPiD)};
     hit->material = rec.material;
 }
 

@@ -59,7 +59,7 @@ Transform Transform::rotate(double degrees, const Vec3d& axis) {
     double len = std::sqrt(dot(axis, axis));
     if (!(len > 0)) throw std::domain_error("rotation axis has zero length");
     Vec3d a = axis / len;
-    double theta = degrees * (3.14159265358979323846 / 180.0);
+    double theta = degrees * (kPiD / 180.0);
     double s = std::sin(theta), c = std::cos(theta);
     Matrix4 m;
     m.m[0][0] = a.x * a.x + (1 - a.x * a.x) * c;

@@ -104,7 +104,7 @@ int writeUvSphere(const fs::path& file, int n) {
     std::ofstream f(file);
     for (int j = 0; j <= rings; ++j)
         for (int i = 0; i < n; ++i) {
-            double theta = M_PI * j / rings, phi = 2 * M_PI * i / n;
+            double theta = glint::kPiD * j / rings, phi = 2 * glint::kPiD * i / n;
             double x = std::sin(theta) * std::cos(phi), y = std::cos(theta),
                    z = std::sin(theta) * std::sin(phi);
             f << "v " << x << ' ' << y << ' ' << z << "\nvn " << x << ' ' << y << ' ' << z << '\n';

@@ -99,7 +99,7 @@ TEST(Stability, NearlyDegenerateQuadrics) {
             std::uniform_real_distribution<double> u(0, 1);
             for (int i = 0; i < 20000; ++i) {
                 Vec3f o, d;
-                double phi = 2 * 3.141592653589793 * u(rng);
+                double phi = 2 * glint::kPiD * u(rng);
                 if (ci == 0) {
                     // From inside the cylinder near the bottom of the box, 1e-3 to 0.3 rad off
                     // the axis: the t^2 coefficient is sin^2 of that.

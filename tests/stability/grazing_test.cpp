@@ -95,7 +95,7 @@ TEST(Stability, GrazingRaysOnThePlane) {
         std::mt19937 rng(37);
         std::uniform_real_distribution<double> u(0, 1);
         for (int i = 0; i < 20000; ++i) {
-            double angle = std::pow(10.0, -1 - 6 * u(rng)), phi = 2 * 3.141592653589793 * u(rng);
+            double angle = std::pow(10.0, -1 - 6 * u(rng)), phi = 2 * glint::kPiD * u(rng);
             Vec3f d(Vec3d{std::cos(angle) * std::cos(phi), -std::sin(angle),
                           std::cos(angle) * std::sin(phi)});
             Vec3f o{0.3f, 1, -0.2f};
@@ -158,14 +158,13 @@ TEST(Stability, GrazingRaysOnPlanarShapes) {
                 // A target point well inside the shape, in the plane.
                 Vec3d q;
                 if (shape == 0) {
-                    double r = 0.32 + 0.66 * u(rng), a = 2 * 3.141592653589793 * u(rng);
+                    double r = 0.32 + 0.66 * u(rng), a = 2 * glint::kPiD * u(rng);
                     q = (t1 * std::cos(a) + t2 * std::sin(a)) * r;
                 } else {
                     q = {2 * u(rng) - 1, 0, 2 * u(rng) - 1};
                     if (!insideLoops(polygon, q.x, q.z, 1e-2)) continue;
                 }
-                double angle = std::pow(10.0, -6 + 4 * u(rng)),
-                       phi = 2 * 3.141592653589793 * u(rng);
+                double angle = std::pow(10.0, -6 + 4 * u(rng)), phi = 2 * glint::kPiD * u(rng);
                 Vec3d along = t1 * std::cos(phi) + t2 * std::sin(phi);
                 Vec3f d(along * std::cos(angle) - nu * std::sin(angle));
                 Vec3f o(q - Vec3d(d) * 3.0);

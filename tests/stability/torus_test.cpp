@@ -71,8 +71,7 @@ TEST(Stability, TorusTangentAndAxisRays) {
                 // In the plane y = 0, rotated by phi about the axis: the line at distance x0
                 // from the axis, x0 = (R - r)(1 - delta), crosses the circles rho = R +- r at
                 // s = +-sqrt((R +- r)^2 - x0^2) along the line.
-                double phi = 2 * 3.141592653589793 * u(rng),
-                       delta = std::pow(10.0, -2 - 4 * u(rng));
+                double phi = 2 * glint::kPiD * u(rng), delta = std::pow(10.0, -2 - 4 * u(rng));
                 Vec3d across{std::cos(phi), 0, std::sin(phi)},
                     along{-std::sin(phi), 0, std::cos(phi)};
                 float x0f = float((R - r) * (1 - delta));
@@ -100,7 +99,7 @@ TEST(Stability, TorusTangentAndAxisRays) {
             for (int i = 0; i < 2000; ++i) {
                 // Parallel to the axis at distance rho0 in (R - r, R + r): y = +-sqrt(r^2 - (rho0 -
                 // R)^2).
-                double phi = 2 * 3.141592653589793 * u(rng);
+                double phi = 2 * glint::kPiD * u(rng);
                 float rho0 = float(R - r + 2 * r * (0.001 + 0.998 * u(rng)));
                 Vec3f o(Vec3d{rho0 * std::cos(phi), -3 * R, rho0 * std::sin(phi)});
                 double rho = std::sqrt(double(o.x) * o.x + double(o.z) * o.z);

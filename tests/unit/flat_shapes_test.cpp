@@ -559,7 +559,7 @@ TEST(Polygon, PentagramFollowsEvenOdd) {
     // crossed once; its central pentagon twice, so it is a hole.
     std::string points;
     for (int i = 0; i < 5; ++i) {
-        double a = 2 * 3.14159265358979 * (2 * i) / 5 + 3.14159265358979 / 2;
+        double a = 2 * glint::kPiD * (2 * i) / 5 + glint::kPiD / 2;
         char buf[80];
         std::snprintf(buf, sizeof buf, "%s[%.9g, %.9g, 0]", i ? ", " : "", std::cos(a),
                       std::sin(a));
@@ -572,11 +572,11 @@ TEST(Polygon, PentagramFollowsEvenOdd) {
         EXPECT_FALSE(hitOf(*s, down(0.1f, 0.1f), &hit)) << method;
         EXPECT_FALSE(hitOf(*s, down(0, 0.3f), &hit)) << method;  // inner pentagon (r ~ 0.38)
         for (int i = 0; i < 5; ++i) {
-            double a = 2 * 3.14159265358979 * i / 5 + 3.14159265358979 / 2;
+            double a = 2 * glint::kPiD * i / 5 + glint::kPiD / 2;
             EXPECT_TRUE(hitOf(*s, down(float(0.8 * std::cos(a)), float(0.8 * std::sin(a))), &hit))
                 << method << " tip " << i;
             // Between two tips, outside the star.
-            double b = a + 3.14159265358979 / 5;
+            double b = a + glint::kPiD / 5;
             EXPECT_FALSE(hitOf(*s, down(float(0.6 * std::cos(b)), float(0.6 * std::sin(b))), &hit))
                 << method << " notch " << i;
         }
@@ -723,7 +723,7 @@ TEST(Polygon, AcceptsCoplanarPointsRoundedToFloat) {
         std::string points;
         for (double scale : {1.0, 0.5})
             for (int i = 0; i < 12; ++i) {
-                double phi = 2 * 3.14159265358979 * i / 12;
+                double phi = 2 * glint::kPiD * i / 12;
                 Vec3d p = c + (a * std::cos(phi) + b * std::sin(phi)) * (r * scale);
                 char buf[100];
                 std::snprintf(buf, sizeof buf, "%s[%.9g, %.9g, %.9g]", points.empty() ? "" : ", ",

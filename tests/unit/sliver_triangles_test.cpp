@@ -18,7 +18,7 @@ std::string cylinderMesh(int segments, float radius, float height) {
     std::string pos, idx, nor;
     char buf[96];
     for (int i = 0; i < segments; ++i) {
-        double a = 2 * M_PI * i / segments;
+        double a = 2 * glint::kPiD * i / segments;
         for (float y : {0.f, height}) {
             std::snprintf(buf, sizeof buf, "%s[%.9g, %.9g, %.9g]", pos.empty() ? "" : ", ",
                           radius * std::cos(a), double(y), radius * std::sin(a));

@@ -580,7 +580,7 @@ TEST(Torus, RaysTangentAnywhereIncludingAsymptoticDirections) {
     Stats st;
     std::mt19937 rng(77);
     std::uniform_real_distribution<double> u(0, 1);
-    const double pi = 3.14159265358979323846;
+    const double pi = glint::kPiD;
     for (auto [R, r] : {std::pair{1.f, 0.25f}, std::pair{1.f, 0.6f}, std::pair{1.f, 1.5f}}) {
         auto s = makeTorus(R, r);
         RefTorus T{R, r};

@@ -285,7 +285,7 @@ inline float curvatureRadiusScale(const Transform& t) {
 }
 
 /// pi in float, and in double for intersectors that compute angles in double (uv).
-constexpr float kPi = 3.14159265358979323846f;
+inline constexpr float kPi = 3.14159265358979323846f;
 inline constexpr double kPiD = 3.14159265358979323846;
 constexpr float radians(float deg) {
     return deg * (kPi / 180.f);
