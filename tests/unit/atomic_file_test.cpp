@@ -4,13 +4,12 @@
 #include <glint/error.h>
 #include <glint/files.h>
 
+#include "file_size_limit.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
-#include <sys/resource.h>
 
 #include <algorithm>
-#include <csignal>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -32,29 +31,7 @@ std::vector<unsigned char> bytesOf(const std::string& text) {
     return {text.begin(), text.end()};
 }
 
-/// Caps the size of any file this process writes, so that write() fails part-way with EFBIG:
-/// the one I/O failure a test running as root can force. SIGXFSZ is ignored so that the call
-/// reports the error instead of the signal killing the test.
-class FileSizeLimit {
-  public:
-    explicit FileSizeLimit(rlim_t bytes) {
-        ::getrlimit(RLIMIT_FSIZE, &saved_);
-        savedHandler_ = std::signal(SIGXFSZ, SIG_IGN);
-        rlimit limit = saved_;
-        limit.rlim_cur = bytes;
-        ::setrlimit(RLIMIT_FSIZE, &limit);
-    }
-    ~FileSizeLimit() {
-        ::setrlimit(RLIMIT_FSIZE, &saved_);
-        std::signal(SIGXFSZ, savedHandler_);
-    }
-    FileSizeLimit(const FileSizeLimit&) = delete;
-    FileSizeLimit& operator=(const FileSizeLimit&) = delete;
-
-  private:
-    rlimit saved_{};
-    void (*savedHandler_)(int) = nullptr;
-};
+using glint::test::FileSizeLimit;
 
 class AtomicFileTest : public ::testing::Test {
   protected:

@@ -3,16 +3,15 @@
 #include <glint/error.h>
 #include <glint/output.h>
 
+#include "file_size_limit.h"
 #include "test_support.h"
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
-#include <sys/resource.h>
 
 #include <algorithm>
 #include <cmath>
-#include <csignal>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -360,29 +359,7 @@ TEST_F(OiioOutputTest, BadImageLeavesExistingFileUntouched) {
     EXPECT_EQ(listDirectory(dir_), std::vector<std::string>{"out.exr"});
 }
 
-/// Caps the size of any file this process writes, so that a write fails part-way: the one
-/// failure a test running as root can force. SIGXFSZ is ignored so that write() reports EFBIG
-/// instead of the signal killing the test.
-class FileSizeLimit {
-  public:
-    explicit FileSizeLimit(rlim_t bytes) {
-        ::getrlimit(RLIMIT_FSIZE, &saved_);
-        savedHandler_ = std::signal(SIGXFSZ, SIG_IGN);
-        rlimit limit = saved_;
-        limit.rlim_cur = bytes;
-        ::setrlimit(RLIMIT_FSIZE, &limit);
-    }
-    ~FileSizeLimit() {
-        ::setrlimit(RLIMIT_FSIZE, &saved_);
-        std::signal(SIGXFSZ, savedHandler_);
-    }
-    FileSizeLimit(const FileSizeLimit&) = delete;
-    FileSizeLimit& operator=(const FileSizeLimit&) = delete;
-
-  private:
-    rlimit saved_{};
-    void (*savedHandler_)(int) = nullptr;
-};
+using glint::test::FileSizeLimit;
 
 /// Noise does not compress, so its file is about as large as its pixels.
 glint::Image noiseImage(int size) {
