@@ -143,7 +143,7 @@ struct AovNames {
 /// OpenImageIO 2.4's PNG writer reports success when the disk fills up, and libjpeg calls exit().
 /// `name` only picks the format by its extension; nothing is written under it.
 std::vector<unsigned char> encode(const std::string& name, const OIIO::ImageSpec& spec,
-                                  OIIO::TypeDesc type, const void* pixels,
+                                  const OIIO::TypeDesc& type, const void* pixels,
                                   const std::string& target) {
     auto fail = [&](const std::string& message) {
         throw glint::Error(glint::FileLoc{target}, "OpenImageIO: " + message);

@@ -29,7 +29,7 @@ class EmbreeScene final : public SceneView {
 
     /// Builds the acceleration structure. Throws glint::Error (at the shape's file:line) when
     /// Embree rejects the input.
-    explicit EmbreeScene(const SceneDescription& scene, Options options);
+    explicit EmbreeScene(const SceneDescription& desc, Options options);
     explicit EmbreeScene(const SceneDescription& scene) : EmbreeScene(scene, Options{}) {}
     ~EmbreeScene() override;
     EmbreeScene(const EmbreeScene&) = delete;

@@ -42,6 +42,6 @@ struct BuiltScene {
 
 /// Builds and commits the scene; `robust` sets RTC_SCENE_FLAG_ROBUST. Throws glint::Error (at
 /// the shape's file:line) when a shape's geometry is invalid or Embree rejects it.
-std::unique_ptr<BuiltScene> buildScene(const SceneDescription& scene, bool robust);
+std::unique_ptr<BuiltScene> buildScene(const SceneDescription& desc, bool robust);
 
 }  // namespace glint::accel

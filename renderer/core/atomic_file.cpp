@@ -3,7 +3,6 @@
 #include <glint/files.h>
 
 #include <fcntl.h>
-#include <limits.h>
 #include <unistd.h>
 
 #include <atomic>

@@ -118,6 +118,8 @@ void PluginHost::load(const std::string& file) {
                             abiString(info->abiMajor, info->abiMinor) +
                             ", but this Glint provides ABI " +
                             abiString(GLINT_ABI_MAJOR, GLINT_ABI_MINOR) + "; rebuild the plugin");
+    // The last member the host reads is the pointer `types`: the struct must reach its end.
+    // NOLINTNEXTLINE(bugprone-sizeof-expression): the size of that pointer is what is meant.
     if (info->structSize < offsetof(PluginInfo, types) + sizeof(info->types))
         throwError(loc, "plugin description is truncated (struct size " +
                             std::to_string(info->structSize) + ")");

@@ -75,8 +75,9 @@ RenderResult renderImage(const Camera& camera, const Integrator& integrator, con
                 for (int i = 0; i < spp; ++i) {
                     float dx = 0, dy = 0;  // offset from the pixel centre in pixels
                     if (spp > 1) {
-                        float u = (float(i % nx) + rng.uniform()) / float(nx);
-                        float v = (float(i / nx) + rng.uniform()) / float(ny);
+                        int column = i % nx, row = i / nx;  // the sample's stratum
+                        float u = (float(column) + rng.uniform()) / float(nx);
+                        float v = (float(row) + rng.uniform()) / float(ny);
                         dx = (2 * u - 1) * radius;
                         dy = (2 * v - 1) * radius;
                     }

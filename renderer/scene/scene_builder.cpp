@@ -63,12 +63,10 @@ std::unique_ptr<T> SceneBuilder::createAs(Kind kind, const ObjectDesc& desc,
                                           const Transform& renderFromWorld,
                                           const Vec3d& pivot) const {
     std::unique_ptr<Object> obj = host_.create(kind, desc, options(renderFromWorld, pivot));
-    T* typed = dynamic_cast<T*>(obj.get());
-    if (!typed)
+    if (!dynamic_cast<T*>(obj.get()))
         throwError(desc.loc, std::string("plugin type does not implement the ") + kindName(kind) +
                                  " interface");
-    obj.release();
-    return std::unique_ptr<T>(typed);
+    return std::unique_ptr<T>(dynamic_cast<T*>(obj.release()));
 }
 
 void SceneBuilder::setSceneParams(const ParamSet& params, const FileLoc& loc) {

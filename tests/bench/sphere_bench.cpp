@@ -27,7 +27,7 @@
 #include <string>
 #include <vector>
 
-#include <stdlib.h>
+#include <cstdlib>
 
 namespace fs = std::filesystem;
 
@@ -197,6 +197,7 @@ int main(int argc, char** argv) {
         host.discover({GLINT_BENCH_PLUGIN_DIR});
         SplitMix rng{7};
         std::vector<Sphere> spheres;
+        spheres.reserve(size_t(o.spheres));
         for (int k = 0; k < o.spheres; ++k)
             spheres.push_back(
                 {rng.range(-12, 12), rng.range(0, 4), rng.range(-12, 12), rng.range(0.05f, 0.25f)});

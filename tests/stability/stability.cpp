@@ -202,8 +202,7 @@ bool randomSurfaceHit(const World& w, Vec3f centre, float size, std::mt19937& rn
     if (!awayFromCreases || !w.desc.shapes[0].shape->isSolid()) return true;
     double reach = 4 * length(Vec3d(hit->pError));
     Vec3d p(hit->p), n(hit->ng);
-    if (!w.inside(p - n * reach) || w.inside(p + n * reach)) return false;
-    return true;
+    return w.inside(p - n * reach) && !w.inside(p + n * reach);
 }
 
 }  // namespace glint::stability

@@ -430,7 +430,8 @@ TEST(Csg, ManyChildren) {
     ASSERT_EQ(hits.size(), 20u);
     for (size_t k = 0; k < hits.size(); ++k) {
         float x = -20 + hits[k].t;
-        float expect = -9.5f + float(k / 2) * 2 + (k % 2);
+        size_t slab = k / 2;  // two crossings per slab
+        float expect = -9.5f + float(slab) * 2 + float(k % 2);
         EXPECT_FLOAT_EQ(x, expect) << k;
         EXPECT_FLOAT_EQ(hits[k].ng.x, k % 2 ? 1.f : -1.f) << k;
     }
@@ -763,7 +764,11 @@ TEST(Csg, NestedChainAgreesWithTheFlatDifference) {
         std::snprintf(b, sizeof b,
                       R"({"type": "sphere", "center": [%.3f, %.3f, 0.9], "radius": 0.2})",
                       0.25 * ((i * 37) % 7 - 3), 0.3 * ((i * 11) % 5 - 2));
-        nested = std::string(R"({"type": "difference", "children": [)") + nested + ", " + b + "]}";
+        nested = std::string(R"({"type": "difference", "children": [)")
+                     .append(nested)
+                     .append(", ")
+                     .append(b)
+                     .append("]}");
         flat += std::string(", ") + b;
     }
     flat = std::string(R"({"type": "difference", "children": [)") + flat + "]}";

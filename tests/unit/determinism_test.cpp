@@ -9,7 +9,9 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <bit>
 #include <cstring>
+#include <cstdint>
 
 namespace {
 
@@ -43,7 +45,9 @@ bool sameBits(const std::vector<float>& a, const std::vector<float>& b) {
 int differingPixels(const glint::Image& a, const glint::Image& b) {
     int n = 0;
     for (size_t i = 0; i + 3 < a.rgba.size() && i + 3 < b.rgba.size(); i += 4)
-        n += std::memcmp(&a.rgba[i], &b.rgba[i], 3 * sizeof(float)) != 0;
+        n += std::bit_cast<uint32_t>(a.rgba[i]) != std::bit_cast<uint32_t>(b.rgba[i]) ||
+             std::bit_cast<uint32_t>(a.rgba[i + 1]) != std::bit_cast<uint32_t>(b.rgba[i + 1]) ||
+             std::bit_cast<uint32_t>(a.rgba[i + 2]) != std::bit_cast<uint32_t>(b.rgba[i + 2]);
     return n;
 }
 

@@ -8,7 +8,7 @@
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
-#include <stdlib.h>
+#include <cstdlib>
 
 #include <algorithm>
 #include <cmath>

@@ -46,6 +46,7 @@ class Csg final : public glint::Shape {
                                                  " needs closed solids (or half-spaces; a "
                                                  "union keeps interior surfaces, use merge)");
         std::vector<Operand> operands;
+        operands.reserve(children.size());
         for (glint::ChildShape& c : children)
             operands.push_back({std::move(c.shape), glint::Placement(c.parentFromChild)});
         return new Csg(op, method, std::move(operands));
