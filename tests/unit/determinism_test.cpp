@@ -10,8 +10,8 @@
 #include <tbb/global_control.h>
 
 #include <bit>
-#include <cstring>
 #include <cstdint>
+#include <cstring>
 
 namespace {
 
