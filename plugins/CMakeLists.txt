@@ -27,8 +27,10 @@ glint_add_plugin(orthographic cameras/orthographic.cpp)
 glint_add_plugin(point lights/point.cpp)
 glint_add_plugin(directional lights/directional.cpp)
 glint_add_plugin(spot lights/spot.cpp)
+glint_add_plugin(environment lights/environment.cpp)
 glint_add_plugin(classic materials/classic.cpp)
 glint_add_plugin(whitted integrators/whitted.cpp)
+glint_add_plugin(path integrators/path.cpp)
 glint_add_plugin(oiio outputs/oiio.cpp LIBS OpenImageIO::OpenImageIO PkgConfig::OpenColorIO)
 
 # The OpenColorIO config the oiio output uses unless $OCIO is set: into the build tree's

@@ -53,7 +53,7 @@ class Whitted final : public glint::Integrator {
         if (!scene.intersect(ray, std::numeric_limits<float>::infinity(), &hit))
             return scene.background(ray);
 
-        glint::ClassicFinish f = hit.material->classic(hit);
+        glint::ClassicFinish f = classicFinish(*hit.material, hit);
         Vec3f wo = -glint::normalize(ray.d);
         if (depth == 1 && ctx.aov) {
             ctx.aov->albedo = f.pigment;
@@ -96,11 +96,31 @@ class Whitted final : public glint::Integrator {
         return L;
     }
 
+    // Every material of Glint's has a classic finish; one that does not (an out-of-tree plugin)
+    // is shaded as a matte surface of its normal-incidence albedo, from a fixed set of BSDF
+    // samples, so that Whitted still renders it.
+    static glint::ClassicFinish classicFinish(const glint::Material& m,
+                                              const glint::SurfaceHit& hit) {
+        if (const glint::ClassicShading* classic = m.classicShading()) return classic->classic(hit);
+        glint::ClassicFinish f;
+        constexpr int n = 4;
+        for (int a = 0; a < n; ++a)
+            for (int b = 0; b < n; ++b) {
+                glint::BsdfSample bs;
+                glint::Vec2f u{(a + 0.5f) / n, (b + 0.5f) / n};
+                if (m.sample(hit, {0, 0, 1}, (a * n + b + 0.5f) / (n * n), u, &bs) && bs.pdf > 0)
+                    f.pigment += bs.f * (glint::absCosTheta(bs.wi) / bs.pdf * (1.f / (n * n)));
+            }
+        f.diffuse = 1;
+        f.ambient = 0;
+        return f;
+    }
+
     Colour direct(const glint::Light& light, const glint::SurfaceHit& hit,
                   const glint::ClassicFinish& f, const Vec3f& n, const Vec3f& wo,
                   glint::TraceContext& ctx) const {
         glint::LightSample ls;
-        if (!light.sample(hit.p, &ls)) return {};
+        if (!light.sample(hit.p, {0.5f, 0.5f}, &ls)) return {};
         float cosL = glint::dot(n, ls.wi);
         if (cosL <= 0) return {};
         Colour Li = ls.radiance;

@@ -29,11 +29,19 @@ class DirectionalLight final : public glint::Light {
         return l.release();
     }
 
-    bool sample(const glint::Vec3f&, glint::LightSample* s) const override {
+    bool sample(const glint::Vec3f&, glint::Vec2f, glint::LightSample* s) const override {
         s->wi = towardsLight_;
         s->distance = std::numeric_limits<float>::infinity();
         s->radiance = radiance_;
+        s->pdf = 1;
+        s->delta = true;
         return true;
+    }
+    float power(const glint::Bounds3f& sceneBounds) const override {
+        // Irradiance (pi times the colour) through the disc of the scene's bounding sphere.
+        float r =
+            sceneBounds.empty() ? 0 : glint::length(sceneBounds.upper - sceneBounds.lower) / 2;
+        return glint::kPi * r * r * glint::kPi * glint::luminance(radiance_);
     }
     bool castsShadows() const override { return !shadowless_; }
 

@@ -9,9 +9,13 @@
  * | intensity     | float  | 1         | multiplier of colour                                    |
  * | fade_distance | float  | 0         | 0: no falloff (POV-Ray default); else see fade_power    |
  * | fade_power    | float  | 2         | attenuation 2 / (1 + (d / fade_distance)^fade_power)    |
+ * | inverse_square | bool  | false     | physical falloff: intensity in W/sr, 1/d^2              |
  * | shadowless    | bool   | false     | trace no shadow rays                                    |
  *
- * Like POV-Ray, a light without fade_distance does not fall off with distance.
+ * Like POV-Ray, a light without fade_distance does not fall off with distance, and its colour is
+ * the brightness a white matte surface facing it shows. With inverse_square it is a physical
+ * point light of radiant intensity colour * intensity (W/sr): the irradiance at distance d is
+ * intensity / d^2 (fading then does not apply). Both integrators read it the same way.
  */
 #include <glint/glint.h>
 
@@ -30,19 +34,34 @@ class PointLight final : public glint::Light {
         l->fadeDistance_ = params.getFloat("fade_distance");
         l->fadePower_ = params.getFloat("fade_power");
         l->shadowless_ = params.getBool("shadowless");
+        l->inverseSquare_ = params.getBool("inverse_square");
+        if (l->inverseSquare_ && l->fadeDistance_ > 0)
+            params.error("fade_distance", "does not apply with inverse_square");
         if (l->fadeDistance_ < 0) params.error("fade_distance", "must not be negative");
         return l.release();
     }
 
-    bool sample(const glint::Vec3f& p, glint::LightSample* s) const override {
+    bool sample(const glint::Vec3f& p, glint::Vec2f, glint::LightSample* s) const override {
         glint::Vec3f d = position_ - p;
         float dist = glint::length(d);
         if (!(dist > 0)) return false;
         s->wi = d / dist;
         s->distance = dist;
         s->radiance = radiance_;
-        if (fadeDistance_ > 0) s->radiance *= 2 / (1 + std::pow(dist / fadeDistance_, fadePower_));
+        s->pdf = 1;
+        s->delta = true;
+        if (inverseSquare_) {
+            // LightSample::radiance of a delta light is its irradiance over pi.
+            s->radiance *= 1 / (glint::kPi * dist * dist);
+        } else if (fadeDistance_ > 0) {
+            s->radiance *= 2 / (1 + std::pow(dist / fadeDistance_, fadePower_));
+        }
         return true;
+    }
+    float power(const glint::Bounds3f&) const override {
+        // Radiant intensity over the sphere; a POV-Ray light's intensity is pi times its colour.
+        float intensity = glint::luminance(radiance_) * (inverseSquare_ ? 1 : glint::kPi);
+        return 4 * glint::kPi * intensity;
     }
     bool castsShadows() const override { return !shadowless_; }
 
@@ -50,7 +69,7 @@ class PointLight final : public glint::Light {
     glint::Vec3f position_;
     glint::Colour radiance_;
     float fadeDistance_ = 0, fadePower_ = 2;
-    bool shadowless_ = false;
+    bool shadowless_ = false, inverseSquare_ = false;
 };
 
 constexpr glint::ParamSpec kParams[] = {
@@ -59,6 +78,8 @@ constexpr glint::ParamSpec kParams[] = {
     {"intensity", glint::ParamType::Float, "1", "multiplier of colour"},
     {"fade_distance", glint::ParamType::Float, "0", "distance of POV-Ray fading (0: none)"},
     {"fade_power", glint::ParamType::Float, "2", "exponent of POV-Ray fading"},
+    {"inverse_square", glint::ParamType::Bool, "false",
+     "physical falloff: intensity in W/sr, irradiance intensity / d^2"},
     {"shadowless", glint::ParamType::Bool, "false", "trace no shadow rays"},
 };
 

@@ -44,7 +44,7 @@ class SpotLight final : public glint::Light {
         return l.release();
     }
 
-    bool sample(const glint::Vec3f& p, glint::LightSample* s) const override {
+    bool sample(const glint::Vec3f& p, glint::Vec2f, glint::LightSample* s) const override {
         glint::Vec3f d = position_ - p;
         float dist = glint::length(d);
         if (!(dist > 0)) return false;
@@ -59,7 +59,15 @@ class SpotLight final : public glint::Light {
         if (tightness_ > 0) k *= std::pow(cosAngle, tightness_);
         s->distance = dist;
         s->radiance = radiance_ * k;
+        s->pdf = 1;
+        s->delta = true;
         return true;
+    }
+    float power(const glint::Bounds3f&) const override {
+        // The solid angle out to halfway through the falloff, at a POV-Ray light's intensity
+        // (pi times its colour): an estimate for choosing lights, not a measure.
+        float cosMid = (cosRadius_ + cosFalloff_) / 2;
+        return 2 * glint::kPi * (1 - cosMid) * glint::kPi * glint::luminance(radiance_);
     }
     bool castsShadows() const override { return !shadowless_; }
 

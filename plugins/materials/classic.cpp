@@ -19,14 +19,25 @@
  *
  * Finish defaults are POV-Ray 3.7's, so POV-Ray scenes map onto it one to one; only the
  * pigment default differs (a black default makes unpainted Glint objects invisible).
+ *
+ * The Whitted integrator shades the finish as POV-Ray does. The path tracer reads it as an
+ * energy-conserving BSDF: Lambert of albedo pigment * diffuse, phong and specular as normalised
+ * Phong lobes, reflection as a mirror and transmission as a smooth dielectric of index ior
+ * (Fresnel-weighted with fresnel), all scaled down together where they would add up to more
+ * than one (plugins/materials/common/classic_bsdf.h says how).
  */
+#include "common/classic_bsdf.h"
+
 #include <glint/glint.h>
 
 #include <memory>
+#include <optional>
 
 namespace {
 
-class Classic final : public glint::Material {
+using glint::materials::ClassicBsdf;
+
+class Classic final : public glint::Material, public glint::ClassicShading {
   public:
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
         auto m = std::make_unique<Classic>();
@@ -58,10 +69,26 @@ class Classic final : public glint::Material {
         if (!(f.phongSize > 0)) params.error("phong_size", "must be positive");
         if (!(f.roughness > 0)) params.error("roughness", "must be positive");
         if (!(f.ior > 0)) params.error("ior", "must be positive");
+        m->bsdf_.emplace(f);
         return m.release();
     }
 
     glint::ClassicFinish classic(const glint::SurfaceHit&) const override { return finish_; }
+    const glint::ClassicShading* classicShading() const override { return this; }
+
+    glint::BsdfFlags flags() const override { return bsdf_->flags(); }
+    glint::Colour eval(const glint::SurfaceHit&, const glint::Vec3f& wo,
+                       const glint::Vec3f& wi) const override {
+        return bsdf_->eval(wo, wi);
+    }
+    bool sample(const glint::SurfaceHit&, const glint::Vec3f& wo, float uLobe, glint::Vec2f u,
+                glint::BsdfSample* s) const override {
+        return bsdf_->sample(wo, uLobe, u, s);
+    }
+    float pdf(const glint::SurfaceHit&, const glint::Vec3f& wo,
+              const glint::Vec3f& wi) const override {
+        return bsdf_->pdf(wo, wi);
+    }
     glint::Colour shadowTransmission(const glint::SurfaceHit&) const override {
         return finish_.transmission;
     }
@@ -69,6 +96,7 @@ class Classic final : public glint::Material {
 
   private:
     glint::ClassicFinish finish_;
+    std::optional<ClassicBsdf> bsdf_;  // built from finish_ once it is read
 };
 
 constexpr glint::ParamSpec kParams[] = {

@@ -202,6 +202,13 @@ EmbreeScene::EmbreeScene(const SceneDescription& desc, Options options)
     built_ = accel::buildScene(desc, options.robust);
     buildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     acceleratorBytes_ = accel::device().bytes() - bytesBefore;
+    RTCBounds b;
+    rtcGetSceneBounds(built_->scene, &b);
+    // An empty scene reports inverted (or, before any geometry, undefined) bounds: keep empty.
+    if (b.lower_x <= b.upper_x && b.lower_y <= b.upper_y && b.lower_z <= b.upper_z) {
+        bounds_.extend({b.lower_x, b.lower_y, b.lower_z});
+        bounds_.extend({b.upper_x, b.upper_y, b.upper_z});
+    }
 }
 
 EmbreeScene::~EmbreeScene() = default;

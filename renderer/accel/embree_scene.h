@@ -38,6 +38,7 @@ class EmbreeScene final : public SceneView {
     bool intersect(const Ray& ray, float tMax, SurfaceHit* hit) const override;
     Colour transmittance(const Ray& ray, float tMax) const override;
     std::span<const Light* const> lights() const override { return lights_; }
+    Bounds3f bounds() const override { return bounds_; }
     Colour background(const Ray&) const override { return background_; }
     Colour ambientLight() const override { return ambientLight_; }
 
@@ -57,6 +58,7 @@ class EmbreeScene final : public SceneView {
     std::unique_ptr<accel::BuiltScene> built_;
     std::vector<const Light*> lights_;
     Colour background_, ambientLight_;
+    Bounds3f bounds_;
     double buildSeconds_ = 0;
     int64_t acceleratorBytes_ = 0;
 };

@@ -29,7 +29,7 @@ bool finite(const Colour& c) {
 
 }  // namespace
 
-RenderResult renderImage(const Camera& camera, const Integrator& integrator, const SceneView& scene,
+RenderResult renderImage(const Camera& camera, Integrator& integrator, const SceneView& scene,
                          const RenderSettings& s, bool showProgress) {
     RenderResult result;
     Image& img = result.image;
@@ -55,6 +55,7 @@ RenderResult renderImage(const Camera& camera, const Integrator& integrator, con
     const float radius = gaussian ? 3 * s.gaussianSigma : 0.5f;
     const float invTwoSigma2 = 1.f / (2 * s.gaussianSigma * s.gaussianSigma);
 
+    integrator.prepare(scene);
     tbb::enumerable_thread_specific<ThreadState> threadState;
     Progress progress(tilesX * tilesY, showProgress);
     auto start = std::chrono::steady_clock::now();

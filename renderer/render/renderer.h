@@ -23,7 +23,7 @@ struct RenderResult {
 /// Renders `camera` through `integrator` on `scene`. Each pixel's samples are drawn from a
 /// random sequence determined by (seed, pixel) alone and summed in a fixed order, so the image is
 /// bit-identical for any number of threads.
-RenderResult renderImage(const Camera& camera, const Integrator& integrator, const SceneView& scene,
+RenderResult renderImage(const Camera& camera, Integrator& integrator, const SceneView& scene,
                          const RenderSettings& settings, bool showProgress);
 
 }  // namespace glint

@@ -34,6 +34,7 @@ class RecordingSceneView final : public SceneView {
         return scene_.transmittance(ray, tMax);
     }
     std::span<const Light* const> lights() const override { return scene_.lights(); }
+    Bounds3f bounds() const override { return scene_.bounds(); }
     Colour background(const Ray& ray) const override { return scene_.background(ray); }
     Colour ambientLight() const override { return scene_.ambientLight(); }
 

@@ -14,12 +14,13 @@ class ForgetfulLight final : public glint::Light {
         light->radiance_ = glint::Colour(params.getFloat("intensity"));
         return light;  // "forgotten" is never read
     }
-    bool sample(const glint::Vec3f&, glint::LightSample* s) const override {
+    bool sample(const glint::Vec3f&, glint::Vec2f, glint::LightSample* s) const override {
         s->wi = {0, 1, 0};
         s->distance = std::numeric_limits<float>::infinity();
         s->radiance = radiance_;
         return true;
     }
+    float power(const glint::Bounds3f&) const override { return glint::luminance(radiance_); }
 
   private:
     glint::Colour radiance_;

@@ -19,8 +19,10 @@ namespace {
 // pixel's value changes with its jittered sample positions, so a pixel given another random
 // sequence almost surely comes out different. Many small tiles with real work in each (8
 // jittered samples per pixel, reflection and refraction) give the second worker time to join.
-std::string busyScene(int tileSize, int threads) {
+std::string busyScene(int tileSize, int threads, const std::string& integrator = "whitted") {
     return R"({
+      "integrator": {"type": ")" +
+           integrator + R"("},
       "render": {"resolution": [96, 72], "spp": 8, "filter": "gaussian", "seed": 7,
                  "tile_size": )" +
            std::to_string(tileSize) + R"(, "threads": )" + std::to_string(threads) + R"(},
@@ -72,20 +74,27 @@ TEST(Determinism, ARenderOnOneThreadUsesOneThread) {
 // with TBB capped at two threads. The second is there because TBB (2021.8, on a loaded machine)
 // often gives a freshly made arena no worker for many renders in a row, while the process's
 // default arena keeps its worker.
-glint::RenderResult renderOnTwoThreads(int attempt) {
-    if (attempt % 2 == 0) return glint::test::render(glint::test::loadScene(busyScene(4, 2)));
+glint::RenderResult renderOnTwoThreads(int attempt, const std::string& integrator) {
+    if (attempt % 2 == 0)
+        return glint::test::render(glint::test::loadScene(busyScene(4, 2, integrator)));
     tbb::global_control cap(tbb::global_control::max_allowed_parallelism, 2);
-    return glint::test::render(glint::test::loadScene(busyScene(4, 0)));
+    return glint::test::render(glint::test::loadScene(busyScene(4, 0, integrator)));
 }
 
-TEST(Determinism, TwoThreadsThatBothRenderedTilesGiveTheOneThreadImage) {
-    glint::RenderResult one = glint::test::render(glint::test::loadScene(busyScene(4, 1)));
+// Whitted draws random numbers only for pixel jitter; the path tracer draws them at every
+// vertex as well, so it is checked on its own.
+class TwoThreads : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(TwoThreads, ThatBothRenderedTilesGiveTheOneThreadImage) {
+    const std::string integrator = GetParam();
+    glint::RenderResult one =
+        glint::test::render(glint::test::loadScene(busyScene(4, 1, integrator)));
     ASSERT_EQ(one.tileThreads, 1);
     // Each render takes a fraction of a second; a second thread that misses all of them means
     // the machine gives this process one core, where no two-thread claim can be checked.
     constexpr int kAttempts = 20;
     for (int attempt = 0; attempt < kAttempts; ++attempt) {
-        glint::RenderResult two = renderOnTwoThreads(attempt);
+        glint::RenderResult two = renderOnTwoThreads(attempt, integrator);
         ASSERT_GE(two.tileThreads, 1);
         ASSERT_LE(two.tileThreads, 2);
         // A render where only one thread took tiles must match too; it just proves less.
@@ -94,10 +103,12 @@ TEST(Determinism, TwoThreadsThatBothRenderedTilesGiveTheOneThreadImage) {
                             std::to_string(two.tileThreads) + " thread(s) rendering tiles");
         if (two.tileThreads == 2) return;
     }
-    GTEST_SKIP() << "\n*** NOT TESTED: in " << kAttempts
+    GTEST_SKIP() << "\n*** NOT TESTED (" << integrator << "): in " << kAttempts
                  << " two-thread renders the second thread never rendered a tile (the machine is "
                     "too busy or has one core). 1-vs-2-thread determinism is UNVERIFIED. ***";
 }
+
+INSTANTIATE_TEST_SUITE_P(Determinism, TwoThreads, ::testing::Values("whitted", "path"));
 
 TEST(Determinism, TileSizeDoesNotChangeTheImage) {
     // Pixel seeds must not depend on which tile a pixel is in, nor on how many tiles came before.

@@ -19,7 +19,7 @@ glint::LightSample sampleLight(const std::string& type, const std::string& param
     EXPECT_NE(light, nullptr) << type;
     glint::LightSample s;
     if (light) {
-        EXPECT_TRUE(light->sample(p, &s)) << type << " does not reach " << p.x;
+        EXPECT_TRUE(light->sample(p, {0.5f, 0.5f}, &s)) << type << " does not reach " << p.x;
     }
     return s;
 }
@@ -110,7 +110,8 @@ TEST(LightFade, SpotLightConeIsASmoothStepInTheCosine) {
     // Beyond the falloff the spot does not reach the point at all.
     auto object = glint::test::createObject(glint::Kind::Light, "spot", spot + "}");
     glint::LightSample outside;
-    EXPECT_FALSE(dynamic_cast<const glint::Light&>(*object).sample({2, -1, 0}, &outside));
+    EXPECT_FALSE(
+        dynamic_cast<const glint::Light&>(*object).sample({2, -1, 0}, {0.5f, 0.5f}, &outside));
     // tightness 2 inside the fully lit cone: k = cos^2 45 = 1/2.
     const std::string tight = R"({"point_at": [0, -1, 0], "radius": 50, "falloff": 60,
                                   "tightness": 2})";

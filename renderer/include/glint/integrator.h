@@ -46,6 +46,9 @@ struct TraceContext {
 
 class GLINT_API Integrator : public Object {
   public:
+    /// Called once per render, before any radiance() call and from one thread: the place to
+    /// precompute what depends on the scene (light selection, say).
+    virtual void prepare(const SceneView& /*scene*/) {}
     /// Radiance along a camera ray. Must never return NaN or infinity.
     virtual Colour radiance(const Ray& cameraRay, TraceContext& ctx) const = 0;
 };

@@ -20,7 +20,7 @@
 #include <iterator>
 
 /// Bumped when a change breaks plugins built against an older SDK (layouts, virtual tables).
-#define GLINT_ABI_MAJOR 3
+#define GLINT_ABI_MAJOR 4
 /// Bumped when the SDK grows compatibly; a plugin needing a newer minor is refused.
 #define GLINT_ABI_MINOR 0
 

@@ -62,6 +62,8 @@ class GLINT_API SceneView {
     /// surface is in the way, the product of the transmission of each transmissive one otherwise.
     virtual Colour transmittance(const Ray& ray, float tMax) const = 0;
     virtual std::span<const Light* const> lights() const = 0;
+    /// Render-space bounds of the bounded geometry (infinite planes excluded); empty when none.
+    virtual Bounds3f bounds() const = 0;
     /// Radiance of a ray that leaves the scene.
     virtual Colour background(const Ray& ray) const = 0;
     /// POV-Ray's global ambient_light, multiplied into every finish's ambient term.

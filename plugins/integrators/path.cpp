@@ -1,0 +1,247 @@
+// SPDX-License-Identifier: Apache-2.0
+/**
+ * path — unidirectional path tracer with next-event estimation and multiple importance sampling.
+ *
+ * | parameter | type  | default | meaning                                                    |
+ * |-----------|-------|---------|------------------------------------------------------------|
+ * | max_depth | int   | 8       | most bounces on a path (1: direct light only), 1..1024     |
+ * | rr_depth  | int   | 3       | Russian roulette from this many scattering events on       |
+ * | clamp     | float | 0       | largest radiance one sample may carry (0: no clamp; biased |
+ * |           |       |         | when set)                                                  |
+ *
+ * At every vertex with a non-specular lobe, one light is chosen in proportion to its power and
+ * sampled (next-event estimation); the direction the BSDF samples next also finds emitters, and
+ * the two estimates of light from an emitter that both can reach are combined with the power
+ * heuristic (Veach 1997). Delta lights (point, spot, directional) are reached by next-event
+ * estimation alone, specular lobes by BSDF sampling alone. Lights report a delta light's
+ * arriving light as the radiance of a white Lambertian surface facing it (glint/light.h), so
+ * its irradiance is pi times that: a classic scene keeps its brightness under both integrators.
+ * Emissive surfaces are found by BSDF sampling (they are not sampled as lights yet). A ray that
+ * leaves the scene sees the environment lights, or the scene's background when it has none.
+ * After rr_depth events a path survives with probability min(1, its throughput's largest
+ * channel, eta-scaled as pbrt-v4 does), and its survivors are weighted up: unbiased.
+ */
+#include <glint/bsdf.h>
+#include <glint/glint.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <vector>
+
+namespace {
+
+using glint::Colour;
+using glint::Vec3f;
+
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
+
+float powerHeuristic(float pdfA, float pdfB) {
+    float a = pdfA * pdfA, b = pdfB * pdfB;
+    if (std::isinf(a)) return 1;
+    return a + b > 0 ? a / (a + b) : 0;
+}
+
+// A colour with any NaN or infinite channel is dropped rather than let into the image: one bad
+// sample must not blacken or whiten a pixel.
+bool finite(const Colour& c) {
+    return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b);
+}
+
+class PathTracer final : public glint::Integrator {
+  public:
+    static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
+        auto p = std::make_unique<PathTracer>();
+        p->maxDepth_ = params.getInt("max_depth");
+        p->rrDepth_ = params.getInt("rr_depth");
+        p->clamp_ = params.getFloat("clamp");
+        if (p->maxDepth_ < 1 || p->maxDepth_ > 1024)
+            params.error("max_depth", "must be from 1 to 1024");
+        if (p->rrDepth_ < 1) params.error("rr_depth", "must be at least 1");
+        if (!(p->clamp_ >= 0) || std::isinf(p->clamp_))
+            params.error("clamp", "must be zero (off) or a positive radiance");
+        return p.release();
+    }
+
+    void prepare(const glint::SceneView& scene) override {
+        // Light selection in proportion to power; uniform where no light reports any.
+        auto lights = scene.lights();
+        glint::Bounds3f bounds = scene.bounds();
+        selectPdf_.assign(lights.size(), 0.f);
+        cdf_.assign(lights.size(), 0.f);
+        infinite_.clear();
+        double total = 0;
+        std::vector<double> power(lights.size());
+        for (size_t i = 0; i < lights.size(); ++i) {
+            float p = lights[i]->power(bounds);
+            power[i] = std::isfinite(p) && p > 0 ? p : 0;
+            total += power[i];
+            if (lights[i]->isInfinite()) infinite_.push_back(lights[i]);
+        }
+        double acc = 0;
+        for (size_t i = 0; i < lights.size(); ++i) {
+            double p = total > 0 ? power[i] / total : 1.0 / double(lights.size());
+            selectPdf_[i] = float(p);
+            acc += p;
+            cdf_[i] = float(acc);
+        }
+        if (!cdf_.empty()) cdf_.back() = 1;
+    }
+
+    Colour radiance(const glint::Ray& cameraRay, glint::TraceContext& ctx) const override {
+        ++ctx.stats->camera;
+        Colour L = trace(cameraRay, ctx);
+        if (!finite(L)) return {};
+        if (clamp_ > 0) {
+            float m = L.maxComponent();
+            if (m > clamp_) L *= clamp_ / m;
+        }
+        return L;
+    }
+
+  private:
+    Colour trace(glint::Ray ray, glint::TraceContext& ctx) const {
+        const glint::SceneView& scene = *ctx.scene;
+        glint::Rng& rng = *ctx.rng;
+        Colour L, beta{1, 1, 1};
+        bool specularBounce = true;  // the camera ray: emitters it sees count in full
+        float prevPdf = 0;           // of the BSDF sample that made `ray`
+        Vec3f prevP;
+        float etaScale = 1;
+        for (int depth = 0;; ++depth) {
+            ctx.stats->maxDepth = std::max(ctx.stats->maxDepth, uint32_t(depth + 1));
+            glint::SurfaceHit hit;
+            if (!scene.intersect(ray, kInfinity, &hit)) {
+                L += beta * escaped(ray, specularBounce, prevPdf, prevP, scene);
+                break;
+            }
+            Vec3f wWorld = -glint::normalize(ray.d);
+            glint::Frame frame = glint::Frame::fromNormal(hit.ns);
+            Vec3f wo = frame.toLocal(wWorld);
+            const glint::Material& m = *hit.material;
+            if (depth == 0 && ctx.aov) {
+                ctx.aov->albedo = albedo(m, hit, wo);
+                ctx.aov->normal = hit.ns;
+                ctx.aov->depth = hit.t * glint::length(ray.d);
+            }
+            if (m.isEmissive()) L += beta * m.emitted(hit, wo);
+            if (depth == maxDepth_) break;
+
+            glint::BsdfFlags flags = m.flags();
+            if (glint::isNonSpecular(flags)) L += beta * direct(m, hit, frame, wo, ctx);
+
+            glint::BsdfSample bs;
+            float uLobe = rng.uniform();
+            glint::Vec2f u{rng.uniform(), rng.uniform()};
+            if (!m.sample(hit, wo, uLobe, u, &bs) || !(bs.pdf > 0) || bs.f.isBlack()) break;
+            beta *= bs.f * (glint::absCosTheta(bs.wi) / bs.pdf);
+            if (!finite(beta)) return {};
+            specularBounce = bs.isSpecular();
+            prevPdf = bs.pdf;
+            prevP = hit.p;
+            if (bs.isTransmission()) {
+                ++ctx.stats->refraction;
+                etaScale *= bs.eta * bs.eta;
+            } else {
+                ++ctx.stats->reflection;
+            }
+            ray = hit.spawnRay(frame.fromLocal(bs.wi));
+
+            if (depth + 1 >= rrDepth_) {
+                float q = std::max(0.f, 1 - (beta * etaScale).maxComponent());
+                if (rng.uniform() < q) break;
+                beta *= 1 / (1 - q);
+            }
+        }
+        return L;
+    }
+
+    // What a ray leaving the scene brings back: the environment lights, weighted against their
+    // own sampling unless the ray came from a specular lobe, or the background without them.
+    Colour escaped(const glint::Ray& ray, bool specularBounce, float prevPdf, const Vec3f& prevP,
+                   const glint::SceneView& scene) const {
+        if (infinite_.empty()) return scene.background(ray);
+        Colour Le;
+        auto lights = scene.lights();
+        for (size_t i = 0; i < lights.size(); ++i) {
+            if (!lights[i]->isInfinite()) continue;
+            Colour c = lights[i]->radiance(ray);
+            if (c.isBlack()) continue;
+            if (specularBounce) {
+                Le += c;
+            } else {
+                float lightPdf = selectPdf_[i] * lights[i]->pdf(prevP, glint::normalize(ray.d));
+                Le += c * powerHeuristic(prevPdf, lightPdf);
+            }
+        }
+        return Le;
+    }
+
+    // One light, chosen by power, sampled and weighted against the BSDF's sampling.
+    Colour direct(const glint::Material& m, const glint::SurfaceHit& hit, const glint::Frame& frame,
+                  const Vec3f& wo, glint::TraceContext& ctx) const {
+        auto lights = ctx.scene->lights();
+        if (lights.empty()) return {};
+        float uLight = ctx.rng->uniform();
+        glint::Vec2f u{ctx.rng->uniform(), ctx.rng->uniform()};
+        size_t i = size_t(std::upper_bound(cdf_.begin(), cdf_.end(), uLight) - cdf_.begin());
+        i = std::min(i, lights.size() - 1);
+        while (i > 0 && selectPdf_[i] == 0) --i;  // uLight on a zero-width step
+        if (!(selectPdf_[i] > 0)) return {};
+        const glint::Light& light = *lights[i];
+        glint::LightSample ls;
+        if (!light.sample(hit.p, u, &ls) || ls.radiance.isBlack() || !(ls.pdf > 0)) return {};
+        Vec3f wi = frame.toLocal(ls.wi);
+        Colour f = m.eval(hit, wo, wi);
+        if (f.isBlack()) return {};
+        Colour Li = ls.radiance;
+        if (light.castsShadows()) {
+            ++ctx.stats->shadow;
+            glint::Ray shadow = std::isinf(ls.distance)
+                                    ? hit.spawnRay(ls.wi)
+                                    : hit.spawnRayTo(hit.p + ls.wi * ls.distance);
+            float tMax = std::isinf(ls.distance) ? ls.distance : 1.f;
+            Li *= ctx.scene->transmittance(shadow, tMax);
+            if (Li.isBlack()) return {};
+        }
+        float cos = glint::absCosTheta(wi);
+        if (ls.delta) return f * Li * (glint::kPi * cos / selectPdf_[i]);
+        float lightPdf = selectPdf_[i] * ls.pdf;
+        float w = powerHeuristic(lightPdf, m.pdf(hit, wo, wi));
+        return f * Li * (cos * w / lightPdf);
+    }
+
+    // The albedo AOV: the material's directional albedo towards wo, from a few BSDF samples of
+    // a fixed pattern (a denoiser wants a noise-free guide, not an estimate).
+    static Colour albedo(const glint::Material& m, const glint::SurfaceHit& hit, const Vec3f& wo) {
+        constexpr int n = 4;
+        Colour sum;
+        for (int a = 0; a < n; ++a)
+            for (int b = 0; b < n; ++b) {
+                glint::BsdfSample bs;
+                glint::Vec2f u{(a + 0.5f) / n, (b + 0.5f) / n};
+                if (m.sample(hit, wo, (a * n + b + 0.5f) / (n * n), u, &bs) && bs.pdf > 0)
+                    sum += bs.f * (glint::absCosTheta(bs.wi) / bs.pdf);
+            }
+        Colour a = sum * (1.f / (n * n));
+        return finite(a) ? a : Colour{};
+    }
+
+    int maxDepth_ = 8, rrDepth_ = 3;
+    float clamp_ = 0;
+    std::vector<float> selectPdf_, cdf_;
+    std::vector<const glint::Light*> infinite_;
+};
+
+constexpr glint::ParamSpec kParams[] = {
+    {"max_depth", glint::ParamType::Int, "8", "most bounces on a path (1: direct light only)"},
+    {"rr_depth", glint::ParamType::Int, "3", "Russian roulette from this many events on"},
+    {"clamp", glint::ParamType::Float, "0", "largest radiance of one sample (0: off)"},
+};
+
+}  // namespace
+
+GLINT_PLUGIN(glint::Kind::Integrator, "path",
+             "path tracer: next-event estimation, MIS, Russian roulette", kParams,
+             PathTracer::create)
