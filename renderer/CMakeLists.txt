@@ -43,6 +43,7 @@ add_library(glint_engine STATIC
   scene/json.cpp
   scene/json_values.cpp
   scene/param_set.cpp
+  scene/area_light.cpp
   scene/param_builder.cpp
   scene/scene_builder.cpp
   scene/importer.cpp

@@ -2,12 +2,15 @@
 /**
  * path — unidirectional path tracer with next-event estimation and multiple importance sampling.
  *
- * | parameter | type  | default | meaning                                                    |
- * |-----------|-------|---------|------------------------------------------------------------|
- * | max_depth | int   | 8       | most bounces on a path (1: direct light only), 1..1024     |
- * | rr_depth  | int   | 3       | Russian roulette from this many scattering events on       |
- * | clamp     | float | 0       | largest radiance one sample may carry (0: no clamp; biased |
- * |           |       |         | when set)                                                  |
+ * | parameter | type   | default | meaning                                                   |
+ * |-----------|--------|---------|-----------------------------------------------------------|
+ * | max_depth | int    | 8       | most bounces on a path (1: direct light only), 1..1024    |
+ * | rr_depth  | int    | 3       | Russian roulette from this many bounces on                |
+ * | clamp     | float  | 0       | largest radiance one sample may carry (0: no clamp;       |
+ * |           |        |         | biased when set)                                          |
+ * | strategy  | string | "mis"   | "mis"; "light" or "bsdf" use one strategy alone for area  |
+ * |           |        |         | and environment light (delta lights are always sampled),  |
+ * |           |        |         | to compare them: all three converge to the same image     |
  *
  * At every vertex with a non-specular lobe, one light is chosen in proportion to its power and
  * sampled (next-event estimation); the direction the BSDF samples next also finds emitters, and
@@ -16,7 +19,8 @@
  * estimation alone, specular lobes by BSDF sampling alone. Lights report a delta light's
  * arriving light as the radiance of a white Lambertian surface facing it (glint/light.h), so
  * its irradiance is pi times that: a classic scene keeps its brightness under both integrators.
- * Emissive surfaces are found by BSDF sampling (they are not sampled as lights yet). A ray that
+ * Emissive triangle meshes are area lights (sampled by area); other emissive shapes are found by
+ * BSDF sampling alone. A ray that
  * leaves the scene sees the environment lights, or the scene's background when it has none.
  * After rr_depth events a path survives with probability min(1, its throughput's largest
  * channel, eta-scaled as pbrt-v4 does), and its survivors are weighted up: unbiased.
@@ -28,6 +32,8 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace {
@@ -49,6 +55,8 @@ bool finite(const Colour& c) {
     return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b);
 }
 
+enum class Strategy { Mis, Light, Bsdf };
+
 class PathTracer final : public glint::Integrator {
   public:
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
@@ -56,6 +64,15 @@ class PathTracer final : public glint::Integrator {
         p->maxDepth_ = params.getInt("max_depth");
         p->rrDepth_ = params.getInt("rr_depth");
         p->clamp_ = params.getFloat("clamp");
+        std::string strategy = params.getString("strategy");
+        if (strategy == "mis")
+            p->strategy_ = Strategy::Mis;
+        else if (strategy == "light")
+            p->strategy_ = Strategy::Light;
+        else if (strategy == "bsdf")
+            p->strategy_ = Strategy::Bsdf;
+        else
+            params.error("strategy", "must be \"mis\", \"light\" or \"bsdf\"");
         if (p->maxDepth_ < 1 || p->maxDepth_ > 1024)
             params.error("max_depth", "must be from 1 to 1024");
         if (p->rrDepth_ < 1) params.error("rr_depth", "must be at least 1");
@@ -71,6 +88,7 @@ class PathTracer final : public glint::Integrator {
         selectPdf_.assign(lights.size(), 0.f);
         cdf_.assign(lights.size(), 0.f);
         infinite_.clear();
+        selectPdfOf_.clear();
         double total = 0;
         std::vector<double> power(lights.size());
         for (size_t i = 0; i < lights.size(); ++i) {
@@ -83,6 +101,7 @@ class PathTracer final : public glint::Integrator {
         for (size_t i = 0; i < lights.size(); ++i) {
             double p = total > 0 ? power[i] / total : 1.0 / double(lights.size());
             selectPdf_[i] = float(p);
+            selectPdfOf_[lights[i]] = float(p);
             acc += p;
             cdf_[i] = float(acc);
         }
@@ -125,7 +144,8 @@ class PathTracer final : public glint::Integrator {
                 ctx.aov->normal = hit.ns;
                 ctx.aov->depth = hit.t * glint::length(ray.d);
             }
-            if (m.isEmissive()) L += beta * m.emitted(hit, wo);
+            if (m.isEmissive())
+                L += beta * m.emitted(hit, wo) * emitterWeight(hit, specularBounce, prevPdf, prevP);
             if (depth == maxDepth_) break;
 
             glint::BsdfFlags flags = m.flags();
@@ -168,14 +188,30 @@ class PathTracer final : public glint::Integrator {
             if (!lights[i]->isInfinite()) continue;
             Colour c = lights[i]->radiance(ray);
             if (c.isBlack()) continue;
-            if (specularBounce) {
+            if (specularBounce || strategy_ == Strategy::Bsdf) {
                 Le += c;
+            } else if (strategy_ == Strategy::Light) {
+                continue;
             } else {
                 float lightPdf = selectPdf_[i] * lights[i]->pdf(prevP, glint::normalize(ray.d));
                 Le += c * powerHeuristic(prevPdf, lightPdf);
             }
         }
         return Le;
+    }
+
+    // The MIS weight of emission found by BSDF sampling on an area light, against the chance that
+    // next-event estimation picked the same point; emitters that are not lights, and what a
+    // camera ray or a specular bounce sees, count in full.
+    float emitterWeight(const glint::SurfaceHit& hit, bool specularBounce, float prevPdf,
+                        const Vec3f& prevP) const {
+        if (specularBounce || !hit.light) return 1;
+        if (strategy_ == Strategy::Bsdf) return 1;
+        if (strategy_ == Strategy::Light) return 0;
+        auto it = selectPdfOf_.find(hit.light);
+        if (it == selectPdfOf_.end()) return 1;
+        float lightPdf = it->second * hit.light->pdfOfHit(prevP, hit);
+        return powerHeuristic(prevPdf, lightPdf);
     }
 
     // One light, chosen by power, sampled and weighted against the BSDF's sampling.
@@ -207,8 +243,9 @@ class PathTracer final : public glint::Integrator {
         }
         float cos = glint::absCosTheta(wi);
         if (ls.delta) return f * Li * (glint::kPi * cos / selectPdf_[i]);
+        if (strategy_ == Strategy::Bsdf) return {};
         float lightPdf = selectPdf_[i] * ls.pdf;
-        float w = powerHeuristic(lightPdf, m.pdf(hit, wo, wi));
+        float w = strategy_ == Strategy::Light ? 1.f : powerHeuristic(lightPdf, m.pdf(hit, wo, wi));
         return f * Li * (cos * w / lightPdf);
     }
 
@@ -232,12 +269,16 @@ class PathTracer final : public glint::Integrator {
     float clamp_ = 0;
     std::vector<float> selectPdf_, cdf_;
     std::vector<const glint::Light*> infinite_;
+    std::unordered_map<const glint::Light*, float> selectPdfOf_;
+    Strategy strategy_ = Strategy::Mis;
 };
 
 constexpr glint::ParamSpec kParams[] = {
     {"max_depth", glint::ParamType::Int, "8", "most bounces on a path (1: direct light only)"},
     {"rr_depth", glint::ParamType::Int, "3", "Russian roulette from this many events on"},
     {"clamp", glint::ParamType::Float, "0", "largest radiance of one sample (0: off)"},
+    {"strategy", glint::ParamType::String, "\"mis\"",
+     "mis, or light / bsdf: one strategy alone, for comparisons"},
 };
 
 }  // namespace

@@ -10,8 +10,9 @@
  * |            |       |                     | below this (1/255)                           |
  *
  * Local illumination: ambient, Lambert diffuse with brilliance, Phong and Blinn highlights, one
- * shadow ray per light (opaque occluders block it, transmissive ones attenuate it). Mirror
- * reflection and Snell refraction, with total internal reflection sending the transmitted share
+ * shadow ray per delta light (point, spot, directional: area and environment lights are the path
+ * tracer's), which opaque occluders block and transmissive ones attenuate. Mirror reflection and
+ * Snell refraction, with total internal reflection sending the transmitted share
  * into the reflected ray, and Fresnel weighting where the material asks for it. A ray that leaves
  * the scene returns the background; one that would exceed max_depth returns black (POV-Ray's
  * max_trace_level); one whose weight drops below min_weight is not traced (adc_bailout).
@@ -120,7 +121,9 @@ class Whitted final : public glint::Integrator {
                   const glint::ClassicFinish& f, const Vec3f& n, const Vec3f& wo,
                   glint::TraceContext& ctx) const {
         glint::LightSample ls;
-        if (!light.sample(hit.p, {0.5f, 0.5f}, &ls)) return {};
+        // Whitted shades with delta lights only (points, spots, directions, as POV-Ray's
+        // light_source); area and environment lights reach it only as what rays see.
+        if (!light.sample(hit.p, {0.5f, 0.5f}, &ls) || !ls.delta) return {};
         float cosL = glint::dot(n, ls.wi);
         if (cosL <= 0) return {};
         Colour Li = ls.radiance;

@@ -100,6 +100,7 @@ void resolveTriangleHit(const GeometryRecord& rec, const RTCHit& rtcHit, Surface
         hit->ns = ns;
     }
     hit->material = rec.material;
+    hit->light = rec.light;
 }
 
 // A sphere Embree intersected natively: Embree gives t and an unnormalised normal; the point is
@@ -123,6 +124,7 @@ void resolveSpherePointHit(const GeometryRecord& rec, const Ray& ray, float t, S
     hit->uv = {float(phi / (2 * kPiD)),
                float(std::acos(std::clamp(double(n.y), -1.0, 1.0)) / kPiD)};
     hit->material = rec.material;
+    hit->light = rec.light;
 }
 
 // The render-space hit of the record Embree reported, by the record's type. User geometry was

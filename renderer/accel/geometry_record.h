@@ -14,6 +14,7 @@
 
 namespace glint {
 
+class Light;
 class Material;
 
 namespace accel {
@@ -27,6 +28,8 @@ struct GeometryRecord {
     bool instance = false;
     const Shape* shape = nullptr;
     const Material* material = nullptr;
+    /// The area light of an emissive placement (SurfaceHit::light), or null.
+    const Light* light = nullptr;
     /// Object to render space (parentFromChild) and the ray and hit mappings through it, the
     /// ones CSG uses for its operands; identity for meshes whose vertices were baked into render
     /// space.

@@ -114,8 +114,8 @@ class GeometryBuilder {
     void instanceMesh(const Shape& shape, const TriangleMesh& mesh,
                       std::span<const ShapePlacement> placements, const ShapeOrigin& origin);
     // Adds `shape` at one placement as a geometry of its own.
-    void addPlaced(const Shape& shape, const NativeGeometry& native, const Material* material,
-                   const Transform& renderFromObject, const ShapeOrigin& origin);
+    void addPlaced(const Shape& shape, const NativeGeometry& native,
+                   const ShapePlacement& placement, const ShapeOrigin& origin);
 
     // One builder per NativeGeometry type: creates the Embree geometry of the shape placed by
     // `renderFromObject` and fills the record fields its hit resolver reads.
@@ -155,8 +155,7 @@ void GeometryBuilder::add(const ShapeRecord& s) {
         instanceMesh(shape, *native.mesh, s.placements, origin);
         return;
     }
-    for (const ShapePlacement& p : s.placements)
-        addPlaced(shape, native, p.material, p.renderFromObject, origin);
+    for (const ShapePlacement& p : s.placements) addPlaced(shape, native, p, origin);
 }
 
 void GeometryBuilder::instanceMesh(const Shape& shape, const TriangleMesh& mesh,
@@ -184,6 +183,7 @@ void GeometryBuilder::instanceMesh(const Shape& shape, const TriangleMesh& mesh,
         rec->instance = true;
         rec->shape = &shape;
         rec->material = p.material;
+        rec->light = p.light;
         rec->filtered = p.material && p.material->mayTransmit();
         rec->placement = Placement(t);
         RTCGeometry inst = rtcNewGeometry(dev_.handle(), RTC_GEOMETRY_TYPE_INSTANCE);
@@ -201,12 +201,14 @@ void GeometryBuilder::instanceMesh(const Shape& shape, const TriangleMesh& mesh,
 }
 
 void GeometryBuilder::addPlaced(const Shape& shape, const NativeGeometry& native,
-                                const Material* material, const Transform& renderFromObject,
-                                const ShapeOrigin& origin) {
+                                const ShapePlacement& placement, const ShapeOrigin& origin) {
+    const Material* material = placement.material;
+    const Transform& renderFromObject = placement.renderFromObject;
     auto rec = std::make_unique<GeometryRecord>();
     rec->type = native.type;
     rec->shape = &shape;
     rec->material = material;
+    rec->light = placement.light;
     rec->filtered = material && material->mayTransmit();
     if (native.type == Type::None && !shape.bounded()) {
         setUpAnalytic(*rec, shape, renderFromObject);

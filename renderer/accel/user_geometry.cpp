@@ -126,6 +126,7 @@ SurfaceHit toRender(const GeometryRecord& rec, const ShapeHit& sh) {
     h.t = renderHit.t;
     h.uv = renderHit.uv;
     h.material = rec.material;
+    h.light = rec.light;
     h.p = renderHit.p;
     h.pError = addCurvatureSag(renderHit.pError, renderHit.curvatureRadius);
     h.ng = renderHit.ng;

@@ -34,6 +34,8 @@ struct RenderSettings {
 struct ShapePlacement {
     Transform renderFromObject;
     const Material* material = nullptr;
+    /// The area light this placement is when its material emits (owned by the scene's lights).
+    const Light* light = nullptr;
     std::string name;
     FileLoc loc;
 };

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "scene/scene_builder.h"
 
+#include "scene/area_light.h"
+
 #include <glint/camera.h>
 
 #include <algorithm>
@@ -371,6 +373,20 @@ SceneDescription SceneBuilder::finish() {
             for (ShapePlacement& p : rec.placements)
                 p.renderFromObject = p.renderFromObject * Transform::translate(pivot);
         scene_.shapes.push_back(std::move(rec));
+    }
+    // Emissive triangle meshes become area lights, one per placement, after every placement's
+    // final render-space transform is known.
+    for (ShapeRecord& rec : scene_.shapes) {
+        NativeGeometry native = rec.shape->nativeGeometry();
+        if (native.type != NativeGeometry::Type::Triangles) continue;
+        for (ShapePlacement& p : rec.placements) {
+            if (!p.material || !p.material->isEmissive()) continue;
+            auto light =
+                std::make_unique<MeshAreaLight>(*native.mesh, p.renderFromObject, *p.material);
+            if (!(light->area() > 0)) continue;
+            p.light = light.get();
+            scene_.lights.push_back(std::move(light));
+        }
     }
     return std::move(scene_);
 }

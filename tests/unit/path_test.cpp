@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <tuple>
+#include <utility>
 
 namespace {
 
@@ -96,6 +98,71 @@ TEST(PathTracer, LambertPlaneUnderAPointLightMatchesTheClosedForm) {
         EXPECT_NEAR(seen[0].r, expected, 1e-3f) << "path at x = " << x;
         EXPECT_NEAR(seen[0].r, seen[1].r, 1e-6f) << "path against whitted at x = " << x;
         EXPECT_EQ(seen[0].r, seen[0].g);
+    }
+}
+
+// A square emitter of radiance 10 and half-side a at height 1 above a plane of albedo 0.5,
+// facing down; one pixel looks at the plane's origin from the side, past the emitter.
+std::string squareLightOverPlane(double a, const char* strategy, int spp) {
+    char buf[2048];
+    std::snprintf(buf, sizeof buf, R"({"render": {"resolution": [1, 1], "spp": %d},
+      "camera": {"type": "orthographic", "position": [4, 2, 0], "look_at": [0, 0, 0],
+                 "height": 0.001},
+      "integrator": {"type": "path", "max_depth": 1, "strategy": "%s"},
+      "materials": [{"name": "lamp", "type": "emissive", "radiance": 10},
+                    {"name": "m", "type": "classic", "pigment": 0.5, "ambient": 0, "diffuse": 1}],
+      "shapes": [{"type": "mesh", "material": "lamp",
+                  "positions": [[-%g, 1, -%g], [%g, 1, -%g], [%g, 1, %g], [-%g, 1, %g]],
+                  "indices": [0, 1, 2, 0, 2, 3]},
+                 {"type": "mesh", "material": "m",
+                  "positions": [[-10, 0, -10], [10, 0, -10], [10, 0, 10], [-10, 0, 10]],
+                  "indices": [0, 2, 1, 0, 3, 2]}]})",
+                  spp, strategy, a, a, a, a, a, a, a, a);
+    return buf;
+}
+
+// Irradiance under the centre of a square of half-side a at height 1 that emits radiance L:
+// four corner rectangles, each 2 pi F L with the differential-element-to-parallel-rectangle
+// form factor F = X / sqrt(1 + X^2) atan(X / sqrt(1 + X^2)) / pi, X = a (Howell's C-11).
+double irradianceUnderSquare(double a, double L) {
+    double s = std::sqrt(1 + a * a);
+    return 4 * L * (a / s) * std::atan(a / s);
+}
+
+TEST(PathTracer, AreaLightOverAPlaneMatchesTheFormFactor) {
+    // a = 0.25: E = 2.30846; the plane shows 0.5 / pi * E = 0.36740.
+    double expected = 0.5 / glint::kPiD * irradianceUnderSquare(0.25, 10);
+    Colour c = pixel(render(loadScene(squareLightOverPlane(0.25, "mis", 1024))).image, 0, 0);
+    EXPECT_NEAR(c.r, expected, 0.005 * expected);
+}
+
+TEST(PathTracer, LightBsdfAndMisEstimatesConvergeToTheSameValue) {
+    // A light big enough for BSDF sampling alone to find it often (it covers 55% of the
+    // cosine-weighted hemisphere): each strategy alone is unbiased, and so is their mix.
+    // Tolerances are about three standard deviations of each estimate at its sample count; a
+    // strategy that double counted or dropped its share would be off by tens of percent.
+    double expected = 0.5 / glint::kPiD * irradianceUnderSquare(1, 10);
+    for (auto [strategy, spp, tolerance] :
+         {std::tuple{"light", 1024, 0.03}, std::tuple{"mis", 1024, 0.03},
+          std::tuple{"bsdf", 16384, 0.03}}) {
+        Colour c = pixel(render(loadScene(squareLightOverPlane(1, strategy, spp))).image, 0, 0);
+        EXPECT_NEAR(c.r, expected, tolerance * expected) << strategy;
+    }
+}
+
+TEST(PathTracer, EmittersShowTheirRadianceOnTheEmittingSideOnly) {
+    for (auto [y, expected] : {std::pair{-5.0, 10.f}, std::pair{5.0, 0.f}}) {
+        char buf[1024];
+        std::snprintf(buf, sizeof buf, R"({"render": {"resolution": [1, 1]},
+          "camera": {"type": "orthographic", "position": [0, %g, 0], "look_at": [0, 0, 0],
+                     "up": [0, 0, -1], "height": 0.01},
+          "integrator": {"type": "path"},
+          "materials": [{"name": "lamp", "type": "emissive", "radiance": 10}],
+          "shapes": [{"type": "mesh", "material": "lamp",
+                      "positions": [[-1, 0, -1], [1, 0, -1], [1, 0, 1], [-1, 0, 1]],
+                      "indices": [0, 1, 2, 0, 2, 3]}]})",
+                      y);
+        EXPECT_EQ(pixel(render(loadScene(buf)).image, 0, 0).r, expected) << "seen from y = " << y;
     }
 }
 

@@ -6,6 +6,8 @@
 
 namespace glint {
 
+struct SurfaceHit;
+
 /// A direction towards a light from a point it illuminates.
 struct LightSample {
     /// Unit direction from the shaded point towards the light.
@@ -30,6 +32,9 @@ class GLINT_API Light : public Object {
     /// The density per unit solid angle with which sample() from `p` picks wi; zero for delta
     /// lights.
     virtual float pdf(const Vec3f& /*p*/, const Vec3f& /*wi*/) const { return 0; }
+    /// For area lights: the density per unit solid angle with which sample() from `p` picks the
+    /// direction to `onLight`, a hit on this light's surface (whose `light` is this).
+    virtual float pdfOfHit(const Vec3f& /*p*/, const SurfaceHit& /*onLight*/) const { return 0; }
     /// True for lights at infinity (environments): a ray leaving the scene sees radiance().
     virtual bool isInfinite() const { return false; }
     /// Radiance along a ray that leaves the scene; zero unless isInfinite().

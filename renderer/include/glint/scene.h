@@ -25,6 +25,10 @@ struct SurfaceHit {
     Vec3f ns;
     Vec2f uv;
     const Material* material = nullptr;
+    /// The light this surface is, when its material emits and the host samples it as an area
+    /// light: the path tracer weights emission found by BSDF sampling against that light's own
+    /// sampling (Light::pdfOfHit). Null otherwise.
+    const Light* light = nullptr;
     uint32_t geometryId = 0;
     uint32_t primitiveId = 0;
 
