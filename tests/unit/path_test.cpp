@@ -20,15 +20,16 @@ using glint::test::render;
 
 // A unit sphere filling most of a 16x16 orthographic view, inside an environment of radiance
 // `env`, its material classic with pigment `albedo` and nothing but the Lambert term.
-std::string sphereInEnvironment(float albedo, float env, int spp, int maxDepth = 16) {
+std::string sphereInEnvironment(float albedo, float env, int spp, int maxDepth = 16,
+                                int rrDepth = 3) {
     char buf[1024];
     std::snprintf(buf, sizeof buf, R"({"render": {"resolution": [16, 16], "spp": %d},
       "camera": {"type": "orthographic", "position": [0, 0, 5], "look_at": [0, 0, 0], "height": 1.2},
-      "integrator": {"type": "path", "max_depth": %d},
+      "integrator": {"type": "path", "max_depth": %d, "rr_depth": %d},
       "lights": [{"type": "environment", "colour": %.9g}],
       "materials": [{"name": "m", "type": "classic", "pigment": %.9g, "ambient": 0, "diffuse": 1}],
       "shapes": [{"type": "sphere", "radius": 1, "material": "m"}]})",
-                  spp, maxDepth, env, albedo);
+                  spp, maxDepth, rrDepth, env, albedo);
     return buf;
 }
 
@@ -67,6 +68,14 @@ TEST(PathTracer, OneBounceFurnaceIsExactlyAlbedoTimesEnvironment) {
     glint::RenderResult r = render(loadScene(sphereInEnvironment(0.5f, 1, 64, 1)));
     Colour m = meanOf(r.image);
     EXPECT_NEAR(m.r, 0.5f, 0.0025f);
+}
+
+TEST(PathTracer, RussianRouletteKeepsTheEstimateUnbiased) {
+    // Roulette from the first bounce on: a path leaving the grey sphere survives with
+    // probability 0.5 and must then count twice, or the sphere comes out darker than 0.5 * 1.
+    glint::RenderResult r = render(loadScene(sphereInEnvironment(0.5f, 1, 256, 16, 1)));
+    Colour m = meanOf(r.image);
+    EXPECT_NEAR(m.r, 0.5f, 0.005f);
 }
 
 TEST(PathTracer, LambertPlaneUnderAPointLightMatchesTheClosedForm) {
