@@ -57,6 +57,7 @@ add_library(glint_engine STATIC
   accel/embree_scene.cpp
   render/renderer.cpp
   render/progress.cpp
+  render/samplers.cpp
   render/stats.cpp
 )
 target_include_directories(glint_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -122,7 +122,7 @@ class PathTracer final : public glint::Integrator {
   private:
     Colour trace(glint::Ray ray, glint::TraceContext& ctx) const {
         const glint::SceneView& scene = *ctx.scene;
-        glint::Rng& rng = *ctx.rng;
+        glint::Sampler& sampler = *ctx.sampler;
         Colour L, beta{1, 1, 1};
         bool specularBounce = true;  // the camera ray: emitters it sees count in full
         float prevPdf = 0;           // of the BSDF sample that made `ray`
@@ -152,8 +152,8 @@ class PathTracer final : public glint::Integrator {
             if (glint::isNonSpecular(flags)) L += beta * direct(m, hit, frame, wo, ctx);
 
             glint::BsdfSample bs;
-            float uLobe = rng.uniform();
-            glint::Vec2f u{rng.uniform(), rng.uniform()};
+            float uLobe = sampler.get1D();
+            glint::Vec2f u = sampler.get2D();
             if (!m.sample(hit, wo, uLobe, u, &bs) || !(bs.pdf > 0) || bs.f.isBlack()) break;
             beta *= bs.f * (glint::absCosTheta(bs.wi) / bs.pdf);
             if (!finite(beta)) return {};
@@ -170,7 +170,7 @@ class PathTracer final : public glint::Integrator {
 
             if (depth + 1 >= rrDepth_) {
                 float q = std::max(0.f, 1 - (beta * etaScale).maxComponent());
-                if (rng.uniform() < q) break;
+                if (sampler.get1D() < q) break;
                 beta *= 1 / (1 - q);
             }
         }
@@ -219,8 +219,8 @@ class PathTracer final : public glint::Integrator {
                   const Vec3f& wo, glint::TraceContext& ctx) const {
         auto lights = ctx.scene->lights();
         if (lights.empty()) return {};
-        float uLight = ctx.rng->uniform();
-        glint::Vec2f u{ctx.rng->uniform(), ctx.rng->uniform()};
+        float uLight = ctx.sampler->get1D();
+        glint::Vec2f u = ctx.sampler->get2D();
         size_t i = size_t(std::upper_bound(cdf_.begin(), cdf_.end(), uLight) - cdf_.begin());
         i = std::min(i, lights.size() - 1);
         while (i > 0 && selectPdf_[i] == 0) --i;  // uLight on a zero-width step

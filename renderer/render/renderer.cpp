@@ -3,6 +3,7 @@
 
 #include "accel/embree_scene.h"
 #include "render/progress.h"
+#include "render/samplers.h"
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
@@ -69,13 +70,24 @@ RenderResult renderImage(const Camera& camera, Integrator& integrator, const Sce
             for (int x = x0; x < x1; ++x) {
                 size_t index = size_t(y) * size_t(s.width) + size_t(x);
                 Rng rng(index, mixBits(s.seed ^ 0x9e3779b97f4a7c15ull));
+                IndependentSampler independent(rng);
+                SobolSampler sobol(s.seed, spp);
+                const bool useSobol = s.sampler == SamplerType::Sobol;
+                Sampler& sampler = useSobol ? static_cast<Sampler&>(sobol) : independent;
                 Colour sum;
                 float weightSum = 0, alpha = 0, depthSum = 0, depthWeight = 0;
                 Colour albedo;
                 Vec3f normal;
                 for (int i = 0; i < spp; ++i) {
                     float dx = 0, dy = 0;  // offset from the pixel centre in pixels
-                    if (spp > 1) {
+                    if (useSobol) {
+                        // The first two dimensions place the sample in the pixel; with one
+                        // sample per pixel they are scrambled too, not the pixel centre.
+                        sobol.startPixelSample(index, uint32_t(i));
+                        Vec2f u = sobol.get2D();
+                        dx = (2 * u.x - 1) * radius;
+                        dy = (2 * u.y - 1) * radius;
+                    } else if (spp > 1) {
                         int column = i % nx, row = i / nx;  // the sample's stratum
                         float u = (float(column) + rng.uniform()) / float(nx);
                         float v = (float(row) + rng.uniform()) / float(ny);
@@ -87,7 +99,7 @@ RenderResult renderImage(const Camera& camera, Integrator& integrator, const Sce
                                                  s.width, s.height);
                     AovSample aov;
                     aov.depth = -1;
-                    TraceContext ctx{&scene, &rng, &ts.stats, &aov};
+                    TraceContext ctx{&scene, &rng, &ts.stats, &aov, &sampler};
                     Colour L = integrator.radiance(ray, ctx);
                     if (!finite(L)) {
                         ++ts.nonFinite;

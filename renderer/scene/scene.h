@@ -17,6 +17,9 @@ enum class PixelFilter { Box, Gaussian };
 /// Where render space is centred (see SceneDescription::renderFromWorld).
 enum class RenderSpace { Camera, World };
 
+/// Where integrators' random numbers come from (render/samplers.h).
+enum class SamplerType { Independent, Sobol };
+
 struct RenderSettings {
     int width = 640, height = 480;
     int spp = 1;
@@ -28,6 +31,7 @@ struct RenderSettings {
     /// 0: as many as the machine has.
     int threads = 0;
     RenderSpace renderSpace = RenderSpace::Camera;
+    SamplerType sampler = SamplerType::Independent;
 };
 
 /// One placement of a shape asset: where it stands and what it is made of.

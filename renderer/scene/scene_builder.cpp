@@ -29,6 +29,9 @@ constexpr ParamSpec kRenderParams[] = {
     {"tile_size", ParamType::Int, "16", "edge of the square tiles scheduled on threads"},
     {"threads", ParamType::Int, "0", "render threads; 0 uses every core"},
     {"output", ParamType::Path, "\"\"", "image written when the command line names none"},
+    {"sampler", ParamType::String, "\"independent\"",
+     "independent (PCG32 per pixel, stratified pixel positions) or sobol (padded Owen-scrambled "
+     "Sobol)"},
     {"render_space", ParamType::String, "\"camera\"",
      "camera: render space is centred on the camera (precision far from the origin); world"},
 };
@@ -107,6 +110,13 @@ void SceneBuilder::setRenderParams(const ParamSet& params, const FileLoc& loc) {
     s.threads = p.getInt("threads");
     if (s.threads < 0) p.error("threads", "must not be negative");
     scene_.outputFile = p.getPath("output");
+    std::string sampler = p.getString("sampler");
+    if (sampler == "independent")
+        s.sampler = SamplerType::Independent;
+    else if (sampler == "sobol")
+        s.sampler = SamplerType::Sobol;
+    else
+        p.error("sampler", "must be \"independent\" or \"sobol\", not \"" + sampler + "\"");
     std::string space = p.getString("render_space");
     if (space == "camera")
         s.renderSpace = RenderSpace::Camera;

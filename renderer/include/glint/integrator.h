@@ -4,6 +4,7 @@
 #include <glint/math.h>
 #include <glint/object.h>
 #include <glint/rng.h>
+#include <glint/sampler.h>
 #include <glint/scene.h>
 
 #include <algorithm>
@@ -42,6 +43,9 @@ struct TraceContext {
     Rng* rng = nullptr;
     RayStats* stats = nullptr;
     AovSample* aov = nullptr;
+    /// This sample's stream of random dimensions (glint/sampler.h); integrators draw from it.
+    /// `rng` is the independent sampler's generator, kept for integrators that want raw bits.
+    Sampler* sampler = nullptr;
 };
 
 class GLINT_API Integrator : public Object {

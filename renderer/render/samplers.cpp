@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "render/samplers.h"
+
+#include <algorithm>
+
+namespace glint {
+
+namespace {
+
+uint32_t reverseBits(uint32_t v) {
+    v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
+    v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
+    v = ((v >> 4) & 0x0f0f0f0fu) | ((v & 0x0f0f0f0fu) << 4);
+    v = ((v >> 8) & 0x00ff00ffu) | ((v & 0x00ff00ffu) << 8);
+    return (v >> 16) | (v << 16);
+}
+
+// Sobol's generator matrices for dimensions 0 and 1, column by column (bit i of the index
+// selects column i). Dimension 0 is the van der Corput radical inverse; dimension 1 comes from
+// the primitive polynomial x + 1, whose direction numbers follow v_i = v_{i-1} ^ (v_{i-1} >> 1).
+struct SobolMatrices {
+    uint32_t m[2][32];
+    constexpr SobolMatrices() : m{} {
+        uint32_t v = 0x80000000u;
+        for (int i = 0; i < 32; ++i) {
+            m[0][i] = 0x80000000u >> i;
+            m[1][i] = v;
+            v ^= v >> 1;
+        }
+    }
+};
+constexpr SobolMatrices kSobol;
+
+// Laine and Karras's hash-based Owen scrambling in the form pbrt-v4 uses (FastOwenScrambler):
+// each bit is flipped by a hash of the bits above it, which keeps the net's stratification.
+uint32_t owenScramble(uint32_t v, uint32_t seed) {
+    v = reverseBits(v);
+    v ^= v * 0x3d20adeau;
+    v += seed;
+    v *= (seed >> 16) | 1u;
+    v ^= v * 0x05526c56u;
+    v ^= v * 0x53a22864u;
+    return reverseBits(v);
+}
+
+}  // namespace
+
+float sobolOwen(uint32_t a, int dimension, uint32_t scramble) {
+    uint32_t v = 0;
+    for (int i = 0; a != 0; a >>= 1, ++i)
+        if (a & 1) v ^= kSobol.m[dimension][i];
+    v = owenScramble(v, scramble);
+    // The largest float below one: 0x1p-32 * v may round up to 1.
+    return std::min(float(v) * 0x1p-32f, 0x1.fffffep-1f);
+}
+
+uint32_t permutationElement(uint32_t i, uint32_t n, uint32_t p) {
+    uint32_t w = n - 1;
+    w |= w >> 1;
+    w |= w >> 2;
+    w |= w >> 4;
+    w |= w >> 8;
+    w |= w >> 16;
+    // Cycle-walking over the smallest power of two that covers n: a bijection on [0, w] applied
+    // until it lands in [0, n).
+    do {
+        i ^= p;
+        i *= 0xe170893du;
+        i ^= p >> 16;
+        i ^= (i & w) >> 4;
+        i ^= p >> 8;
+        i *= 0x0929eb3fu;
+        i ^= p >> 23;
+        i ^= (i & w) >> 1;
+        i *= 1 | p >> 27;
+        i *= 0x6935fa69u;
+        i ^= (i & w) >> 11;
+        i *= 0x74dcb303u;
+        i ^= (i & w) >> 2;
+        i *= 0x9e501cc3u;
+        i ^= (i & w) >> 2;
+        i *= 0xc860a3dfu;
+        i &= w;
+        i ^= i >> 5;
+    } while (i >= n);
+    return (i + p) % n;
+}
+
+uint64_t SobolSampler::hash(uint32_t dimension) const {
+    return mixBits(mixBits(seed_ ^ 0x6a09e667f3bcc909ull) ^
+                   mixBits(pixel_ * 0x9e3779b97f4a7c15ull) ^
+                   (uint64_t(dimension) << 32 | dimension));
+}
+
+float SobolSampler::get1D() {
+    uint64_t h = hash(dimension_++);
+    uint32_t index = permutationElement(index_, spp_, uint32_t(h));
+    return sobolOwen(index, 0, uint32_t(h >> 32));
+}
+
+Vec2f SobolSampler::get2D() {
+    uint64_t h = hash(dimension_);
+    dimension_ += 2;
+    uint32_t index = permutationElement(index_, spp_, uint32_t(h));
+    // Both coordinates from one index: the pair is a scrambled (0, 2)-net, each coordinate with
+    // a scramble of its own.
+    uint64_t h2 = mixBits(h);
+    return {sobolOwen(index, 0, uint32_t(h2)), sobolOwen(index, 1, uint32_t(h2 >> 32))};
+}
+
+}  // namespace glint
