@@ -29,7 +29,7 @@ bool isZeroNet(const std::vector<glint::Vec2f>& points) {
         for (const glint::Vec2f& p : points) {
             int cx = std::min(int(p.x * float(nx)), nx - 1),
                 cy = std::min(int(p.y * float(ny)), ny - 1);
-            ++count[size_t(cy * nx + cx)];
+            ++count[size_t(cy) * size_t(nx) + size_t(cx)];
         }
         for (int c : count)
             if (c != 1) return false;
