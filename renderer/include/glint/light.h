@@ -6,19 +6,37 @@
 
 namespace glint {
 
+/// A direction towards a light from a point it illuminates.
 struct LightSample {
     /// Unit direction from the shaded point towards the light.
     Vec3f wi;
     /// Distance to the light along wi; infinity for lights at infinity.
     float distance = 0;
-    /// Radiance arriving at the shaded point, before any shadowing.
+    /// Radiance arriving at the shaded point, before any shadowing. For a delta light (a point,
+    /// a spot, a direction), the irradiance it delivers there on a surface facing it.
     Colour radiance;
+    /// Density of wi per unit solid angle; 1 for delta lights, whose one direction is certain.
+    float pdf = 1;
+    /// True for lights that only sample() can reach (points, spots, directions): no ray hits
+    /// them, so multiple importance sampling gives them the whole weight.
+    bool delta = true;
 };
 
 class GLINT_API Light : public Object {
   public:
+    /// Samples a direction from `p` towards the light; u in [0, 1)^2 (delta lights ignore it).
     /// False when the light does not reach `p` at all (outside a spot cone, say).
-    virtual bool sample(const Vec3f& p, LightSample* sample) const = 0;
+    virtual bool sample(const Vec3f& p, Vec2f u, LightSample* sample) const = 0;
+    /// The density per unit solid angle with which sample() from `p` picks wi; zero for delta
+    /// lights.
+    virtual float pdf(const Vec3f& /*p*/, const Vec3f& /*wi*/) const { return 0; }
+    /// True for lights at infinity (environments): a ray leaving the scene sees radiance().
+    virtual bool isInfinite() const { return false; }
+    /// Radiance along a ray that leaves the scene; zero unless isInfinite().
+    virtual Colour radiance(const Ray& /*ray*/) const { return {}; }
+    /// Total emitted power (luminance-weighted), for choosing lights in proportion to it; lights
+    /// at infinity measure it over the disc of the scene's bounding sphere.
+    virtual float power(const Bounds3f& sceneBounds) const = 0;
     /// False for lights that trace no shadow rays (POV-Ray's shadowless).
     virtual bool castsShadows() const { return true; }
 };

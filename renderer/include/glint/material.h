@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
+#include <glint/bsdf.h>
 #include <glint/math.h>
 #include <glint/object.h>
 
@@ -27,13 +28,47 @@ struct ClassicFinish {
     bool fresnel = false;
 };
 
+/// The optional interface the Whitted integrator shades with: POV-Ray's classic finish at a hit.
+/// The classic material is its native form; physically based materials implement it with a
+/// documented mapping, so every integrator renders every material.
+class GLINT_API ClassicShading {
+  public:
+    virtual ~ClassicShading() = default;
+    virtual ClassicFinish classic(const SurfaceHit& hit) const = 0;
+};
+
+/// A surface's scattering, emission and shadowing at a hit, evaluated in place (as Mitsuba 3's
+/// BSDFs are) rather than through a BSDF object built per hit: nothing is allocated per hit,
+/// and a material with textures reads them at the hit itself.
+///
+/// Directions are unit, point away from the surface and are given in the hit's shading frame,
+/// Frame::fromNormal(hit.ns) (glint/bsdf.h): z is the shading normal, which is on the side of
+/// the geometric normal (outward for closed solids, so wo.z < 0 means the ray came from inside).
+/// Conventions are those of glint/bsdf.h.
 class GLINT_API Material : public Object {
   public:
-    virtual ClassicFinish classic(const SurfaceHit& hit) const = 0;
+    /// The union of the flags of the lobes this material has anywhere.
+    virtual BsdfFlags flags() const = 0;
+    /// f(wo, wi), cosine excluded; zero for specular lobes, which only sample() reaches.
+    virtual Colour eval(const SurfaceHit& hit, const Vec3f& wo, const Vec3f& wi) const = 0;
+    /// Samples wi given wo: uLobe picks the lobe, u the direction within it (both in [0, 1)).
+    /// False when no direction is produced (the path ends there).
+    virtual bool sample(const SurfaceHit& hit, const Vec3f& wo, float uLobe, Vec2f u,
+                        BsdfSample* sample) const = 0;
+    /// The density per unit solid angle with which sample() picks wi; zero for specular lobes.
+    virtual float pdf(const SurfaceHit& hit, const Vec3f& wo, const Vec3f& wi) const = 0;
+
+    /// Radiance the surface emits towards wo. Zero unless isEmissive().
+    virtual Colour emitted(const SurfaceHit&, const Vec3f& /*wo*/) const { return {}; }
+    virtual bool isEmissive() const { return false; }
+
     /// How much light a shadow ray keeps when it crosses this surface (zero: opaque).
     virtual Colour shadowTransmission(const SurfaceHit& hit) const = 0;
     /// False when shadowTransmission() is zero everywhere; lets the host skip shadow filtering.
     virtual bool mayTransmit() const = 0;
+
+    /// The classic finish for the Whitted integrator; every material plugin of Glint's gives one.
+    virtual const ClassicShading* classicShading() const { return nullptr; }
 };
 
 }  // namespace glint

@@ -109,6 +109,11 @@ struct Colour {
 constexpr Colour operator*(float s, const Colour& c) {
     return c * s;
 }
+/// Luminance of a linear Rec.709 colour: what "brighter" means for light selection and Russian
+/// roulette.
+constexpr float luminance(const Colour& c) {
+    return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b;
+}
 
 struct Bounds3f {
     Vec3f lower{std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity(),
