@@ -5,10 +5,12 @@
 #include <glint/camera.h>
 #include <glint/error.h>
 #include <glint/files.h>
+#include <glint/fresnel.h>
 #include <glint/integrator.h>
 #include <glint/light.h>
 #include <glint/material.h>
 #include <glint/math.h>
+#include <glint/microfacet.h>
 #include <glint/object.h>
 #include <glint/output.h>
 #include <glint/params.h>
