@@ -1,0 +1,173 @@
+// SPDX-License-Identifier: Apache-2.0
+// glTF 2.0's metallic-roughness material (glTF 2.0 specification, Appendix B), two-sided, with
+// KHR_materials_ior and KHR_materials_transmission (thin-walled: no KHR_materials_volume):
+//
+//   material       = mix(dielectric_brdf, metal_brdf, metallic)
+//   metal_brdf     = conductor_fresnel(f0 = base_colour, specular_brdf(alpha))
+//   dielectric     = fresnel_mix(ior, base = mix(diffuse_brdf(base_colour),
+//                                                specular_btdf(alpha) * base_colour, transmission),
+//                                layer = specular_brdf(alpha))
+//
+// with alpha = roughness^2, specular_brdf = D G / (4 |cos theta_o| |cos theta_i|) (GGX and the
+// height-correlated Smith G), the Fresnel terms Schlick's at |V.H|, with f0 = base colour for
+// the metal and ((ior - 1) / (ior + 1))^2 for the dielectric, and specular_btdf the specular lobe
+// mirrored through the tangent plane (thin-walled: the transmitted light leaves undeviated, so
+// the half vector is that of wo and wi mirrored back above the surface). Schlick's term being
+// linear in f0, the two specular layers are one lobe with f0 = mix(f0_dielectric, base, metallic):
+//
+//   f = (1 - F_d) (1 - metallic) (1 - transmission) base / pi + F(f0) specular   (reflection)
+//   f = (1 - F_d) (1 - metallic) transmission base specular_btdf                 (transmission)
+//
+// The model is the specification's: it does not conserve energy exactly (the diffuse term is
+// weighted by 1 - F at the half vector, not by what the specular lobe leaves).
+//
+// Sampling picks a lobe with a probability proportional to an estimate of its albedo at wo,
+// taking the microfacet normal to be the shading normal (V.H = cos theta_o): specular
+// luminance(F(f0)), diffuse (1 - F_d) luminance((1 - metallic) (1 - transmission) base) and
+// transmission (1 - F_d) luminance((1 - metallic) transmission base), with F and F_d at
+// cos theta_o. The specular lobes sample the visible normals; the diffuse one the cosine.
+// sample() returns the whole f and the mixture pdf of the lobes (one-sample MIS), so its f and
+// pdf are eval()'s and pdf()'s; a smooth surface (alpha below TrowbridgeReitz::kSmoothAlpha)
+// has delta specular lobes instead, which only sample() reaches.
+#pragma once
+
+#include <glint/bsdf.h>
+#include <glint/fresnel.h>
+#include <glint/math.h>
+#include <glint/microfacet.h>
+#include <glint/shading.h>
+
+#include "sampling.h"
+
+namespace glint::materials {
+
+struct PbrParameters {
+    Colour baseColour{0.8f, 0.8f, 0.8f};
+    float metallic = 0;
+    /// glTF's perceptual roughness: alpha = roughness^2.
+    float roughness = 0.5f;
+    /// Index of refraction of the dielectric part (KHR_materials_ior); >= 1.
+    float ior = 1.5f;
+    /// Share of the dielectric part's base that is transmitted (KHR_materials_transmission).
+    float transmission = 0;
+};
+
+class Pbr {
+  public:
+    explicit Pbr(const PbrParameters& p)
+        : distrib_(roughnessToAlpha(p.roughness)),
+          f0Dielectric_(dielectricF0(p.ior)),
+          f0_(Colour(f0Dielectric_ * (1 - p.metallic)) + p.baseColour * p.metallic),
+          diffuse_(p.baseColour * ((1 - p.metallic) * (1 - p.transmission))),
+          transmitted_(p.baseColour * ((1 - p.metallic) * p.transmission)) {}
+
+    BsdfFlags flags() const {
+        BsdfFlags f = BsdfFlags::Reflection |
+                      (distrib_.effectivelySmooth() ? BsdfFlags::Specular : BsdfFlags::Glossy);
+        if (!diffuse_.isBlack()) f = f | BsdfFlags::Diffuse;
+        if (!transmitted_.isBlack()) f = f | BsdfFlags::Transmission;
+        return f;
+    }
+
+    Colour eval(Vec3f wo, Vec3f wi) const {
+        if (wo.z == 0 || wi.z == 0) return {};
+        if (wo.z < 0) {
+            wo = mirrorZ(wo);
+            wi = mirrorZ(wi);
+        }
+        bool transmit = wi.z < 0;
+        Vec3f wr = transmit ? mirrorZ(wi) : wi;
+        Vec3f wm = normalize(wo + wr);
+        float cosH = dot(wo, wm);
+        float notFd = 1 - fresnelSchlick(cosH, f0Dielectric_);
+        float specular = distrib_.D(wm) * distrib_.G(wo, wr) / (4 * wo.z * wr.z);
+        if (transmit) return transmitted_ * (notFd * specular);
+        return diffuse_ * (notFd / kPi) + fresnelSchlick(cosH, f0_) * specular;
+    }
+
+    bool sample(const Vec3f& wo, float uLobe, Vec2f u, BsdfSample* s) const {
+        if (wo.z == 0) return false;
+        Vec3f w = wo.z < 0 ? mirrorZ(wo) : wo;
+        LobeProbabilities p = lobeProbabilities(w.z);
+        int lobe = uLobe < p.specular ? 0 : uLobe < p.specular + p.diffuse ? 1 : 2;
+        // Rounding can leave uLobe past the sum of the first two: it then means the last lobe.
+        if (lobe == 2 && !(p.transmission > 0)) lobe = p.diffuse > 0 ? 1 : 0;
+        if (!(p.specular + p.diffuse + p.transmission > 0)) return false;
+        *s = BsdfSample{};
+        Vec3f wi;
+        bool smooth = distrib_.effectivelySmooth();
+        if (lobe == 1) {
+            wi = sampleCosineHemisphere(u);
+            s->flags = BsdfFlags::DiffuseReflection;
+        } else if (smooth) {
+            if (lobe == 0) {
+                wi = {-w.x, -w.y, w.z};
+                s->f = fresnelSchlick(w.z, f0_) * (1 / w.z);
+                s->pdf = p.specular;
+                s->flags = BsdfFlags::SpecularReflection;
+            } else {
+                wi = -w;
+                s->f = transmitted_ * ((1 - fresnelSchlick(w.z, f0Dielectric_)) / w.z);
+                s->pdf = p.transmission;
+                s->flags = BsdfFlags::SpecularTransmission;
+            }
+            s->wi = wo.z < 0 ? mirrorZ(wi) : wi;
+            return s->pdf > 0;
+        } else {
+            Vec3f wm = distrib_.sampleVisibleNormal(w, u);
+            wi = reflect(w, wm);
+            if (wi.z <= 0) return false;
+            if (lobe == 2) wi = mirrorZ(wi);
+            s->flags = lobe == 0 ? BsdfFlags::GlossyReflection : BsdfFlags::GlossyTransmission;
+        }
+        s->f = eval(w, wi);
+        s->pdf = pdfUpper(w, wi, p);
+        s->wi = wo.z < 0 ? mirrorZ(wi) : wi;
+        return s->pdf > 0;
+    }
+
+    float pdf(Vec3f wo, Vec3f wi) const {
+        if (wo.z == 0 || wi.z == 0) return 0;
+        if (wo.z < 0) {
+            wo = mirrorZ(wo);
+            wi = mirrorZ(wi);
+        }
+        return pdfUpper(wo, wi, lobeProbabilities(wo.z));
+    }
+
+    /// Reflectance at normal incidence of the specular lobe, mix(f0_dielectric, base, metallic).
+    const Colour& f0() const { return f0_; }
+    const TrowbridgeReitz& distribution() const { return distrib_; }
+
+  private:
+    struct LobeProbabilities {
+        float specular = 0, diffuse = 0, transmission = 0;
+    };
+
+    LobeProbabilities lobeProbabilities(float cosO) const {
+        float notFd = 1 - fresnelSchlick(cosO, f0Dielectric_);
+        LobeProbabilities p{luminance(fresnelSchlick(cosO, f0_)), notFd * luminance(diffuse_),
+                            notFd * luminance(transmitted_)};
+        float sum = p.specular + p.diffuse + p.transmission;
+        if (!(sum > 0)) return {};
+        return {p.specular / sum, p.diffuse / sum, p.transmission / sum};
+    }
+
+    // The density of the non-delta lobes' mixture, wo above the surface.
+    float pdfUpper(const Vec3f& wo, const Vec3f& wi, const LobeProbabilities& p) const {
+        bool transmit = wi.z < 0;
+        float pdf = transmit ? 0 : p.diffuse * wi.z / kPi;
+        if (distrib_.effectivelySmooth()) return pdf;
+        Vec3f wr = transmit ? mirrorZ(wi) : wi;
+        Vec3f wm = normalize(wo + wr);
+        float cosM = dot(wo, wm);
+        if (cosM <= 0) return pdf;
+        return pdf + (transmit ? p.transmission : p.specular) * distrib_.pdf(wo, wm) / (4 * cosM);
+    }
+
+    TrowbridgeReitz distrib_;
+    float f0Dielectric_;
+    Colour f0_, diffuse_, transmitted_;
+};
+
+}  // namespace glint::materials
