@@ -26,6 +26,14 @@ add_executable(glint_shading_tests unit/shading_test.cpp)
 target_include_directories(glint_shading_tests PRIVATE ${PROJECT_SOURCE_DIR}/renderer/include)
 target_link_libraries(glint_shading_tests PRIVATE GTest::gtest_main Glint::warnings)
 gtest_discover_tests(glint_shading_tests DISCOVERY_TIMEOUT 60)
+# The physically based lobes (plugins/materials/common) and the SDK's microfacet and Fresnel
+# helpers are header-only too: their tests build the same way, without plugins or scenes.
+list(FILTER unit_sources EXCLUDE REGEX "/bsdf_test\\.cpp$")
+add_executable(glint_bsdf_tests unit/bsdf_test.cpp)
+target_include_directories(glint_bsdf_tests PRIVATE ${PROJECT_SOURCE_DIR}/renderer/include
+                                                    ${PROJECT_SOURCE_DIR}/plugins/materials)
+target_link_libraries(glint_bsdf_tests PRIVATE GTest::gtest_main Glint::warnings)
+gtest_discover_tests(glint_bsdf_tests DISCOVERY_TIMEOUT 60)
 glint_add_test_executable(glint_unit_tests ${unit_sources})
 add_dependencies(glint_unit_tests glint)
 # Tests load plugins from the build tree: build them first.
