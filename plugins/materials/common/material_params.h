@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: Apache-2.0
+// Parameter reads with the checks the physically based materials share, reported at the
+// parameter's position.
+#pragma once
+
+#include <glint/glint.h>
+
+#include <cmath>
+#include <string>
+
+namespace glint::materials {
+
+/// A float parameter in [lo, hi].
+inline float floatIn(const ParamDict& params, const char* name, float lo, float hi) {
+    float v = params.getFloat(name);
+    if (!(v >= lo && v <= hi))
+        params.error(name, "must be from " + std::to_string(lo) + " to " + std::to_string(hi));
+    return v;
+}
+
+/// A colour parameter with every channel in [0, 1]: a reflectance, which more would make a
+/// surface reflect more light than it receives.
+inline Colour unitColour(const ParamDict& params, const char* name) {
+    Colour c = params.getColour(name);
+    for (float v : {c.r, c.g, c.b})
+        if (!(v >= 0 && v <= 1)) params.error(name, "every channel must be from 0 to 1");
+    return c;
+}
+
+/// A colour parameter with every channel finite and >= 0 (> 0 with `positive`).
+inline Colour nonNegativeColour(const ParamDict& params, const char* name, bool positive = false) {
+    Colour c = params.getColour(name);
+    for (float v : {c.r, c.g, c.b})
+        if (!std::isfinite(v) || v < 0 || (positive && v == 0))
+            params.error(name, positive ? "every channel must be positive and finite"
+                                        : "every channel must be non-negative and finite");
+    return c;
+}
+
+}  // namespace glint::materials
