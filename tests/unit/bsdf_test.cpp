@@ -836,6 +836,70 @@ TEST(Pbr, SmoothLobesAreSchlicksFresnel) {
     EXPECT_NEAR(s.f.r * c, 0.75 * 0.5 * kTint.r * (1 - Fd), 1e-6);
 }
 
+// glTF 2.0's metallic-roughness BRDF as the specification writes it (Appendix B, with the
+// height-correlated visibility of the Khronos sample viewer's V_GGX), in double: D in the form
+// alpha^2 / (pi ((N.H)^2 (alpha^2 - 1) + 1)^2) rather than pbr.h's, V for G / (4 N.L N.V), and
+// thin-walled transmission as the specular lobe at L mirrored through the surface. wo above.
+Colour gltfReference(const gm::PbrParameters& p, const Vec3f& wo, const Vec3f& wi) {
+    double a2 = std::pow(double(p.roughness), 4);
+    bool transmit = wi.z < 0;
+    Vec3f l = transmit ? gm::mirrorZ(wi) : wi;
+    double hx = double(wo.x) + l.x, hy = double(wo.y) + l.y, hz = double(wo.z) + l.z;
+    double hl = std::sqrt(hx * hx + hy * hy + hz * hz);
+    double nh = hz / hl, vh = (double(wo.x) * hx + double(wo.y) * hy + double(wo.z) * hz) / hl;
+    double nl = l.z, nv = wo.z;
+    double d = a2 / (kPi * std::pow(nh * nh * (a2 - 1) + 1, 2));
+    double v =
+        0.5 / (nl * std::sqrt(nv * nv * (1 - a2) + a2) + nv * std::sqrt(nl * nl * (1 - a2) + a2));
+    double specular = v * d;
+    double f0 = std::pow((p.ior - 1.0) / (p.ior + 1), 2);
+    double schlick = std::pow(1 - std::abs(vh), 5);
+    double fd = f0 + (1 - f0) * schlick;
+    Colour out;
+    for (int k = 0; k < 3; ++k) {
+        double base = k == 0 ? p.baseColour.r : k == 1 ? p.baseColour.g : p.baseColour.b;
+        double fm = base + (1 - base) * schlick;
+        double value;
+        if (transmit) {
+            value = (1 - p.metallic) * (1 - fd) * p.transmission * base * specular;
+        } else {
+            double dielectric = (1 - fd) * (1 - p.transmission) * base / kPi + fd * specular;
+            value = (1 - p.metallic) * dielectric + p.metallic * fm * specular;
+        }
+        (k == 0 ? out.r : k == 1 ? out.g : out.b) = float(value);
+    }
+    return out;
+}
+
+TEST(Pbr, EvalIsTheSpecificationsFormula) {
+    const gm::PbrParameters params[] = {
+        {kTint, 0, 0.5f, 1.5f, 0},
+        {kTint, 1, 0.3f, 1.5f, 0},
+        {kTint, 0.4f, 0.7f, 1.8f, 0.6f},
+    };
+    glint::Rng rng(11, 11);
+    for (const gm::PbrParameters& p : params) {
+        gm::Pbr pbr(p);
+        for (int i = 0; i < 10000; ++i) {
+            Vec3f wo = randomDirection(rng), wi = randomDirection(rng);
+            if (wo.z < 0) wo = gm::mirrorZ(wo);
+            if (p.transmission == 0 && wi.z < 0) wi = gm::mirrorZ(wi);
+            Colour f = pbr.eval(wo, wi), reference = gltfReference(p, wo, wi);
+            // Float against double: D's relative slope in the normal's angle is at most
+            // 2 / alpha, and the half vector of nearly opposite wo and wi is ill-conditioned.
+            Vec3f l = wi.z < 0 ? gm::mirrorZ(wi) : wi;
+            double contrast = std::min(1.0, double(glint::length(wo + l)));
+            double alpha = double(p.roughness) * p.roughness;
+            float tolerance = float(256 * FLT_EPSILON * (1 + 2 / alpha) / contrast);
+            ASSERT_LE(relativeError(f, reference), tolerance)
+                << "metallic " << p.metallic << ": " << f.r << " " << f.g << " " << f.b << " vs "
+                << reference.r << " " << reference.g << " " << reference.b;
+            // Two-sided: the same seen from below.
+            ASSERT_EQ(pbr.eval(gm::mirrorZ(wo), gm::mirrorZ(wi)), f);
+        }
+    }
+}
+
 // ---- The microfacet distribution and Fresnel ----------------------------------------------------
 
 TEST(TrowbridgeReitz, NormalsProjectOntoTheSurface) {
