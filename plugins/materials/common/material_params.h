@@ -6,15 +6,18 @@
 #include <glint/glint.h>
 
 #include <cmath>
-#include <string>
+#include <sstream>
 
 namespace glint::materials {
 
 /// A float parameter in [lo, hi].
 inline float floatIn(const ParamDict& params, const char* name, float lo, float hi) {
     float v = params.getFloat(name);
-    if (!(v >= lo && v <= hi))
-        params.error(name, "must be from " + std::to_string(lo) + " to " + std::to_string(hi));
+    if (!(v >= lo && v <= hi)) {
+        std::ostringstream message;
+        message << "must be from " << lo << " to " << hi;
+        params.error(name, message.str());
+    }
     return v;
 }
 
