@@ -120,6 +120,7 @@ class Pbr {
             if (lobe == 2) wi = mirrorZ(wi);
             s->flags = lobe == 0 ? BsdfFlags::GlossyReflection : BsdfFlags::GlossyTransmission;
         }
+        if (wi.z == 0) return false;  // on the horizon: no f, no density
         s->f = eval(w, wi);
         s->pdf = pdfUpper(w, wi, p);
         s->wi = wo.z < 0 ? mirrorZ(wi) : wi;
