@@ -525,11 +525,12 @@ Albedo monteCarloAlbedo(const Lobe& lobe, const Vec3f& wo, int samples, uint64_t
     return a;
 }
 
-/// The integral of f(wo, wi) |cos theta_i| over the sphere, from eval() alone.
+/// The integral of f(wo, wi) |cos theta_i| over the sphere, from eval() alone, in the first
+/// `channels` channels.
 Colour quadratureAlbedo(const Lobe& lobe, const Vec3f& wo, const std::vector<Vec3f>& peaks,
-                        double width) {
+                        double width, int channels = 3) {
     Colour a;
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < channels; ++k) {
         auto fc = [&](const Vec3f& wi) {
             Colour f = lobe.eval(wo, wi);
             return double(k == 0 ? f.r : k == 1 ? f.g : f.b) * std::abs(wi.z);
@@ -566,7 +567,7 @@ TEST(Conductor, EnergyLossMatchesQuadrature) {
         double previousLoss = -1;
         for (double deg : {0.0, 45.0, 80.0}) {
             Case c = makeCase("unit", erase(lobe), deg, alpha);
-            Colour quad = quadratureAlbedo(c.lobe, c.wo, c.peaks, c.width);
+            Colour quad = quadratureAlbedo(c.lobe, c.wo, c.peaks, c.width, 1);
             Albedo mc = monteCarloAlbedo(c.lobe, c.wo, 400000, 7);
             EXPECT_NEAR(mc.mean.r, quad.r, 0.005 * quad.r) << "roughness " << r << " at " << deg;
             EXPECT_LE(quad.r, 1) << "roughness " << r << " at " << deg;
@@ -588,8 +589,8 @@ TEST(ThinDielectric, ReflectedAndTransmittedAddUpToTheUnitConductor) {
             Case thin = makeCase("thin", erase(gm::ThinDielectric(1.5f, ggx(r))), deg, alpha);
             Case unit = makeCase("unit", erase(gm::MicrofacetConductor<UnitFresnel>(ggx(r), {})),
                                  deg, alpha);
-            float a = quadratureAlbedo(thin.lobe, thin.wo, thin.peaks, thin.width).r;
-            float b = quadratureAlbedo(unit.lobe, unit.wo, unit.peaks, unit.width).r;
+            float a = quadratureAlbedo(thin.lobe, thin.wo, thin.peaks, thin.width, 1).r;
+            float b = quadratureAlbedo(unit.lobe, unit.wo, unit.peaks, unit.width, 1).r;
             EXPECT_NEAR(a, b, 1e-3 * b) << "roughness " << r << " at " << deg;
         }
 }
