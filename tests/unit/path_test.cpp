@@ -70,6 +70,40 @@ TEST(PathTracer, OneBounceFurnaceIsExactlyAlbedoTimesEnvironment) {
     EXPECT_NEAR(m.r, 0.5f, 0.0025f);
 }
 
+// A unit sphere of `material` (a JSON object) in a uniform environment of radiance 0.5.
+std::string materialSphereInEnvironment(const std::string& material, int spp) {
+    return std::string(R"({"render": {"resolution": [16, 16], "spp": )") + std::to_string(spp) +
+           R"(},
+      "camera": {"type": "orthographic", "position": [0, 0, 5], "look_at": [0, 0, 0], "height": 1.2},
+      "integrator": {"type": "path", "max_depth": 64},
+      "lights": [{"type": "environment", "colour": 0.5}],
+      "materials": [{"name": "m", )" +
+           material + R"(}],
+      "shapes": [{"type": "sphere", "radius": 1, "material": "m"}]})";
+}
+
+TEST(PathTracer, FurnaceHoldsForTheDiffuseAndIndexMatchedMaterials) {
+    // Energy-conserving materials without loss return the environment exactly: a white Lambert
+    // surface, and glass of the surrounding index (smooth or rough), which lets everything through
+    // undeviated and reflects nothing.
+    for (const char* material :
+         {R"("type": "diffuse", "reflectance": 1)", R"("type": "dielectric", "ior": 1)",
+          R"("type": "dielectric", "ior": 1, "thin": true)"}) {
+        Colour m = meanOf(render(loadScene(materialSphereInEnvironment(material, 64))).image);
+        EXPECT_NEAR(m.r, 0.5f, 0.0025f) << material;
+        EXPECT_NEAR(m.b, 0.5f, 0.0025f) << material;
+    }
+}
+
+TEST(PathTracer, GlassSphereInAFurnaceLosesNothing) {
+    // A smooth glass ball of index 1.5 reflects and refracts, with total internal reflection
+    // inside, but absorbs nothing: with paths long enough, the furnace still returns 0.5.
+    Colour m = meanOf(
+        render(loadScene(materialSphereInEnvironment(R"("type": "dielectric", "ior": 1.5)", 64)))
+            .image);
+    EXPECT_NEAR(m.r, 0.5f, 0.0025f);
+}
+
 TEST(PathTracer, RussianRouletteKeepsTheEstimateUnbiased) {
     // Roulette from the first bounce on: a path leaving the grey sphere survives with
     // probability 0.5 and must then count twice, or the sphere comes out darker than 0.5 * 1.
