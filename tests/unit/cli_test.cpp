@@ -72,3 +72,25 @@ TEST(Cli, StatsCountRaysAndOverridesApply) {
 }
 
 }  // namespace
+
+namespace {
+
+// Every scene Glint ships (README images, the default scene, the Cornell box) still loads and
+// renders: a small image of one sample per pixel, written as EXR, exit status 0.
+TEST(Cli, EveryShippedSceneRenders) {
+    std::string dir = glint::test::makeTempDir();
+    int scenes = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(GLINT_SOURCE_DIR "/scenes")) {
+        if (entry.path().extension() != ".json") continue;
+        ++scenes;
+        std::string out = dir + "/" + entry.path().stem().string() + ".exr";
+        glint::test::CommandResult r =
+            glint::test::runGlint("render '" + entry.path().string() + "' -o '" + out +
+                                  "' --resolution 32x24 --spp 1 --quiet");
+        EXPECT_EQ(r.status, 0) << entry.path() << ":\n" << r.output;
+        EXPECT_TRUE(std::filesystem::exists(out)) << entry.path();
+    }
+    EXPECT_GE(scenes, 4);
+}
+
+}  // namespace
