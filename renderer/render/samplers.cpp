@@ -86,12 +86,6 @@ uint32_t permutationElement(uint32_t i, uint32_t n, uint32_t p) {
     return (i + p) % n;
 }
 
-uint64_t SobolSampler::hash(uint32_t dimension) const {
-    return mixBits(mixBits(seed_ ^ 0x6a09e667f3bcc909ull) ^
-                   mixBits(pixel_ * 0x9e3779b97f4a7c15ull) ^
-                   (uint64_t(dimension) << 32 | dimension));
-}
-
 float SobolSampler::get1D() {
     uint64_t h = hash(dimension_++);
     uint32_t index = permutationElement(index_, spp_, uint32_t(h));
@@ -103,9 +97,15 @@ Vec2f SobolSampler::get2D() {
     dimension_ += 2;
     uint32_t index = permutationElement(index_, spp_, uint32_t(h));
     // Both coordinates from one index: the pair is a scrambled (0, 2)-net, each coordinate with
-    // a scramble of its own.
-    uint64_t h2 = mixBits(h);
-    return {sobolOwen(index, 0, uint32_t(h2)), sobolOwen(index, 1, uint32_t(h2 >> 32))};
+    // a scramble of its own (the hash's high half, and that half mixed again by MurmurHash3's
+    // 32-bit finaliser).
+    uint32_t sx = uint32_t(h >> 32), sy = sx;
+    sy ^= sy >> 16;
+    sy *= 0x85ebca6bu;
+    sy ^= sy >> 13;
+    sy *= 0xc2b2ae35u;
+    sy ^= sy >> 16;
+    return {sobolOwen(index, 0, sx), sobolOwen(index, 1, sy)};
 }
 
 }  // namespace glint

@@ -34,10 +34,14 @@ class IndependentSampler final : public Sampler {
 class SobolSampler final : public Sampler {
   public:
     SobolSampler(uint64_t seed, int samplesPerPixel)
-        : seed_(seed), spp_(uint32_t(samplesPerPixel)) {}
+        : seedHash_(mixBits(seed ^ 0x6a09e667f3bcc909ull)), spp_(uint32_t(samplesPerPixel)) {}
     /// Starts sample `index` of the pixel with linear index `pixel`, at dimension 0.
     void startPixelSample(uint64_t pixel, uint32_t index) {
-        pixel_ = pixel;
+        if (pixel != pixel_ || !started_) {
+            pixelHash_ = mixBits(seedHash_ ^ (pixel * 0x9e3779b97f4a7c15ull));
+            pixel_ = pixel;
+            started_ = true;
+        }
         index_ = index;
         dimension_ = 0;
     }
@@ -45,10 +49,15 @@ class SobolSampler final : public Sampler {
     Vec2f get2D() override;
 
   private:
-    uint64_t hash(uint32_t dimension) const;
-    uint64_t seed_;
+    // One 64-bit hash per draw, of (seed, pixel) hashed once per pixel and the dimension: the
+    // sampler's cost is in these hashes, paid at every dimension of every path.
+    uint64_t hash(uint32_t dimension) const {
+        return mixBits(pixelHash_ + uint64_t(dimension) * 0xbf58476d1ce4e5b9ull);
+    }
+    uint64_t seedHash_, pixelHash_ = 0;
     uint32_t spp_;
     uint64_t pixel_ = 0;
+    bool started_ = false;
     uint32_t index_ = 0, dimension_ = 0;
 };
 
