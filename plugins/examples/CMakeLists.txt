@@ -12,5 +12,7 @@ endif()
 
 find_package(Glint 0.1 REQUIRED)
 
-# Builds the module glint_normals.so in this build directory.
+# Builds the modules glint_normals.so (an integrator) and glint_matte.so (a material) in this
+# build directory.
 glint_add_plugin(normals normals.cpp)
+glint_add_plugin(matte matte.cpp)

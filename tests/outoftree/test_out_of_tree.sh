@@ -126,7 +126,7 @@ done
 # Every type other than the example comes from the prefix (the build tree is only a fallback).
 awk 'NR > 1 && NF == 0 {exit} NR > 1 {print $2, $NF}' "$tmp/plugins.txt" |
     while read -r t f; do
-        [[ $t == normals || $f == "$plugindir/"* ]] || fail "'$t' comes from $f, not from $plugindir"
+        [[ $t == normals || $t == matte || $f == "$plugindir/"* ]] || fail "'$t' comes from $f, not from $plugindir"
     done
 search=$(sed -n '/^search path:/,$p' "$tmp/plugins.txt")
 pos_prefix=$(grep -n -x -F "  $plugindir" <<<"$search" | cut -d: -f1 | head -1)
@@ -197,5 +197,15 @@ grep -q "scale.*must be >= 0" "$tmp/bad.log" ||
     fail "scale -1 did not give the parameter's error: $(cat "$tmp/bad.log")"
 grep -q "bad.json:" "$tmp/bad.log" || fail "the scale error has no file location: $(cat "$tmp/bad.log")"
 echo "   scale -1 refused: $(head -1 "$tmp/bad.log")"
+
+step "the example material under both integrators"
+[[ -f $ex/glint_matte.so ]] || fail "the example build did not produce glint_matte.so"
+render "$src/plugins/examples/matte.json" "$tmp/matte.exr"
+expect "$tmp/matte.exr" 32 32 0.25 0.5 0.75 1 "Whitted: the classic finish's Lambert term"
+sed 's/"integrator": {"type": "whitted"}/"integrator": {"type": "path", "max_depth": 1}/' \
+    "$src/plugins/examples/matte.json" >"$tmp/matte-path.json"
+grep -q '"type": "path"' "$tmp/matte-path.json" || fail "could not derive the path-traced scene"
+render "$tmp/matte-path.json" "$tmp/matte-path.exr"
+expect "$tmp/matte-path.exr" 32 32 0.25 0.5 0.75 1 "path tracer: the BSDF under the point light"
 
 echo "test_out_of_tree: PASS"
