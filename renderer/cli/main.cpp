@@ -30,6 +30,7 @@ constexpr int kExitInputError = 2;
 const char* kUsage = R"(usage:
   glint render SCENE [-o OUT] [--spp N] [--threads N] [--resolution WxH] [--seed S]
                      [--integrator TYPE] [--render-space camera|world] [--stats FILE.json]
+                     [--camera NAME|INDEX] [--allow-external-files]
                      [--plugin-path DIRS] [--quiet]
   glint plugins [--plugin-path DIRS]
   glint describe TYPE [--plugin-path DIRS]
@@ -37,6 +38,8 @@ const char* kUsage = R"(usage:
 
 DIRS is a colon-separated list of plugin directories or files, searched before
 $GLINT_PLUGIN_PATH, the installed plugins and the build tree's.
+--camera picks one of a glTF file's cameras; --allow-external-files lets a glTF
+file read files outside its folder.
 )";
 
 struct UsageError {
@@ -97,6 +100,10 @@ Args parseArgs(int argc, char** argv) {
                 a.overrides.renderSpace = glint::RenderSpace::World;
             else
                 throw UsageError{"--render-space needs camera or world, not '" + v + "'"};
+        } else if (arg == "--camera") {
+            a.overrides.camera = value();
+        } else if (arg == "--allow-external-files") {
+            a.overrides.allowExternalFiles = true;
         } else if (arg == "--stats") {
             a.stats = value();
         } else if (arg == "--plugin-path") {
@@ -187,6 +194,7 @@ int cmdRender(const Args& a) {
     auto t0 = Clock::now();
     glint::SceneDescription scene = glint::loadScene(scenePath, host, a.overrides);
     double parseSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s\n", w.c_str());
 
     std::string output = a.output.empty() ? scene.outputFile : a.output;
     if (output.empty())

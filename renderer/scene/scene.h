@@ -69,6 +69,9 @@ struct SceneDescription {
     std::map<std::string, Material*> namedMaterials;
     /// Shape assets, each with its placements.
     std::vector<ShapeRecord> shapes;
+    /// What the importer could not use but rendered without, one "file: warning: ..." line
+    /// each; the command line prints them.
+    std::vector<std::string> warnings;
 };
 
 /// Command-line settings that replace the scene's.
@@ -78,6 +81,12 @@ struct SceneOverrides {
     std::optional<uint64_t> seed;
     std::optional<std::string> integrator;
     std::optional<RenderSpace> renderSpace;
+    /// Which of the file's cameras to render through (a name or an index), for formats that
+    /// hold several (glTF).
+    std::optional<std::string> camera;
+    /// Lets a scene read files outside its own folder (glTF URIs that are absolute or climb
+    /// out with "..").
+    bool allowExternalFiles = false;
 };
 
 class PluginHost;

@@ -115,6 +115,10 @@ void SceneBuilder::setRenderParams(const ParamSet& params, const FileLoc& loc) {
     reportUnread(p, "render");
 }
 
+void SceneBuilder::warn(const FileLoc& loc, const std::string& message) {
+    scene_.warnings.push_back(loc.toString() + ": warning: " + message);
+}
+
 void SceneBuilder::addMaterial(const std::string& name, const FileLoc& nameLoc, ObjectDesc desc) {
     for (const auto& [n, d] : materials_)
         if (n == name) throwError(nameLoc, "material '" + name + "' is defined twice");
@@ -306,6 +310,9 @@ SceneDescription SceneBuilder::finish() {
     if (o.renderSpace) s.renderSpace = *o.renderSpace;
 
     FileLoc sceneLoc{scene_.file};
+    if (o.camera && !cameraChoiceRead_)
+        throwError(FileLoc{"<command line --camera>"},
+                   "this scene's format has one camera: --camera applies to glTF files");
     if (!camera_) throwError(sceneLoc, "the scene has no \"camera\"");
     if (assets_.empty()) throwError(sceneLoc, "the scene has no shapes");
 

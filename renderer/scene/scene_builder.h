@@ -52,6 +52,18 @@ class SceneBuilder {
     SceneDescription finish();
 
     const std::string& sceneFile() const { return scene_.file; }
+    const SceneOverrides& overrides() const { return overrides_; }
+
+    /// The command line's camera choice, for a front end whose files hold several cameras;
+    /// finish() refuses a choice no front end asked for.
+    const std::optional<std::string>& cameraChoice() {
+        cameraChoiceRead_ = true;
+        return overrides_.camera;
+    }
+
+    /// Records something the file holds that is not rendered (once per kind of thing and file:
+    /// the front end decides); SceneDescription::warnings lists them.
+    void warn(const FileLoc& loc, const std::string& message);
 
   private:
     struct Placement {
@@ -86,6 +98,7 @@ class SceneBuilder {
     std::vector<std::pair<std::string, ObjectDesc>> materials_;
     std::vector<Asset> assets_;
     const Material* defaultMaterial_ = nullptr;
+    bool cameraChoiceRead_ = false;
     /// The pivot of the shape being created, in its object space: CSG operands created during
     /// its factory take theirs from it.
     mutable Vec3d parentPivot_;
