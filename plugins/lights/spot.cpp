@@ -11,9 +11,12 @@
  * | radius     | float  | 30         | half-angle (degrees) of the fully lit cone           |
  * | falloff    | float  | 45         | half-angle (degrees) where the light reaches zero    |
  * | tightness  | float  | 0          | extra cos(angle)^tightness attenuation               |
+ * | inverse_square | bool | false    | physical falloff: intensity in W/sr, 1/d^2           |
  * | shadowless | bool   | false      | trace no shadow rays                                 |
  *
  * Between radius and falloff the intensity follows a smooth Hermite step, as POV-Ray's does.
+ * Like POV-Ray's, a spotlight does not fall off with distance unless inverse_square makes it a
+ * physical one, as the point light's does (glTF's spot lights are).
  */
 #include <glint/glint.h>
 
@@ -41,6 +44,7 @@ class SpotLight final : public glint::Light {
         l->tightness_ = params.getFloat("tightness");
         if (l->tightness_ < 0) params.error("tightness", "must not be negative");
         l->shadowless_ = params.getBool("shadowless");
+        l->inverseSquare_ = params.getBool("inverse_square");
         return l.release();
     }
 
@@ -59,15 +63,19 @@ class SpotLight final : public glint::Light {
         if (tightness_ > 0) k *= std::pow(cosAngle, tightness_);
         s->distance = dist;
         s->radiance = radiance_ * k;
+        // LightSample::radiance of a delta light is its irradiance over pi.
+        if (inverseSquare_) s->radiance *= 1 / (glint::kPi * dist * dist);
         s->pdf = 1;
         s->delta = true;
         return true;
     }
     float power(const glint::Bounds3f&) const override {
-        // The solid angle out to halfway through the falloff, at a POV-Ray light's intensity
-        // (pi times its colour): an estimate for choosing lights, not a measure.
+        // The solid angle out to halfway through the falloff, at the light's radiant intensity (a
+        // POV-Ray light's is pi times its colour): an estimate for choosing lights, not a
+        // measure.
         float cosMid = (cosRadius_ + cosFalloff_) / 2;
-        return 2 * glint::kPi * (1 - cosMid) * glint::kPi * glint::luminance(radiance_);
+        float intensity = glint::luminance(radiance_) * (inverseSquare_ ? 1 : glint::kPi);
+        return 2 * glint::kPi * (1 - cosMid) * intensity;
     }
     bool castsShadows() const override { return !shadowless_; }
 
@@ -75,7 +83,7 @@ class SpotLight final : public glint::Light {
     glint::Vec3f position_, axis_;
     glint::Colour radiance_;
     float cosRadius_ = 1, cosFalloff_ = 0, tightness_ = 0;
-    bool shadowless_ = false;
+    bool shadowless_ = false, inverseSquare_ = false;
 };
 
 constexpr glint::ParamSpec kParams[] = {
@@ -86,6 +94,8 @@ constexpr glint::ParamSpec kParams[] = {
     {"radius", glint::ParamType::Float, "30", "half-angle of the fully lit cone, degrees"},
     {"falloff", glint::ParamType::Float, "45", "half-angle where the light reaches zero, degrees"},
     {"tightness", glint::ParamType::Float, "0", "extra cos(angle)^tightness attenuation"},
+    {"inverse_square", glint::ParamType::Bool, "false",
+     "physical falloff: intensity in W/sr, irradiance intensity / d^2"},
     {"shadowless", glint::ParamType::Bool, "false", "trace no shadow rays"},
 };
 

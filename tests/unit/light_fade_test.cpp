@@ -118,4 +118,20 @@ TEST(LightFade, SpotLightConeIsASmoothStepInTheCosine) {
     EXPECT_FLOAT_EQ(sampleLight("spot", tight, {1, -1, 0}).radiance.r, 0.5f);
 }
 
+// inverse_square makes a spot physical, as it does a point light: radiant intensity in W/sr,
+// irradiance intensity / d^2 (a delta light's sample radiance is that over pi), the cone's
+// smooth step still applied.
+TEST(LightFade, InverseSquareSpotFallsOffWithDistance) {
+    const std::string spot = R"({"point_at": [0, -1, 0], "colour": [1, 0.5, 0.25],
+                                 "intensity": 8, "radius": 30, "falloff": 60,
+                                 "inverse_square": true})";
+    float pi = glint::kPi;
+    for (float d : {1.f, 2.f, 7.f})
+        expectColour(sampleLight("spot", spot, {0, -d, 0}).radiance,
+                     Colour{8, 4, 2} * (1 / (pi * d * d)), "on the axis at " + std::to_string(d));
+    // At 45 degrees, distance sqrt 2: the same smooth-step factor as without inverse_square.
+    glint::LightSample s = sampleLight("spot", spot, {1, -1, 0});
+    EXPECT_NEAR(s.radiance.r * pi * 2, 8 * 0.598169f, 2e-5f);
+}
+
 }  // namespace
