@@ -30,6 +30,9 @@ find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# Debian's libtinygltf.so, built against the system stb and nlohmann-json: the glTF importer only
+# links it (no TINYGLTF_IMPLEMENTATION here).
+find_package(TinyGLTF REQUIRED)
 include(GlintDependencies)
 
 add_subdirectory(renderer)

@@ -47,6 +47,10 @@ add_library(glint_engine STATIC
   scene/scene_builder.cpp
   scene/importer.cpp
   scene/json_importer.cpp
+  scene/gltf_load.cpp
+  scene/gltf_accessor.cpp
+  scene/gltf_objects.cpp
+  scene/gltf_importer.cpp
   host/plugin_host.cpp
   accel/device.cpp
   accel/hit_error.cpp
@@ -62,8 +66,8 @@ target_include_directories(glint_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(glint_engine PRIVATE ${glint_layout_definitions})
 target_link_libraries(glint_engine
   PUBLIC glint_core
-  PRIVATE embree TBB::tbb nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads
-          Glint::warnings)
+  PRIVATE embree TBB::tbb nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS}
+          Threads::Threads Glint::warnings)
 
 add_executable(glint cli/main.cpp)
 target_link_libraries(glint PRIVATE glint_engine TBB::tbb Glint::warnings)

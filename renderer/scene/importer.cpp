@@ -10,10 +10,12 @@ namespace glint {
 namespace {
 
 constexpr std::string_view kJsonExtensions[] = {".json"};
+constexpr std::string_view kGltfExtensions[] = {".gltf", ".glb"};
 
-// One line per front end. The glTF and POV-Ray importers join here.
+// One line per front end. The POV-Ray importer joins here.
 const SceneImporter kImporters[] = {
     {"Glint JSON scene", kJsonExtensions, &importJsonScene},
+    {"glTF 2.0", kGltfExtensions, &importGltfScene},
 };
 
 }  // namespace

@@ -32,4 +32,7 @@ const SceneImporter& importerFor(const std::string& path);
 void importJsonScene(const std::string& path, SceneBuilder& builder);
 void importJsonText(std::string_view text, SceneBuilder& builder);
 
+/// The glTF 2.0 front end, .gltf and .glb (scene/gltf_importer.cpp).
+void importGltfScene(const std::string& path, SceneBuilder& builder);
+
 }  // namespace glint

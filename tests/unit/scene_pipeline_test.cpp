@@ -65,10 +65,12 @@ glint::SceneDescription buildByHand(glint::SceneBuilder& b, bool mirrored) {
 TEST(ScenePipeline, ImportersAreChosenByExtension) {
     EXPECT_STREQ(glint::importerFor("a/b.json").format, "Glint JSON scene");
     EXPECT_STREQ(glint::importerFor("B.JSON").format, "Glint JSON scene");
+    EXPECT_STREQ(glint::importerFor("m.gltf").format, "glTF 2.0");
+    EXPECT_STREQ(glint::importerFor("m.GLB").format, "glTF 2.0");
     EXPECT_EQ(errorOf([] { glint::importerFor("scene.xyz"); }),
-              "scene.xyz: error: no importer reads '.xyz' files (known: .json)");
+              "scene.xyz: error: no importer reads '.xyz' files (known: .json, .gltf, .glb)");
     EXPECT_EQ(errorOf([] { glint::importerFor("scene"); }),
-              "scene: error: a scene file needs an extension (known: .json)");
+              "scene: error: a scene file needs an extension (known: .json, .gltf, .glb)");
 }
 
 TEST(ScenePipeline, AnUnknownExtensionIsOneClearErrorFromTheCommandLine) {
@@ -78,7 +80,9 @@ TEST(ScenePipeline, AnUnknownExtensionIsOneClearErrorFromTheCommandLine) {
     glint::test::CommandResult r =
         glint::test::runGlint("render " + dir + "/scene.xyz -o " + dir + "/out.png --quiet");
     EXPECT_EQ(r.status, 2);
-    EXPECT_EQ(r.output, dir + "/scene.xyz: error: no importer reads '.xyz' files (known: .json)\n");
+    EXPECT_EQ(
+        r.output,
+        dir + "/scene.xyz: error: no importer reads '.xyz' files (known: .json, .gltf, .glb)\n");
     EXPECT_EQ(glint::test::readFile(dir + "/out.png"), "precious");
     std::filesystem::remove_all(dir);
 }

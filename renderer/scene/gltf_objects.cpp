@@ -1,0 +1,247 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "scene/gltf_objects.h"
+
+#include "scene/gltf_load.h"
+
+#include <cmath>
+#include <limits>
+
+namespace glint::gltf {
+
+namespace {
+
+ObjectDesc object(const char* type, const std::string& file) {
+    ObjectDesc d;
+    d.type = type;
+    d.loc = d.typeLoc = FileLoc{file};
+    return d;
+}
+
+void add(ObjectDesc& d, const char* name, double v) {
+    d.params.add(name, d.loc, ParamValue::ofNumber(v, d.loc));
+}
+
+void add(ObjectDesc& d, const char* name, const Vec3d& v) {
+    const double xyz[] = {v.x, v.y, v.z};
+    d.params.add(name, d.loc, ParamValue::ofNumbers(xyz, d.loc));
+}
+
+void addBool(ObjectDesc& d, const char* name, bool v) {
+    d.params.add(name, d.loc, ParamValue::ofBool(v, d.loc));
+}
+
+// Where a node's local origin and axes land in the world.
+Vec3d origin(const Matrix4& m) {
+    return {m.m[0][3], m.m[1][3], m.m[2][3]};
+}
+Vec3d axis(const Matrix4& m, int i) {
+    return {m.m[0][i], m.m[1][i], m.m[2][i]};
+}
+
+// glTF's metallic-roughness factors with the extensions Glint's pbr material reads; defaults are
+// the spec's.
+struct Factors {
+    Vec3d baseColour{1, 1, 1};
+    double metallic = 1, roughness = 1;
+    double ior = 1.5, transmission = 0;
+    Vec3d emissive{0, 0, 0};
+    double emissiveStrength = 1;
+};
+
+[[maybe_unused]] ObjectDesc pbrMaterial(const Factors& f, const std::string& file) {
+    ObjectDesc d = object("pbr", file);
+    add(d, "base_colour", f.baseColour);
+    add(d, "metallic", f.metallic);
+    add(d, "roughness", f.roughness);
+    add(d, "ior", f.ior);
+    add(d, "transmission", f.transmission);
+    add(d, "emissive", f.emissive);
+    add(d, "emissive_strength", f.emissiveStrength);
+    return d;
+}
+
+// Until the pbr plugin is on main, a material is the classic finish of its base colour.
+ObjectDesc classicStandIn(const Factors& f, const std::string& file) {
+    ObjectDesc d = object("classic", file);
+    add(d, "pigment", f.baseColour);
+    return d;
+}
+
+// The one place that decides which Glint material a glTF material becomes.
+ObjectDesc glintMaterial(const Factors& f, const std::string& file) {
+    return classicStandIn(f, file);
+}
+
+// A factor the spec bounds to [lo, hi]; outside it the pbr material's own check would fail
+// without saying where.
+double factor(double v, double lo, double hi, const std::string& file, const std::string& ptr) {
+    if (!(v >= lo && v <= hi))
+        fail(file,
+             (hi == std::numeric_limits<double>::max()
+                  ? "must be at least " + number(lo)
+                  : "must be from " + number(lo) + " to " + number(hi)) +
+                 ", not " + number(v),
+             ptr);
+    return v;
+}
+
+Vec3d colourFactor(const std::vector<double>& v, size_t size, double hi, const std::string& file,
+                   const std::string& ptr) {
+    if (v.size() != size)
+        fail(file, "needs " + std::to_string(size) + " numbers, has " + std::to_string(v.size()),
+             ptr);
+    Vec3d c;
+    for (int i = 0; i < 3; ++i)
+        c[i] = factor(v[size_t(i)], 0, hi, file, ptr + "/" + std::to_string(i));
+    return c;
+}
+
+// The number `key` of material extension `ext`, or `fallback` when either is absent.
+double extensionNumber(const tinygltf::Material& m, const char* ext, const char* key,
+                       double fallback, const std::string& file, const std::string& ptr) {
+    auto it = m.extensions.find(ext);
+    if (it == m.extensions.end() || !it->second.IsObject() || !it->second.Has(key)) return fallback;
+    const tinygltf::Value& v = it->second.Get(key);
+    std::string at = ptr + "/extensions/" + ext + "/" + key;
+    if (!v.IsNumber()) fail(file, "must be a number", at);
+    return v.GetNumberAsDouble();
+}
+
+}  // namespace
+
+ObjectDesc materialDesc(const tinygltf::Model& model, size_t index, const std::string& file) {
+    const tinygltf::Material& m = model.materials[index];
+    std::string ptr = pointer("materials", index), pbr = ptr + "/pbrMetallicRoughness";
+    constexpr double kUnbounded = std::numeric_limits<double>::max();
+    Factors f;
+    f.baseColour =
+        colourFactor(m.pbrMetallicRoughness.baseColorFactor, 4, 1, file, pbr + "/baseColorFactor");
+    f.metallic = factor(m.pbrMetallicRoughness.metallicFactor, 0, 1, file, pbr + "/metallicFactor");
+    f.roughness =
+        factor(m.pbrMetallicRoughness.roughnessFactor, 0, 1, file, pbr + "/roughnessFactor");
+    f.emissive = colourFactor(m.emissiveFactor, 3, 1, file, ptr + "/emissiveFactor");
+    auto ext = [&](const char* name, const char* key, double fallback, double lo, double hi) {
+        return factor(extensionNumber(m, name, key, fallback, file, ptr), lo, hi, file,
+                      ptr + "/extensions/" + name + "/" + key);
+    };
+    f.ior = ext("KHR_materials_ior", "ior", 1.5, 1, kUnbounded);
+    f.transmission = ext("KHR_materials_transmission", "transmissionFactor", 0, 0, 1);
+    f.emissiveStrength =
+        ext("KHR_materials_emissive_strength", "emissiveStrength", 1, 0, kUnbounded);
+    return glintMaterial(f, file);
+}
+
+ObjectDesc defaultMaterialDesc(const std::string& file) {
+    return glintMaterial(Factors{}, file);
+}
+
+std::vector<std::string> textureSlots(const tinygltf::Material& m) {
+    std::vector<std::string> slots;
+    auto slot = [&](int index, const char* name) {
+        if (index >= 0) slots.emplace_back(name);
+    };
+    slot(m.pbrMetallicRoughness.baseColorTexture.index, "baseColorTexture");
+    slot(m.pbrMetallicRoughness.metallicRoughnessTexture.index, "metallicRoughnessTexture");
+    slot(m.normalTexture.index, "normalTexture");
+    slot(m.occlusionTexture.index, "occlusionTexture");
+    slot(m.emissiveTexture.index, "emissiveTexture");
+    // Textures of extensions are objects with an "index" inside the extension's object.
+    for (const auto& [name, value] : m.extensions) {
+        if (!value.IsObject()) continue;
+        for (const std::string& key : value.Keys())
+            if (const tinygltf::Value& v = value.Get(key); v.IsObject() && v.Has("index"))
+                slots.push_back(name + "." + key);
+    }
+    return slots;
+}
+
+CameraDesc cameraDesc(const tinygltf::Model& model, size_t index, const Matrix4& worldFromCamera,
+                      size_t node, const std::string& file) {
+    const tinygltf::Camera& c = model.cameras[index];
+    std::string ptr = pointer("cameras", index);
+    Vec3d position = origin(worldFromCamera);
+    Vec3d forward = -axis(worldFromCamera, 2), up = axis(worldFromCamera, 1);
+    if (!(length(forward) > 0) || !(length(up) > 0))
+        fail(file, "the camera's node transform collapses its view direction",
+             pointer("nodes", node));
+    CameraDesc out;
+    if (c.type == "perspective") {
+        const tinygltf::PerspectiveCamera& p = c.perspective;
+        // glTF's yfov is the vertical field of view in radians, as Glint's fov is in degrees.
+        if (!(p.yfov > 0 && p.yfov < kPiD))
+            fail(file, "must be in (0, pi)", ptr + "/perspective/yfov");
+        out.desc = object("perspective", file);
+        add(out.desc, "fov", p.yfov * 180 / kPiD);
+        if (p.aspectRatio > 0) out.aspect = p.aspectRatio;
+    } else if (c.type == "orthographic") {
+        const tinygltf::OrthographicCamera& o = c.orthographic;
+        // xmag and ymag are half the view's width and height; Glint's height is the whole.
+        if (o.xmag == 0) fail(file, "must not be zero", ptr + "/orthographic/xmag");
+        if (o.ymag == 0) fail(file, "must not be zero", ptr + "/orthographic/ymag");
+        out.desc = object("orthographic", file);
+        add(out.desc, "height", 2 * std::abs(o.ymag));
+        out.aspect = std::abs(o.xmag / o.ymag);
+    } else {
+        fail(file, "camera type '" + c.type + "' is neither perspective nor orthographic",
+             ptr + "/type");
+    }
+    // The look-at point is one unit ahead: only the direction matters.
+    add(out.desc, "position", position);
+    add(out.desc, "look_at", position + normalize(forward));
+    add(out.desc, "up", up);
+    return out;
+}
+
+ObjectDesc lightDesc(const tinygltf::Model& model, size_t index, const Matrix4& worldFromLight,
+                     size_t node, const std::string& file) {
+    const tinygltf::Light& l = model.lights[index];
+    std::string ptr = "/extensions/KHR_lights_punctual/lights/" + std::to_string(index);
+    Vec3d colour{1, 1, 1};
+    if (!l.color.empty()) colour = colourFactor(l.color, 3, 1, file, ptr + "/color");
+    double intensity =
+        factor(l.intensity, 0, std::numeric_limits<double>::max(), file, ptr + "/intensity");
+    Vec3d position = origin(worldFromLight), direction = -axis(worldFromLight, 2);
+    if (l.type != "point" && !(length(direction) > 0))
+        fail(file, "the light's node transform collapses its direction", pointer("nodes", node));
+    ObjectDesc d;
+    if (l.type == "point" || l.type == "spot") {
+        // Candela (lm/sr) are read as Glint's W/sr: one glTF unit of intensity is one unit of
+        // radiant intensity, irradiance intensity / d^2.
+        d = object(l.type.c_str(), file);
+        add(d, "position", position);
+        addBool(d, "inverse_square", true);
+        if (l.type == "spot") {
+            double inner = l.spot.innerConeAngle, outer = l.spot.outerConeAngle;
+            if (!(outer > 0 && outer <= kPiD / 2))
+                fail(file, "must be in (0, pi/2]", ptr + "/spot/outerConeAngle");
+            if (!(inner >= 0 && inner < outer))
+                fail(file, "must be from 0 to below outerConeAngle", ptr + "/spot/innerConeAngle");
+            add(d, "point_at", position + normalize(direction));
+            add(d, "radius", inner * 180 / kPiD);
+            add(d, "falloff", outer * 180 / kPiD);
+        }
+    } else if (l.type == "directional") {
+        // Lux are read as W/m^2. Glint's directional intensity is the radiance of a white
+        // Lambertian surface facing the light, irradiance / pi.
+        d = object("directional", file);
+        add(d, "direction", direction);
+        intensity /= kPiD;
+    } else {
+        fail(file, "light type '" + l.type + "' is not point, spot or directional", ptr + "/type");
+    }
+    add(d, "colour", colour);
+    add(d, "intensity", intensity);
+    return d;
+}
+
+ObjectDesc lookAtCamera(const Vec3d& eye, const Vec3d& target, double fovDegrees,
+                        const std::string& file) {
+    ObjectDesc d = object("perspective", file);
+    add(d, "position", eye);
+    add(d, "look_at", target);
+    add(d, "up", Vec3d{0, 1, 0});
+    add(d, "fov", fovDegrees);
+    return d;
+}
+
+}  // namespace glint::gltf
