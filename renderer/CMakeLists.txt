@@ -43,6 +43,7 @@ add_library(glint_engine STATIC
   scene/json.cpp
   scene/json_values.cpp
   scene/param_set.cpp
+  scene/area_light.cpp
   scene/param_builder.cpp
   scene/scene_builder.cpp
   scene/importer.cpp
@@ -60,6 +61,7 @@ add_library(glint_engine STATIC
   accel/embree_scene.cpp
   render/renderer.cpp
   render/progress.cpp
+  render/samplers.cpp
   render/stats.cpp
 )
 target_include_directories(glint_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -17,6 +17,9 @@ enum class PixelFilter { Box, Gaussian };
 /// Where render space is centred (see SceneDescription::renderFromWorld).
 enum class RenderSpace { Camera, World };
 
+/// Where integrators' random numbers come from (render/samplers.h).
+enum class SamplerType { Independent, Sobol };
+
 struct RenderSettings {
     int width = 640, height = 480;
     int spp = 1;
@@ -28,12 +31,15 @@ struct RenderSettings {
     /// 0: as many as the machine has.
     int threads = 0;
     RenderSpace renderSpace = RenderSpace::Camera;
+    SamplerType sampler = SamplerType::Independent;
 };
 
 /// One placement of a shape asset: where it stands and what it is made of.
 struct ShapePlacement {
     Transform renderFromObject;
     const Material* material = nullptr;
+    /// The area light this placement is when its material emits (owned by the scene's lights).
+    const Light* light = nullptr;
     std::string name;
     FileLoc loc;
 };

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "scene/scene_builder.h"
 
+#include "scene/area_light.h"
+
 #include <glint/camera.h>
 
 #include <algorithm>
@@ -27,6 +29,9 @@ constexpr ParamSpec kRenderParams[] = {
     {"tile_size", ParamType::Int, "16", "edge of the square tiles scheduled on threads"},
     {"threads", ParamType::Int, "0", "render threads; 0 uses every core"},
     {"output", ParamType::Path, "\"\"", "image written when the command line names none"},
+    {"sampler", ParamType::String, "\"independent\"",
+     "independent (PCG32 per pixel, stratified pixel positions) or sobol (padded Owen-scrambled "
+     "Sobol)"},
     {"render_space", ParamType::String, "\"camera\"",
      "camera: render space is centred on the camera (precision far from the origin); world"},
 };
@@ -105,6 +110,13 @@ void SceneBuilder::setRenderParams(const ParamSet& params, const FileLoc& loc) {
     s.threads = p.getInt("threads");
     if (s.threads < 0) p.error("threads", "must not be negative");
     scene_.outputFile = p.getPath("output");
+    std::string sampler = p.getString("sampler");
+    if (sampler == "independent")
+        s.sampler = SamplerType::Independent;
+    else if (sampler == "sobol")
+        s.sampler = SamplerType::Sobol;
+    else
+        p.error("sampler", "must be \"independent\" or \"sobol\", not \"" + sampler + "\"");
     std::string space = p.getString("render_space");
     if (space == "camera")
         s.renderSpace = RenderSpace::Camera;
@@ -378,6 +390,20 @@ SceneDescription SceneBuilder::finish() {
             for (ShapePlacement& p : rec.placements)
                 p.renderFromObject = p.renderFromObject * Transform::translate(pivot);
         scene_.shapes.push_back(std::move(rec));
+    }
+    // Emissive triangle meshes become area lights, one per placement, after every placement's
+    // final render-space transform is known.
+    for (ShapeRecord& rec : scene_.shapes) {
+        NativeGeometry native = rec.shape->nativeGeometry();
+        if (native.type != NativeGeometry::Type::Triangles) continue;
+        for (ShapePlacement& p : rec.placements) {
+            if (!p.material || !p.material->isEmissive()) continue;
+            auto light =
+                std::make_unique<MeshAreaLight>(*native.mesh, p.renderFromObject, *p.material);
+            if (!(light->area() > 0)) continue;
+            p.light = light.get();
+            scene_.lights.push_back(std::move(light));
+        }
     }
     return std::move(scene_);
 }
