@@ -48,7 +48,8 @@ struct Factors {
     double emissiveStrength = 1;
 };
 
-[[maybe_unused]] ObjectDesc pbrMaterial(const Factors& f, const std::string& file) {
+// glTF's metallic-roughness model is Glint's pbr material, factor for factor.
+ObjectDesc pbrMaterial(const Factors& f, const std::string& file) {
     ObjectDesc d = object("pbr", file);
     add(d, "base_colour", f.baseColour);
     add(d, "metallic", f.metallic);
@@ -58,18 +59,6 @@ struct Factors {
     add(d, "emissive", f.emissive);
     add(d, "emissive_strength", f.emissiveStrength);
     return d;
-}
-
-// Until the pbr plugin is on main, a material is the classic finish of its base colour.
-ObjectDesc classicStandIn(const Factors& f, const std::string& file) {
-    ObjectDesc d = object("classic", file);
-    add(d, "pigment", f.baseColour);
-    return d;
-}
-
-// The one place that decides which Glint material a glTF material becomes.
-ObjectDesc glintMaterial(const Factors& f, const std::string& file) {
-    return classicStandIn(f, file);
 }
 
 // A factor the spec bounds to [lo, hi]; outside it the pbr material's own check would fail
@@ -128,11 +117,11 @@ ObjectDesc materialDesc(const tinygltf::Model& model, size_t index, const std::s
     f.transmission = ext("KHR_materials_transmission", "transmissionFactor", 0, 0, 1);
     f.emissiveStrength =
         ext("KHR_materials_emissive_strength", "emissiveStrength", 1, 0, kUnbounded);
-    return glintMaterial(f, file);
+    return pbrMaterial(f, file);
 }
 
 ObjectDesc defaultMaterialDesc(const std::string& file) {
-    return glintMaterial(Factors{}, file);
+    return pbrMaterial(Factors{}, file);
 }
 
 std::vector<std::string> textureSlots(const tinygltf::Material& m) {

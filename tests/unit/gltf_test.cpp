@@ -3,6 +3,8 @@
 // files written here with known values: counts, node transforms, instancing, accessors of every
 // kind, cameras, lights, defaults and warnings.
 #include "gltf_writer.h"
+#include "scene/gltf_load.h"
+#include "scene/gltf_objects.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
@@ -321,6 +323,62 @@ TEST_F(Gltf, PunctualLights) {
     EXPECT_FLOAT_EQ(ls.radiance.g * pi, 5.f);
 }
 
+// The number parameter `name` of `desc`, or its three numbers.
+std::vector<double> numbers(const glint::ObjectDesc& desc, const std::string& name) {
+    const glint::Param* p = desc.params.find(name);
+    if (!p) return {};
+    if (p->value.isNumber()) return {p->value.number};
+    std::vector<double> out;
+    for (const glint::ParamValue& v : p->value.list) out.push_back(v.number);
+    return out;
+}
+
+// A glTF material is Glint's pbr with its factors and those of KHR_materials_ior,
+// _transmission and _emissive_strength; a primitive without one gets glTF's default material.
+TEST_F(Gltf, MaterialsArePbrWithTheirFactors) {
+    GltfWriter w = GltfWriter::triangle();
+    w.json["extensionsUsed"] = {"KHR_materials_ior", "KHR_materials_transmission",
+                                "KHR_materials_emissive_strength"};
+    w.json["materials"] = {{{"pbrMetallicRoughness",
+                             {{"baseColorFactor", {0.25, 0.5, 0.75, 1}},
+                              {"metallicFactor", 0.125},
+                              {"roughnessFactor", 0.375}}},
+                            {"emissiveFactor", {1, 0.5, 0}},
+                            {"extensions",
+                             {{"KHR_materials_ior", {{"ior", 1.25}}},
+                              {"KHR_materials_transmission", {{"transmissionFactor", 0.625}}},
+                              {"KHR_materials_emissive_strength", {{"emissiveStrength", 4}}}}}}};
+    w.json["meshes"][0]["primitives"][0]["material"] = 0;
+    w.json["meshes"].push_back(w.json["meshes"][0]);
+    w.json["meshes"][1]["primitives"][0].erase("material");
+    w.node({{"mesh", 1}, {"translation", {0, 0, -1}}});
+    w.scene({0, 1});
+    std::string path = write(w);
+
+    tinygltf::Model model = glint::gltf::load(path, {});
+    glint::ObjectDesc m = glint::gltf::materialDesc(model, 0, path);
+    EXPECT_EQ(m.type, "pbr");
+    EXPECT_EQ(numbers(m, "base_colour"), (std::vector<double>{0.25, 0.5, 0.75}));
+    EXPECT_EQ(numbers(m, "metallic"), std::vector<double>{0.125});
+    EXPECT_EQ(numbers(m, "roughness"), std::vector<double>{0.375});
+    EXPECT_EQ(numbers(m, "ior"), std::vector<double>{1.25});
+    EXPECT_EQ(numbers(m, "transmission"), std::vector<double>{0.625});
+    EXPECT_EQ(numbers(m, "emissive"), (std::vector<double>{1, 0.5, 0}));
+    EXPECT_EQ(numbers(m, "emissive_strength"), std::vector<double>{4});
+    glint::ObjectDesc d = glint::gltf::defaultMaterialDesc(path);
+    EXPECT_EQ(d.type, "pbr");
+    EXPECT_EQ(numbers(d, "base_colour"), (std::vector<double>{1, 1, 1}));
+    EXPECT_EQ(numbers(d, "metallic"), std::vector<double>{1});
+    EXPECT_EQ(numbers(d, "roughness"), std::vector<double>{1});
+    EXPECT_EQ(numbers(d, "emissive"), (std::vector<double>{0, 0, 0}));
+
+    // In the scene: two assets (one per mesh), the first emissive, the second not.
+    glint::SceneDescription s = load(path);
+    ASSERT_EQ(s.shapes.size(), 2u);
+    EXPECT_TRUE(s.shapes[0].placements[0].material->isEmissive());
+    EXPECT_FALSE(s.shapes[1].placements[0].material->isEmissive());
+}
+
 // Every unsupported feature is one warning line naming it, however often it occurs.
 TEST_F(Gltf, UnsupportedFeaturesWarnOncePerFile) {
     GltfWriter w = GltfWriter::triangle();
@@ -360,7 +418,11 @@ TEST_F(Gltf, UnsupportedFeaturesWarnOncePerFile) {
 TEST_F(Gltf, LightsPunctualLampHasItsLightsAndNoEnvironment) {
     SHARED_MODEL(path, "LightsPunctualLamp/glTF/LightsPunctualLamp.gltf");
     glint::SceneDescription s = load(path);
-    ASSERT_EQ(s.lights.size(), 5u);
+    // Its five point lights, and an area light per placement of an emissive material.
+    size_t emissive = 0;
+    for (const glint::ShapeRecord& r : s.shapes)
+        for (const glint::ShapePlacement& p : r.placements) emissive += p.material->isEmissive();
+    EXPECT_EQ(s.lights.size(), 5u + emissive);
     for (const auto& l : s.lights) EXPECT_FALSE(l->isInfinite());
 }
 
