@@ -25,45 +25,68 @@ using VT = ParamValue::Type;
                                           : ", " + detail));
 }
 
+[[noreturn]] void numberError(const FileLoc& loc, std::string_view key, ParamType expected,
+                              const std::string& detail) {
+    throwError(loc, "parameter '" + std::string(key) + "': expected " + paramTypeName(expected) +
+                        ", " + detail);
+}
+
+// A number at `loc`, from a Number value or an element of Numbers.
+double checkedNumber(double x, const FileLoc& loc, std::string_view key, ParamType type) {
+    if (std::isnan(x)) numberError(loc, key, type, "value is not a number");
+    // Kept in double, but a plugin may read it as float: it must fit.
+    if (std::abs(x) > double(std::numeric_limits<float>::max()))
+        numberError(loc, key, type, "value is out of float range");
+    return x;
+}
+
+int checkedInt(double x, bool isInteger, const FileLoc& loc, std::string_view key, ParamType type) {
+    if (!isInteger) numberError(loc, key, type, "got a non-integer number");
+    if (x < double(std::numeric_limits<int>::min()) || x > double(std::numeric_limits<int>::max()))
+        numberError(loc, key, type, "value is out of int range");
+    return int(x);
+}
+
 double numberIn(const ParamValue& v, std::string_view key, ParamType type) {
     if (!v.isNumber()) typeError(v, key, type, std::string("got ") + valueTypeName(v.type));
-    // Kept in double, but a plugin may read it as float: it must fit.
-    if (std::abs(v.number) > double(std::numeric_limits<float>::max()))
-        typeError(v, key, type, "value is out of float range");
-    return v.number;
+    return checkedNumber(v.number, v.loc, key, type);
 }
 
 int toInt(const ParamValue& v, std::string_view key, ParamType type) {
-    if (!v.isNumber() || !v.isInteger)
-        typeError(v, key, type,
-                  v.isNumber() ? "got a non-integer number"
-                               : std::string("got ") + valueTypeName(v.type));
-    if (v.number < double(std::numeric_limits<int>::min()) ||
-        v.number > double(std::numeric_limits<int>::max()))
-        typeError(v, key, type, "value is out of int range");
-    return int(v.number);
+    if (!v.isNumber()) typeError(v, key, type, std::string("got ") + valueTypeName(v.type));
+    return checkedInt(v.number, v.isInteger, v.loc, key, type);
 }
 
 Vec3d toVec3(const ParamValue& v, std::string_view key, ParamType type) {
-    if (!v.isList() || v.list.size() != 3)
+    if (!v.isArray() || v.size() != 3)
         typeError(v, key, type,
-                  v.isList()
-                      ? "got an array of " + std::to_string(v.list.size()) + " values, need 3"
-                      : std::string("got ") + valueTypeName(v.type));
+                  v.isArray() ? "got an array of " + std::to_string(v.size()) + " values, need 3"
+                              : std::string("got ") + valueTypeName(v.type));
+    if (v.isNumbers())
+        return {checkedNumber((*v.numbers)[0], v.loc, key, type),
+                checkedNumber((*v.numbers)[1], v.loc, key, type),
+                checkedNumber((*v.numbers)[2], v.loc, key, type)};
     return {numberIn(v.list[0], key, type), numberIn(v.list[1], key, type),
             numberIn(v.list[2], key, type)};
 }
 
-Vec3d numbers3(const ParamValue& v, const std::string& op) {
-    if (!v.isList() || v.list.size() != 3)
-        throwError(v.loc, "transform '" + op + "' needs [x, y, z]");
-    Vec3d r;
-    for (int i = 0; i < 3; ++i) {
-        if (!v.list[size_t(i)].isNumber())
-            throwError(v.list[size_t(i)].loc, "transform '" + op + "' needs numbers");
-        r[i] = v.list[size_t(i)].number;
+// The numbers of a transform operation's array, which must have one of the sizes `sizes`.
+std::vector<double> operationNumbers(const ParamValue& v, std::initializer_list<size_t> sizes,
+                                     const std::string& op, const std::string& usage) {
+    if (!v.isArray() || std::find(sizes.begin(), sizes.end(), v.size()) == sizes.end())
+        throwError(v.loc, "transform '" + op + "' needs " + usage);
+    if (v.isNumbers()) return *v.numbers;
+    std::vector<double> out;
+    for (const ParamValue& x : v.list) {
+        if (!x.isNumber()) throwError(x.loc, "transform '" + op + "' needs numbers");
+        out.push_back(x.number);
     }
-    return r;
+    return out;
+}
+
+Vec3d numbers3(const ParamValue& v, const std::string& op) {
+    std::vector<double> n = operationNumbers(v, {3}, op, "[x, y, z]");
+    return {n[0], n[1], n[2]};
 }
 
 Transform parseOperation(const ParamValue& op) {
@@ -81,12 +104,12 @@ Transform parseOperation(const ParamValue& op) {
             return Transform::scale(numbers3(v, "scale"));
         }
         if (m.name == "rotate") {
-            if (!v.isList() || v.list.size() != 4 ||
-                !std::all_of(v.list.begin(), v.list.end(),
-                             [](const ParamValue& x) { return x.isNumber(); }))
-                throwError(v.loc, "transform 'rotate' needs [degrees, axis_x, axis_y, axis_z]");
-            return Transform::rotate(v.list[0].number,
-                                     {v.list[1].number, v.list[2].number, v.list[3].number});
+            const std::string usage = "[degrees, axis_x, axis_y, axis_z]";
+            if (v.isList() && !std::all_of(v.list.begin(), v.list.end(),
+                                           [](const ParamValue& x) { return x.isNumber(); }))
+                throwError(v.loc, "transform 'rotate' needs " + usage);
+            std::vector<double> n = operationNumbers(v, {4}, "rotate", usage);
+            return Transform::rotate(n[0], {n[1], n[2], n[3]});
         }
         if (m.name == "rotate_x" || m.name == "rotate_y" || m.name == "rotate_z") {
             if (!v.isNumber()) throwError(v.loc, "transform '" + m.name + "' needs degrees");
@@ -95,14 +118,10 @@ Transform parseOperation(const ParamValue& op) {
             return Transform::rotate(v.number, axis);
         }
         if (m.name == "matrix") {
-            if (!v.isList() || (v.list.size() != 16 && v.list.size() != 12))
-                throwError(v.loc, "transform 'matrix' needs 16 (or 12) numbers, row-major");
+            std::vector<double> n =
+                operationNumbers(v, {16, 12}, "matrix", "16 (or 12) numbers, row-major");
             Matrix4 mat;
-            for (size_t i = 0; i < v.list.size(); ++i) {
-                if (!v.list[i].isNumber())
-                    throwError(v.list[i].loc, "transform 'matrix' needs numbers");
-                mat.m[i / 4][i % 4] = v.list[i].number;
-            }
+            for (size_t i = 0; i < n.size(); ++i) mat.m[i / 4][i % 4] = n[i];
             return Transform(mat);
         }
     } catch (const std::domain_error& e) {
@@ -177,30 +196,44 @@ ParamEntry convert(const ParamValue& v, const ParamSpec& spec, const ParamBuildO
             e.value = transformFromValue(v);
             break;
         case ParamType::FloatArray: {
-            if (!v.isList()) typeError(v, key, spec.type);
+            if (!v.isArray()) typeError(v, key, spec.type);
             std::vector<double> out;
-            out.reserve(v.list.size());
-            for (const ParamValue& x : v.list) out.push_back(numberIn(x, key, spec.type));
+            out.reserve(v.size());
+            if (v.isNumbers())
+                for (double x : *v.numbers) out.push_back(checkedNumber(x, v.loc, key, spec.type));
+            else
+                for (const ParamValue& x : v.list) out.push_back(numberIn(x, key, spec.type));
             e.value = std::move(out);
             break;
         }
         case ParamType::IntArray: {
-            if (!v.isList()) typeError(v, key, spec.type);
+            if (!v.isArray()) typeError(v, key, spec.type);
             std::vector<int> out;
-            out.reserve(v.list.size());
-            for (const ParamValue& x : v.list) out.push_back(toInt(x, key, spec.type));
+            out.reserve(v.size());
+            if (v.isNumbers())
+                for (double x : *v.numbers)
+                    out.push_back(checkedInt(x, isWholeNumber(x), v.loc, key, spec.type));
+            else
+                for (const ParamValue& x : v.list) out.push_back(toInt(x, key, spec.type));
             e.value = std::move(out);
             break;
         }
         case ParamType::Vec3Array: {
-            if (!v.isList()) typeError(v, key, spec.type);
+            if (!v.isArray()) typeError(v, key, spec.type);
             std::vector<Vec3d> out;
-            bool flat = !v.list.empty() && v.list[0].isNumber();
-            if (flat) {
-                if (v.list.size() % 3 != 0)
-                    typeError(v, key, spec.type,
-                              "a flat array needs a multiple of 3 numbers, got " +
-                                  std::to_string(v.list.size()));
+            bool flat = v.isNumbers() || (!v.list.empty() && v.list[0].isNumber());
+            if (flat && v.size() % 3 != 0)
+                typeError(
+                    v, key, spec.type,
+                    "a flat array needs a multiple of 3 numbers, got " + std::to_string(v.size()));
+            if (v.isNumbers()) {
+                const std::vector<double>& n = *v.numbers;
+                out.reserve(n.size() / 3);
+                for (size_t i = 0; i < n.size(); i += 3)
+                    out.push_back({checkedNumber(n[i], v.loc, key, spec.type),
+                                   checkedNumber(n[i + 1], v.loc, key, spec.type),
+                                   checkedNumber(n[i + 2], v.loc, key, spec.type)});
+            } else if (flat) {
                 out.reserve(v.list.size() / 3);
                 for (size_t i = 0; i < v.list.size(); i += 3)
                     out.push_back({numberIn(v.list[i], key, spec.type),
@@ -214,7 +247,8 @@ ParamEntry convert(const ParamValue& v, const ParamSpec& spec, const ParamBuildO
             break;
         }
         case ParamType::StringArray: {
-            if (!v.isList()) typeError(v, key, spec.type);
+            if (!v.isList())
+                typeError(v, key, spec.type, v.isNumbers() ? "got an array of numbers" : "");
             std::vector<std::string> out;
             for (const ParamValue& x : v.list) {
                 if (!x.isString()) typeError(x, key, spec.type);
@@ -257,7 +291,9 @@ Transform transformFromValue(const ParamValue& value) {
         return t;
     }
     if (!value.isList())
-        throwError(value.loc, "a transform is an operation object or an array of them");
+        throwError(value.loc,
+                   std::string("a transform is an operation object or an array of them") +
+                       (value.isNumbers() ? ", not of numbers" : ""));
     Transform renderFromObject;
     for (const ParamValue& op : value.list)
         renderFromObject = parseOperation(op) * renderFromObject;

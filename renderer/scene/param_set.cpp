@@ -2,15 +2,20 @@
 #include "scene/param_set.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace glint {
+
+bool isWholeNumber(double v) {
+    return std::isfinite(v) && v == std::trunc(v);
+}
 
 ParamValue ParamValue::ofNumber(double v, const FileLoc& loc) {
     ParamValue p;
     p.type = Type::Number;
     p.loc = loc;
     p.number = v;
-    p.isInteger = v == double(int64_t(v));
+    p.isInteger = isWholeNumber(v);
     return p;
 }
 
@@ -47,10 +52,23 @@ ParamValue ParamValue::ofList(std::vector<ParamValue> items, const FileLoc& loc)
 }
 
 ParamValue ParamValue::ofNumbers(std::span<const double> values, const FileLoc& loc) {
-    std::vector<ParamValue> items;
-    items.reserve(values.size());
-    for (double v : values) items.push_back(ofNumber(v, loc));
-    return ofList(std::move(items), loc);
+    return ofNumbers(std::vector<double>(values.begin(), values.end()), loc);
+}
+
+ParamValue ParamValue::ofNumbers(std::vector<double>&& values, const FileLoc& loc) {
+    ParamValue p;
+    p.type = Type::Numbers;
+    p.loc = loc;
+    p.numbers = std::make_shared<const std::vector<double>>(std::move(values));
+    return p;
+}
+
+size_t ParamValue::size() const {
+    return isList() ? list.size() : isNumbers() ? numbers->size() : 0;
+}
+
+ParamValue ParamValue::element(size_t i) const {
+    return isNumbers() ? ofNumber((*numbers)[i], loc) : list[i];
 }
 
 const char* valueTypeName(ParamValue::Type type) {
@@ -69,6 +87,8 @@ const char* valueTypeName(ParamValue::Type type) {
             return "object";
         case ParamValue::Type::Transform:
             return "transform";
+        case ParamValue::Type::Numbers:
+            return "array";
     }
     return "?";
 }
@@ -85,6 +105,13 @@ const Param* ParamSet::find(std::string_view name) const {
 }
 
 bool sameValue(const ParamValue& a, const ParamValue& b) {
+    // Numbers and a List of the same numbers are the same value, however a front end held them.
+    if (a.isArray() && b.isArray() && a.type != b.type) {
+        if (a.size() != b.size()) return false;
+        for (size_t i = 0; i < a.size(); ++i)
+            if (!sameValue(a.element(i), b.element(i))) return false;
+        return true;
+    }
     if (a.type != b.type) return false;
     switch (a.type) {
         case ParamValue::Type::Null:
@@ -103,6 +130,8 @@ bool sameValue(const ParamValue& a, const ParamValue& b) {
                    sameParams(a.object->params, b.object->params);
         case ParamValue::Type::Transform:
             return a.transform == b.transform;
+        case ParamValue::Type::Numbers:
+            return a.numbers == b.numbers || *a.numbers == *b.numbers;
     }
     return false;
 }

@@ -21,7 +21,7 @@ struct ObjectDesc;
 
 /// A parameter value before it meets a schema.
 struct ParamValue {
-    enum class Type { Null, Bool, Number, String, List, Object, Transform };
+    enum class Type { Null, Bool, Number, String, List, Object, Transform, Numbers };
     Type type = Type::Null;
     /// Where the value was written.
     FileLoc loc;
@@ -37,20 +37,37 @@ struct ParamValue {
     /// Type::Transform: a placement the front end composed itself (POV-Ray's and glTF's
     /// transforms have their own syntax).
     Transform transform;
+    /// Type::Numbers: a list of numbers held as one shared array with one location for all of
+    /// them, 8 bytes a number instead of a ParamValue each: how a front end hands over bulk data
+    /// (a glTF mesh's millions of coordinates and indices). It is read wherever a list of
+    /// numbers is, with the same checks, reported at `loc`; a whole number counts as an integer.
+    std::shared_ptr<const std::vector<double>> numbers;
 
     static ParamValue ofNumber(double v, const FileLoc& loc);
     static ParamValue ofString(std::string v, const FileLoc& loc);
     static ParamValue ofBool(bool v, const FileLoc& loc);
     static ParamValue ofTransform(const Transform& t, const FileLoc& loc);
     static ParamValue ofList(std::vector<ParamValue> items, const FileLoc& loc);
-    /// A list of numbers: vec3 values and flat arrays.
+    /// A list of numbers (Type::Numbers): vec3 values and flat arrays.
     static ParamValue ofNumbers(std::span<const double> values, const FileLoc& loc);
+    static ParamValue ofNumbers(std::vector<double>&& values, const FileLoc& loc);
 
     bool isNumber() const { return type == Type::Number; }
     bool isString() const { return type == Type::String; }
     bool isList() const { return type == Type::List; }
+    bool isNumbers() const { return type == Type::Numbers; }
     bool isObject() const { return type == Type::Object; }
+    /// A List or Numbers: what array parameters accept.
+    bool isArray() const { return isList() || isNumbers(); }
+    /// The elements of a List or Numbers (0 for other values).
+    size_t size() const;
+    /// Element `i` of a List, or of Numbers as a Number at the array's location.
+    ParamValue element(size_t i) const;
 };
+
+/// Whether `v` is a finite whole number: what an Int parameter accepts from Numbers, and the
+/// isInteger of ofNumber.
+bool isWholeNumber(double v);
 
 /// What a value is, for messages: "number", "list", ...
 const char* valueTypeName(ParamValue::Type type);

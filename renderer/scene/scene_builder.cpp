@@ -264,9 +264,9 @@ Bounds3d givenPoints(const ObjectDesc& desc, const PluginHost& host) {
     if (!type) return box;
     for (const ParamSpec& spec : type->params) {
         const Param* p = spec.type == ParamType::Point ? desc.params.find(spec.name) : nullptr;
-        if (!p || !p->value.isList() || p->value.list.size() != 3) continue;
+        if (!p || !p->value.isArray() || p->value.size() != 3) continue;
         Vec3d v;
-        for (int i = 0; i < 3; ++i) v[i] = p->value.list[size_t(i)].number;
+        for (int i = 0; i < 3; ++i) v[i] = p->value.element(size_t(i)).number;
         if (std::isfinite(v.x + v.y + v.z)) box.extend(v);
     }
     return box;

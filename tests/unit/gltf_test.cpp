@@ -9,7 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -323,13 +325,44 @@ TEST_F(Gltf, PunctualLights) {
     EXPECT_FLOAT_EQ(ls.radiance.g * pi, 5.f);
 }
 
+// A mesh of 2^18 vertices and 2^19 triangles: its numbers travel as ParamValue::Numbers (8 bytes
+// each), not one ParamValue per number (400 bytes each, 2.6 GB here).
+TEST_F(Gltf, LargeMeshImports) {
+    constexpr uint32_t kSide = 512;
+    std::vector<float> p;
+    std::vector<uint32_t> idx;
+    p.reserve(kSide * kSide * 3);
+    for (uint32_t y = 0; y < kSide; ++y)
+        for (uint32_t x = 0; x < kSide; ++x) p.insert(p.end(), {float(x), float(y), 0});
+    for (uint32_t y = 0; y + 1 < kSide; ++y)
+        for (uint32_t x = 0; x + 1 < kSide; ++x) {
+            uint32_t v = y * kSide + x;
+            idx.insert(idx.end(), {v, v + 1, v + kSide, v + 1, v + kSide + 1, v + kSide});
+        }
+    GltfWriter w;
+    w.node({{"mesh", w.mesh(w.positions(p), w.indices(idx))}});
+    w.scene({0});
+    std::string path = dir_ + "/grid.glb";
+    w.writeGlb(path);
+    auto t0 = std::chrono::steady_clock::now();
+    glint::SceneDescription s = load(path);
+    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const glint::TriangleMesh& mesh = meshOf(s.shapes[0]);
+    EXPECT_EQ(mesh.positions.size(), size_t(kSide) * kSide);
+    EXPECT_EQ(mesh.triangleCount(), 2 * (kSide - 1) * (kSide - 1));
+    EXPECT_EQ(mesh.positions[kSide * 300 + 7], Vec3f(7, 300, 0));
+    EXPECT_EQ(mesh.indices[6 * 1000 + 2], 1000 / (kSide - 1) * kSide + 1000 % (kSide - 1) + kSide);
+    std::printf("imported %zu vertices, %u triangles in %.3f s\n", mesh.positions.size(),
+                mesh.triangleCount(), seconds);
+}
+
 // The number parameter `name` of `desc`, or its three numbers.
 std::vector<double> numbers(const glint::ObjectDesc& desc, const std::string& name) {
     const glint::Param* p = desc.params.find(name);
     if (!p) return {};
     if (p->value.isNumber()) return {p->value.number};
     std::vector<double> out;
-    for (const glint::ParamValue& v : p->value.list) out.push_back(v.number);
+    for (size_t i = 0; i < p->value.size(); ++i) out.push_back(p->value.element(i).number);
     return out;
 }
 

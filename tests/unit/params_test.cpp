@@ -8,6 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <memory>
+
 namespace {
 
 using glint::ParamSpec;
@@ -108,6 +111,87 @@ TEST(Params, TransformsApplyInTheOrderWritten) {
     glint::Vec3d back = t.inverse().point(p);
     EXPECT_NEAR(back.x, 1, 1e-12);
     EXPECT_NEAR(back.y, 0, 1e-12);
+}
+
+// Numbers (a front end's bulk arrays) go through the same schema checks as lists, reported at the
+// array's location; a whole number is an integer.
+constexpr ParamSpec kArrays[] = {
+    {"floats", ParamType::FloatArray, "[]", ""},  {"ints", ParamType::IntArray, "[]", ""},
+    {"points", ParamType::Vec3Array, "[]", ""},   {"at", ParamType::Vec3, "[0, 0, 0]", ""},
+    {"tint", ParamType::Colour, "[1, 1, 1]", ""}, {"names", ParamType::StringArray, "[]", ""},
+    {"place", ParamType::Transform, "[]", ""}};
+
+glint::ParamDict buildNumbers(const std::string& name, std::vector<double> values) {
+    glint::FileLoc at{"bulk.data", 7, 3};
+    glint::ParamSet params;
+    params.add(name, at, glint::ParamValue::ofNumbers(std::move(values), at));
+    return glint::buildParams(params, at, "arrays", kArrays, {});
+}
+
+TEST(Params, NumbersReadAsListsOfNumbers) {
+    EXPECT_EQ(buildNumbers("floats", {0.5, -2, 1e30}).getFloats("floats"),
+              (std::vector<float>{0.5f, -2.f, 1e30f}));
+    EXPECT_EQ(buildNumbers("ints", {0, 7, -3}).getInts("ints"), (std::vector<int>{0, 7, -3}));
+    EXPECT_EQ(buildNumbers("points", {1, 2, 3, 4, 5, 6}).getVec3ds("points"),
+              (std::vector<glint::Vec3d>{{1, 2, 3}, {4, 5, 6}}));
+    EXPECT_EQ(buildNumbers("at", {1, 2, 3}).getVec3d("at"), glint::Vec3d(1, 2, 3));
+    EXPECT_EQ(buildNumbers("tint", {0.25, 0.5, 1}).getColour("tint"),
+              glint::Colour(0.25f, 0.5f, 1));
+
+    EXPECT_EQ(errorOf([] {
+                  buildNumbers("ints", {1, 2.5});
+              }),
+              "bulk.data:7:3: error: parameter 'ints': expected int[], got a non-integer number");
+    EXPECT_EQ(errorOf([] { buildNumbers("ints", {3e9}); }),
+              "bulk.data:7:3: error: parameter 'ints': expected int[], value is out of int range");
+    EXPECT_EQ(errorOf([] { buildNumbers("floats", {1e300}); }),
+              "bulk.data:7:3: error: parameter 'floats': expected float[], value is out of float "
+              "range");
+    EXPECT_EQ(errorOf([] { buildNumbers("floats", {std::nan("")}); }),
+              "bulk.data:7:3: error: parameter 'floats': expected float[], value is not a number");
+    EXPECT_EQ(errorOf([] {
+                  buildNumbers("points", {1, 2, 3, 4});
+              }),
+              "bulk.data:7:3: error: parameter 'points': expected vec3[], a flat array needs a "
+              "multiple of 3 numbers, got 4");
+    EXPECT_EQ(errorOf([] {
+                  buildNumbers("at", {1, 2});
+              }),
+              "bulk.data:7:3: error: parameter 'at': expected vec3, got an array of 2 values, "
+              "need 3");
+    EXPECT_EQ(errorOf([] { buildNumbers("names", {1}); }),
+              "bulk.data:7:3: error: parameter 'names': expected string[], got an array of "
+              "numbers");
+    EXPECT_EQ(errorOf([] {
+                  buildNumbers("place", {1, 2, 3});
+              }),
+              "bulk.data:7:3: error: a transform is an operation object or an array of them, not "
+              "of numbers");
+}
+
+TEST(Params, NumbersAndAListOfTheSameNumbersAreTheSameValue) {
+    glint::FileLoc at{"f", 1, 1};
+    const double xyz[] = {1, 2, 3};
+    glint::ParamValue numbers = glint::ParamValue::ofNumbers(xyz, at);
+    std::vector<glint::ParamValue> items;
+    for (double x : xyz) items.push_back(glint::ParamValue::ofNumber(x, at));
+    EXPECT_TRUE(glint::sameValue(numbers, glint::ParamValue::ofList(items, at)));
+    items[2] = glint::ParamValue::ofNumber(4, at);
+    EXPECT_FALSE(glint::sameValue(numbers, glint::ParamValue::ofList(items, at)));
+    EXPECT_TRUE(glint::sameValue(numbers, glint::ParamValue::ofNumbers(xyz, at)));
+}
+
+// A matrix operation's numbers may come as Numbers too (a front end's own transforms).
+TEST(Params, TransformOperationsReadNumbers) {
+    glint::FileLoc at{"f", 1, 1};
+    auto op = std::make_shared<glint::ObjectDesc>();
+    const double m[] = {1, 0, 0, 5, 0, 1, 0, 6, 0, 0, 1, 7, 0, 0, 0, 1};
+    op->params.add("matrix", at, glint::ParamValue::ofNumbers(m, at));
+    glint::ParamValue v;
+    v.type = glint::ParamValue::Type::Object;
+    v.loc = at;
+    v.object = op;
+    EXPECT_EQ(glint::transformFromValue(v).point(glint::Vec3d{0, 0, 0}), glint::Vec3d(5, 6, 7));
 }
 
 }  // namespace
