@@ -153,7 +153,7 @@ class GltfImporter {
     size_t lights_ = 0;
     Box bounds_;
     // What is skipped or not applied, reported once each after the walk.
-    std::set<std::string> skippedModes_, morphed_, coloured_;
+    std::set<std::string> skippedModes_, morphed_, coloured_, ranged_;
     size_t singularPlacements_ = 0, primitivesWithoutPositions_ = 0;
 };
 
@@ -317,7 +317,12 @@ void GltfImporter::placeNode(size_t index, const Matrix4& world) {
             fail(file_,
                  "must name one of the file's " + std::to_string(model_.lights.size()) + " lights",
                  at);
-        builder_.addLight(gltf::lightDesc(model_, size_t(l.GetNumberAsInt()), world, index, file_));
+        size_t light = size_t(l.GetNumberAsInt());
+        builder_.addLight(gltf::lightDesc(model_, light, world, index, file_));
+        if (model_.lights[light].range > 0)
+            ranged_.insert(
+                quotedName(model_.lights[light].name,
+                           "/extensions/KHR_lights_punctual/lights/" + std::to_string(light)));
         ++lights_;
     }
     if (node.mesh < 0) return;
@@ -516,6 +521,9 @@ void GltfImporter::run() {
     if (!morphed_.empty())
         warn("morph targets not applied, rendering the base shape: " + joined(morphed_));
     if (!coloured_.empty()) warn("vertex colours (COLOR_0) not applied: " + joined(coloured_));
+    if (!ranged_.empty())
+        warn("light range not applied, the lights fall off as 1/d^2 without a cutoff: " +
+             joined(ranged_));
     if (singularPlacements_ > 0)
         warn(std::to_string(singularPlacements_) +
              " placement(s) with a singular (zero-scale) transform skipped");

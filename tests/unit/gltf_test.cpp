@@ -301,7 +301,7 @@ TEST_F(Gltf, PunctualLights) {
         {{"type", "spot"},
          {"intensity", 20},
          {"spot", {{"innerConeAngle", 0.2}, {"outerConeAngle", 0.4}}}},
-        {{"type", "directional"}, {"intensity", 5}}};
+        {{"type", "directional"}, {"intensity", 5}, {"name", "sun"}, {"range", 3}}};
     std::vector<int> roots = {0};
     for (int l = 0; l < 3; ++l)
         roots.push_back(w.node({{"translation", {0, 4, 0}},
@@ -323,6 +323,9 @@ TEST_F(Gltf, PunctualLights) {
     ASSERT_TRUE(s.lights[2]->sample({0, 0, 0}, {0.5f, 0.5f}, &ls));
     EXPECT_NEAR(ls.wi.y, 1, 1e-6);
     EXPECT_FLOAT_EQ(ls.radiance.g * pi, 5.f);
+    EXPECT_EQ(s.warnings, std::vector<std::string>{
+                              dir_ + "/model.gltf: warning: light range not applied, the lights "
+                                     "fall off as 1/d^2 without a cutoff: 'sun'"});
 }
 
 // A mesh of 2^18 vertices and 2^19 triangles: its numbers travel as ParamValue::Numbers (8 bytes
