@@ -127,6 +127,10 @@ void SceneBuilder::setRenderParams(const ParamSet& params, const FileLoc& loc) {
     reportUnread(p, "render");
 }
 
+void SceneBuilder::warn(const FileLoc& loc, const std::string& message) {
+    scene_.warnings.push_back(loc.toString() + ": warning: " + message);
+}
+
 void SceneBuilder::addMaterial(const std::string& name, const FileLoc& nameLoc, ObjectDesc desc) {
     for (const auto& [n, d] : materials_)
         if (n == name) throwError(nameLoc, "material '" + name + "' is defined twice");
@@ -260,9 +264,9 @@ Bounds3d givenPoints(const ObjectDesc& desc, const PluginHost& host) {
     if (!type) return box;
     for (const ParamSpec& spec : type->params) {
         const Param* p = spec.type == ParamType::Point ? desc.params.find(spec.name) : nullptr;
-        if (!p || !p->value.isList() || p->value.list.size() != 3) continue;
+        if (!p || !p->value.isArray() || p->value.size() != 3) continue;
         Vec3d v;
-        for (int i = 0; i < 3; ++i) v[i] = p->value.list[size_t(i)].number;
+        for (int i = 0; i < 3; ++i) v[i] = p->value.element(size_t(i)).number;
         if (std::isfinite(v.x + v.y + v.z)) box.extend(v);
     }
     return box;
@@ -318,6 +322,9 @@ SceneDescription SceneBuilder::finish() {
     if (o.renderSpace) s.renderSpace = *o.renderSpace;
 
     FileLoc sceneLoc{scene_.file};
+    if (o.camera && !cameraChoiceRead_)
+        throwError(FileLoc{"<command line --camera>"},
+                   "this scene's format has one camera: --camera applies to glTF files");
     if (!camera_) throwError(sceneLoc, "the scene has no \"camera\"");
     if (assets_.empty()) throwError(sceneLoc, "the scene has no shapes");
 
