@@ -164,6 +164,19 @@ AccessorData AccessorReader::read(int index, std::initializer_list<int> types,
             fail("byteStride " + std::to_string(stride) + " is less than one element (" +
                      std::to_string(elementBytes) + " bytes) of accessor " + std::to_string(index),
                  pointer("bufferViews", size_t(a.bufferView)) + "/byteStride");
+        // The spec's alignment rules (glTF 2.0, "Data Alignment"): data read at any other offset
+        // is not what the exporter wrote.
+        size_t start = model_.bufferViews[size_t(a.bufferView)].byteOffset + a.byteOffset;
+        if (a.byteOffset % size_t(bytes) != 0 || start % size_t(bytes) != 0)
+            fail("byteOffset " + std::to_string(a.byteOffset) + " (byte " + std::to_string(start) +
+                     " of the buffer) is not a multiple of the " + std::to_string(bytes) +
+                     "-byte component size",
+                 ptr + "/byteOffset");
+        if (stride % size_t(bytes) != 0)
+            fail("byteStride " + std::to_string(stride) + " is not a multiple of the " +
+                     std::to_string(bytes) + "-byte component size of accessor " +
+                     std::to_string(index),
+                 pointer("bufferViews", size_t(a.bufferView)) + "/byteStride");
         if (stride == 0) stride = elementBytes;
         if (!fits(a.byteOffset, stride, a.count, elementBytes, length))
             fail(std::to_string(a.count) + " elements of " + std::to_string(elementBytes) +

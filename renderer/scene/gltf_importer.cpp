@@ -82,6 +82,16 @@ bool finite(const Matrix4& m) {
     return true;
 }
 
+// Render space is single precision: a placement, and its inverse, must fit in it (as the JSON
+// front end's transforms must).
+bool fitsFloat(const Transform& t) {
+    for (const Matrix4* m : {&t.matrix(), &t.inverseMatrix()})
+        for (const auto& row : m->m)
+            for (double v : row)
+                if (!(std::abs(v) <= double(std::numeric_limits<float>::max()))) return false;
+    return true;
+}
+
 const char* modeName(int mode) {
     switch (mode) {
         case TINYGLTF_MODE_POINTS:
@@ -341,6 +351,8 @@ void GltfImporter::placeNode(size_t index, const Matrix4& world) {
             ++singularPlacements_;
             continue;
         }
+        if (!fitsFloat(t))
+            fail(file_, "the node's world transform is out of single-precision range", ptr);
         for (const Primitive& p : prims) {
             builder_.placeShape(p.asset, t, p.material, loc_, name, loc_);
             for (int corner = 0; corner < 8; ++corner)
@@ -489,17 +501,18 @@ void GltfImporter::chooseCamera() {
     // horizon, far enough that the bounding sphere fits the vertical field of view (the
     // narrower one at the default 4:3).
     constexpr double kElevationDegrees = 30;
-    Vec3d centre{0, 0, 0};
-    double radius = 1;  // an empty or point-sized scene has no size to frame: a unit one
-    if (!bounds_.empty()) {
-        centre = (bounds_.lower + bounds_.upper) * 0.5;
-        if (double r = length(bounds_.upper - bounds_.lower) / 2; r > 0) radius = r;
-    }
+    Vec3d centre = (bounds_.lower + bounds_.upper) * 0.5;
+    double radius = length(bounds_.upper - bounds_.lower) / 2;
+    if (!(radius > 0)) radius = 1;  // a point-sized scene has no size to frame: a unit one
     double elevation = kElevationDegrees * kPiD / 180;
     Vec3d towardsEye{0, std::sin(elevation), std::cos(elevation)};
     double distance = radius / std::sin(gltf::kDefaultFovDegrees * kPiD / 360);
-    builder_.setCamera(gltf::lookAtCamera(centre + towardsEye * distance, centre,
-                                          gltf::kDefaultFovDegrees, file_));
+    Vec3d eye = centre + towardsEye * distance;
+    if (!(maxComponent(abs(eye)) <= double(std::numeric_limits<float>::max())))
+        throwError(loc_,
+                   "the scene's bounds are too large for a default camera: give the file "
+                   "a camera");
+    builder_.setCamera(gltf::lookAtCamera(eye, centre, gltf::kDefaultFovDegrees, file_));
 }
 
 void GltfImporter::run() {
@@ -511,6 +524,16 @@ void GltfImporter::run() {
     warnUnsupported();
 
     for (const auto& [node, ptr] : roots()) visit(node, ptr);
+    // Warnings die with an error, so the error says what was skipped.
+    if (bounds_.empty())
+        throwError(loc_, "nothing to render: no node of the scene places a TRIANGLES primitive" +
+                             (skippedModes_.empty() ? std::string()
+                                                    : " (skipped: primitives of mode " +
+                                                          joined(skippedModes_) + ")") +
+                             (singularPlacements_ == 0
+                                  ? std::string()
+                                  : " (skipped: " + std::to_string(singularPlacements_) +
+                                        " zero-scale placement(s))"));
 
     if (!skippedModes_.empty())
         warn("primitives of mode " + joined(skippedModes_) +

@@ -140,6 +140,33 @@ TEST_F(GltfBadInput, WorldTransformOverflows) {
         "the node's world transform is not finite", "/nodes/0");
 }
 
+TEST_F(GltfBadInput, MisalignedAccessor) {
+    expectBroken([](GltfWriter& w) { w.json["accessors"][0]["byteOffset"] = 2; },
+                 "byteOffset 2 (byte 2 of the buffer) is not a multiple of the 4-byte component "
+                 "size",
+                 "/accessors/0/byteOffset");
+}
+
+TEST_F(GltfBadInput, PlacementBeyondSinglePrecision) {
+    expectBroken(
+        [](GltfWriter& w) {
+            w.json["nodes"][0]["scale"] = {1e39, 1, 1};
+        },
+        "the node's world transform is out of single-precision range", "/nodes/0");
+}
+
+TEST_F(GltfBadInput, NothingToRender) {
+    GltfWriter w = GltfWriter::triangle();
+    w.json["meshes"][0]["primitives"][0]["mode"] = 1;  // LINES
+    std::string file = dir_ + "/lines.gltf";
+    w.writeGltf(file);
+    glint::test::CommandResult r = render(file);
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_EQ(r.output, file +
+                            ": error: nothing to render: no node of the scene places a "
+                            "TRIANGLES primitive (skipped: primitives of mode LINES)\n");
+}
+
 TEST_F(GltfBadInput, AccessorOfTheWrongType) {
     expectBroken([](GltfWriter& w) { w.json["accessors"][0]["type"] = "VEC2"; },
                  "is VEC2, but /meshes/0/primitives/0/attributes/POSITION needs VEC3",
