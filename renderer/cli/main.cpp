@@ -206,9 +206,12 @@ int cmdRender(const Args& a) {
     // --threads bounds the BVH build too: Embree builds with TBB inside the calling arena.
     std::optional<tbb::task_arena> arena;
     if (scene.render.threads > 0) arena.emplace(scene.render.threads);
-    auto inArena = [&](auto&& f) { return arena ? arena->execute(f) : f(); };
-    std::unique_ptr<glint::EmbreeScene> accelPtr =
-        inArena([&] { return std::make_unique<glint::EmbreeScene>(scene); });
+    std::unique_ptr<glint::EmbreeScene> accelPtr;
+    auto build = [&] { accelPtr = std::make_unique<glint::EmbreeScene>(scene); };
+    if (arena)
+        arena->execute(build);
+    else
+        build();
     glint::EmbreeScene& accel = *accelPtr;
     bool progress = !a.quiet;
     glint::RenderResult result =

@@ -41,7 +41,7 @@ Matrix4 localMatrix(const tinygltf::Node& n, const std::string& file, const std:
     if (!n.matrix.empty()) {
         if (n.matrix.size() != 16) fail(file, "needs 16 numbers", ptr + "/matrix");
         for (int c = 0; c < 4; ++c)
-            for (int r = 0; r < 4; ++r) m.m[r][c] = n.matrix[size_t(c * 4 + r)];
+            for (int r = 0; r < 4; ++r) m.m[r][c] = n.matrix[size_t(c) * 4 + size_t(r)];
         if (m.m[3][0] != 0 || m.m[3][1] != 0 || m.m[3][2] != 0 || m.m[3][3] != 1)
             fail(file, "is not affine: its last row must be 0 0 0 1", ptr + "/matrix");
         return m;
@@ -186,7 +186,7 @@ void GltfImporter::warnUnsupported() {
         if (!slots.empty()) {
             std::string list;
             for (const std::string& s : slots) list += (list.empty() ? "" : ", ") + s;
-            textured.insert(name + " (" + list + ")");
+            textured.insert(std::string(name).append(" (").append(list).append(")"));
         }
         if (mat.alphaMode == "BLEND" || mat.alphaMode == "MASK")
             alpha.insert(name + " " + mat.alphaMode);

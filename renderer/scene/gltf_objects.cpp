@@ -139,7 +139,7 @@ std::vector<std::string> textureSlots(const tinygltf::Material& m) {
         if (!value.IsObject()) continue;
         for (const std::string& key : value.Keys())
             if (const tinygltf::Value& v = value.Get(key); v.IsObject() && v.Has("index"))
-                slots.push_back(name + "." + key);
+                slots.push_back(std::string(name).append(".").append(key));
     }
     return slots;
 }

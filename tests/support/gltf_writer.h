@@ -66,7 +66,7 @@ class GltfWriter {
 
     /// A mesh of one triangle primitive; returns its index.
     int mesh(int position, int indexAccessor = -1,
-             nlohmann::json extra = nlohmann::json::object()) {
+             const nlohmann::json& extra = nlohmann::json::object()) {
         nlohmann::json prim = {{"attributes", {{"POSITION", position}}}};
         if (indexAccessor >= 0) prim["indices"] = indexAccessor;
         prim.update(extra);

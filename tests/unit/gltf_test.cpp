@@ -32,9 +32,12 @@ std::string shared(const std::string& model) {
     return fs::exists(path) ? path : std::string();
 }
 
+// `var` is the name of the variable declared, which parentheses would turn into an expression.
+// NOLINTBEGIN(bugprone-macro-parentheses)
 #define SHARED_MODEL(var, model)     \
     std::string var = shared(model); \
     if (var.empty()) GTEST_SKIP() << "../shared/gltf is absent: needs " << kShared << model
+// NOLINTEND(bugprone-macro-parentheses)
 
 glint::SceneDescription load(const std::string& path, glint::SceneOverrides o = {}) {
     o.renderSpace = glint::RenderSpace::World;  // placements as the file composes them
