@@ -47,10 +47,10 @@ foreach(variant major minor)
                         LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   add_dependencies(glint_unit_tests glint_wrong_${variant})
 endforeach()
-target_compile_definitions(glint_wrong_major PRIVATE WRONG_ABI_MAJOR=GLINT_ABI_MAJOR+1
-                                                     WRONG_ABI_MINOR=0)
-target_compile_definitions(glint_wrong_minor PRIVATE WRONG_ABI_MAJOR=GLINT_ABI_MAJOR
-                                                     WRONG_ABI_MINOR=GLINT_ABI_MINOR+1)
+# The source adds these to the host's ABI version (a definition cannot hold the parentheses
+# an expression in a macro needs).
+target_compile_definitions(glint_wrong_major PRIVATE WRONG_ABI_MAJOR_STEP=1 WRONG_ABI_MINOR=0)
+target_compile_definitions(glint_wrong_minor PRIVATE WRONG_ABI_MAJOR_STEP=0 WRONG_ABI_MINOR_STEP=1)
 # A light whose factory never reads one declared parameter, for the host's unused-parameter
 # check (not in the plugin directory, so no other test or tool sees it).
 add_library(glint_forgetful_light MODULE plugins/forgetful_light.cpp)
