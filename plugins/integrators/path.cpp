@@ -231,16 +231,8 @@ class PathTracer final : public glint::Integrator {
         Vec3f wi = frame.toLocal(ls.wi);
         Colour f = m.eval(hit, wo, wi);
         if (f.isBlack()) return {};
-        Colour Li = ls.radiance;
-        if (light.castsShadows()) {
-            ++ctx.stats->shadow;
-            glint::Ray shadow = std::isinf(ls.distance)
-                                    ? hit.spawnRay(ls.wi)
-                                    : hit.spawnRayTo(hit.p + ls.wi * ls.distance);
-            float tMax = std::isinf(ls.distance) ? ls.distance : 1.f;
-            Li *= ctx.scene->transmittance(shadow, tMax);
-            if (Li.isBlack()) return {};
-        }
+        Colour Li = glint::shadowedRadiance(light, ls, hit, ctx);
+        if (Li.isBlack()) return {};
         float cos = glint::absCosTheta(wi);
         if (ls.delta) return f * Li * (glint::kPi * cos / selectPdf_[i]);
         if (strategy_ == Strategy::Bsdf) return {};

@@ -126,16 +126,8 @@ class Whitted final : public glint::Integrator {
         if (!light.sample(hit.p, {0.5f, 0.5f}, &ls) || !ls.delta) return {};
         float cosL = glint::dot(n, ls.wi);
         if (cosL <= 0) return {};
-        Colour Li = ls.radiance;
-        if (light.castsShadows()) {
-            ++ctx.stats->shadow;
-            glint::Ray shadow = std::isinf(ls.distance)
-                                    ? hit.spawnRay(ls.wi)
-                                    : hit.spawnRayTo(hit.p + ls.wi * ls.distance);
-            float tMax = std::isinf(ls.distance) ? ls.distance : 1.f;
-            Li *= ctx.scene->transmittance(shadow, tMax);
-            if (Li.isBlack()) return {};
-        }
+        Colour Li = glint::shadowedRadiance(light, ls, hit, ctx);
+        if (Li.isBlack()) return {};
         // brilliance 1 (the default) is plain Lambert: skip the pow.
         float diffuseCos = f.brilliance == 1 ? cosL : std::pow(cosL, f.brilliance);
         Colour c = f.pigment * Li * (f.diffuse * diffuseCos);

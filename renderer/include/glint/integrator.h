@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
+#include <glint/light.h>
 #include <glint/math.h>
 #include <glint/object.h>
 #include <glint/rng.h>
@@ -8,6 +9,7 @@
 #include <glint/scene.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 namespace glint {
@@ -47,6 +49,21 @@ struct TraceContext {
     /// `rng` is the independent sampler's generator, kept for integrators that want raw bits.
     Sampler* sampler = nullptr;
 };
+
+/// What a light sample delivers to `hit` once shadowed: its radiance times the transmittance of
+/// a shadow ray from the hit (its origin offset off the surface) to the light, counted in
+/// ctx.stats; the radiance alone for lights that cast no shadows.
+inline Colour shadowedRadiance(const Light& light, const LightSample& ls, const SurfaceHit& hit,
+                               TraceContext& ctx) {
+    Colour Li = ls.radiance;
+    if (!light.castsShadows()) return Li;
+    ++ctx.stats->shadow;
+    Ray shadow =
+        std::isinf(ls.distance) ? hit.spawnRay(ls.wi) : hit.spawnRayTo(hit.p + ls.wi * ls.distance);
+    float tMax = std::isinf(ls.distance) ? ls.distance : 1.f;
+    Li *= ctx.scene->transmittance(shadow, tMax);
+    return Li;
+}
 
 class GLINT_API Integrator : public Object {
   public:
