@@ -37,6 +37,9 @@ glint_add_plugin(pbr materials/pbr.cpp)
 glint_add_plugin(whitted integrators/whitted.cpp)
 glint_add_plugin(path integrators/path.cpp)
 glint_add_plugin(oiio outputs/oiio.cpp LIBS OpenImageIO::OpenImageIO PkgConfig::OpenColorIO)
+glint_add_plugin(constant textures/constant.cpp)
+glint_add_plugin(checker textures/checker.cpp)
+glint_add_plugin(image textures/image.cpp LIBS OpenImageIO::OpenImageIO)
 
 # The OpenColorIO config the oiio output uses unless $OCIO is set: into the build tree's
 # share/glint (where the core library looks) and into the install tree's.

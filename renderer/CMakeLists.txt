@@ -8,6 +8,7 @@ add_library(glint_core SHARED
   core/transform.cpp
   core/shape.cpp
   core/camera_frame.cpp
+  core/cache_dir.cpp
   core/data_dir.cpp
   core/param_dict.cpp
   core/atomic_file.cpp
@@ -51,6 +52,7 @@ add_library(glint_engine STATIC
   scene/gltf_load.cpp
   scene/gltf_accessor.cpp
   scene/gltf_objects.cpp
+  scene/gltf_textures.cpp
   scene/gltf_importer.cpp
   host/plugin_host.cpp
   accel/device.cpp
@@ -68,7 +70,8 @@ target_include_directories(glint_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(glint_engine PRIVATE ${glint_layout_definitions})
 target_link_libraries(glint_engine
   PUBLIC glint_core
-  PRIVATE embree TBB::tbb nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS}
+  PRIVATE embree TBB::tbb nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO
+          ${CMAKE_DL_LIBS}
           Threads::Threads Glint::warnings)
 
 add_executable(glint cli/main.cpp)

@@ -36,6 +36,11 @@ class Orthographic final : public glint::Camera {
         return {frame_.origin + frame_.right * x + frame_.up * y, frame_.forward};
     }
 
+    // Parallel rays: the cone is a cylinder one pixel wide.
+    glint::RayCone pixelCone(int, int height) const override {
+        return {2 * halfHeight_ / float(height), 0};
+    }
+
   private:
     glint::CameraFrame frame_;
     float halfHeight_ = 1;

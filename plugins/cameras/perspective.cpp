@@ -39,6 +39,11 @@ class Perspective final : public glint::Camera {
         return {frame_.origin, glint::normalize(frame_.forward + frame_.right * x + frame_.up * y)};
     }
 
+    // A pixel at the image centre subtends 2 tan(fov / 2) / height radians.
+    glint::RayCone pixelCone(int, int height) const override {
+        return {0, 2 * tanHalf_ / float(height)};
+    }
+
   private:
     glint::CameraFrame frame_;
     float tanHalf_ = 0;

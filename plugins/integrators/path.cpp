@@ -128,6 +128,10 @@ class PathTracer final : public glint::Integrator {
         float prevPdf = 0;           // of the BSDF sample that made `ray`
         Vec3f prevP;
         float etaScale = 1;
+        // The ray's cone keeps the camera's spread along the path: reflection off curved
+        // surfaces, which would widen it, is not modelled, so indirect lookups err on the sharp
+        // side (a little noise, no blur).
+        glint::RayCone cone = ctx.cameraCone;
         for (int depth = 0;; ++depth) {
             ctx.stats->maxDepth = std::max(ctx.stats->maxDepth, uint32_t(depth + 1));
             glint::SurfaceHit hit;
@@ -135,6 +139,8 @@ class PathTracer final : public glint::Integrator {
                 L += beta * escaped(ray, specularBounce, prevPdf, prevP, scene);
                 break;
             }
+            glint::prepareHit(&hit, ray.d, cone);
+            cone.width = cone.widthAt(hit.t);
             Vec3f wWorld = -glint::normalize(ray.d);
             glint::Frame frame = glint::Frame::fromNormal(hit.ns);
             Vec3f wo = frame.toLocal(wWorld);

@@ -43,16 +43,22 @@ class Whitted final : public glint::Integrator {
 
     Colour radiance(const glint::Ray& ray, glint::TraceContext& ctx) const override {
         ++ctx.stats->camera;
-        return trace(ray, 1, 1.f, ctx);
+        return trace(ray, ctx.cameraCone, 1, 1.f, ctx);
     }
 
   private:
-    Colour trace(const glint::Ray& ray, int depth, float weight, glint::TraceContext& ctx) const {
+    // `cone` is the ray's (glint/texture.h): mirror and refracted rays keep its spread and start
+    // as wide as it has grown, so textures seen in a mirror are filtered as finely as the mirror
+    // is sampled.
+    Colour trace(const glint::Ray& ray, glint::RayCone cone, int depth, float weight,
+                 glint::TraceContext& ctx) const {
         ctx.stats->maxDepth = std::max(ctx.stats->maxDepth, uint32_t(depth));
         const glint::SceneView& scene = *ctx.scene;
         glint::SurfaceHit hit;
         if (!scene.intersect(ray, std::numeric_limits<float>::infinity(), &hit))
             return scene.background(ray);
+        glint::prepareHit(&hit, ray.d, cone);
+        cone.width = cone.widthAt(hit.t);
 
         glint::ClassicFinish f = classicFinish(*hit.material, hit);
         Vec3f wo = -glint::normalize(ray.d);
@@ -85,13 +91,13 @@ class Whitted final : public glint::Integrator {
             if (reflectedWeight >= minWeight_ && reflectedWeight > 0) {
                 ++ctx.stats->reflection;
                 glint::Ray r = hit.spawnRay(glint::reflect(wo, n));
-                L += kr * trace(r, depth + 1, reflectedWeight, ctx);
+                L += kr * trace(r, cone, depth + 1, reflectedWeight, ctx);
             }
             float transmittedWeight = weight * kt.maxComponent();
             if (refracts && transmittedWeight >= minWeight_ && transmittedWeight > 0) {
                 ++ctx.stats->refraction;
                 glint::Ray r = hit.spawnRay(wt);
-                L += kt * trace(r, depth + 1, transmittedWeight, ctx);
+                L += kt * trace(r, cone, depth + 1, transmittedWeight, ctx);
             }
         }
         return L;

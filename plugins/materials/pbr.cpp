@@ -14,6 +14,23 @@
  * | transmission      | float  | 0               | KHR_materials_transmission factor, 0..1      |
  * | emissive          | colour | [0, 0, 0]       | emissiveFactor, each >= 0                    |
  * | emissive_strength | float  | 1               | KHR_materials_emissive_strength, >= 0        |
+ * | two_sided_emission| bool   | true            | emit from the back face too (Cycles does;    |
+ * |                   |        |                 | Mitsuba's area emitters do not)              |
+ * | base_colour_texture | texture | null          | baseColorTexture: its rgb multiplies         |
+ * |                   |        |                 | base_colour (colour textures are sRGB)       |
+ * | metallic_roughness_texture | texture | null   | metallicRoughnessTexture: blue multiplies    |
+ * |                   |        |                 | metallic, green roughness (raw data)         |
+ * | emissive_texture  | texture | null           | emissiveTexture: multiplies emissive         |
+ * | normal_texture    | texture | null           | normalTexture: tangent-space normals, raw    |
+ * | normal_scale      | float  | 1               | normalTexture.scale: scales the map's x, y   |
+ *
+ * Textures are looked up at the hit's uv over its footprint (glint/texture.h). Products are
+ * clamped to [0, 1] where the parameter is a reflectance or fraction. The normal map's frame is
+ * glTF's reference one: the tangent is dp/du made orthogonal to the shading normal, the
+ * bitangent the normal crossed with it, pointing up the image (along dp/dv: Glint's v grows
+ * upwards; a mirrored layout flips it); the map's (2 rgb - 1) (scale, scale, 1) is the
+ * normal in that frame. A mapped normal that would turn away from the geometric normal is not
+ * used.
  *
  * With KHR_materials_ior, KHR_materials_transmission (thin-walled, as without
  * KHR_materials_volume) and KHR_materials_emissive_strength. The BRDF is that of the glTF 2.0
@@ -25,7 +42,8 @@
  * through the surface), tinted by base_colour. plugins/materials/common/pbr.h has the formulas
  * and how a lobe is chosen when sampling. Like the specification's, the model does not
  * conserve energy at grazing incidence. Two-sided; emits emissive * emissive_strength
- * from both sides; opaque to shadow rays (the path tracer samples the transmission instead).
+ * from both sides, or only along the normal without two_sided_emission; opaque to shadow rays (the
+ * path tracer samples the transmission instead).
  *
  * The defaults differ from glTF's factors (base colour 1, metallic 1, roughness 1), which
  * multiply textures; these describe a plain grey plastic.
@@ -43,6 +61,7 @@
 #include "common/material_params.h"
 #include "common/pbr.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -50,12 +69,32 @@ namespace {
 
 namespace gm = glint::materials;
 using glint::Colour;
+using glint::SurfaceHit;
+using glint::Vec3f;
 
-class Pbr final : public gm::LobeMaterial<gm::Pbr> {
+float unit(float v) {
+    return std::clamp(v, 0.f, 1.f);
+}
+
+Colour unit(const Colour& c) {
+    return {unit(c.r), unit(c.g), unit(c.b)};
+}
+
+// The classic finish the Whitted integrator renders the material with (see the doc block).
+glint::ClassicFinish classicOf(const gm::PbrParameters& p, const gm::Pbr& lobe) {
+    float dielectric = 1 - p.metallic;
+    glint::ClassicFinish finish = gm::blankFinish();
+    finish.pigment = p.baseColour * (dielectric * (1 - p.transmission));
+    finish.diffuse = 1;
+    finish.reflection = lobe.f0() * (1 - p.roughness);
+    finish.transmission = p.baseColour * (dielectric * p.transmission);
+    finish.ior = 1;
+    gm::addHighlight(glint::roughnessToAlpha(p.roughness), glint::luminance(lobe.f0()), &finish);
+    return finish;
+}
+
+class Pbr final : public glint::Material, public glint::ClassicShading {
   public:
-    Pbr(const gm::Pbr& lobe, const glint::ClassicFinish& finish, const Colour& emission)
-        : LobeMaterial(lobe, finish), emission_(emission) {}
-
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
         gm::PbrParameters p;
         p.baseColour = gm::unitColour(params, "base_colour");
@@ -69,26 +108,102 @@ class Pbr final : public gm::LobeMaterial<gm::Pbr> {
         if (!(strength >= 0) || !std::isfinite(strength))
             params.error("emissive_strength", "must be non-negative and finite");
 
-        gm::Pbr lobe(p);
-        float dielectric = 1 - p.metallic;
-        glint::ClassicFinish finish = gm::blankFinish();
-        finish.pigment = p.baseColour * (dielectric * (1 - p.transmission));
-        finish.diffuse = 1;
-        finish.reflection = lobe.f0() * (1 - p.roughness);
-        finish.transmission = p.baseColour * (dielectric * p.transmission);
-        finish.ior = 1;
-        gm::addHighlight(glint::roughnessToAlpha(p.roughness), glint::luminance(lobe.f0()),
-                         &finish);
-        return std::make_unique<Pbr>(lobe, finish, emissive * strength).release();
+        auto m = std::make_unique<Pbr>(p);
+        m->emission_ = emissive * strength;
+        m->twoSidedEmission_ = params.getBool("two_sided_emission");
+        m->baseColourTexture_ = params.getTexture("base_colour_texture");
+        m->metallicRoughnessTexture_ = params.getTexture("metallic_roughness_texture");
+        m->emissiveTexture_ = params.getTexture("emissive_texture");
+        m->normalTexture_ = params.getTexture("normal_texture");
+        m->normalScale_ = params.getFloat("normal_scale");
+        if (!std::isfinite(m->normalScale_)) params.error("normal_scale", "must be finite");
+        return m.release();
     }
 
-    Colour emitted(const glint::SurfaceHit&, const glint::Vec3f&) const override {
+    explicit Pbr(const gm::PbrParameters& p) : base_(p), lobe_(p), finish_(classicOf(p, lobe_)) {}
+
+    glint::BsdfFlags flags() const override {
+        glint::BsdfFlags f = lobe_.flags();
+        // A texture can make any point rough or diffuse: the union over the surface.
+        if (metallicRoughnessTexture_)
+            f = f | glint::BsdfFlags::Glossy | glint::BsdfFlags::Specular |
+                glint::BsdfFlags::Diffuse;
+        return f;
+    }
+    Colour eval(const SurfaceHit& hit, const Vec3f& wo, const Vec3f& wi) const override {
+        return textured() ? lobeAt(hit).eval(wo, wi) : lobe_.eval(wo, wi);
+    }
+    bool sample(const SurfaceHit& hit, const Vec3f& wo, float uLobe, glint::Vec2f u,
+                glint::BsdfSample* s) const override {
+        return textured() ? lobeAt(hit).sample(wo, uLobe, u, s) : lobe_.sample(wo, uLobe, u, s);
+    }
+    float pdf(const SurfaceHit& hit, const Vec3f& wo, const Vec3f& wi) const override {
+        return textured() ? lobeAt(hit).pdf(wo, wi) : lobe_.pdf(wo, wi);
+    }
+
+    Colour emitted(const SurfaceHit& hit, const Vec3f& wo) const override {
+        // wo is local to the shading frame, whose normal is on the geometric normal's side.
+        if (!twoSidedEmission_ && wo.z <= 0) return {};
+        if (emissiveTexture_) return emission_ * emissiveTexture_->eval(hit.textureQuery()).rgb;
         return emission_;
     }
     bool isEmissive() const override { return !emission_.isBlack(); }
 
+    Colour shadowTransmission(const SurfaceHit&) const override { return {}; }
+    bool mayTransmit() const override { return false; }
+
+    void perturbShading(SurfaceHit* hit) const override {
+        if (!normalTexture_) return;
+        Colour t = normalTexture_->eval(hit->textureQuery()).rgb;
+        Vec3f local{(2 * t.r - 1) * normalScale_, (2 * t.g - 1) * normalScale_, 2 * t.b - 1};
+        Vec3f n = hit->ns;
+        Vec3f tangent = hit->dpdu - n * glint::dot(n, hit->dpdu);
+        float len = glint::length(tangent);
+        if (!(len > 0) || !std::isfinite(len)) return;  // no uv parametrisation: no frame
+        tangent = tangent / len;
+        Vec3f bitangent = glint::cross(n, tangent);
+        if (glint::dot(bitangent, hit->dpdv) < 0) bitangent = -bitangent;
+        Vec3f mapped = tangent * local.x + bitangent * local.y + n * local.z;
+        float mappedLength = glint::length(mapped);
+        if (!(mappedLength > 0) || !std::isfinite(mappedLength)) return;
+        mapped = mapped / mappedLength;
+        if (glint::dot(mapped, hit->ng) <= 0) return;
+        hit->ns = mapped;
+    }
+
+    const glint::ClassicShading* classicShading() const override { return this; }
+    glint::ClassicFinish classic(const SurfaceHit& hit) const override {
+        if (!textured()) return finish_;
+        gm::PbrParameters p = parametersAt(hit);
+        return classicOf(p, gm::Pbr(p));
+    }
+
   private:
+    bool textured() const { return baseColourTexture_ || metallicRoughnessTexture_; }
+
+    gm::PbrParameters parametersAt(const SurfaceHit& hit) const {
+        gm::PbrParameters p = base_;
+        glint::TextureQuery q = hit.textureQuery();
+        if (baseColourTexture_) p.baseColour = unit(p.baseColour * baseColourTexture_->eval(q).rgb);
+        if (metallicRoughnessTexture_) {
+            Colour mr = metallicRoughnessTexture_->eval(q).rgb;
+            p.roughness = unit(p.roughness * mr.g);
+            p.metallic = unit(p.metallic * mr.b);
+        }
+        return p;
+    }
+    gm::Pbr lobeAt(const SurfaceHit& hit) const { return gm::Pbr(parametersAt(hit)); }
+
+    gm::PbrParameters base_;
+    gm::Pbr lobe_;
+    glint::ClassicFinish finish_;
     Colour emission_;
+    bool twoSidedEmission_ = true;
+    const glint::Texture* baseColourTexture_ = nullptr;
+    const glint::Texture* metallicRoughnessTexture_ = nullptr;
+    const glint::Texture* emissiveTexture_ = nullptr;
+    const glint::Texture* normalTexture_ = nullptr;
+    float normalScale_ = 1;
 };
 
 constexpr glint::ParamSpec kParams[] = {
@@ -102,6 +217,15 @@ constexpr glint::ParamSpec kParams[] = {
      "KHR_materials_transmission factor (thin-walled), 0..1"},
     {"emissive", glint::ParamType::Colour, "[0, 0, 0]", "emissiveFactor, each >= 0"},
     {"emissive_strength", glint::ParamType::Float, "1", "KHR_materials_emissive_strength, >= 0"},
+    {"two_sided_emission", glint::ParamType::Bool, "true",
+     "emit from the back face too (else only along the normal)"},
+    {"base_colour_texture", glint::ParamType::Texture, "null",
+     "baseColorTexture: rgb multiplies base_colour"},
+    {"metallic_roughness_texture", glint::ParamType::Texture, "null",
+     "metallicRoughnessTexture: blue multiplies metallic, green roughness"},
+    {"emissive_texture", glint::ParamType::Texture, "null", "emissiveTexture: multiplies emissive"},
+    {"normal_texture", glint::ParamType::Texture, "null", "normalTexture: tangent-space normals"},
+    {"normal_scale", glint::ParamType::Float, "1", "normalTexture.scale"},
 };
 
 }  // namespace

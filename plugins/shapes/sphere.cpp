@@ -12,7 +12,8 @@
  * A closed solid, so it can be a CSG operand. With "embree" Embree intersects the sphere itself
  * (RTC_GEOMETRY_TYPE_SPHERE_POINT) and Glint only resolves the hit; it is there to be measured
  * against. Both roots are returned, so rays starting inside (refraction, rays from inside glass)
- * hit the far side. uv: u = azimuth about +y / 2pi, v = polar angle from +y / pi.
+ * hit the far side. uv: u = azimuth about +y / 2pi, v = 1 - polar angle from +y / pi (v = 1 at
+ * the top: Glint's texture coordinates grow upwards, as OBJ's).
  */
 #include <glint/glint.h>
 
@@ -86,10 +87,7 @@ class Sphere final : public glint::Shape {
         Vec3f n(local / double(radius_));
         hit->ng = n;
         hit->ns = n;
-        double phi = std::atan2(local.z, local.x);
-        if (phi < 0) phi += 2 * glint::kPiD;
-        double cosTheta = std::clamp(local.y / double(radius_), -1.0, 1.0);
-        hit->uv = {float(phi / (2 * glint::kPiD)), float(std::acos(cosTheta) / glint::kPiD)};
+        setUv(local, double(radius_), hit);
         return true;
     }
 
@@ -155,10 +153,22 @@ class Sphere final : public glint::Shape {
         hit->pError = glint::abs(hit->p) * glint::gamma(1);
         Vec3f n = glint::normalize(hit->p - center_);
         hit->ng = hit->ns = n;
-        float phi = std::atan2(n.z, n.x);
-        if (phi < 0) phi += 2 * glint::kPi;
-        hit->uv = {phi / (2 * glint::kPi), std::acos(std::clamp(n.y, -1.f, 1.f)) / glint::kPi};
+        setUv(Vec3d(hit->p - center_), double(radius_), hit);
         return true;
+    }
+
+    // uv and its derivatives at `local`, the hit's offset from the centre: u = phi / 2pi,
+    // v = 1 - theta / pi, so dp/du = 2 pi (-z, 0, x) and dp/dv = -pi r (cos phi cos theta,
+    // -sin theta, sin phi cos theta).
+    static void setUv(const Vec3d& local, double radius, glint::ShapeHit* hit) {
+        double phi = std::atan2(local.z, local.x);
+        if (phi < 0) phi += 2 * glint::kPiD;
+        double theta = std::acos(std::clamp(local.y / radius, -1.0, 1.0));
+        hit->uv = {float(phi / (2 * glint::kPiD)), float(1 - theta / glint::kPiD)};
+        double cosTheta = std::cos(theta), sinTheta = std::sin(theta);
+        hit->dpdu = Vec3f(Vec3d{-local.z, 0, local.x} * (2 * glint::kPiD));
+        hit->dpdv = Vec3f(Vec3d{std::cos(phi) * cosTheta, -sinTheta, std::sin(phi) * cosTheta} *
+                          (-glint::kPiD * radius));
     }
 
     Vec3f center_;

@@ -82,10 +82,24 @@ void resolveTriangleHit(const GeometryRecord& rec, const RTCHit& rtcHit, Surface
             ng = faceForward(ng, ns);
         }
     }
+    // Without uvs the parametrisation is the barycentric one: uv0 = (0, 0), uv1 = (1, 0),
+    // uv2 = (0, 1).
     Vec2f uv{b1, b2};
+    Vec3f dpdu = p1 - p0, dpdv = p2 - p0;
     if (rec.uvs) {
         const Vec2f &a = rec.uvs[tri[0]], &b = rec.uvs[tri[1]], &c = rec.uvs[tri[2]];
         uv = {a.x * b0 + b.x * b1 + c.x * b2, a.y * b0 + b.y * b1 + c.y * b2};
+        // p - p2 = (u - u2) dpdu + (v - v2) dpdv over the triangle, solved for dpdu and dpdv
+        // (pbrt-v4 Triangle::InteractionFromIntersection). Texture-space-degenerate triangles
+        // get none: their lookups are unfiltered.
+        Vec2f d02 = a - c, d12 = b - c;
+        Vec3f p02 = p0 - p2, p12 = p1 - p2;
+        float det = d02.x * d12.y - d02.y * d12.x;
+        float inv = 1 / det;
+        dpdu = (p02 * d12.y - p12 * d02.y) * inv;
+        dpdv = (p12 * d02.x - p02 * d12.x) * inv;
+        if (!std::isfinite(dpdu.x + dpdu.y + dpdu.z + dpdv.x + dpdv.y + dpdv.z))
+            dpdu = dpdv = {0, 0, 0};
     }
     hit->uv = uv;
     if (rec.instance) {
@@ -93,11 +107,15 @@ void resolveTriangleHit(const GeometryRecord& rec, const RTCHit& rtcHit, Surface
         hit->p = renderFromObject.point(p, pError, &hit->pError);
         hit->ng = normalize(renderFromObject.normal(ng));
         hit->ns = normalize(renderFromObject.normal(ns));
+        hit->dpdu = renderFromObject.vector(dpdu);
+        hit->dpdv = renderFromObject.vector(dpdv);
     } else {
         hit->p = p;
         hit->pError = pError;
         hit->ng = ng;
         hit->ns = ns;
+        hit->dpdu = dpdu;
+        hit->dpdv = dpdv;
     }
     hit->material = rec.material;
     hit->light = rec.light;
@@ -121,8 +139,14 @@ void resolveSpherePointHit(const GeometryRecord& rec, const Ray& ray, float t, S
     hit->ng = hit->ns = n;
     double phi = std::atan2(double(n.z), double(n.x));
     if (phi < 0) phi += 2 * kPiD;
-    hit->uv = {float(phi / (2 * kPiD)),
-               float(std::acos(std::clamp(double(n.y), -1.0, 1.0)) / kPiD)};
+    // The analytic sphere's parametrisation (plugins/shapes/sphere.cpp): u = phi / 2pi,
+    // v = 1 - theta / pi, with its derivatives.
+    double theta = std::acos(std::clamp(double(n.y), -1.0, 1.0));
+    hit->uv = {float(phi / (2 * kPiD)), float(1 - theta / kPiD)};
+    double r = rec.sphereRadius, sinTheta = std::sin(theta), cosTheta = std::cos(theta);
+    hit->dpdu = Vec3f(Vec3d{-local.z, 0, local.x} * (2 * kPiD));
+    hit->dpdv =
+        Vec3f(Vec3d{std::cos(phi) * cosTheta, -sinTheta, std::sin(phi) * cosTheta} * (-r * kPiD));
     hit->material = rec.material;
     hit->light = rec.light;
 }

@@ -125,6 +125,8 @@ SurfaceHit toRender(const GeometryRecord& rec, const ShapeHit& sh) {
     SurfaceHit h;
     h.t = renderHit.t;
     h.uv = renderHit.uv;
+    h.dpdu = renderHit.dpdu;
+    h.dpdv = renderHit.dpdv;
     h.material = rec.material;
     h.light = rec.light;
     h.p = renderHit.p;

@@ -31,7 +31,7 @@ const char* kUsage = R"(usage:
   glint render SCENE [-o OUT] [--spp N] [--threads N] [--resolution WxH] [--seed S]
                      [--integrator TYPE] [--render-space camera|world] [--stats FILE.json]
                      [--camera NAME|INDEX] [--allow-external-files]
-                     [--plugin-path DIRS] [--quiet]
+                     [--one-sided-emission] [--plugin-path DIRS] [--quiet]
   glint plugins [--plugin-path DIRS]
   glint describe TYPE [--plugin-path DIRS]
   glint --version | --help
@@ -39,7 +39,8 @@ const char* kUsage = R"(usage:
 DIRS is a colon-separated list of plugin directories or files, searched before
 $GLINT_PLUGIN_PATH, the installed plugins and the build tree's.
 --camera picks one of a glTF file's cameras; --allow-external-files lets a glTF
-file read files outside its folder.
+file read files outside its folder; --one-sided-emission makes a glTF file's
+emissive materials emit along their normal only (as Mitsuba's emitters do).
 )";
 
 struct UsageError {
@@ -104,6 +105,8 @@ Args parseArgs(int argc, char** argv) {
             a.overrides.camera = value();
         } else if (arg == "--allow-external-files") {
             a.overrides.allowExternalFiles = true;
+        } else if (arg == "--one-sided-emission") {
+            a.overrides.oneSidedEmission = true;
         } else if (arg == "--stats") {
             a.stats = value();
         } else if (arg == "--plugin-path") {

@@ -18,6 +18,8 @@ const char* kindName(Kind kind) {
             return "light";
         case Kind::Material:
             return "material";
+        case Kind::Texture:
+            return "texture";
     }
     return "unknown";
 }
@@ -54,6 +56,8 @@ const char* paramTypeName(ParamType type) {
             return "shape[]";
         case ParamType::Point:
             return "point";
+        case ParamType::Texture:
+            return "texture";
     }
     return "unknown";
 }

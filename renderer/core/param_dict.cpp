@@ -106,6 +106,12 @@ Object* ParamDict::getReference(std::string_view n) const {
     return std::holds_alternative<Object*>(e.value) ? std::get<Object*>(e.value) : nullptr;
 }
 
+const Texture* ParamDict::getTexture(std::string_view n) const {
+    const ParamEntry& e = impl_->lookup(n, ParamType::Texture);
+    return std::holds_alternative<const Texture*>(e.value) ? std::get<const Texture*>(e.value)
+                                                           : nullptr;
+}
+
 std::vector<ChildShape> ParamDict::getShapes(std::string_view n) const {
     return valueOf<std::vector<ChildShape>>(*impl_, n, ParamType::ShapeArray);
 }

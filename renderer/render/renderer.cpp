@@ -5,6 +5,7 @@
 #include "render/progress.h"
 #include "render/samplers.h"
 
+#include <OpenImageIO/imagecache.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -32,6 +33,8 @@ bool finite(const Colour& c) {
 
 RenderResult renderImage(const Camera& camera, Integrator& integrator, const SceneView& scene,
                          const RenderSettings& s, bool showProgress) {
+    // Image textures all read through OpenImageIO's shared cache (plugins/textures/image.cpp).
+    OIIO::ImageCache::create(/*shared=*/true)->attribute("max_memory_MB", float(s.textureCacheMb));
     RenderResult result;
     Image& img = result.image;
     img.width = s.width;
@@ -61,6 +64,7 @@ RenderResult renderImage(const Camera& camera, Integrator& integrator, const Sce
     Progress progress(tilesX * tilesY, showProgress);
     auto start = std::chrono::steady_clock::now();
 
+    const RayCone cone = camera.pixelCone(s.width, s.height);
     auto renderTile = [&](int tile) {
         configureThreadForEmbree();
         ThreadState& ts = threadState.local();
@@ -99,7 +103,7 @@ RenderResult renderImage(const Camera& camera, Integrator& integrator, const Sce
                                                  s.width, s.height);
                     AovSample aov;
                     aov.depth = -1;
-                    TraceContext ctx{&scene, &rng, &ts.stats, &aov, &sampler};
+                    TraceContext ctx{&scene, &rng, &ts.stats, &aov, &sampler, cone};
                     Colour L = integrator.radiance(ray, ctx);
                     if (!finite(L)) {
                         ++ts.nonFinite;

@@ -156,6 +156,7 @@ class GltfImporter {
     SceneBuilder& builder_;
     tinygltf::Model model_;
     std::optional<gltf::AccessorReader> reader_;
+    std::optional<gltf::TextureImporter> textures_;
     std::map<size_t, std::vector<Primitive>> meshes_;
     std::map<int, std::string> materials_;
     std::vector<PlacedCamera> cameras_;
@@ -182,7 +183,7 @@ void GltfImporter::warnUnsupported() {
     for (size_t i = 0; i < m.materials.size(); ++i) {
         const tinygltf::Material& mat = m.materials[i];
         std::string name = quotedName(mat.name, pointer("materials", i));
-        std::vector<std::string> slots = gltf::textureSlots(mat);
+        std::vector<std::string> slots = gltf::unappliedTextureSlots(mat);
         if (!slots.empty()) {
             std::string list;
             for (const std::string& s : slots) list += (list.empty() ? "" : ", ") + s;
@@ -191,8 +192,7 @@ void GltfImporter::warnUnsupported() {
         if (mat.alphaMode == "BLEND" || mat.alphaMode == "MASK")
             alpha.insert(name + " " + mat.alphaMode);
     }
-    if (!textured.empty())
-        warn("textures are not applied yet, materials use their factors: " + joined(textured));
+    if (!textured.empty()) warn("textures not applied: " + joined(textured));
     if (!alpha.empty()) warn("alpha modes not applied, rendered opaque: " + joined(alpha));
 }
 
@@ -446,9 +446,11 @@ std::string GltfImporter::material(int index, const std::string& from) {
     if (index >= 0 && size_t(index) >= model_.materials.size())
         fail(file_, "material " + std::to_string(index) + " does not exist", from);
     std::string name = index < 0 ? "gltf default material" : pointer("materials", size_t(index));
-    builder_.addMaterial(name, loc_,
-                         index < 0 ? gltf::defaultMaterialDesc(file_)
-                                   : gltf::materialDesc(model_, size_t(index), file_));
+    ObjectDesc desc = index < 0 ? gltf::defaultMaterialDesc(file_)
+                                : gltf::materialDesc(model_, size_t(index), file_, *textures_);
+    if (builder_.overrides().oneSidedEmission)
+        desc.params.add("two_sided_emission", desc.loc, ParamValue::ofBool(false, desc.loc));
+    builder_.addMaterial(name, loc_, std::move(desc));
     return materials_[index] = name;
 }
 
@@ -521,6 +523,7 @@ void GltfImporter::run() {
     options.warn = [this](const std::string& w) { warn(w); };
     model_ = gltf::load(file_, options);
     reader_.emplace(model_, file_);
+    textures_.emplace(model_, file_, [this](const std::string& m) { warn(m); });
     warnUnsupported();
 
     for (const auto& [node, ptr] : roots()) visit(node, ptr);

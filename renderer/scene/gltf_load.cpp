@@ -40,10 +40,11 @@ std::string number(double v) {
 bool isSupportedExtension(std::string_view name) {
     // KHR_mesh_quantization only widens the component types allowed for attributes, and every
     // component type is read.
-    constexpr std::array<std::string_view, 6> kSupported = {
+    constexpr std::array<std::string_view, 7> kSupported = {
         "KHR_lights_punctual",        "KHR_materials_ior",
         "KHR_materials_transmission", "KHR_materials_emissive_strength",
-        "EXT_mesh_gpu_instancing",    "KHR_mesh_quantization"};
+        "EXT_mesh_gpu_instancing",    "KHR_mesh_quantization",
+        "KHR_texture_transform"};
     for (std::string_view s : kSupported)
         if (s == name) return true;
     return false;
@@ -109,7 +110,7 @@ std::string_view glbJson(const std::vector<unsigned char>& bytes, const std::str
     return json;
 }
 
-std::string urlDecode(const std::string& s) {
+std::string decodeUri(const std::string& s) {
     std::string out;
     for (size_t i = 0; i < s.size(); ++i) {
         if (s[i] == '%' && i + 2 < s.size() &&
@@ -150,15 +151,13 @@ bool fileExists(const std::string& path, void* user) {
     return fs::is_regular_file(path, ec);
 }
 
-// Textures are not applied yet: images are located (a missing one is tinygltf's warning) but not
-// decoded.
-bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-               const unsigned char*, int, void*) {
+// Images are kept as the file's bytes, not decoded: OpenImageIO reads them when the texture is
+// made (scene/gltf_textures.cpp). A missing file is tinygltf's warning, and no bytes.
+bool keepImageBytes(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                    const unsigned char* bytes, int size, void*) {
+    if (bytes && size > 0) image->image.assign(bytes, bytes + size);
+    image->as_is = true;
     return true;
-}
-
-bool isDataUri(const std::string& uri) {
-    return uri.rfind("data:", 0) == 0;
 }
 
 // A URI that names a file outside the model's folder: an absolute path, one that climbs out with
@@ -167,11 +166,11 @@ void checkUri(const nlohmann::json& uri, const std::string& ptr, const std::stri
               const FileAccess& access) {
     if (!uri.is_string() || access.allowExternal) return;
     const std::string& text = uri.get_ref<const std::string&>();
-    if (isDataUri(text)) return;
+    if (text.rfind("data:", 0) == 0) return;
     size_t colon = text.find(':'), slash = text.find('/');
     if (colon != std::string::npos && (slash == std::string::npos || colon < slash))
         fail(path, "URI '" + text + "' is not a relative file name or a data: URI", ptr);
-    fs::path file(urlDecode(text));
+    fs::path file(decodeUri(text));
     if (file.is_absolute() || !inside(access.folder / file, access.folder))
         fail(path,
              "URI '" + text +
@@ -235,6 +234,14 @@ std::vector<std::string> lines(const std::string& text) {
 
 }  // namespace
 
+std::string urlDecode(const std::string& s) {
+    return decodeUri(s);
+}
+
+bool isDataUri(const std::string& uri) {
+    return uri.rfind("data:", 0) == 0;
+}
+
 tinygltf::Model load(const std::string& path, const LoadOptions& options) {
     FileAccess access{fs::absolute(path).parent_path().lexically_normal(),
                       options.allowExternalFiles};
@@ -252,7 +259,7 @@ tinygltf::Model load(const std::string& path, const LoadOptions& options) {
 
     tinygltf::TinyGLTF loader;
     loader.SetFsCallbacks({&fileExists, &expandPath, &tinygltf::ReadWholeFile, nullptr, &access});
-    loader.SetImageLoader(&skipImage, nullptr);
+    loader.SetImageLoader(&keepImageBytes, nullptr);
     tinygltf::Model model;
     std::string err, warn;
     // The search path is empty: expandPath resolves relative URIs against the model's folder.

@@ -26,6 +26,11 @@ std::string number(double v);
 /// Extensions whose content the importer reads; a file may require these.
 bool isSupportedExtension(std::string_view name);
 
+/// A URI's %XX escapes decoded (glTF URIs are URI-encoded file names).
+std::string urlDecode(const std::string& s);
+
+bool isDataUri(const std::string& uri);
+
 struct LoadOptions {
     /// Reads URIs that are absolute or climb out of the model's folder.
     bool allowExternalFiles = false;
@@ -33,8 +38,8 @@ struct LoadOptions {
     std::function<void(const std::string&)> warn;
 };
 
-/// Loads `path`, as binary glTF when its extension is ".glb". Images are located but not
-/// decoded: textures are not applied yet.
+/// Loads `path`, as binary glTF when its extension is ".glb". Images hold their file's bytes
+/// (Image::image, as_is), undecoded.
 tinygltf::Model load(const std::string& path, const LoadOptions& options);
 
 }  // namespace glint::gltf

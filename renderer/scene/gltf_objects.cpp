@@ -98,7 +98,8 @@ double extensionNumber(const tinygltf::Material& m, const char* ext, const char*
 
 }  // namespace
 
-ObjectDesc materialDesc(const tinygltf::Model& model, size_t index, const std::string& file) {
+ObjectDesc materialDesc(const tinygltf::Model& model, size_t index, const std::string& file,
+                        TextureImporter& textures) {
     const tinygltf::Material& m = model.materials[index];
     std::string ptr = pointer("materials", index), pbr = ptr + "/pbrMetallicRoughness";
     constexpr double kUnbounded = std::numeric_limits<double>::max();
@@ -117,23 +118,36 @@ ObjectDesc materialDesc(const tinygltf::Model& model, size_t index, const std::s
     f.transmission = ext("KHR_materials_transmission", "transmissionFactor", 0, 0, 1);
     f.emissiveStrength =
         ext("KHR_materials_emissive_strength", "emissiveStrength", 1, 0, kUnbounded);
-    return pbrMaterial(f, file);
+    ObjectDesc d = pbrMaterial(f, file);
+    auto slot = [&](const char* param, const auto& info, const char* colourSpace,
+                    const std::string& slotPtr) {
+        if (std::optional<ObjectDesc> t =
+                textures.texture(info.index, info.texCoord, info.extensions, colourSpace, slotPtr))
+            d.params.add(param, d.loc, ParamValue::ofObject(std::move(*t), d.loc));
+    };
+    // Colour textures are sRGB by the spec, data textures linear.
+    slot("base_colour_texture", m.pbrMetallicRoughness.baseColorTexture, "sRGB",
+         pbr + "/baseColorTexture");
+    slot("metallic_roughness_texture", m.pbrMetallicRoughness.metallicRoughnessTexture, "raw",
+         pbr + "/metallicRoughnessTexture");
+    slot("emissive_texture", m.emissiveTexture, "sRGB", ptr + "/emissiveTexture");
+    slot("normal_texture", m.normalTexture, "raw", ptr + "/normalTexture");
+    if (m.normalTexture.index >= 0) {
+        if (!std::isfinite(m.normalTexture.scale))
+            fail(file, "must be finite", ptr + "/normalTexture/scale");
+        add(d, "normal_scale", m.normalTexture.scale);
+    }
+    return d;
 }
 
 ObjectDesc defaultMaterialDesc(const std::string& file) {
     return pbrMaterial(Factors{}, file);
 }
 
-std::vector<std::string> textureSlots(const tinygltf::Material& m) {
+std::vector<std::string> unappliedTextureSlots(const tinygltf::Material& m) {
     std::vector<std::string> slots;
-    auto slot = [&](int index, const char* name) {
-        if (index >= 0) slots.emplace_back(name);
-    };
-    slot(m.pbrMetallicRoughness.baseColorTexture.index, "baseColorTexture");
-    slot(m.pbrMetallicRoughness.metallicRoughnessTexture.index, "metallicRoughnessTexture");
-    slot(m.normalTexture.index, "normalTexture");
-    slot(m.occlusionTexture.index, "occlusionTexture");
-    slot(m.emissiveTexture.index, "emissiveTexture");
+    // Occlusion would only darken Whitted's ambient term, which the pbr material leaves at 0.
+    if (m.occlusionTexture.index >= 0) slots.emplace_back("occlusionTexture");
     // Textures of extensions are objects with an "index" inside the extension's object.
     for (const auto& [name, value] : m.extensions) {
         if (!value.IsObject()) continue;

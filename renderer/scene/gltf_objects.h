@@ -5,6 +5,7 @@
 // and up (right = forward x up). So nothing is converted but units and angle conventions.
 #pragma once
 
+#include "scene/gltf_textures.h"
 #include "scene/param_set.h"
 
 #include <tiny_gltf.h>
@@ -15,13 +16,15 @@
 
 namespace glint::gltf {
 
-/// Material `index` of the model: Glint's `pbr` with glTF's factors (textures are not applied).
-ObjectDesc materialDesc(const tinygltf::Model& model, size_t index, const std::string& file);
+/// Material `index` of the model: Glint's `pbr` with glTF's factors and its base colour,
+/// metallic-roughness, normal and emissive textures.
+ObjectDesc materialDesc(const tinygltf::Model& model, size_t index, const std::string& file,
+                        TextureImporter& textures);
 /// The material of primitives that name none: glTF's default (white, metallic 1, roughness 1).
 ObjectDesc defaultMaterialDesc(const std::string& file);
-/// The texture slots a material fills ("baseColorTexture", ...), for the warning that they are
-/// not applied.
-std::vector<std::string> textureSlots(const tinygltf::Material& material);
+/// The texture slots a material fills that Glint does not apply (occlusionTexture, the
+/// textures of material extensions), for the warning that says so.
+std::vector<std::string> unappliedTextureSlots(const tinygltf::Material& material);
 
 struct CameraDesc {
     ObjectDesc desc;

@@ -278,6 +278,13 @@ ParamEntry convert(const ParamValue& v, const ParamSpec& spec, const ParamBuildO
             e.value = std::move(out);
             break;
         }
+        case ParamType::Texture:
+            if (!v.isObject()) typeError(v, key, spec.type, "a texture object {\"type\": ...}");
+            if (!options.createTexture)
+                throwError(v.loc,
+                           "parameter '" + std::string(key) + "': textures are not allowed here");
+            e.value = options.createTexture(*v.object);
+            break;
     }
     return e;
 }
@@ -332,7 +339,8 @@ ParamDict buildParams(const ParamSet& params, const FileLoc& objectLoc, std::str
             // Defaults come from the plugin: a malformed one is the plugin's fault, so name it.
             ParamValue def = fromJson(json::parse(
                 spec.defaultJson, "<default of " + std::string(typeName) + "." + spec.name + ">"));
-            ParamEntry e = spec.type == ParamType::Reference && def.type == VT::Null
+            bool nullable = spec.type == ParamType::Reference || spec.type == ParamType::Texture;
+            ParamEntry e = nullable && def.type == VT::Null
                                ? ParamEntry{spec.name, spec.type, objectLoc}
                                : convert(def, spec, options);
             e.loc = objectLoc;

@@ -23,9 +23,13 @@ using ReferenceResolver = std::function<Object*(const std::string& name, const F
 /// Creates a nested shape (a CSG operand) from its description.
 using ShapeFactory = std::function<ChildShape(const ObjectDesc& object)>;
 
+/// Creates a nested texture from its description; the scene owns it.
+using TextureFactory = std::function<const Texture*(const ObjectDesc& object)>;
+
 struct ParamBuildOptions {
     ReferenceResolver resolveReference;
     ShapeFactory createShape;
+    TextureFactory createTexture;
     /// What the object's world-space positions map to (ParamDict::renderFromWorld).
     Transform renderFromWorld;
     /// Subtracted from every Point parameter, given or default (see ParamType::Point).

@@ -35,6 +35,14 @@ ParamValue ParamValue::ofBool(bool v, const FileLoc& loc) {
     return p;
 }
 
+ParamValue ParamValue::ofObject(ObjectDesc object, const FileLoc& loc) {
+    ParamValue p;
+    p.type = Type::Object;
+    p.loc = loc;
+    p.object = std::make_shared<const ObjectDesc>(std::move(object));
+    return p;
+}
+
 ParamValue ParamValue::ofTransform(const Transform& t, const FileLoc& loc) {
     ParamValue p;
     p.type = Type::Transform;

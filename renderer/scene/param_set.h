@@ -48,6 +48,8 @@ struct ParamValue {
     static ParamValue ofBool(bool v, const FileLoc& loc);
     static ParamValue ofTransform(const Transform& t, const FileLoc& loc);
     static ParamValue ofList(std::vector<ParamValue> items, const FileLoc& loc);
+    /// A nested object (a texture in a material's parameters).
+    static ParamValue ofObject(ObjectDesc object, const FileLoc& loc);
     /// A list of numbers (Type::Numbers): vec3 values and flat arrays.
     static ParamValue ofNumbers(std::span<const double> values, const FileLoc& loc);
     static ParamValue ofNumbers(std::vector<double>&& values, const FileLoc& loc);

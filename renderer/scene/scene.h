@@ -32,6 +32,8 @@ struct RenderSettings {
     int threads = 0;
     RenderSpace renderSpace = RenderSpace::Camera;
     SamplerType sampler = SamplerType::Independent;
+    /// Bound on OpenImageIO's shared tile cache, which every image texture reads through.
+    int textureCacheMb = 1024;
 };
 
 /// One placement of a shape asset: where it stands and what it is made of.
@@ -63,6 +65,8 @@ struct SceneDescription {
     RenderSettings render;
     Colour background{0, 0, 0};
     Colour ambientLight{1, 1, 1};
+    /// Textures the materials read; declared first so that they outlive them.
+    std::vector<std::unique_ptr<Texture>> textures;
     std::unique_ptr<Camera> camera;
     std::unique_ptr<Integrator> integrator;
     std::string integratorType;
@@ -93,6 +97,9 @@ struct SceneOverrides {
     /// Lets a scene read files outside its own folder (glTF URIs that are absolute or climb
     /// out with "..").
     bool allowExternalFiles = false;
+    /// Emissive glTF materials emit only along their normal (as Mitsuba's area emitters do),
+    /// not from both faces (as Cycles does and glTF's double-sided materials suggest).
+    bool oneSidedEmission = false;
 };
 
 class PluginHost;

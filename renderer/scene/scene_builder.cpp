@@ -34,6 +34,8 @@ constexpr ParamSpec kRenderParams[] = {
      "Sobol)"},
     {"render_space", ParamType::String, "\"camera\"",
      "camera: render space is centred on the camera (precision far from the origin); world"},
+    {"texture_cache_mb", ParamType::Int, "1024",
+     "memory OpenImageIO's shared texture cache may hold, in MiB (tiles beyond are re-read)"},
 };
 
 // What a section left out of the scene stands for: an object with nothing but a type.
@@ -60,7 +62,14 @@ ParamBuildOptions SceneBuilder::options(const Transform& renderFromWorld,
     return {[this](const std::string& name, const FileLoc& loc) -> Object* {
                 return const_cast<Material*>(material(name, loc));
             },
-            [this](const ObjectDesc& desc) { return createChild(desc); }, renderFromWorld, pivot};
+            [this](const ObjectDesc& desc) { return createChild(desc); },
+            [this](const ObjectDesc& desc) { return createTexture(desc); }, renderFromWorld, pivot};
+}
+
+// Textures are made in render space too: solid textures read positions from the hit.
+const Texture* SceneBuilder::createTexture(const ObjectDesc& desc) const {
+    textures_.push_back(createAs<Texture>(Kind::Texture, desc, renderFromWorld_));
+    return textures_.back().get();
 }
 
 template <typename T>
@@ -117,6 +126,9 @@ void SceneBuilder::setRenderParams(const ParamSet& params, const FileLoc& loc) {
         s.sampler = SamplerType::Sobol;
     else
         p.error("sampler", "must be \"independent\" or \"sobol\", not \"" + sampler + "\"");
+    s.textureCacheMb = p.getInt("texture_cache_mb");
+    if (s.textureCacheMb < 1 || s.textureCacheMb > 1 << 20)
+        p.error("texture_cache_mb", "must be from 1 to 1048576");
     std::string space = p.getString("render_space");
     if (space == "camera")
         s.renderSpace = RenderSpace::Camera;
@@ -328,12 +340,6 @@ SceneDescription SceneBuilder::finish() {
     if (!camera_) throwError(sceneLoc, "the scene has no \"camera\"");
     if (assets_.empty()) throwError(sceneLoc, "the scene has no shapes");
 
-    for (const auto& [name, desc] : materials_) {
-        auto mat = createAs<Material>(Kind::Material, desc);
-        scene_.namedMaterials[name] = mat.get();
-        scene_.materials.push_back(std::move(mat));
-    }
-
     // Render space is centred on the camera's eye so that what the camera sees is near the
     // origin, where floats are dense. The eye is where the camera's central ray starts.
     Transform renderFromWorld = glintFromWorld_;
@@ -346,6 +352,12 @@ SceneDescription SceneBuilder::finish() {
             renderFromWorld = Transform::translate(-eye) * glintFromWorld_;
     }
     scene_.renderFromWorld = renderFromWorld;
+    renderFromWorld_ = renderFromWorld;
+    for (const auto& [name, desc] : materials_) {
+        auto mat = createAs<Material>(Kind::Material, desc, renderFromWorld);
+        scene_.namedMaterials[name] = mat.get();
+        scene_.materials.push_back(std::move(mat));
+    }
     scene_.camera = createAs<Camera>(Kind::Camera, *camera_, renderFromWorld);
     for (const ObjectDesc& l : lights_)
         scene_.lights.push_back(createAs<Light>(Kind::Light, l, renderFromWorld));
@@ -391,6 +403,7 @@ SceneDescription SceneBuilder::finish() {
                 p.renderFromObject = p.renderFromObject * Transform::translate(pivot);
         scene_.shapes.push_back(std::move(rec));
     }
+    for (auto& texture : textures_) scene_.textures.push_back(std::move(texture));
     // Emissive triangle meshes become area lights, one per placement, after every placement's
     // final render-space transform is known.
     for (ShapeRecord& rec : scene_.shapes) {

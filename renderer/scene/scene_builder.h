@@ -84,6 +84,7 @@ class SceneBuilder {
                                 const Vec3d& pivot = {}) const;
     const Material* material(const std::string& name, const FileLoc& loc) const;
     ChildShape createChild(const ObjectDesc& desc) const;
+    const Texture* createTexture(const ObjectDesc& desc) const;
     std::unique_ptr<Shape> createShape(const ObjectDesc& desc, const Vec3d& pivot) const;
     /// A top-level shape with its pivot chosen for render space (see ParamType::Point).
     std::unique_ptr<Shape> createPlacedShape(const Asset& asset, const Transform& renderFromObject,
@@ -102,6 +103,11 @@ class SceneBuilder {
     /// The pivot of the shape being created, in its object space: CSG operands created during
     /// its factory take theirs from it.
     mutable Vec3d parentPivot_;
+    /// Textures nested in materials' parameters, created while those are; finish() hands them
+    /// to the scene.
+    mutable std::vector<std::unique_ptr<Texture>> textures_;
+    /// Set by finish() once render space is decided; textures are created in it.
+    Transform renderFromWorld_;
 };
 
 }  // namespace glint

@@ -395,7 +395,8 @@ TEST_F(Gltf, MaterialsArePbrWithTheirFactors) {
     std::string path = write(w);
 
     tinygltf::Model model = glint::gltf::load(path, {});
-    glint::ObjectDesc m = glint::gltf::materialDesc(model, 0, path);
+    glint::gltf::TextureImporter textures(model, path, [](const std::string&) {});
+    glint::ObjectDesc m = glint::gltf::materialDesc(model, 0, path, textures);
     EXPECT_EQ(m.type, "pbr");
     EXPECT_EQ(numbers(m, "base_colour"), (std::vector<double>{0.25, 0.5, 0.75}));
     EXPECT_EQ(numbers(m, "metallic"), std::vector<double>{0.125});
@@ -430,9 +431,8 @@ TEST_F(Gltf, UnsupportedFeaturesWarnOncePerFile) {
     w.json["textures"] = {{{"source", 0}}};
     w.json["materials"] = {
         {{"name", "painted"},
-         {"pbrMetallicRoughness",
-          {{"baseColorTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", {}}}}}}}},
-         {"normalTexture", {{"index", 0}}}},
+         {"occlusionTexture", {{"index", 0}}},
+         {"extensions", {{"KHR_materials_clearcoat", {{"clearcoatTexture", {{"index", 0}}}}}}}},
         {{"name", "glass"}, {"alphaMode", "BLEND"}}};
     w.json["meshes"][0]["primitives"][0]["material"] = 0;
     int t = w.accessor(w.view(std::vector<float>{0, 1}), GltfWriter::kFloat, 2, "SCALAR");
@@ -444,10 +444,10 @@ TEST_F(Gltf, UnsupportedFeaturesWarnOncePerFile) {
     std::string file = dir_ + "/model.gltf";
     std::vector<std::string> expected = {
         file + ": warning: 1 animation(s) not played: rendering the rest pose",
-        file + ": warning: extensions not supported, ignored: EXT_made_up, KHR_texture_transform",
+        file + ": warning: extensions not supported, ignored: EXT_made_up",
         file +
-            ": warning: textures are not applied yet, materials use their factors: 'painted' "
-            "(baseColorTexture, normalTexture)",
+            ": warning: textures not applied: 'painted' (occlusionTexture, "
+            "KHR_materials_clearcoat.clearcoatTexture)",
         file + ": warning: alpha modes not applied, rendered opaque: 'glass' BLEND",
         file + ": warning: primitives of mode LINES skipped: only TRIANGLES are rendered"};
     EXPECT_EQ(s.warnings, expected);

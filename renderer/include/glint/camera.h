@@ -4,6 +4,7 @@
 #include <glint/math.h>
 #include <glint/object.h>
 #include <glint/params.h>
+#include <glint/texture.h>
 
 namespace glint {
 
@@ -21,6 +22,10 @@ class GLINT_API Camera : public Object {
     /// The ray through the continuous raster position `pRaster` (x right, y down, pixel (i, j)
     /// covers [i, i+1) x [j, j+1)) of an image `width` x `height` pixels. Directions are unit.
     virtual Ray generateRay(Vec2f pRaster, int width, int height) const = 0;
+    /// The cone one pixel's rays stand for near the image centre, in an image `width` x
+    /// `height`: textures are filtered over its footprint. No cone (the default) means point
+    /// lookups.
+    virtual RayCone pixelCone(int /*width*/, int /*height*/) const { return {}; }
 };
 
 }  // namespace glint

@@ -19,6 +19,12 @@ GLINT_API std::string dataDirectory();
 /// plugin directory and dataDirectory() for share/glint.
 GLINT_API std::string coreLibraryDirectory();
 
+/// A directory for files Glint derives from its inputs and may keep between runs (MIP-mapped
+/// textures, images embedded in scene files), `name` under the cache root: $GLINT_CACHE_DIR,
+/// else $XDG_CACHE_HOME/glint, else ~/.cache/glint, else the system's temporary directory's
+/// glint-cache. Created when missing; throws glint::Error when it cannot be.
+GLINT_API std::string cacheDirectory(const std::string& name);
+
 /// A file written all or nothing, as every Output must write (output.h). The bytes go to a hidden
 /// temporary beside the target, ".<stem>.tmp-<pid>-<n><ext>": in the same directory so that the
 /// final rename is atomic, hidden from listings, unique across threads and processes. Only

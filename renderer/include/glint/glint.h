@@ -21,4 +21,5 @@
 #include <glint/scene.h>
 #include <glint/shading.h>
 #include <glint/shape.h>
+#include <glint/texture.h>
 #include <glint/version.h>

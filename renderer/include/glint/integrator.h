@@ -2,6 +2,7 @@
 #pragma once
 
 #include <glint/light.h>
+#include <glint/material.h>
 #include <glint/math.h>
 #include <glint/object.h>
 #include <glint/rng.h>
@@ -48,7 +49,18 @@ struct TraceContext {
     /// This sample's stream of random dimensions (glint/sampler.h); integrators draw from it.
     /// `rng` is the independent sampler's generator, kept for integrators that want raw bits.
     Sampler* sampler = nullptr;
+    /// The cone of the camera ray (Camera::pixelCone): integrators widen it along the path and
+    /// hand each hit its footprint (prepareHit), so that textures are filtered.
+    RayCone cameraCone;
 };
+
+/// Readies a hit found by a ray of unit direction `d`, `cone` being the ray's cone: sets the
+/// footprint textures are filtered over and lets the material perturb the shading normal
+/// (normal maps). Integrators call it once per hit, before shading it.
+inline void prepareHit(SurfaceHit* hit, const Vec3f& d, const RayCone& cone) {
+    hit->setFootprint(d, cone.widthAt(hit->t));
+    if (hit->material) hit->material->perturbShading(hit);
+}
 
 /// What a light sample delivers to `hit` once shadowed: its radiance times the transmittance of
 /// a shadow ray from the hit (its origin offset off the surface) to the light, counted in

@@ -67,6 +67,10 @@ class GLINT_API Material : public Object {
     /// False when shadowTransmission() is zero everywhere; lets the host skip shadow filtering.
     virtual bool mayTransmit() const = 0;
 
+    /// Called once per hit, after its footprint is set and before any other call for it: the
+    /// place to replace hit->ns by a normal-mapped one. The default leaves the hit as it is.
+    virtual void perturbShading(SurfaceHit* /*hit*/) const {}
+
     /// The classic finish for the Whitted integrator; every material plugin of Glint's gives one.
     virtual const ClassicShading* classicShading() const { return nullptr; }
 };

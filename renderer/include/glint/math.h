@@ -88,6 +88,9 @@ constexpr Vec3<T> faceForward(const Vec3<T>& n, const Vec3<T>& v) {
 
 struct Vec2f {
     float x = 0, y = 0;
+    constexpr Vec2f operator+(const Vec2f& o) const { return {x + o.x, y + o.y}; }
+    constexpr Vec2f operator-(const Vec2f& o) const { return {x - o.x, y - o.y}; }
+    constexpr Vec2f operator*(float s) const { return {x * s, y * s}; }
 };
 
 /// Linear RGB radiance or reflectance, scene-referred (Rec.709 primaries).

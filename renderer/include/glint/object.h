@@ -15,10 +15,11 @@ enum class Kind : uint32_t {
     Camera = 3,
     Light = 4,
     Material = 5,
+    Texture = 6,
 };
 /// How many kinds there are: every valid Kind is below it. Kept next to the enum so that a new
 /// kind changes both at once; code that walks or checks kinds uses this, not the last kind.
-inline constexpr uint32_t kKindCount = uint32_t(Kind::Material) + 1;
+inline constexpr uint32_t kKindCount = uint32_t(Kind::Texture) + 1;
 
 GLINT_API const char* kindName(Kind kind);
 

@@ -13,6 +13,7 @@
 namespace glint {
 
 class Object;
+class Texture;
 struct ChildShape;
 enum class IntersectMethod;
 
@@ -42,6 +43,9 @@ enum class ParamType : uint32_t {
     /// the translation: a small shape written far from the origin is intersected in coordinates
     /// near zero. Read with getPoint().
     Point = 14,
+    /// A nested texture object ({"type": "image", "file": ...}), created by the host before the
+    /// factory runs; null when not given. Read with getTexture().
+    Texture = 15,
 };
 
 /// Human-readable name of a parameter type ("float", "vec3[]", ...).
@@ -93,6 +97,8 @@ class GLINT_API ParamDict {
     std::vector<std::string> getStrings(std::string_view name) const;
     /// The object a Reference parameter names; nullptr when it has no value and no default.
     Object* getReference(std::string_view name) const;
+    /// The texture of a Texture parameter; nullptr when it was not given.
+    const Texture* getTexture(std::string_view name) const;
     /// The shapes of a ShapeArray parameter, created and placed.
     std::vector<ChildShape> getShapes(std::string_view name) const;
     /// Reads a String parameter "method" that must be "robust" or "naive" (error otherwise).

@@ -58,6 +58,8 @@ class Placement {
         hit.p = parentFromChild_.point(childHit.p, childHit.pError, &hit.pError);
         hit.ng = normalize(parentFromChild_.normal(childHit.ng));
         hit.ns = normalize(parentFromChild_.normal(childHit.ns));
+        hit.dpdu = parentFromChild_.vector(childHit.dpdu);
+        hit.dpdv = parentFromChild_.vector(childHit.dpdv);
         hit.curvatureRadius = childHit.curvatureRadius * curvatureScale_;
         return hit;
     }

@@ -14,13 +14,14 @@
 #include <glint/output.h>
 #include <glint/params.h>
 #include <glint/shape.h>
+#include <glint/texture.h>
 #include <glint/version.h>  // GLINT_VERSION_STRING, generated from project(VERSION) by CMake
 
 #include <cstdint>
 #include <iterator>
 
 /// Bumped when a change breaks plugins built against an older SDK (layouts, virtual tables).
-#define GLINT_ABI_MAJOR 4
+#define GLINT_ABI_MAJOR 5
 /// Bumped when the SDK grows compatibly; a plugin needing a newer minor is refused.
 #define GLINT_ABI_MINOR 0
 

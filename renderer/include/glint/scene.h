@@ -3,6 +3,7 @@
 #pragma once
 
 #include <glint/math.h>
+#include <glint/texture.h>
 
 #include <cstdint>
 #include <limits>
@@ -24,6 +25,11 @@ struct SurfaceHit {
     /// Unit shading normal on the same side as ng.
     Vec3f ns;
     Vec2f uv;
+    /// Render-space derivatives of p with respect to u and v (zero when the shape has none).
+    Vec3f dpdu, dpdv;
+    /// Derivatives of uv across the footprint of the ray that found the hit, one pixel of the
+    /// image wide; set by the integrator (setFootprint), zero for a point lookup.
+    Vec2f duvdx, duvdy;
     const Material* material = nullptr;
     /// The light this surface is, when its material emits and the host samples it as an area
     /// light: the path tracer weights emission found by BSDF sampling against that light's own
@@ -41,6 +47,13 @@ struct SurfaceHit {
     Vec3f (*settleOrigin)(const SurfaceHit& hit, const Vec3f& origin, const Vec3f& d,
                           float reach) = nullptr;
     const void* solid = nullptr;  // the host's record for settleOrigin
+
+    /// Sets the footprint of a ray cone `width` wide at the hit, arriving along unit `d`.
+    void setFootprint(const Vec3f& d, float width) {
+        footprintDerivatives(d, ng, dpdu, dpdv, width, &duvdx, &duvdy);
+    }
+    /// Where textures are looked up at this hit.
+    TextureQuery textureQuery() const { return {uv, duvdx, duvdy, p}; }
 
     /// A ray leaving the surface in direction `d`, its origin offset by the hit's error bound to
     /// the side `d` points to, so it cannot hit the surface it starts on.

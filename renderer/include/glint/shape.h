@@ -26,6 +26,10 @@ struct ShapeHit {
     /// Unit shading normal (interpolated or analytic), on the same side as `ng`.
     Vec3f ns;
     Vec2f uv;
+    /// Partial derivatives of p with respect to u and v, in object space: textures filter over
+    /// the footprint they span. Zero (the default) when the shape does not give them; its
+    /// texture lookups are then unfiltered.
+    Vec3f dpdu, dpdv;
     /// Smallest principal radius of curvature of the surface at the hit, in object space
     /// (infinity where it is flat). The host adds the surface's sag across the error box,
     /// |pError|^2 / (2 radius), to the bound in render space: offsetting a spawned ray along the
