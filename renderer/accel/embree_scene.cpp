@@ -274,11 +274,18 @@ bool EmbreeScene::intersect(const Ray& ray, float tMax, SurfaceHit* hit) const {
 }
 
 Colour EmbreeScene::transmittance(const Ray& ray, float tMax) const {
+    return transmittanceTo(ray, tMax, nullptr, LightSample::kNoPrimitive);
+}
+
+Colour EmbreeScene::transmittanceTo(const Ray& ray, float tMax, const Light* light,
+                                    uint32_t primitive) const {
     if (!isValid(ray, tMax)) return Colour(0.f);
     Colour through = unboundedTransmittance(*built_, ray, tMax);
     if (through.isBlack()) return through;
     QueryContext ctx;
     initContext(ctx, *built_);
+    ctx.targetLight = light;
+    ctx.targetPrimitive = primitive;
     RTCRay r;
     initRay(r, ray, tMax);
     rtcOccluded1(built_->scene, &ctx.rtc, &r);

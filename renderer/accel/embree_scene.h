@@ -37,6 +37,8 @@ class EmbreeScene final : public SceneView {
 
     bool intersect(const Ray& ray, float tMax, SurfaceHit* hit) const override;
     Colour transmittance(const Ray& ray, float tMax) const override;
+    Colour transmittanceTo(const Ray& ray, float tMax, const Light* light,
+                           uint32_t primitive) const override;
     std::span<const Light* const> lights() const override { return lights_; }
     Bounds3f bounds() const override { return bounds_; }
     Colour background(const Ray&) const override { return background_; }

@@ -161,9 +161,9 @@ void GeometryBuilder::add(const ShapeRecord& s) {
 void GeometryBuilder::instanceMesh(const Shape& shape, const TriangleMesh& mesh,
                                    std::span<const ShapePlacement> placements,
                                    const ShapeOrigin& origin) {
-    bool anyTransmissive = false;
+    bool anyFiltered = false;
     for (const ShapePlacement& p : placements)
-        anyTransmissive = anyTransmissive || (p.material && p.material->mayTransmit());
+        anyFiltered = anyFiltered || (p.material && p.material->mayTransmit()) || p.light;
     RTCScene child = rtcNewScene(dev_.handle());
     out_.childScenes.push_back(child);
     auto ownedMeshRec = std::make_unique<GeometryRecord>();
@@ -171,7 +171,7 @@ void GeometryBuilder::instanceMesh(const Shape& shape, const TriangleMesh& mesh,
     meshRec->type = Type::Triangles;
     meshRec->shape = &shape;
     meshRec->material = placements.front().material;
-    meshRec->filtered = anyTransmissive;
+    meshRec->filtered = anyFiltered;
     attach(child, buildTriangles(mesh, Transform{}, meshRec), meshRec);
     rtcCommitScene(child);
     dev_.check(origin.loc);
@@ -184,7 +184,7 @@ void GeometryBuilder::instanceMesh(const Shape& shape, const TriangleMesh& mesh,
         rec->shape = &shape;
         rec->material = p.material;
         rec->light = p.light;
-        rec->filtered = p.material && p.material->mayTransmit();
+        rec->filtered = (p.material && p.material->mayTransmit()) || p.light;
         rec->placement = Placement(t);
         RTCGeometry inst = rtcNewGeometry(dev_.handle(), RTC_GEOMETRY_TYPE_INSTANCE);
         rtcSetGeometryInstancedScene(inst, child);
@@ -209,7 +209,7 @@ void GeometryBuilder::addPlaced(const Shape& shape, const NativeGeometry& native
     rec->shape = &shape;
     rec->material = material;
     rec->light = placement.light;
-    rec->filtered = material && material->mayTransmit();
+    rec->filtered = (material && material->mayTransmit()) || placement.light;
     if (native.type == Type::None && !shape.bounded()) {
         setUpAnalytic(*rec, shape, renderFromObject);
         unboundedRecords_.push_back(std::move(rec));

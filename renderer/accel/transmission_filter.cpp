@@ -36,6 +36,11 @@ void transmissionFilter(const RTCFilterFunctionNArguments* args) {
     const auto& rec = instance != RTC_INVALID_GEOMETRY_ID
                           ? *(*ctx->records)[instance]
                           : *static_cast<const GeometryRecord*>(args->geometryUserPtr);
+    if (rec.light && rec.light == ctx->targetLight &&
+        RTCHitN_primID(args->hit, 1, 0) == ctx->targetPrimitive) {
+        args->valid[0] = 0;  // the shadow ray's own end on the light
+        return;
+    }
     if (!rec.material->mayTransmit()) return;  // an opaque placement of a shared mesh: blocked
     if (rec.indices &&
         ctx->crossings.isRepeated(rec.indices, RTCHitN_geomID(args->hit, 1, 0), instance,

@@ -35,7 +35,9 @@ class CrossingRing {
     int count_ = 0;
 };
 
-/// Occlusion filter of transmissive geometry (rtcSetGeometryOccludedFilterFunction): multiplies
+/// Occlusion filter of transmissive geometry and of area lights' meshes
+/// (rtcSetGeometryOccludedFilterFunction). It lets a shadow ray pass the primitive of the light
+/// it is aimed at (QueryContext::targetLight); on transmissive surfaces it multiplies
 /// the surface's transmission into the QueryContext's transmittance and lets the ray go on
 /// unless nothing is left. Embree calls it for triangles; the user-geometry adapter offers it
 /// each analytic crossing through rtcFilterOcclusion.

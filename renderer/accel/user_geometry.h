@@ -28,6 +28,10 @@ struct QueryContext {
     /// Shadow queries: what the transmissive surfaces crossed so far let through.
     Colour transmittance{1, 1, 1};
     CrossingRing crossings;
+    /// Shadow queries towards an area light: the light's primitive the ray ends on, which the
+    /// occlusion filter lets the ray pass (SceneView::transmittanceTo).
+    const Light* targetLight = nullptr;
+    uint32_t targetPrimitive = 0;
 };
 static_assert(offsetof(QueryContext, rtc) == 0);
 

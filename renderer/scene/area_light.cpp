@@ -20,6 +20,7 @@ MeshAreaLight::MeshAreaLight(const TriangleMesh& mesh, const Transform& renderFr
         float twiceArea = length(c);
         if (!(twiceArea > 0) || !std::isfinite(twiceArea)) continue;  // degenerate: emits nothing
         tri.n = c / twiceArea;
+        tri.index = t;
         triangles_.push_back(tri);
         areas.push_back(0.5 * double(twiceArea));
         total += areas.back();
@@ -81,6 +82,7 @@ bool MeshAreaLight::sample(const Vec3f& p, Vec2f u, LightSample* s) const {
     s->radiance = L;
     s->pdf = dist2 / (cosLight * totalArea_);
     s->delta = false;
+    s->primitive = t.index;
     return std::isfinite(s->pdf);
 }
 

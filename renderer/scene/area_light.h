@@ -27,7 +27,8 @@ class MeshAreaLight final : public Light {
   private:
     struct Triangle {
         Vec3f p0, p1, p2;
-        Vec3f n;  // unit geometric normal, by the winding
+        Vec3f n;         // unit geometric normal, by the winding
+        uint32_t index;  // in the mesh (degenerate triangles are left out here)
     };
     std::vector<Triangle> triangles_;
     std::vector<float> cdf_;  // of area, ending at exactly 1

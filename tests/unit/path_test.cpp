@@ -193,6 +193,53 @@ TEST(PathTracer, LightBsdfAndMisEstimatesConvergeToTheSameValue) {
     }
 }
 
+// Irradiance at `p` (surface normal n) from a Lambertian polygon of radiance L entirely above
+// p's horizon: Lambert's formula, E = L / 2 sum_i beta_i n . (r_i x r_i+1) / |r_i x r_i+1|, with
+// r_i the unit directions to the vertices and beta_i the angle between neighbours. Its sign
+// follows the winding; the magnitude is the irradiance.
+double polygonIrradiance(const std::vector<glint::Vec3d>& vertices, const glint::Vec3d& p,
+                         const glint::Vec3d& n, double L) {
+    double sum = 0;
+    for (size_t i = 0; i < vertices.size(); ++i) {
+        glint::Vec3d a = glint::normalize(vertices[i] - p);
+        glint::Vec3d b = glint::normalize(vertices[(i + 1) % vertices.size()] - p);
+        glint::Vec3d c = glint::cross(a, b);
+        sum += std::acos(std::clamp(glint::dot(a, b), -1.0, 1.0)) * glint::dot(n, c) /
+               glint::length(c);
+    }
+    return std::abs(sum) * L / 2;
+}
+
+TEST(PathTracer, AreaLightSeenNearlyEdgeOnIsNotShadowedByItself) {
+    // A wall point 0.05 under the plane of a 2 x 2 emitter facing down, 0.5 to its side: every
+    // shadow ray meets the emitter's plane at a grazing angle, just where it ends. Before the
+    // shadow ray ignored the triangle it was aimed at, rounding in the triangle test made the
+    // emitter hide a third of its own light there.
+    glint::Vec3d p{-1.5, 0.95, 0}, n{1, 0, 0};
+    double expected = 0.5 / glint::kPiD *
+                      polygonIrradiance({{-1, 1, -1}, {1, 1, -1}, {1, 1, 1}, {-1, 1, 1}}, p, n, 10);
+    for (const char* strategy : {"light", "mis"}) {
+        char buf[2048];
+        std::snprintf(buf, sizeof buf, R"({"render": {"resolution": [1, 1], "spp": 65536},
+          "camera": {"type": "orthographic", "position": [2, 0.95, 0], "look_at": [-1.5, 0.95, 0],
+                     "height": 0.001},
+          "integrator": {"type": "path", "max_depth": 1, "strategy": "%s"},
+          "materials": [{"name": "lamp", "type": "emissive", "radiance": 10},
+                        {"name": "m", "type": "diffuse", "reflectance": 0.5}],
+          "shapes": [{"type": "mesh", "material": "lamp",
+                      "positions": [[-1, 1, -1], [1, 1, -1], [1, 1, 1], [-1, 1, 1]],
+                      "indices": [0, 1, 2, 0, 2, 3]},
+                     {"type": "mesh", "material": "m",
+                      "positions": [[-1.5, -2, -2], [-1.5, 2, -2], [-1.5, 2, 2], [-1.5, -2, 2]],
+                      "indices": [0, 1, 2, 0, 2, 3]}]})",
+                      strategy);
+        Colour c = pixel(render(loadScene(buf)).image, 0, 0);
+        // Seen this obliquely the estimate is noisy: two seeds land 1.5% either side. A third
+        // of the light lost is far outside the tolerance.
+        EXPECT_NEAR(c.r, expected, 0.05 * expected) << strategy;
+    }
+}
+
 TEST(PathTracer, EmittersShowTheirRadianceOnTheEmittingSideOnly) {
     for (auto [y, expected] : {std::pair{-5.0, 10.f}, std::pair{5.0, 0.f}}) {
         char buf[1024];

@@ -73,7 +73,7 @@ inline Colour shadowedRadiance(const Light& light, const LightSample& ls, const 
     Ray shadow =
         std::isinf(ls.distance) ? hit.spawnRay(ls.wi) : hit.spawnRayTo(hit.p + ls.wi * ls.distance);
     float tMax = std::isinf(ls.distance) ? ls.distance : 1.f;
-    Li *= ctx.scene->transmittance(shadow, tMax);
+    Li *= ctx.scene->transmittanceTo(shadow, tMax, &light, ls.primitive);
     return Li;
 }
 

@@ -22,6 +22,12 @@ struct LightSample {
     /// True for lights that only sample() can reach (points, spots, directions): no ray hits
     /// them, so multiple importance sampling gives them the whole weight.
     bool delta = true;
+    /// For area lights: which of the light's primitives (its mesh's triangle index) the point
+    /// is on. A shadow ray towards it ignores that primitive: a flat primitive cannot hide its
+    /// own point, and a ray grazing it would otherwise hit it just short of its end, within the
+    /// intersector's rounding. kNoPrimitive for other lights.
+    uint32_t primitive = kNoPrimitive;
+    static constexpr uint32_t kNoPrimitive = 0xffffffffu;
 };
 
 class GLINT_API Light : public Object {

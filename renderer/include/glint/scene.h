@@ -78,6 +78,13 @@ class GLINT_API SceneView {
     /// The fraction of light that reaches ray.o + tMax * ray.d from ray.o: zero when an opaque
     /// surface is in the way, the product of the transmission of each transmissive one otherwise.
     virtual Colour transmittance(const Ray& ray, float tMax) const = 0;
+    /// transmittance() of a shadow ray towards a point on an area light, found by
+    /// light.sample(): primitive `primitive` of `light` (LightSample::primitive) does not
+    /// occlude it. The default, for views without area lights, is transmittance().
+    virtual Colour transmittanceTo(const Ray& ray, float tMax, const Light* /*light*/,
+                                   uint32_t /*primitive*/) const {
+        return transmittance(ray, tMax);
+    }
     virtual std::span<const Light* const> lights() const = 0;
     /// Render-space bounds of the bounded geometry (infinite planes excluded); empty when none.
     virtual Bounds3f bounds() const = 0;
