@@ -48,8 +48,8 @@ class Checker final : public glint::Texture {
     glint::Rgba eval(const glint::TextureQuery& q) const override {
         if (solid_) {
             glint::Vec3d p = worldFromRender_.point(glint::Vec3d(q.p)) * double(scale_);
-            auto parity = int64_t(std::floor(p.x)) + int64_t(std::floor(p.y)) +
-                          int64_t(std::floor(p.z));
+            auto parity =
+                int64_t(std::floor(p.x)) + int64_t(std::floor(p.y)) + int64_t(std::floor(p.z));
             return {parity % 2 == 0 ? a_ : b_, 1};
         }
         float s = q.uv.x * scale_, t = q.uv.y * scale_;

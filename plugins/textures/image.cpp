@@ -143,8 +143,8 @@ std::string textureFile(const glint::ParamDict& params, const std::string& file,
     OIIO::ImageSpec config;
     config.format = source.spec().format;
     if (!space.empty()) {
-        linear = OIIO::ImageBufAlgo::colorconvert(source, space, "linear", /*unpremult=*/false,
-                                                   "", "", &colourConfig());
+        linear = OIIO::ImageBufAlgo::colorconvert(source, space, "linear", /*unpremult=*/false, "",
+                                                  "", &colourConfig());
         if (linear.has_error())
             params.error("colour_space", "converting '" + file + "': " + linear.geterror());
         // Linearised 8-bit values need more than 8 bits: half keeps the dark end.
@@ -224,8 +224,8 @@ class Image final : public glint::Texture {
         OIIO::TextureSystem& ts = textureSystem();
         // A copy per lookup: TextureSystem writes into the options it is handed.
         OIIO::TextureOpt options = options_;
-        ts.texture(handle_, ts.get_perthread_info(), options, uv.x, uv.y, dx.x, dx.y, dy.x, dy.y,
-                   4, out);
+        ts.texture(handle_, ts.get_perthread_info(), options, uv.x, uv.y, dx.x, dx.y, dy.x, dy.y, 4,
+                   out);
         glint::Rgba v;
         // Grey files: one channel of value (and a second of alpha) stands for all three.
         if (channels_ <= 2)
@@ -253,8 +253,10 @@ constexpr glint::ParamSpec kParams[] = {
     {"file", glint::ParamType::Path, nullptr, "any image OpenImageIO reads"},
     {"colour_space", glint::ParamType::String, "\"auto\"",
      "\"sRGB\", \"linear\", \"raw\", a colour space of Glint's OCIO config, or \"auto\""},
-    {"wrap_u", glint::ParamType::String, "\"repeat\"", "\"repeat\", \"mirror\", \"clamp\", \"black\""},
-    {"wrap_v", glint::ParamType::String, "\"repeat\"", "\"repeat\", \"mirror\", \"clamp\", \"black\""},
+    {"wrap_u", glint::ParamType::String, "\"repeat\"",
+     "\"repeat\", \"mirror\", \"clamp\", \"black\""},
+    {"wrap_v", glint::ParamType::String, "\"repeat\"",
+     "\"repeat\", \"mirror\", \"clamp\", \"black\""},
     {"filter", glint::ParamType::String, "\"smart\"", "\"smart\", \"bilinear\" or \"closest\""},
     {"uv_offset", glint::ParamType::FloatArray, "[0, 0]", "KHR_texture_transform offset"},
     {"uv_scale", glint::ParamType::FloatArray, "[1, 1]", "KHR_texture_transform scale"},

@@ -30,10 +30,9 @@ std::string cacheDirectory(const std::string& name) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec || !std::filesystem::is_directory(dir))
-        throwError(FileLoc{dir.string()},
-                   "cannot create the cache directory: " +
-                       (ec ? ec.message() : std::string("not a directory")) +
-                       " (set GLINT_CACHE_DIR to a writable one)");
+        throwError(FileLoc{dir.string()}, "cannot create the cache directory: " +
+                                              (ec ? ec.message() : std::string("not a directory")) +
+                                              " (set GLINT_CACHE_DIR to a writable one)");
     return dir.string();
 }
 

@@ -61,7 +61,8 @@ double numberIn(const tinygltf::Value& v, const std::string& file, const std::st
 ParamValue pairIn(const tinygltf::Value& v, const std::string& file, const std::string& ptr,
                   const FileLoc& loc) {
     if (!v.IsArray() || v.ArrayLen() != 2) fail(file, "needs two numbers", ptr);
-    const double xy[] = {numberIn(v.Get(0), file, ptr + "/0"), numberIn(v.Get(1), file, ptr + "/1")};
+    const double xy[] = {numberIn(v.Get(0), file, ptr + "/0"),
+                         numberIn(v.Get(1), file, ptr + "/1")};
     return ParamValue::ofNumbers(xy, loc);
 }
 
@@ -87,7 +88,8 @@ const std::string& TextureImporter::imageFile(size_t index) {
     } else if (!image.uri.empty()) {
         // Relative to the model (scene/gltf_load.cpp has refused URIs that leave its folder).
         fs::path uri(urlDecode(image.uri));
-        path = (uri.is_absolute() ? uri : fs::absolute(file_).parent_path() / uri).lexically_normal();
+        path =
+            (uri.is_absolute() ? uri : fs::absolute(file_).parent_path() / uri).lexically_normal();
         std::error_code ec;
         if (!fs::is_regular_file(path, ec))
             fail(file_, "the image file '" + path.string() + "' does not exist", ptr + "/uri");
@@ -132,14 +134,16 @@ std::optional<ObjectDesc> TextureImporter::texture(int index, int texCoord,
         const tinygltf::Value& t = it->second;
         std::string tPtr = ptr + "/extensions/KHR_texture_transform";
         if (!t.IsObject()) fail(file_, "must be an object", tPtr);
-        if (t.Has("offset")) add(d, "uv_offset", pairIn(t.Get("offset"), file_, tPtr + "/offset", d.loc));
-        if (t.Has("scale")) add(d, "uv_scale", pairIn(t.Get("scale"), file_, tPtr + "/scale", d.loc));
+        if (t.Has("offset"))
+            add(d, "uv_offset", pairIn(t.Get("offset"), file_, tPtr + "/offset", d.loc));
+        if (t.Has("scale"))
+            add(d, "uv_scale", pairIn(t.Get("scale"), file_, tPtr + "/scale", d.loc));
         if (t.Has("rotation"))
             add(d, "uv_rotation",
-                ParamValue::ofNumber(numberIn(t.Get("rotation"), file_, tPtr + "/rotation") * 180 /
-                                         kPiD,
-                                     d.loc));
-        if (t.Has("texCoord")) texCoord = int(numberIn(t.Get("texCoord"), file_, tPtr + "/texCoord"));
+                ParamValue::ofNumber(
+                    numberIn(t.Get("rotation"), file_, tPtr + "/rotation") * 180 / kPiD, d.loc));
+        if (t.Has("texCoord"))
+            texCoord = int(numberIn(t.Get("texCoord"), file_, tPtr + "/texCoord"));
     }
     if (texCoord != 0 && !warnedTexCoord_) {
         warnedTexCoord_ = true;

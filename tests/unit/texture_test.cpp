@@ -238,11 +238,11 @@ TEST_F(ImageTexture, BadInputIsAnErrorAtTheParameter) {
     glint::test::writeFile(corrupt, "not a png");
     std::string bad = glint::test::errorOf([&] { image(corrupt, ""); });
     EXPECT_NE(bad.find("parameter 'file'"), std::string::npos) << bad;
-    std::string space = glint::test::errorOf(
-        [&] { image(writePng("space.png", 3), R"(, "colour_space": "P3")"); });
+    std::string space =
+        glint::test::errorOf([&] { image(writePng("space.png", 3), R"(, "colour_space": "P3")"); });
     EXPECT_NE(space.find("parameter 'colour_space'"), std::string::npos) << space;
-    std::string wrap = glint::test::errorOf(
-        [&] { image(writePng("wrapbad.png", 3), R"(, "wrap_u": "tile")"); });
+    std::string wrap =
+        glint::test::errorOf([&] { image(writePng("wrapbad.png", 3), R"(, "wrap_u": "tile")"); });
     EXPECT_NE(wrap.find("parameter 'wrap_u'"), std::string::npos) << wrap;
 }
 

@@ -69,8 +69,8 @@ inline void footprintDerivatives(const Vec3f& d, const Vec3f& n, const Vec3f& dp
     // Head-on, every tangent direction is "across": take one of the surface's own.
     across = acrossLength > 0 ? across / acrossLength : normalize(dpdu);
     Vec3f along = cross(n, across);
-    float stretch = std::min(1 / std::max(cosTheta, 1 / kMaxFootprintAnisotropy),
-                             kMaxFootprintAnisotropy);
+    float stretch =
+        std::min(1 / std::max(cosTheta, 1 / kMaxFootprintAnisotropy), kMaxFootprintAnisotropy);
     Vec3f dpdx = across * width, dpdy = along * (width * stretch);
 
     float a00 = dot(dpdu, dpdu), a01 = dot(dpdu, dpdv), a11 = dot(dpdv, dpdv);
