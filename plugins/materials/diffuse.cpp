@@ -17,6 +17,7 @@
 
 #include "common/lambert.h"
 #include "common/lobe_material.h"
+#include "common/lookup_cache.h"
 #include "common/material_params.h"
 
 #include <algorithm>
@@ -67,13 +68,19 @@ class Diffuse final : public glint::Material, public glint::ClassicShading {
   private:
     Colour reflectanceAt(const SurfaceHit& hit) const {
         if (!texture_) return reflectance_;
-        Colour c = reflectance_ * texture_->eval(hit.textureQuery()).rgb;
-        return {std::clamp(c.r, 0.f, 1.f), std::clamp(c.g, 0.f, 1.f), std::clamp(c.b, 0.f, 1.f)};
+        // Several calls at one hit look up the same texels: once per thread and query.
+        thread_local gm::LookupCache<Colour> cache;
+        return cache.get(lookupKey_, hit.textureQuery(), [this](const glint::TextureQuery& q) {
+            Colour c = reflectance_ * texture_->eval(q).rgb;
+            return Colour{std::clamp(c.r, 0.f, 1.f), std::clamp(c.g, 0.f, 1.f),
+                          std::clamp(c.b, 0.f, 1.f)};
+        });
     }
     gm::Lambert lobeAt(const SurfaceHit& hit) const { return gm::Lambert(reflectanceAt(hit)); }
 
     Colour reflectance_;
     const glint::Texture* texture_;
+    uint64_t lookupKey_ = gm::newLookupKey();
 };
 
 constexpr glint::ParamSpec kParams[] = {

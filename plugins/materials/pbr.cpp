@@ -12,6 +12,10 @@
  * | ior               | float  | 1.5             | KHR_materials_ior, >= 1: dielectric f0 =     |
  * |                   |        |                 | ((ior - 1) / (ior + 1))^2                    |
  * | transmission      | float  | 0               | KHR_materials_transmission factor, 0..1      |
+ * | specular          | float  | 1               | KHR_materials_specular specularFactor, 0..1: |
+ * |                   |        |                 | the dielectric's Fresnel runs from f0 times  |
+ * |                   |        |                 | it to it (0: no specular layer)              |
+ * | specular_colour   | colour | [1, 1, 1]       | specularColorFactor, >= 0: tints f0          |
  * | emissive          | colour | [0, 0, 0]       | emissiveFactor, each >= 0                    |
  * | emissive_strength | float  | 1               | KHR_materials_emissive_strength, >= 0        |
  * | two_sided_emission| bool   | true            | emit from the back face too (Cycles does;    |
@@ -32,18 +36,17 @@
  * normal in that frame. A mapped normal that would turn away from the geometric normal is not
  * used.
  *
- * With KHR_materials_ior, KHR_materials_transmission (thin-walled, as without
- * KHR_materials_volume) and KHR_materials_emissive_strength. The BRDF is that of the glTF 2.0
- * specification's Appendix B: a Lambert base of base_colour (1 -
- * metallic) under a GGX specular layer with height-correlated Smith G, mixed by Schlick's
- * Fresnel at the half vector (fresnel_mix for the dielectric, conductor_fresnel with f0 =
- * base_colour for the metal). transmission replaces that share of the dielectric's diffuse
- * base by the specular lobe transmitted through a thin wall (no refraction: the lobe mirrored
- * through the surface), tinted by base_colour. plugins/materials/common/pbr.h has the formulas
- * and how a lobe is chosen when sampling. Like the specification's, the model does not
- * conserve energy at grazing incidence. Two-sided; emits emissive * emissive_strength
- * from both sides, or only along the normal without two_sided_emission; opaque to shadow rays (the
- * path tracer samples the transmission instead).
+ * With KHR_materials_ior, KHR_materials_specular, KHR_materials_transmission (thin-walled, as
+ * without KHR_materials_volume) and KHR_materials_emissive_strength. The BRDF is that of the
+ * glTF 2.0 specification's Appendix B: a Lambert base of base_colour (1 - metallic) under a GGX
+ * specular layer with height-correlated Smith G, mixed by Schlick's Fresnel at the half vector
+ * (fresnel_mix for the dielectric, conductor_fresnel with f0 = base_colour for the metal).
+ * transmission replaces that share of the dielectric's diffuse base by the specular lobe
+ * transmitted through a thin wall (no refraction: the lobe mirrored through the surface), tinted by
+ * base_colour. plugins/materials/common/pbr.h has the formulas and how a lobe is chosen when
+ * sampling. Like the specification's, the model does not conserve energy at grazing incidence.
+ * Two-sided; emits emissive * emissive_strength from both sides, or only along the normal without
+ * two_sided_emission; opaque to shadow rays (the path tracer samples the transmission instead).
  *
  * The defaults differ from glTF's factors (base colour 1, metallic 1, roughness 1), which
  * multiply textures; these describe a plain grey plastic.
@@ -58,6 +61,7 @@
 #include <glint/glint.h>
 
 #include "common/lobe_material.h"
+#include "common/lookup_cache.h"
 #include "common/material_params.h"
 #include "common/pbr.h"
 
@@ -103,6 +107,8 @@ class Pbr final : public glint::Material, public glint::ClassicShading {
         p.ior = params.getFloat("ior");
         if (!(p.ior >= 1) || !std::isfinite(p.ior)) params.error("ior", "must be >= 1 and finite");
         p.transmission = gm::floatIn(params, "transmission", 0, 1);
+        p.specular = gm::floatIn(params, "specular", 0, 1);
+        p.specularColour = gm::nonNegativeColour(params, "specular_colour");
         Colour emissive = gm::nonNegativeColour(params, "emissive");
         float strength = params.getFloat("emissive_strength");
         if (!(strength >= 0) || !std::isfinite(strength))
@@ -182,8 +188,13 @@ class Pbr final : public glint::Material, public glint::ClassicShading {
     bool textured() const { return baseColourTexture_ || metallicRoughnessTexture_; }
 
     gm::PbrParameters parametersAt(const SurfaceHit& hit) const {
+        // Several calls at one hit look up the same texels: once per thread and query.
+        thread_local gm::LookupCache<gm::PbrParameters> cache;
+        return cache.get(lookupKey_, hit.textureQuery(),
+                         [this](const glint::TextureQuery& q) { return lookUp(q); });
+    }
+    gm::PbrParameters lookUp(const glint::TextureQuery& q) const {
         gm::PbrParameters p = base_;
-        glint::TextureQuery q = hit.textureQuery();
         if (baseColourTexture_) p.baseColour = unit(p.baseColour * baseColourTexture_->eval(q).rgb);
         if (metallicRoughnessTexture_) {
             Colour mr = metallicRoughnessTexture_->eval(q).rgb;
@@ -204,6 +215,7 @@ class Pbr final : public glint::Material, public glint::ClassicShading {
     const glint::Texture* emissiveTexture_ = nullptr;
     const glint::Texture* normalTexture_ = nullptr;
     float normalScale_ = 1;
+    uint64_t lookupKey_ = gm::newLookupKey();
 };
 
 constexpr glint::ParamSpec kParams[] = {
@@ -215,6 +227,10 @@ constexpr glint::ParamSpec kParams[] = {
     {"ior", glint::ParamType::Float, "1.5", "KHR_materials_ior, >= 1"},
     {"transmission", glint::ParamType::Float, "0",
      "KHR_materials_transmission factor (thin-walled), 0..1"},
+    {"specular", glint::ParamType::Float, "1",
+     "KHR_materials_specular specularFactor, 0..1: scales the dielectric's Fresnel"},
+    {"specular_colour", glint::ParamType::Colour, "[1, 1, 1]",
+     "KHR_materials_specular specularColorFactor, >= 0: tints its f0"},
     {"emissive", glint::ParamType::Colour, "[0, 0, 0]", "emissiveFactor, each >= 0"},
     {"emissive_strength", glint::ParamType::Float, "1", "KHR_materials_emissive_strength, >= 0"},
     {"two_sided_emission", glint::ParamType::Bool, "true",

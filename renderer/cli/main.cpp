@@ -31,7 +31,8 @@ const char* kUsage = R"(usage:
   glint render SCENE [-o OUT] [--spp N] [--threads N] [--resolution WxH] [--seed S]
                      [--integrator TYPE] [--render-space camera|world] [--stats FILE.json]
                      [--camera NAME|INDEX] [--allow-external-files]
-                     [--one-sided-emission] [--plugin-path DIRS] [--quiet]
+                     [--one-sided-emission] [--no-default-environment]
+                     [--plugin-path DIRS] [--quiet]
   glint plugins [--plugin-path DIRS]
   glint describe TYPE [--plugin-path DIRS]
   glint --version | --help
@@ -40,7 +41,9 @@ DIRS is a colon-separated list of plugin directories or files, searched before
 $GLINT_PLUGIN_PATH, the installed plugins and the build tree's.
 --camera picks one of a glTF file's cameras; --allow-external-files lets a glTF
 file read files outside its folder; --one-sided-emission makes a glTF file's
-emissive materials emit along their normal only (as Mitsuba's emitters do).
+emissive materials emit along their normal only (as Mitsuba's emitters do);
+--no-default-environment leaves a glTF file without punctual lights unlit but
+for its emissive materials (else a white environment lights it).
 )";
 
 struct UsageError {
@@ -107,6 +110,8 @@ Args parseArgs(int argc, char** argv) {
             a.overrides.allowExternalFiles = true;
         } else if (arg == "--one-sided-emission") {
             a.overrides.oneSidedEmission = true;
+        } else if (arg == "--no-default-environment") {
+            a.overrides.defaultEnvironment = false;
         } else if (arg == "--stats") {
             a.stats = value();
         } else if (arg == "--plugin-path") {

@@ -123,8 +123,10 @@ std::string quotedName(const std::string& name, const std::string& ptr) {
 
 class GltfImporter {
   public:
-    GltfImporter(const std::string& path, SceneBuilder& builder)
-        : file_(path), loc_{path}, builder_(builder) {}
+    /// `worldFromFile`: the file is placed into another front end's scene (placeGltfFile).
+    GltfImporter(const std::string& path, SceneBuilder& builder,
+                 std::optional<Matrix4> worldFromFile = std::nullopt)
+        : file_(path), loc_{path}, builder_(builder), worldFromFile_(worldFromFile) {}
 
     void run();
 
@@ -154,6 +156,7 @@ class GltfImporter {
     std::string file_;
     FileLoc loc_;
     SceneBuilder& builder_;
+    std::optional<Matrix4> worldFromFile_;
     tinygltf::Model model_;
     std::optional<gltf::AccessorReader> reader_;
     std::optional<gltf::TextureImporter> textures_;
@@ -249,7 +252,7 @@ void GltfImporter::visit(size_t root, const std::string& from) {
         placeNode(node, world);
         stack.push_back({node, 0, world});
     };
-    enter(root, Matrix4{}, from);
+    enter(root, worldFromFile_ ? *worldFromFile_ : Matrix4{}, from);
     while (!stack.empty()) {
         Frame& f = stack.back();
         const std::vector<int>& children = model_.nodes[f.node].children;
@@ -446,6 +449,12 @@ std::string GltfImporter::material(int index, const std::string& from) {
     if (index >= 0 && size_t(index) >= model_.materials.size())
         fail(file_, "material " + std::to_string(index) + " does not exist", from);
     std::string name = index < 0 ? "gltf default material" : pointer("materials", size_t(index));
+    // Placed into another scene, the file's names must not meet another file's; the same file
+    // placed twice shares its materials.
+    if (worldFromFile_) {
+        name = file_ + "#" + name;
+        if (builder_.hasMaterial(name)) return materials_[index] = name;
+    }
     ObjectDesc desc = index < 0 ? gltf::defaultMaterialDesc(file_)
                                 : gltf::materialDesc(model_, size_t(index), file_, *textures_);
     if (builder_.overrides().oneSidedEmission)
@@ -554,11 +563,12 @@ void GltfImporter::run() {
         warn(std::to_string(singularPlacements_) +
              " placement(s) with a singular (zero-scale) transform skipped");
 
+    if (worldFromFile_) return;  // the host scene has its own camera, lights and integrator
     chooseCamera();
     // Without lights of its own a model is lit by a uniform white environment of radiance 1, as
-    // glTF viewers light it by default, and rendered by the path tracer, which every material
-    // and the environment light need.
-    if (lights_ == 0) {
+    // glTF viewers light it by default (unless --no-default-environment), and rendered by the path
+    // tracer, which every material and the environment light need.
+    if (lights_ == 0 && builder_.overrides().defaultEnvironment) {
         ObjectDesc env;
         env.type = "environment";
         env.loc = env.typeLoc = loc_;
@@ -574,6 +584,10 @@ void GltfImporter::run() {
 
 void importGltfScene(const std::string& path, SceneBuilder& builder) {
     GltfImporter(path, builder).run();
+}
+
+void placeGltfFile(const std::string& path, const Transform& worldFromFile, SceneBuilder& builder) {
+    GltfImporter(path, builder, worldFromFile.matrix()).run();
 }
 
 }  // namespace glint

@@ -44,6 +44,8 @@ struct Factors {
     Vec3d baseColour{1, 1, 1};
     double metallic = 1, roughness = 1;
     double ior = 1.5, transmission = 0;
+    double specular = 1;
+    Vec3d specularColour{1, 1, 1};
     Vec3d emissive{0, 0, 0};
     double emissiveStrength = 1;
 };
@@ -56,6 +58,8 @@ ObjectDesc pbrMaterial(const Factors& f, const std::string& file) {
     add(d, "roughness", f.roughness);
     add(d, "ior", f.ior);
     add(d, "transmission", f.transmission);
+    add(d, "specular", f.specular);
+    add(d, "specular_colour", f.specularColour);
     add(d, "emissive", f.emissive);
     add(d, "emissive_strength", f.emissiveStrength);
     return d;
@@ -116,6 +120,20 @@ ObjectDesc materialDesc(const tinygltf::Model& model, size_t index, const std::s
     };
     f.ior = ext("KHR_materials_ior", "ior", 1.5, 1, kUnbounded);
     f.transmission = ext("KHR_materials_transmission", "transmissionFactor", 0, 0, 1);
+    f.specular = ext("KHR_materials_specular", "specularFactor", 1, 0, 1);
+    if (auto it = m.extensions.find("KHR_materials_specular");
+        it != m.extensions.end() && it->second.IsObject() &&
+        it->second.Has("specularColorFactor")) {
+        const tinygltf::Value& c = it->second.Get("specularColorFactor");
+        std::string at = ptr + "/extensions/KHR_materials_specular/specularColorFactor";
+        if (!c.IsArray() || c.ArrayLen() != 3) fail(file, "needs 3 numbers", at);
+        for (int i = 0; i < 3; ++i) {
+            const tinygltf::Value& x = c.Get(i);
+            if (!x.IsNumber()) fail(file, "must be a number", at + "/" + std::to_string(i));
+            f.specularColour[i] =
+                factor(x.GetNumberAsDouble(), 0, kUnbounded, file, at + "/" + std::to_string(i));
+        }
+    }
     f.emissiveStrength =
         ext("KHR_materials_emissive_strength", "emissiveStrength", 1, 0, kUnbounded);
     ObjectDesc d = pbrMaterial(f, file);

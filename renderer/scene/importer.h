@@ -34,5 +34,9 @@ void importJsonText(std::string_view text, SceneBuilder& builder);
 
 /// The glTF 2.0 front end, .gltf and .glb (scene/gltf_importer.cpp).
 void importGltfScene(const std::string& path, SceneBuilder& builder);
+/// A glTF file's content (meshes, materials, punctual lights) placed into a scene another front
+/// end describes, through `worldFromFile`: the host scene keeps its own camera, lights,
+/// integrator and output. Materials are named "FILE#/materials/N".
+void placeGltfFile(const std::string& path, const Transform& worldFromFile, SceneBuilder& builder);
 
 }  // namespace glint

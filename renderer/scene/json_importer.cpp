@@ -8,6 +8,7 @@
 #include "scene/param_builder.h"
 
 #include <array>
+#include <filesystem>
 
 namespace glint {
 
@@ -39,10 +40,32 @@ ParamSet paramsOf(const json::Value& v, std::span<const std::string_view> skip) 
     return objectFromJson(v, "", skip, false).params;
 }
 
+// {"type": "gltf", "file": ..., "transform": ...}: a glTF file's meshes, materials and punctual
+// lights, placed by the transform; its cameras are not used.
+void placeGltf(const json::Value& s, SceneBuilder& builder) {
+    for (const json::Member& m : s.object)
+        if (m.key != "type" && m.key != "file" && m.key != "transform")
+            throwError(m.keyLoc, "unknown key \"" + m.key +
+                                     "\" for a glTF file (known: type, file, transform)");
+    const json::Value* file = s.find("file");
+    if (!file || !file->isString() || file->string.empty())
+        throwError(file ? file->loc : s.loc, "a \"gltf\" shape needs \"file\", a file name");
+    std::filesystem::path path(file->string);
+    if (path.is_relative()) path = std::filesystem::path(builder.sceneFile()).parent_path() / path;
+    const json::Value* transform = s.find("transform");
+    placeGltfFile(path.lexically_normal().string(),
+                  transform ? transformFromValue(fromJson(*transform)) : Transform{}, builder);
+}
+
 void importShapes(const json::Value* v, const json::Value& root, SceneBuilder& builder) {
     const std::vector<json::Value>& list = listOf(v, "shapes");
     if (list.empty()) throwError(v ? v->loc : root.loc, "the scene has no shapes");
     for (const json::Value& s : list) {
+        if (const json::Value* type = s.find("type");
+            type && type->isString() && type->string == "gltf") {
+            placeGltf(s, builder);
+            continue;
+        }
         std::string name = nameOf(s);
         size_t asset = builder.addShape(objectFromJson(s, "shape", kShapeKeys));
         std::string material;

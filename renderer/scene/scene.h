@@ -100,6 +100,9 @@ struct SceneOverrides {
     /// Emissive glTF materials emit only along their normal (as Mitsuba's area emitters do),
     /// not from both faces (as Cycles does and glTF's double-sided materials suggest).
     bool oneSidedEmission = false;
+    /// A glTF file without punctual lights is lit by a uniform white environment unless this is
+    /// false (its emissive materials, if any, are then its only light).
+    bool defaultEnvironment = true;
 };
 
 class PluginHost;

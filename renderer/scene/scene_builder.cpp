@@ -143,6 +143,12 @@ void SceneBuilder::warn(const FileLoc& loc, const std::string& message) {
     scene_.warnings.push_back(loc.toString() + ": warning: " + message);
 }
 
+bool SceneBuilder::hasMaterial(const std::string& name) const {
+    for (const auto& [n, d] : materials_)
+        if (n == name) return true;
+    return false;
+}
+
 void SceneBuilder::addMaterial(const std::string& name, const FileLoc& nameLoc, ObjectDesc desc) {
     for (const auto& [n, d] : materials_)
         if (n == name) throwError(nameLoc, "material '" + name + "' is defined twice");

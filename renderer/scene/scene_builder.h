@@ -37,6 +37,8 @@ class SceneBuilder {
 
     /// A named material; a name defined twice is an error at `nameLoc`.
     void addMaterial(const std::string& name, const FileLoc& nameLoc, ObjectDesc desc);
+    /// True when a material of this name was added.
+    bool hasMaterial(const std::string& name) const;
 
     /// A shape asset; returns its index. Shapes read from the same file with the same
     /// parameters are one asset (a file names an asset); inline data is an asset of its own.

@@ -165,6 +165,7 @@ std::vector<Case> lobeCases() {
         {"pbr_half_metal_sharp", {kTint, 0.5f, 0.05f, 1.5f, 0}},
         {"pbr_transmissive", {kTint, 0, 0.6f, 1.5f, 0.7f}},
         {"pbr_smooth_transmissive", {kTint, 0.2f, 0, 1.5f, 0.5f}},
+        {"pbr_specular_tinted", {kTint, 0.3f, 0.6f, 1.5f, 0.2f, 0.5f, {1, 0.5f, 2}}},
     };
     for (const PbrCase& pc : pbrs)
         for (double deg : {30.0, 80.0, 135.0})
@@ -855,16 +856,24 @@ Colour gltfReference(const gm::PbrParameters& p, const Vec3f& wo, const Vec3f& w
     double specular = v * d;
     double f0 = std::pow((p.ior - 1.0) / (p.ior + 1), 2);
     double schlick = std::pow(1 - std::abs(vh), 5);
-    double fd = f0 + (1 - f0) * schlick;
+    // KHR_materials_specular: f0 tinted and scaled, f90 scaled; the base loses max(F).
+    const double tint[3] = {p.specularColour.r, p.specularColour.g, p.specularColour.b};
+    double fdc[3], fdMax = 0;
+    for (int k = 0; k < 3; ++k) {
+        double f0k = std::min(f0 * tint[k], 1.0) * p.specular;
+        fdc[k] = f0k + (p.specular - f0k) * schlick;
+        fdMax = std::max(fdMax, fdc[k]);
+    }
     Colour out;
     for (int k = 0; k < 3; ++k) {
+        double fd = fdc[k];
         double base = k == 0 ? p.baseColour.r : k == 1 ? p.baseColour.g : p.baseColour.b;
         double fm = base + (1 - base) * schlick;
         double value;
         if (transmit) {
-            value = (1 - p.metallic) * (1 - fd) * p.transmission * base * specular;
+            value = (1 - p.metallic) * (1 - fdMax) * p.transmission * base * specular;
         } else {
-            double dielectric = (1 - fd) * (1 - p.transmission) * base / kPi + fd * specular;
+            double dielectric = (1 - fdMax) * (1 - p.transmission) * base / kPi + fd * specular;
             value = (1 - p.metallic) * dielectric + p.metallic * fm * specular;
         }
         (k == 0 ? out.r : k == 1 ? out.g : out.b) = float(value);
@@ -877,6 +886,8 @@ TEST(Pbr, EvalIsTheSpecificationsFormula) {
         {kTint, 0, 0.5f, 1.5f, 0},
         {kTint, 1, 0.3f, 1.5f, 0},
         {kTint, 0.4f, 0.7f, 1.8f, 0.6f},
+        {kTint, 0.3f, 0.6f, 1.5f, 0.2f, 0.5f, {1, 0.5f, 2}},
+        {kTint, 0, 0.5f, 1.5f, 0, 0, {1, 1, 1}},
     };
     glint::Rng rng(11, 11);
     for (const gm::PbrParameters& p : params) {

@@ -374,19 +374,64 @@ std::vector<double> numbers(const glint::ObjectDesc& desc, const std::string& na
 
 // A glTF material is Glint's pbr with its factors and those of KHR_materials_ior,
 // _transmission and _emissive_strength; a primitive without one gets glTF's default material.
+// {"type": "gltf", "file": ..., "transform": ...} in a JSON scene's shapes: the file's meshes and
+// materials join the JSON scene's own, placed by the transform; the JSON scene keeps its camera,
+// integrator and lights (no default environment).
+TEST_F(Gltf, JsonScenePlacesGltfFiles) {
+    GltfWriter w = GltfWriter::triangle();
+    write(w);
+    std::string scene = dir_ + "/scene.json";
+    glint::test::writeFile(scene, R"({
+      "camera": {"type": "perspective", "position": [0, 0, 5]},
+      "integrator": {"type": "path", "max_depth": 3},
+      "materials": [{"name": "grey", "type": "diffuse"}],
+      "shapes": [{"type": "sphere", "material": "grey", "radius": 0.5},
+                 {"type": "gltf", "file": "model.gltf", "transform": {"translate": [10, 0, 0]}},
+                 {"type": "gltf", "file": "model.gltf", "transform": {"scale": 2}}]})");
+    glint::SceneDescription s = load(scene);
+    ASSERT_EQ(s.shapes.size(), 3u);
+    EXPECT_EQ(s.integratorType, "path");
+    EXPECT_TRUE(s.lights.empty());
+    // The triangle's second vertex, (1, 0, 0) in the file, through each placement.
+    EXPECT_EQ(worldPosition(s.shapes[1], 0, 1), Vec3d(11, 0, 0));
+    EXPECT_EQ(worldPosition(s.shapes[2], 0, 1), Vec3d(2, 0, 0));
+    // Both placements of the file share its material.
+    EXPECT_EQ(s.shapes[1].placements[0].material, s.shapes[2].placements[0].material);
+    EXPECT_NE(s.shapes[1].placements[0].material, s.shapes[0].placements[0].material);
+
+    glint::test::writeFile(scene, R"({"camera": {"type": "perspective"},
+      "shapes": [{"type": "gltf", "file": "model.gltf", "material": "grey"}]})");
+    EXPECT_EQ(glint::test::errorOf([&] { load(scene); }),
+              scene +
+                  ":2:57: error: unknown key \"material\" for a glTF file (known: type, file, "
+                  "transform)");
+}
+
+TEST_F(Gltf, WithoutTheDefaultEnvironmentOnlyEmittersLight) {
+    GltfWriter w = GltfWriter::triangle();
+    std::string path = write(w);
+    EXPECT_EQ(load(path).lights.size(), 1u);  // the white environment
+    glint::SceneOverrides o;
+    o.defaultEnvironment = false;
+    EXPECT_TRUE(load(path, o).lights.empty());
+}
+
 TEST_F(Gltf, MaterialsArePbrWithTheirFactors) {
     GltfWriter w = GltfWriter::triangle();
     w.json["extensionsUsed"] = {"KHR_materials_ior", "KHR_materials_transmission",
                                 "KHR_materials_emissive_strength"};
-    w.json["materials"] = {{{"pbrMetallicRoughness",
-                             {{"baseColorFactor", {0.25, 0.5, 0.75, 1}},
-                              {"metallicFactor", 0.125},
-                              {"roughnessFactor", 0.375}}},
-                            {"emissiveFactor", {1, 0.5, 0}},
-                            {"extensions",
-                             {{"KHR_materials_ior", {{"ior", 1.25}}},
-                              {"KHR_materials_transmission", {{"transmissionFactor", 0.625}}},
-                              {"KHR_materials_emissive_strength", {{"emissiveStrength", 4}}}}}}};
+    w.json["materials"] = {
+        {{"pbrMetallicRoughness",
+          {{"baseColorFactor", {0.25, 0.5, 0.75, 1}},
+           {"metallicFactor", 0.125},
+           {"roughnessFactor", 0.375}}},
+         {"emissiveFactor", {1, 0.5, 0}},
+         {"extensions",
+          {{"KHR_materials_ior", {{"ior", 1.25}}},
+           {"KHR_materials_transmission", {{"transmissionFactor", 0.625}}},
+           {"KHR_materials_emissive_strength", {{"emissiveStrength", 4}}},
+           {"KHR_materials_specular",
+            {{"specularFactor", 0.5}, {"specularColorFactor", {1, 2, 0.25}}}}}}}};
     w.json["meshes"][0]["primitives"][0]["material"] = 0;
     w.json["meshes"].push_back(w.json["meshes"][0]);
     w.json["meshes"][1]["primitives"][0].erase("material");
@@ -405,6 +450,8 @@ TEST_F(Gltf, MaterialsArePbrWithTheirFactors) {
     EXPECT_EQ(numbers(m, "transmission"), std::vector<double>{0.625});
     EXPECT_EQ(numbers(m, "emissive"), (std::vector<double>{1, 0.5, 0}));
     EXPECT_EQ(numbers(m, "emissive_strength"), std::vector<double>{4});
+    EXPECT_EQ(numbers(m, "specular"), std::vector<double>{0.5});
+    EXPECT_EQ(numbers(m, "specular_colour"), (std::vector<double>{1, 2, 0.25}));
     glint::ObjectDesc d = glint::gltf::defaultMaterialDesc(path);
     EXPECT_EQ(d.type, "pbr");
     EXPECT_EQ(numbers(d, "base_colour"), (std::vector<double>{1, 1, 1}));

@@ -10,10 +10,12 @@
 //
 // with alpha = roughness^2, specular_brdf = D G / (4 |cos theta_o| |cos theta_i|) (GGX and the
 // height-correlated Smith G), the Fresnel terms Schlick's at |V.H|, with f0 = base colour for
-// the metal and ((ior - 1) / (ior + 1))^2 for the dielectric, and specular_btdf the specular lobe
-// mirrored through the tangent plane (thin-walled: the transmitted light leaves undeviated, so
-// the half vector is that of wo and wi mirrored back above the surface). Schlick's term being
-// linear in f0, the two specular layers are one lobe with f0 = mix(f0_dielectric, base, metallic):
+// the metal and ((ior - 1) / (ior + 1))^2 for the dielectric (KHR_materials_specular scales it by
+// specular_colour and specular, and its grazing value 1 by specular), and specular_btdf the
+// specular lobe mirrored through the tangent plane (thin-walled: the transmitted light leaves
+// undeviated, so the half vector is that of wo and wi mirrored back above the surface). Schlick's
+// term being linear in f0, the two specular layers are one lobe with f0 = mix(f0_dielectric, base,
+// metallic):
 //
 //   f = (1 - F_d) (1 - metallic) (1 - transmission) base / pi + F(f0) specular   (reflection)
 //   f = (1 - F_d) (1 - metallic) transmission base specular_btdf                 (transmission)
@@ -36,6 +38,7 @@
 #include <glint/math.h>
 #include <glint/microfacet.h>
 #include <glint/shading.h>
+#include <algorithm>
 
 #include "sampling.h"
 
@@ -50,14 +53,27 @@ struct PbrParameters {
     float ior = 1.5f;
     /// Share of the dielectric part's base that is transmitted (KHR_materials_transmission).
     float transmission = 0;
+    /// KHR_materials_specular: the dielectric's Fresnel goes from
+    /// f0 = min(dielectricF0(ior) specularColour, 1) specular to f90 = specular.
+    float specular = 1;
+    Colour specularColour{1, 1, 1};
 };
+
+/// Schlick's Fresnel from f0 to f90 (KHR_materials_specular's generalisation).
+inline Colour fresnelSchlick(float cosTheta, const Colour& f0, const Colour& f90) {
+    float m = std::clamp(1 - std::abs(cosTheta), 0.f, 1.f);
+    float m2 = m * m, m5 = m2 * m2 * m;
+    return {f0.r + (f90.r - f0.r) * m5, f0.g + (f90.g - f0.g) * m5, f0.b + (f90.b - f0.b) * m5};
+}
 
 class Pbr {
   public:
     explicit Pbr(const PbrParameters& p)
         : distrib_(roughnessToAlpha(p.roughness)),
-          f0Dielectric_(dielectricF0(p.ior)),
-          f0_(Colour(f0Dielectric_ * (1 - p.metallic)) + p.baseColour * p.metallic),
+          f0Dielectric_(dielectricSpecularF0(p)),
+          f90Dielectric_(p.specular),
+          f0_(f0Dielectric_ * (1 - p.metallic) + p.baseColour * p.metallic),
+          f90_(Colour(f90Dielectric_ * (1 - p.metallic) + p.metallic)),
           diffuse_(p.baseColour * ((1 - p.metallic) * (1 - p.transmission))),
           transmitted_(p.baseColour * ((1 - p.metallic) * p.transmission)) {}
 
@@ -79,10 +95,10 @@ class Pbr {
         Vec3f wr = transmit ? mirrorZ(wi) : wi;
         Vec3f wm = normalize(wo + wr);
         float cosH = dot(wo, wm);
-        float notFd = 1 - fresnelSchlick(cosH, f0Dielectric_);
+        float notFd = 1 - dielectricFresnel(cosH);
         float specular = distrib_.D(wm) * distrib_.G(wo, wr) / (4 * wo.z * wr.z);
         if (transmit) return transmitted_ * (notFd * specular);
-        return diffuse_ * (notFd / kPi) + fresnelSchlick(cosH, f0_) * specular;
+        return diffuse_ * (notFd / kPi) + fresnelSchlick(cosH, f0_, f90_) * specular;
     }
 
     bool sample(const Vec3f& wo, float uLobe, Vec2f u, BsdfSample* s) const {
@@ -102,12 +118,12 @@ class Pbr {
         } else if (smooth) {
             if (lobe == 0) {
                 wi = {-w.x, -w.y, w.z};
-                s->f = fresnelSchlick(w.z, f0_) * (1 / w.z);
+                s->f = fresnelSchlick(w.z, f0_, f90_) * (1 / w.z);
                 s->pdf = p.specular;
                 s->flags = BsdfFlags::SpecularReflection;
             } else {
                 wi = -w;
-                s->f = transmitted_ * ((1 - fresnelSchlick(w.z, f0Dielectric_)) / w.z);
+                s->f = transmitted_ * ((1 - dielectricFresnel(w.z)) / w.z);
                 s->pdf = p.transmission;
                 s->flags = BsdfFlags::SpecularTransmission;
             }
@@ -146,8 +162,8 @@ class Pbr {
     };
 
     LobeProbabilities lobeProbabilities(float cosO) const {
-        float notFd = 1 - fresnelSchlick(cosO, f0Dielectric_);
-        LobeProbabilities p{luminance(fresnelSchlick(cosO, f0_)), notFd * luminance(diffuse_),
+        float notFd = 1 - dielectricFresnel(cosO);
+        LobeProbabilities p{luminance(fresnelSchlick(cosO, f0_, f90_)), notFd * luminance(diffuse_),
                             notFd * luminance(transmitted_)};
         float sum = p.specular + p.diffuse + p.transmission;
         if (!(sum > 0)) return {};
@@ -166,9 +182,20 @@ class Pbr {
         return pdf + (transmit ? p.transmission : p.specular) * distrib_.pdf(wo, wm) / (4 * cosM);
     }
 
+    static Colour dielectricSpecularF0(const PbrParameters& p) {
+        Colour f0 = p.specularColour * dielectricF0(p.ior);
+        return Colour(std::min(f0.r, 1.f), std::min(f0.g, 1.f), std::min(f0.b, 1.f)) * p.specular;
+    }
+    // The share of light the dielectric's specular layer takes from its base: the largest
+    // channel of its Fresnel, as KHR_materials_specular weights the base (1 - max(F)).
+    float dielectricFresnel(float cos) const {
+        return fresnelSchlick(cos, f0Dielectric_, Colour(f90Dielectric_)).maxComponent();
+    }
+
     TrowbridgeReitz distrib_;
-    float f0Dielectric_;
-    Colour f0_, diffuse_, transmitted_;
+    Colour f0Dielectric_;
+    float f90Dielectric_;
+    Colour f0_, f90_, diffuse_, transmitted_;
 };
 
 }  // namespace glint::materials
