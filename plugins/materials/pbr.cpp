@@ -27,6 +27,11 @@
  * | emissive_texture  | texture | null           | emissiveTexture: multiplies emissive         |
  * | normal_texture    | texture | null           | normalTexture: tangent-space normals, raw    |
  * | normal_scale      | float  | 1               | normalTexture.scale: scales the map's x, y   |
+ * | alpha             | float  | 1               | coverage: baseColorFactor's alpha, times the |
+ * |                   |        |                 | base colour texture's, 0..1                  |
+ * | alpha_mode        | string | "opaque"        | glTF's alphaMode: "opaque", "mask" or        |
+ * |                   |        |                 | "blend"                                      |
+ * | alpha_cutoff      | float  | 0.5             | alphaCutoff of "mask", 0..1                  |
  *
  * Textures are looked up at the hit's uv over its footprint (glint/texture.h). Products are
  * clamped to [0, 1] where the parameter is a reflectance or fraction. The normal map's frame is
@@ -35,6 +40,11 @@
  * upwards; a mirrored layout flips it); the map's (2 rgb - 1) (scale, scale, 1) is the
  * normal in that frame. A mapped normal that would turn away from the geometric normal is not
  * used.
+ *
+ * On triangle meshes, "mask" removes the surface where alpha < alpha_cutoff and "blend" removes
+ * it with probability 1 - alpha (stochastic transparency, the same rays on every thread), for
+ * camera, bounce and shadow rays alike, through Embree filters (Material::cutsOut); alpha is
+ * looked up unfiltered there, before the hit is shaded.
  *
  * With KHR_materials_ior, KHR_materials_specular, KHR_materials_transmission (thin-walled, as
  * without KHR_materials_volume) and KHR_materials_emissive_strength. The BRDF is that of the
@@ -122,6 +132,18 @@ class Pbr final : public glint::Material, public glint::ClassicShading {
         m->emissiveTexture_ = params.getTexture("emissive_texture");
         m->normalTexture_ = params.getTexture("normal_texture");
         m->normalScale_ = params.getFloat("normal_scale");
+        m->alpha_ = gm::floatIn(params, "alpha", 0, 1);
+        m->alphaCutoff_ = gm::floatIn(params, "alpha_cutoff", 0, 1);
+        std::string mode = params.getString("alpha_mode");
+        if (mode == "opaque")
+            m->alphaMode_ = AlphaMode::Opaque;
+        else if (mode == "mask")
+            m->alphaMode_ = AlphaMode::Mask;
+        else if (mode == "blend")
+            m->alphaMode_ = AlphaMode::Blend;
+        else
+            params.error("alpha_mode",
+                         "must be \"opaque\", \"mask\" or \"blend\", not \"" + mode + "\"");
         if (!std::isfinite(m->normalScale_)) params.error("normal_scale", "must be finite");
         return m.release();
     }
@@ -158,6 +180,22 @@ class Pbr final : public glint::Material, public glint::ClassicShading {
     Colour shadowTransmission(const SurfaceHit&) const override { return {}; }
     bool mayTransmit() const override { return false; }
 
+    bool hasCutouts() const override {
+        if (alphaMode_ == AlphaMode::Opaque) return false;
+        if (baseColourTexture_) return true;
+        return alphaMode_ == AlphaMode::Mask ? alpha_ < alphaCutoff_ : alpha_ < 1;
+    }
+    bool cutsOut(const SurfaceHit& hit, float u) const override {
+        float a = alpha_;
+        if (baseColourTexture_) {
+            glint::TextureQuery q;
+            q.uv = hit.uv;
+            a *= baseColourTexture_->eval(q).a;
+        }
+        // MASK: glTF's cutoff; BLEND: absent as often as transparent (stochastic transparency).
+        return alphaMode_ == AlphaMode::Mask ? a < alphaCutoff_ : u >= a;
+    }
+
     void perturbShading(SurfaceHit* hit) const override {
         if (!normalTexture_) return;
         Colour t = normalTexture_->eval(hit->textureQuery()).rgb;
@@ -185,6 +223,8 @@ class Pbr final : public glint::Material, public glint::ClassicShading {
     }
 
   private:
+    enum class AlphaMode { Opaque, Mask, Blend };
+
     bool textured() const { return baseColourTexture_ || metallicRoughnessTexture_; }
 
     gm::PbrParameters parametersAt(const SurfaceHit& hit) const {
@@ -215,6 +255,8 @@ class Pbr final : public glint::Material, public glint::ClassicShading {
     const glint::Texture* emissiveTexture_ = nullptr;
     const glint::Texture* normalTexture_ = nullptr;
     float normalScale_ = 1;
+    float alpha_ = 1, alphaCutoff_ = 0.5f;
+    AlphaMode alphaMode_ = AlphaMode::Opaque;
     uint64_t lookupKey_ = gm::newLookupKey();
 };
 
@@ -242,6 +284,10 @@ constexpr glint::ParamSpec kParams[] = {
     {"emissive_texture", glint::ParamType::Texture, "null", "emissiveTexture: multiplies emissive"},
     {"normal_texture", glint::ParamType::Texture, "null", "normalTexture: tangent-space normals"},
     {"normal_scale", glint::ParamType::Float, "1", "normalTexture.scale"},
+    {"alpha", glint::ParamType::Float, "1", "coverage (baseColorFactor's alpha), 0..1"},
+    {"alpha_mode", glint::ParamType::String, "\"opaque\"",
+     "\"opaque\", \"mask\" (absent where alpha < alpha_cutoff) or \"blend\""},
+    {"alpha_cutoff", glint::ParamType::Float, "0.5", "alphaCutoff of \"mask\", 0..1"},
 };
 
 }  // namespace

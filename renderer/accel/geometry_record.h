@@ -36,6 +36,7 @@ struct GeometryRecord {
     Placement placement;
     bool solid = false;     // an analytic solid: spawned origins are settled with its inside()
     bool filtered = false;  // has an occlusion filter for transmissive surfaces
+    bool cutout = false;    // triangles whose material may cut them out (alpha): both filters
 
     // Triangles: Embree's own buffers, in the space of renderFromObject.
     const Vec3f* positions = nullptr;  // stride 3 floats (RTC_FORMAT_FLOAT3)
@@ -47,6 +48,16 @@ struct GeometryRecord {
     Vec3f sphereCenter;
     float sphereRadius = 0;
 };
+
+/// The texture coordinates of triangle `prim` at barycentrics (b1, b2): interpolated where the
+/// mesh has uvs, the barycentrics themselves otherwise.
+inline Vec2f triangleUv(const GeometryRecord& rec, uint32_t prim, float b1, float b2) {
+    if (!rec.uvs) return {b1, b2};
+    const uint32_t* tri = rec.indices + 3 * size_t(prim);
+    const Vec2f &a = rec.uvs[tri[0]], &b = rec.uvs[tri[1]], &c = rec.uvs[tri[2]];
+    float b0 = 1 - b1 - b2;
+    return {a.x * b0 + b.x * b1 + c.x * b2, a.y * b0 + b.y * b1 + c.y * b2};
+}
 
 /// Records by top-level geometry ID (those of the shapes outside the BVH follow Embree's).
 using RecordTable = std::vector<std::unique_ptr<GeometryRecord>>;

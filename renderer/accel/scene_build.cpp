@@ -172,6 +172,8 @@ void GeometryBuilder::instanceMesh(const Shape& shape, const TriangleMesh& mesh,
     meshRec->shape = &shape;
     meshRec->material = placements.front().material;
     meshRec->filtered = anyFiltered;
+    for (const ShapePlacement& p : placements)
+        meshRec->cutout = meshRec->cutout || (p.material && p.material->hasCutouts());
     attach(child, buildTriangles(mesh, Transform{}, meshRec), meshRec);
     rtcCommitScene(child);
     dev_.check(origin.loc);
@@ -185,6 +187,7 @@ void GeometryBuilder::instanceMesh(const Shape& shape, const TriangleMesh& mesh,
         rec->material = p.material;
         rec->light = p.light;
         rec->filtered = (p.material && p.material->mayTransmit()) || p.light;
+        rec->cutout = p.material && p.material->hasCutouts();
         rec->placement = Placement(t);
         RTCGeometry inst = rtcNewGeometry(dev_.handle(), RTC_GEOMETRY_TYPE_INSTANCE);
         rtcSetGeometryInstancedScene(inst, child);
@@ -210,6 +213,7 @@ void GeometryBuilder::addPlaced(const Shape& shape, const NativeGeometry& native
     rec->material = material;
     rec->light = placement.light;
     rec->filtered = (material && material->mayTransmit()) || placement.light;
+    rec->cutout = native.type == Type::Triangles && material && material->hasCutouts();
     if (native.type == Type::None && !shape.bounded()) {
         setUpAnalytic(*rec, shape, renderFromObject);
         unboundedRecords_.push_back(std::move(rec));
@@ -304,7 +308,9 @@ RTCGeometry GeometryBuilder::buildSpherePoint(const NativeGeometry& sphere,
 
 unsigned GeometryBuilder::attach(RTCScene target, RTCGeometry geom, GeometryRecord* rec) {
     rtcSetGeometryUserData(geom, rec);
-    if (rec->filtered) rtcSetGeometryOccludedFilterFunction(geom, &transmissionFilter);
+    if (rec->filtered || rec->cutout)
+        rtcSetGeometryOccludedFilterFunction(geom, &transmissionFilter);
+    if (rec->cutout) rtcSetGeometryIntersectFilterFunction(geom, &cutoutFilter);
     rtcCommitGeometry(geom);
     unsigned id = rtcAttachGeometry(target, geom);
     rtcReleaseGeometry(geom);

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace glint::accel {
 
@@ -28,14 +29,72 @@ bool CrossingRing::isRepeated(const uint32_t* indices, unsigned geomID, unsigned
     return false;
 }
 
+namespace {
+
+// The record of the placement a filter call is about: a mesh shared by several placements has
+// one geometry, and the material is the placement's.
+const GeometryRecord& recordOf(const RTCFilterFunctionNArguments* args) {
+    auto* ctx = reinterpret_cast<QueryContext*>(args->context);
+    unsigned instance = RTCHitN_instID(args->hit, 1, 0, 0);
+    return instance != RTC_INVALID_GEOMETRY_ID
+               ? *(*ctx->records)[instance]
+               : *static_cast<const GeometryRecord*>(args->geometryUserPtr);
+}
+
+uint32_t floatBits(float f) {
+    uint32_t u;
+    std::memcpy(&u, &f, sizeof u);
+    return u;
+}
+
+// A uniform number in [0, 1) fixed by the ray and the hit (a hash of their bits), so that a
+// partly transparent surface lets the same rays through on every thread.
+float hitHash(const RTCFilterFunctionNArguments* args) {
+    uint64_t h = 0x9e3779b97f4a7c15ull;
+    auto mix = [&h](uint64_t v) {
+        h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+        h *= 0xff51afd7ed558ccdull;
+        h ^= h >> 33;
+    };
+    mix(RTCHitN_primID(args->hit, 1, 0));
+    mix(RTCHitN_geomID(args->hit, 1, 0));
+    mix(floatBits(RTCHitN_u(args->hit, 1, 0)) | uint64_t(floatBits(RTCHitN_v(args->hit, 1, 0)))
+                                                    << 32);
+    mix(floatBits(RTCRayN_dir_x(args->ray, 1, 0)) |
+        uint64_t(floatBits(RTCRayN_dir_y(args->ray, 1, 0))) << 32);
+    mix(floatBits(RTCRayN_dir_z(args->ray, 1, 0)) |
+        uint64_t(floatBits(RTCRayN_org_x(args->ray, 1, 0))) << 32);
+    return float(h >> 40) * 0x1p-24f;
+}
+
+// Whether the surface at this hit is cut away by its material.
+bool isCutOut(const RTCFilterFunctionNArguments* args, const GeometryRecord& rec) {
+    if (!rec.cutout || !rec.material->hasCutouts() || !rec.indices) return false;
+    SurfaceHit h;
+    h.primitiveId = RTCHitN_primID(args->hit, 1, 0);
+    h.uv = triangleUv(rec, h.primitiveId, RTCHitN_u(args->hit, 1, 0), RTCHitN_v(args->hit, 1, 0));
+    h.ng = normalize(Vec3f(RTCHitN_Ng_x(args->hit, 1, 0), RTCHitN_Ng_y(args->hit, 1, 0),
+                           RTCHitN_Ng_z(args->hit, 1, 0)));
+    h.material = rec.material;
+    return rec.material->cutsOut(h, hitHash(args));
+}
+
+}  // namespace
+
+void cutoutFilter(const RTCFilterFunctionNArguments* args) {
+    if (args->N != 1 || args->valid[0] == 0) return;
+    if (isCutOut(args, recordOf(args))) args->valid[0] = 0;
+}
+
 void transmissionFilter(const RTCFilterFunctionNArguments* args) {
     if (args->N != 1 || args->valid[0] == 0) return;
     auto* ctx = reinterpret_cast<QueryContext*>(args->context);
-    // A mesh shared by several placements has one geometry; the material is the placement's.
+    const GeometryRecord& rec = recordOf(args);
     unsigned instance = RTCHitN_instID(args->hit, 1, 0, 0);
-    const auto& rec = instance != RTC_INVALID_GEOMETRY_ID
-                          ? *(*ctx->records)[instance]
-                          : *static_cast<const GeometryRecord*>(args->geometryUserPtr);
+    if (isCutOut(args, rec)) {
+        args->valid[0] = 0;  // no surface here: the shadow ray goes on
+        return;
+    }
     if (rec.light && rec.light == ctx->targetLight &&
         RTCHitN_primID(args->hit, 1, 0) == ctx->targetPrimitive) {
         args->valid[0] = 0;  // the shadow ray's own end on the light

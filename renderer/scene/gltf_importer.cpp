@@ -182,7 +182,7 @@ void GltfImporter::warnUnsupported() {
     for (const std::string& e : m.extensionsUsed)
         if (!gltf::isSupportedExtension(e)) ignored.insert(e);
     if (!ignored.empty()) warn("extensions not supported, ignored: " + joined(ignored));
-    std::set<std::string> textured, alpha;
+    std::set<std::string> textured;
     for (size_t i = 0; i < m.materials.size(); ++i) {
         const tinygltf::Material& mat = m.materials[i];
         std::string name = quotedName(mat.name, pointer("materials", i));
@@ -192,11 +192,8 @@ void GltfImporter::warnUnsupported() {
             for (const std::string& s : slots) list += (list.empty() ? "" : ", ") + s;
             textured.insert(std::string(name).append(" (").append(list).append(")"));
         }
-        if (mat.alphaMode == "BLEND" || mat.alphaMode == "MASK")
-            alpha.insert(name + " " + mat.alphaMode);
     }
     if (!textured.empty()) warn("textures not applied: " + joined(textured));
-    if (!alpha.empty()) warn("alpha modes not applied, rendered opaque: " + joined(alpha));
 }
 
 // The root nodes of scenes[scene], the first scene without one, or every parentless node of a

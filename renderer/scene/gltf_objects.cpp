@@ -42,6 +42,8 @@ Vec3d axis(const Matrix4& m, int i) {
 // the spec's.
 struct Factors {
     Vec3d baseColour{1, 1, 1};
+    double alpha = 1, alphaCutoff = 0.5;
+    std::string alphaMode = "opaque";
     double metallic = 1, roughness = 1;
     double ior = 1.5, transmission = 0;
     double specular = 1;
@@ -55,6 +57,9 @@ ObjectDesc pbrMaterial(const Factors& f, const std::string& file) {
     ObjectDesc d = object("pbr", file);
     add(d, "base_colour", f.baseColour);
     add(d, "metallic", f.metallic);
+    add(d, "alpha", f.alpha);
+    add(d, "alpha_cutoff", f.alphaCutoff);
+    d.params.add("alpha_mode", d.loc, ParamValue::ofString(f.alphaMode, d.loc));
     add(d, "roughness", f.roughness);
     add(d, "ior", f.ior);
     add(d, "transmission", f.transmission);
@@ -111,6 +116,14 @@ ObjectDesc materialDesc(const tinygltf::Model& model, size_t index, const std::s
     f.baseColour =
         colourFactor(m.pbrMetallicRoughness.baseColorFactor, 4, 1, file, pbr + "/baseColorFactor");
     f.metallic = factor(m.pbrMetallicRoughness.metallicFactor, 0, 1, file, pbr + "/metallicFactor");
+    f.alpha =
+        factor(m.pbrMetallicRoughness.baseColorFactor[3], 0, 1, file, pbr + "/baseColorFactor/3");
+    if (m.alphaMode == "MASK" || m.alphaMode == "BLEND")
+        f.alphaMode = m.alphaMode == "MASK" ? "mask" : "blend";
+    else if (m.alphaMode != "OPAQUE" && !m.alphaMode.empty())
+        fail(file, "alphaMode '" + m.alphaMode + "' is not OPAQUE, MASK or BLEND",
+             ptr + "/alphaMode");
+    f.alphaCutoff = factor(m.alphaCutoff, 0, 1, file, ptr + "/alphaCutoff");
     f.roughness =
         factor(m.pbrMetallicRoughness.roughnessFactor, 0, 1, file, pbr + "/roughnessFactor");
     f.emissive = colourFactor(m.emissiveFactor, 3, 1, file, ptr + "/emissiveFactor");

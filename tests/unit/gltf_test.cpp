@@ -495,7 +495,6 @@ TEST_F(Gltf, UnsupportedFeaturesWarnOncePerFile) {
         file +
             ": warning: textures not applied: 'painted' (occlusionTexture, "
             "KHR_materials_clearcoat.clearcoatTexture)",
-        file + ": warning: alpha modes not applied, rendered opaque: 'glass' BLEND",
         file + ": warning: primitives of mode LINES skipped: only TRIANGLES are rendered"};
     EXPECT_EQ(s.warnings, expected);
     EXPECT_EQ(s.shapes.size(), 1u);

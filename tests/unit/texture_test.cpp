@@ -284,4 +284,78 @@ TEST(TextureFootprint, DistantCheckersFilterToTheirMean) {
     EXPECT_LT(sd, 0.1) << "distant checkers alias: their footprint was not filtered over";
 }
 
+// ---- Alpha cut-outs -------------------------------------------------------------------------
+
+// A pbr quad in front of an emissive backdrop, seen by the camera and lighting a floor: under
+// "mask" it is there where alpha >= alpha_cutoff and absent elsewhere, for camera and shadow
+// rays; under "blend" a ray passes with probability 1 - alpha.
+std::string cutoutScene(const std::string& alphaParams, int spp) {
+    return R"({"render": {"resolution": [1, 1], "spp": )" + std::to_string(spp) + R"(},
+      "camera": {"type": "orthographic", "position": [0, 0, 5], "look_at": [0, 0, 0],
+                 "height": 0.01},
+      "integrator": {"type": "path", "max_depth": 1},
+      "materials": [{"name": "leaf", "type": "pbr", "base_colour": [0, 0, 0], "roughness": 1,
+                     "metallic": 0, "specular": 0, )" +
+           alphaParams + R"(},
+                    {"name": "sky", "type": "emissive", "radiance": 2}],
+      "shapes": [{"type": "mesh", "material": "leaf",
+                  "positions": [[-1, -1, 1], [1, -1, 1], [1, 1, 1], [-1, 1, 1]],
+                  "indices": [0, 1, 2, 0, 2, 3]},
+                 {"type": "mesh", "material": "sky",
+                  "positions": [[-9, -9, 0], [9, -9, 0], [9, 9, 0], [-9, 9, 0]],
+                  "indices": [0, 1, 2, 0, 2, 3]}]})";
+}
+
+TEST(AlphaCutout, MaskRemovesTheSurfaceBelowTheCutoff) {
+    auto seen = [](const std::string& params) {
+        return glint::test::pixel(
+                   glint::test::render(glint::test::loadScene(cutoutScene(params, 1))).image, 0, 0)
+            .r;
+    };
+    // The black quad hides the backdrop (radiance 2) unless it is cut out.
+    EXPECT_EQ(seen(R"("alpha": 0.2, "alpha_mode": "mask")"), 2);
+    EXPECT_EQ(seen(R"("alpha": 0.8, "alpha_mode": "mask")"), 0);
+    EXPECT_EQ(seen(R"("alpha": 0.2, "alpha_mode": "mask", "alpha_cutoff": 0.1)"), 0);
+    EXPECT_EQ(seen(R"("alpha": 0.2, "alpha_mode": "opaque")"), 0);
+    // The texture's alpha multiplies the factor.
+    EXPECT_EQ(seen(R"("alpha": 1, "alpha_mode": "mask",
+                      "base_colour_texture": {"type": "constant", "alpha": 0.3})"),
+              2);
+}
+
+TEST(AlphaCutout, BlendLetsThroughTheTransparentShare) {
+    Colour c = glint::test::pixel(
+        glint::test::render(
+            glint::test::loadScene(cutoutScene(R"("alpha": 0.25, "alpha_mode": "blend")", 4096)))
+            .image,
+        0, 0);
+    // Three quarters of the rays pass and see radiance 2: 1.5, give or take the binomial
+    // noise of 4096 rays (a standard deviation of 0.014).
+    EXPECT_NEAR(c.r, 1.5, 0.06);
+}
+
+TEST(AlphaCutout, ShadowRaysPassCutOutSurfaces) {
+    // A point light above a floor, a quad between them: the floor is lit only when the quad is
+    // cut out.
+    auto floor = [](const char* mode) {
+        std::string scene = std::string(R"({"render": {"resolution": [1, 1]},
+          "camera": {"type": "orthographic", "position": [3, 0.5, 0.3], "look_at": [0, 0, 0.3],
+                     "height": 0.001},
+          "integrator": {"type": "path", "max_depth": 1},
+          "lights": [{"type": "point", "position": [0.2, 4, 0.3]}],
+          "materials": [{"name": "leaf", "type": "pbr", "alpha": 0.1, "alpha_mode": ")") +
+                            mode + R"("},
+                        {"name": "m", "type": "diffuse", "reflectance": 0.5}],
+          "shapes": [{"type": "mesh", "material": "leaf",
+                      "positions": [[-1, 2, -1], [1, 2, -1], [1, 2, 1], [-1, 2, 1]],
+                      "indices": [0, 1, 2, 0, 2, 3]},
+                     {"type": "mesh", "material": "m",
+                      "positions": [[-9, 0, -9], [9, 0, -9], [9, 0, 9], [-9, 0, 9]],
+                      "indices": [0, 2, 1, 0, 3, 2]}]})";
+        return glint::test::pixel(glint::test::render(glint::test::loadScene(scene)).image, 0, 0).r;
+    };
+    EXPECT_GT(floor("mask"), 0.1f);
+    EXPECT_EQ(floor("opaque"), 0);
+}
+
 }  // namespace

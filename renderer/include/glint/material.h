@@ -67,6 +67,15 @@ class GLINT_API Material : public Object {
     /// False when shadowTransmission() is zero everywhere; lets the host skip shadow filtering.
     virtual bool mayTransmit() const = 0;
 
+    /// True when the material cuts holes in its surface (glTF's alpha MASK and BLEND): the host
+    /// then asks cutsOut() for every hit on a triangle mesh made of it, before any ray stops.
+    virtual bool hasCutouts() const { return false; }
+    /// Whether the surface is absent at `hit`, for every kind of ray. Called from inside the
+    /// intersector with only uv, the primitive and the geometric normal of the hit set; `u`,
+    /// uniform in [0, 1) and fixed by the ray and the hit, lets a partly covering surface (alpha
+    /// BLEND) be absent with the probability it is transparent, the same for every thread.
+    virtual bool cutsOut(const SurfaceHit& /*hit*/, float /*u*/) const { return false; }
+
     /// Called once per hit, after its footprint is set and before any other call for it: the
     /// place to replace hit->ns by a normal-mapped one. The default leaves the hit as it is.
     virtual void perturbShading(SurfaceHit* /*hit*/) const {}
