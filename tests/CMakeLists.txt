@@ -34,6 +34,13 @@ target_include_directories(glint_bsdf_tests PRIVATE ${PROJECT_SOURCE_DIR}/render
                                                     ${PROJECT_SOURCE_DIR}/plugins/materials)
 target_link_libraries(glint_bsdf_tests PRIVATE GTest::gtest_main Glint::warnings)
 gtest_discover_tests(glint_bsdf_tests DISCOVERY_TIMEOUT 60)
+# The environment light's 2D distribution (plugins/lights/common) is header-only too.
+list(FILTER unit_sources EXCLUDE REGEX "/distribution_test\\.cpp$")
+add_executable(glint_distribution_tests unit/distribution_test.cpp)
+target_include_directories(glint_distribution_tests PRIVATE ${PROJECT_SOURCE_DIR}/renderer/include
+                                                            ${PROJECT_SOURCE_DIR}/plugins/lights)
+target_link_libraries(glint_distribution_tests PRIVATE GTest::gtest_main Glint::warnings)
+gtest_discover_tests(glint_distribution_tests DISCOVERY_TIMEOUT 60)
 glint_add_test_executable(glint_unit_tests ${unit_sources})
 add_dependencies(glint_unit_tests glint)
 # Tests load plugins from the build tree: build them first.
