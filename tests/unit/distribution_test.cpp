@@ -46,7 +46,7 @@ TEST(Distribution2D, InvertsItsCdfsExactly) {
     // The densities of every cell: f / mean, zero where f is.
     for (int v = 0; v < 3; ++v)
         for (int u = 0; u < 4; ++u) {
-            float expected = kF[size_t(v * 4 + u)] / 1.5f;
+            float expected = kF[size_t(v) * 4 + size_t(u)] / 1.5f;
             EXPECT_FLOAT_EQ(d.pdfOfCell(u, v), expected) << u << ", " << v;
             EXPECT_FLOAT_EQ(d.pdf({(u + 0.5f) / 4, (v + 0.5f) / 3}), expected) << u << ", " << v;
         }
@@ -77,7 +77,7 @@ TEST(Distribution2D, SamplesInProportionToTheFunction) {
     for (int i = 0; i < n; ++i) {
         Vec2f p = d.sample({uni(rng), uni(rng)});
         int u = std::min(int(p.x * 4), 3), v = std::min(int(p.y * 3), 2);
-        ++count[size_t(v * 4 + u)];
+        ++count[size_t(v) * 4 + size_t(u)];
     }
     double chi2 = 0;
     for (size_t c = 0; c < 12; ++c) {
@@ -113,7 +113,7 @@ TEST(Distribution2D, DensityAtEverySampledPointIsTheOneReturned) {
         ASSERT_LT(p.y, 1.f);
         ASSERT_EQ(std::min(int(p.x * nu), nu - 1), column);
         ASSERT_EQ(std::min(int(p.y * nv), nv - 1), row);
-        ASSERT_GT(f[size_t(row * nu + column)], 0.f);
+        ASSERT_GT(f[size_t(row) * nu + size_t(column)], 0.f);
         ASSERT_EQ(d.pdf(p), pdf);
         ASSERT_GT(pdf, 0.f);
         offsetSum += p.x * nu - column;

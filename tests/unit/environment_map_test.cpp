@@ -26,7 +26,7 @@ constexpr double kPi = glint::kPiD;
 
 // Writes a w x h RGB float image whose pixel (x, y), y = 0 the top row, is f(x, y).
 void writeMap(const std::string& path, int w, int h, const std::function<Colour(int, int)>& f,
-              OIIO::TypeDesc format = OIIO::TypeDesc::FLOAT) {
+              const OIIO::TypeDesc& format = OIIO::TypeDesc::FLOAT) {
     OIIO::ImageBuf buf(OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::FLOAT));
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
