@@ -74,8 +74,8 @@ target_link_libraries(glint_engine
           ${CMAKE_DL_LIBS}
           Threads::Threads Glint::warnings)
 
-add_executable(glint cli/main.cpp)
-target_link_libraries(glint PRIVATE glint_engine TBB::tbb Glint::warnings)
+add_executable(glint cli/main.cpp cli/info.cpp)
+target_link_libraries(glint PRIVATE glint_engine TBB::tbb TinyGLTF::TinyGLTF Glint::warnings)
 set_target_properties(glint PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 install(TARGETS glint_core EXPORT GlintTargets

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The glint command line: render a scene, list plugins, describe a plugin type.
 #include "accel/embree_scene.h"
+#include "cli/info.h"
 #include "host/plugin_host.h"
 #include "render/renderer.h"
 #include "render/stats.h"
@@ -33,6 +34,7 @@ const char* kUsage = R"(usage:
                      [--camera NAME|INDEX] [--allow-external-files]
                      [--one-sided-emission] [--no-default-environment]
                      [--plugin-path DIRS] [--quiet]
+  glint info SCENE [--camera NAME|INDEX] [--allow-external-files] [--plugin-path DIRS]
   glint plugins [--plugin-path DIRS]
   glint describe TYPE [--plugin-path DIRS]
   glint --version | --help
@@ -190,6 +192,15 @@ int cmdDescribe(const Args& a) {
     return 0;
 }
 
+int cmdInfo(const Args& a) {
+    if (a.positional.size() != 1) throw UsageError{"info needs exactly one SCENE file"};
+    glint::PluginHost host;
+    host.discover(a.pluginPaths);
+    reportRefused(host, false);
+    glint::printSceneInfo(a.positional[0], host, a.overrides, stdout);
+    return 0;
+}
+
 int cmdRender(const Args& a) {
     using Clock = std::chrono::steady_clock;
     if (a.positional.size() != 1) throw UsageError{"render needs exactly one SCENE file"};
@@ -280,6 +291,7 @@ int main(int argc, char** argv) {
         if (a.command == "render") return cmdRender(a);
         if (a.command == "plugins") return cmdPlugins(a);
         if (a.command == "describe") return cmdDescribe(a);
+        if (a.command == "info") return cmdInfo(a);
         throw UsageError{"unknown command '" + a.command + "'"};
     } catch (const UsageError& e) {
         std::fprintf(stderr, "glint: error: %s (see 'glint --help')\n", e.message.c_str());

@@ -160,6 +160,7 @@ class GltfImporter {
     tinygltf::Model model_;
     std::optional<gltf::AccessorReader> reader_;
     std::optional<gltf::TextureImporter> textures_;
+    std::optional<double> aspect_;  // of the chosen camera, when it gives one
     std::map<size_t, std::vector<Primitive>> meshes_;
     std::map<int, std::string> materials_;
     std::vector<PlacedCamera> cameras_;
@@ -495,14 +496,7 @@ void GltfImporter::chooseCamera() {
             gltf::cameraDesc(model_, chosen->camera, chosen->world, chosen->node, file_);
         builder_.setCamera(std::move(cam.desc));
         // The default resolution keeps 480 rows and follows the camera's aspect ratio.
-        if (cam.aspect) {
-            constexpr double kRows = 480, kMaxColumns = 65536;
-            double columns = std::clamp(std::round(kRows * *cam.aspect), 1.0, kMaxColumns);
-            const double res[] = {columns, kRows};
-            ParamSet render;
-            render.add("resolution", loc_, ParamValue::ofNumbers(res, loc_));
-            builder_.setRenderParams(render, loc_);
-        }
+        aspect_ = cam.aspect;
         return;
     }
     // No camera: look at the bounds' centre from glTF's front (+Z), 30 degrees above the
@@ -562,6 +556,17 @@ void GltfImporter::run() {
 
     if (worldFromFile_) return;  // the host scene has its own camera, lights and integrator
     chooseCamera();
+    // A path-traced image needs more than one sample: 64 per pixel unless --spp says otherwise.
+    // The default resolution keeps 480 rows and follows the camera's aspect ratio.
+    ParamSet render;
+    render.add("spp", loc_, ParamValue::ofNumber(gltf::kDefaultSpp, loc_));
+    if (aspect_) {
+        constexpr double kRows = 480, kMaxColumns = 65536;
+        double columns = std::clamp(std::round(kRows * *aspect_), 1.0, kMaxColumns);
+        const double res[] = {columns, kRows};
+        render.add("resolution", loc_, ParamValue::ofNumbers(res, loc_));
+    }
+    builder_.setRenderParams(render, loc_);
     // Without lights of its own a model is lit by a uniform white environment of radiance 1, as
     // glTF viewers light it by default (unless --no-default-environment), and rendered by the path
     // tracer, which every material and the environment light need.

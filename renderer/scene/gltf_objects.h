@@ -45,6 +45,10 @@ ObjectDesc lightDesc(const tinygltf::Model& model, size_t index, const Matrix4& 
 /// default).
 constexpr double kDefaultFovDegrees = 40;
 
+/// Samples per pixel of a glTF file rendered on its own (the path tracer's noise at 64 spp is
+/// a few percent).
+constexpr int kDefaultSpp = 64;
+
 /// A perspective camera at `eye` looking at `target`, +Y up.
 ObjectDesc lookAtCamera(const Vec3d& eye, const Vec3d& target, double fovDegrees,
                         const std::string& file);

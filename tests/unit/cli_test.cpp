@@ -28,6 +28,19 @@ TEST(Cli, PluginsListsEveryTypeWithKindAndFile) {
     EXPECT_NE(o.output.find("glint_sphere.so"), std::string::npos);
 }
 
+TEST(Cli, InfoSaysWhatAGltfFileImportsAs) {
+    auto o = run("info '" + std::string(GLINT_SOURCE_DIR) + "/scenes/gltf/Box/Box.glb'");
+    ASSERT_EQ(o.status, 0) << o.output;
+    for (const char* line :
+         {"glTF file:    2 nodes, 1 meshes (1 primitives), 1 materials, 0 textures",
+          "imported:     1 shape assets (1 triangle meshes), 1 placements, 12 triangles placed",
+          "1 materials, 0 textures, 1 lights (0 emissive placements, 1 at infinity)",
+          "rendering:    path integrator, oiio output, 640x480, 64 spp", "not used:     nothing"})
+        EXPECT_NE(o.output.find(line), std::string::npos) << line << "\n" << o.output;
+    auto bad = run("info /nonexistent/model.glb");
+    EXPECT_EQ(bad.status, 2) << bad.output;
+}
+
 TEST(Cli, DescribeListsParametersWithTypesAndDefaults) {
     auto o = run("describe sphere");
     ASSERT_EQ(o.status, 0) << o.output;
