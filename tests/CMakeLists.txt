@@ -18,29 +18,24 @@ function(glint_add_test_executable name)
 endfunction()
 
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
-# The optics helpers of glint/shading.h are header-only and tested without plugins or scenes, in
-# an executable of their own: a change to the header (or a mutant of it, tools/mutate) is then
-# checked by rebuilding one source file instead of every plugin and test.
-list(FILTER unit_sources EXCLUDE REGEX "/shading_test\\.cpp$")
-add_executable(glint_shading_tests unit/shading_test.cpp)
-target_include_directories(glint_shading_tests PRIVATE ${PROJECT_SOURCE_DIR}/renderer/include)
-target_link_libraries(glint_shading_tests PRIVATE GTest::gtest_main Glint::warnings)
-gtest_discover_tests(glint_shading_tests DISCOVERY_TIMEOUT 60)
-# The physically based lobes (plugins/materials/common) and the SDK's microfacet and Fresnel
-# helpers are header-only too: their tests build the same way, without plugins or scenes.
-list(FILTER unit_sources EXCLUDE REGEX "/bsdf_test\\.cpp$")
-add_executable(glint_bsdf_tests unit/bsdf_test.cpp)
-target_include_directories(glint_bsdf_tests PRIVATE ${PROJECT_SOURCE_DIR}/renderer/include
-                                                    ${PROJECT_SOURCE_DIR}/plugins/materials)
-target_link_libraries(glint_bsdf_tests PRIVATE GTest::gtest_main Glint::warnings)
-gtest_discover_tests(glint_bsdf_tests DISCOVERY_TIMEOUT 60)
-# The environment light's 2D distribution (plugins/lights/common) is header-only too.
-list(FILTER unit_sources EXCLUDE REGEX "/distribution_test\\.cpp$")
-add_executable(glint_distribution_tests unit/distribution_test.cpp)
-target_include_directories(glint_distribution_tests PRIVATE ${PROJECT_SOURCE_DIR}/renderer/include
-                                                            ${PROJECT_SOURCE_DIR}/plugins/lights)
-target_link_libraries(glint_distribution_tests PRIVATE GTest::gtest_main Glint::warnings)
-gtest_discover_tests(glint_distribution_tests DISCOVERY_TIMEOUT 60)
+# Tests of header-only code, without plugins or scenes, each in an executable of its own: a
+# change to the header (or a mutant of it, tools/mutate) is then checked by rebuilding one source
+# file instead of every plugin and test. The source leaves the big unit-test executable.
+function(glint_add_header_test name source)
+  list(FILTER unit_sources EXCLUDE REGEX "/${source}$")
+  set(unit_sources ${unit_sources} PARENT_SCOPE)
+  add_executable(${name} unit/${source})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/renderer/include ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main Glint::warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+# The optics helpers of glint/shading.h.
+glint_add_header_test(glint_shading_tests shading_test.cpp)
+# The physically based lobes (plugins/materials/common), the SDK's microfacet and Fresnel helpers.
+glint_add_header_test(glint_bsdf_tests bsdf_test.cpp ${PROJECT_SOURCE_DIR}/plugins/materials)
+# The environment light's 2D distribution (plugins/lights/common).
+glint_add_header_test(glint_distribution_tests distribution_test.cpp
+                      ${PROJECT_SOURCE_DIR}/plugins/lights)
 glint_add_test_executable(glint_unit_tests ${unit_sources})
 add_dependencies(glint_unit_tests glint)
 # Tests load plugins from the build tree: build them first.

@@ -28,9 +28,9 @@ void printGltfCounts(const std::string& path, const SceneOverrides& overrides, s
                  "glTF file:    %zu nodes, %zu meshes (%zu primitives), %zu materials, "
                  "%zu textures, %zu images, %zu cameras, %zu punctual lights, %zu animations, "
                  "%zu skins\n",
-                 m.nodes.size(), m.meshes.size(), primitives, m.materials.size(),
-                 m.textures.size(), m.images.size(), m.cameras.size(), m.lights.size(),
-                 m.animations.size(), m.skins.size());
+                 m.nodes.size(), m.meshes.size(), primitives, m.materials.size(), m.textures.size(),
+                 m.images.size(), m.cameras.size(), m.lights.size(), m.animations.size(),
+                 m.skins.size());
     std::string used, required;
     for (const std::string& e : m.extensionsUsed) used += (used.empty() ? "" : ", ") + e;
     for (const std::string& e : m.extensionsRequired)

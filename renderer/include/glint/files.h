@@ -22,7 +22,8 @@ GLINT_API std::string coreLibraryDirectory();
 /// A directory for files Glint derives from its inputs and may keep between runs (MIP-mapped
 /// textures, images embedded in scene files), `name` under the cache root: $GLINT_CACHE_DIR,
 /// else $XDG_CACHE_HOME/glint, else ~/.cache/glint, else the system's temporary directory's
-/// glint-cache. Created when missing; throws glint::Error when it cannot be.
+/// glint-cache (also used when the home's cache cannot be created). Created when missing;
+/// throws glint::Error when it cannot be.
 GLINT_API std::string cacheDirectory(const std::string& name);
 
 /// A file written all or nothing, as every Output must write (output.h). The bytes go to a hidden
