@@ -31,7 +31,7 @@ class TextureImporter {
                                       const char* colourSpace, const std::string& ptr);
 
   private:
-    const std::string& imageFile(size_t image);
+    const std::string& imageFile(size_t index);
 
     const tinygltf::Model& model_;
     std::string file_;

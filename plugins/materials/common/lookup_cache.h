@@ -3,14 +3,13 @@
 // a material several times at one hit (sample, eval for next-event estimation, pdf for MIS, the
 // albedo AOV's fixed samples), each with the same TextureQuery; filtered image lookups cost far
 // more than the shading itself, so the values of the last query are kept and reused while the
-// query is the same bit for bit.
+// query is the same.
 #pragma once
 
 #include <glint/texture.h>
 
 #include <atomic>
 #include <cstdint>
-#include <cstring>
 
 namespace glint::materials {
 
@@ -28,7 +27,7 @@ class LookupCache {
     /// calling object's newLookupKey().
     template <typename Compute>
     const Value& get(uint64_t owner, const TextureQuery& q, Compute&& compute) {
-        if (!(owner_ == owner && std::memcmp(&query_, &q, sizeof q) == 0)) {
+        if (!(owner_ == owner && same(query_, q))) {
             value_ = compute(q);
             owner_ = owner;
             query_ = q;
@@ -37,6 +36,13 @@ class LookupCache {
     }
 
   private:
+    // Equal values give equal lookups (a NaN, never equal, is simply looked up again).
+    static bool same(const TextureQuery& a, const TextureQuery& b) {
+        return a.uv.x == b.uv.x && a.uv.y == b.uv.y && a.duvdx.x == b.duvdx.x &&
+               a.duvdx.y == b.duvdx.y && a.duvdy.x == b.duvdy.x && a.duvdy.y == b.duvdy.y &&
+               a.p == b.p;
+    }
+
     uint64_t owner_ = 0;
     TextureQuery query_;
     Value value_{};
