@@ -139,6 +139,7 @@ class PathTracer final : public glint::Integrator {
                 L += beta * escaped(ray, specularBounce, prevPdf, prevP, scene);
                 break;
             }
+            ++ctx.stats->pathVertices;
             glint::prepareHit(&hit, ray.d, cone);
             cone.width = cone.widthAt(hit.t);
             Vec3f wWorld = -glint::normalize(ray.d);
@@ -176,7 +177,10 @@ class PathTracer final : public glint::Integrator {
 
             if (depth + 1 >= rrDepth_) {
                 float q = std::max(0.f, 1 - (beta * etaScale).maxComponent());
-                if (sampler.get1D() < q) break;
+                if (sampler.get1D() < q) {
+                    ++ctx.stats->rouletteTerminations;
+                    break;
+                }
                 beta *= 1 / (1 - q);
             }
         }
@@ -232,6 +236,7 @@ class PathTracer final : public glint::Integrator {
         while (i > 0 && selectPdf_[i] == 0) --i;  // uLight on a zero-width step
         if (!(selectPdf_[i] > 0)) return {};
         const glint::Light& light = *lights[i];
+        ++ctx.stats->lightSamples;
         glint::LightSample ls;
         if (!light.sample(hit.p, u, &ls) || ls.radiance.isBlack() || !(ls.pdf > 0)) return {};
         Vec3f wi = frame.toLocal(ls.wi);

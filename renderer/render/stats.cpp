@@ -52,6 +52,13 @@ void writeStatistics(const RunStatistics& s, const std::string& path) {
                  {"refraction", s.rays.refraction},
                  {"total", s.rays.total()}};
     j["max_depth"] = s.rays.maxDepth;
+    // Path integrators' counts (zero under Whitted): the mean path length is surface vertices
+    // per camera ray.
+    j["paths"] = {{"mean_length",
+                   s.rays.camera > 0 ? double(s.rays.pathVertices) / double(s.rays.camera) : 0.0},
+                  {"vertices", s.rays.pathVertices},
+                  {"roulette_terminations", s.rays.rouletteTerminations},
+                  {"light_samples", s.rays.lightSamples}};
     j["rays_per_second"] = s.renderSeconds > 0 ? double(s.rays.total()) / s.renderSeconds : 0.0;
     j["accelerator_bytes"] = s.acceleratorBytes;
     j["peak_memory_bytes"] = peakMemoryBytes();

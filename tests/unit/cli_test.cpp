@@ -72,6 +72,7 @@ TEST(Cli, StatsCountRaysAndOverridesApply) {
     EXPECT_EQ(j["rays"]["total"].get<int>(), j["rays"]["camera"].get<int>() +
                                                  j["rays"]["shadow"].get<int>() +
                                                  j["rays"]["reflection"].get<int>());
+    EXPECT_EQ(j["paths"]["vertices"], 0);  // Whitted traces no paths
     EXPECT_EQ(j["spp"], 2);
     EXPECT_EQ(j["seed"], 9);
     EXPECT_EQ(j["threads"], 2);

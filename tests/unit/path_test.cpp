@@ -240,6 +240,35 @@ TEST(PathTracer, AreaLightSeenNearlyEdgeOnIsNotShadowedByItself) {
     }
 }
 
+TEST(PathTracer, StatisticsCountVerticesRouletteAndLightSamples) {
+    // A closed white box lit by a point light: every camera ray hits, and every path bounces
+    // until roulette or the depth limit ends it.
+    auto stats = [](int rrDepth) {
+        char buf[2048];
+        std::snprintf(buf, sizeof buf, R"({"render": {"resolution": [8, 8], "spp": 4},
+          "camera": {"type": "perspective", "position": [0, 0, 0], "look_at": [0, 0, -1]},
+          "integrator": {"type": "path", "max_depth": 4, "rr_depth": %d},
+          "lights": [{"type": "point", "position": [0, 0.5, 0]}],
+          "materials": [{"name": "m", "type": "diffuse", "reflectance": 0.5}],
+          "shapes": [{"type": "box", "material": "m", "min": [-1, -1, -1], "max": [1, 1, 1]}]})",
+                      rrDepth);
+        return render(loadScene(buf)).stats;
+    };
+    glint::RayStats noRoulette = stats(100);
+    // Without roulette every path has max_depth + 1 = 5 vertices (the box is closed), and a
+    // light sample at each of the first four.
+    EXPECT_EQ(noRoulette.camera, 256u);
+    EXPECT_EQ(noRoulette.pathVertices, 256u * 5);
+    EXPECT_EQ(noRoulette.lightSamples, 256u * 4);
+    EXPECT_EQ(noRoulette.rouletteTerminations, 0u);
+    // With roulette from the first bounce on, albedo 0.5 ends about half the paths at each
+    // vertex: shorter paths, and every one that is not at the depth limit ended by roulette.
+    glint::RayStats roulette = stats(1);
+    EXPECT_GT(roulette.rouletteTerminations, 64u);
+    EXPECT_LT(roulette.pathVertices, noRoulette.pathVertices);
+    EXPECT_GE(roulette.pathVertices, roulette.camera);
+}
+
 TEST(PathTracer, EmittersShowTheirRadianceOnTheEmittingSideOnly) {
     for (auto [y, expected] : {std::pair{-5.0, 10.f}, std::pair{5.0, 0.f}}) {
         char buf[1024];

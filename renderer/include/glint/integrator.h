@@ -20,12 +20,18 @@ struct RayStats {
     uint64_t camera = 0, shadow = 0, reflection = 0, refraction = 0;
     /// Deepest recursion level reached (camera rays are level 1).
     uint32_t maxDepth = 0;
+    /// Path integrators: surface vertices of all paths, paths ended by Russian roulette, and
+    /// light samples taken (next-event estimation).
+    uint64_t pathVertices = 0, rouletteTerminations = 0, lightSamples = 0;
     void merge(const RayStats& o) {
         camera += o.camera;
         shadow += o.shadow;
         reflection += o.reflection;
         refraction += o.refraction;
         maxDepth = std::max(maxDepth, o.maxDepth);
+        pathVertices += o.pathVertices;
+        rouletteTerminations += o.rouletteTerminations;
+        lightSamples += o.lightSamples;
     }
     uint64_t total() const { return camera + shadow + reflection + refraction; }
 };
