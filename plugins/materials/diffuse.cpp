@@ -71,9 +71,7 @@ class Diffuse final : public glint::Material, public glint::ClassicShading {
         // Several calls at one hit look up the same texels: once per thread and query.
         thread_local gm::LookupCache<Colour> cache;
         return cache.get(lookupKey_, hit.textureQuery(), [this](const glint::TextureQuery& q) {
-            Colour c = reflectance_ * texture_->eval(q).rgb;
-            return Colour{std::clamp(c.r, 0.f, 1.f), std::clamp(c.g, 0.f, 1.f),
-                          std::clamp(c.b, 0.f, 1.f)};
+            return gm::clampUnit(reflectance_ * texture_->eval(q).rgb);
         });
     }
     gm::Lambert lobeAt(const SurfaceHit& hit) const { return gm::Lambert(reflectanceAt(hit)); }

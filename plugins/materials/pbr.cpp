@@ -86,14 +86,6 @@ using glint::Colour;
 using glint::SurfaceHit;
 using glint::Vec3f;
 
-float unit(float v) {
-    return std::clamp(v, 0.f, 1.f);
-}
-
-Colour unit(const Colour& c) {
-    return {unit(c.r), unit(c.g), unit(c.b)};
-}
-
 // The classic finish the Whitted integrator renders the material with (see the doc block).
 glint::ClassicFinish classicOf(const gm::PbrParameters& p, const gm::Pbr& lobe) {
     float dielectric = 1 - p.metallic;
@@ -235,11 +227,12 @@ class Pbr final : public glint::Material, public glint::ClassicShading {
     }
     gm::PbrParameters lookUp(const glint::TextureQuery& q) const {
         gm::PbrParameters p = base_;
-        if (baseColourTexture_) p.baseColour = unit(p.baseColour * baseColourTexture_->eval(q).rgb);
+        if (baseColourTexture_)
+            p.baseColour = gm::clampUnit(p.baseColour * baseColourTexture_->eval(q).rgb);
         if (metallicRoughnessTexture_) {
             Colour mr = metallicRoughnessTexture_->eval(q).rgb;
-            p.roughness = unit(p.roughness * mr.g);
-            p.metallic = unit(p.metallic * mr.b);
+            p.roughness = std::clamp(p.roughness * mr.g, 0.f, 1.f);
+            p.metallic = std::clamp(p.metallic * mr.b, 0.f, 1.f);
         }
         return p;
     }

@@ -84,11 +84,9 @@ void resolveTriangleHit(const GeometryRecord& rec, const RTCHit& rtcHit, Surface
     }
     // Without uvs the parametrisation is the barycentric one: uv0 = (0, 0), uv1 = (1, 0),
     // uv2 = (0, 1).
-    Vec2f uv{b1, b2};
     Vec3f dpdu = p1 - p0, dpdv = p2 - p0;
     if (rec.uvs) {
         const Vec2f &a = rec.uvs[tri[0]], &b = rec.uvs[tri[1]], &c = rec.uvs[tri[2]];
-        uv = {a.x * b0 + b.x * b1 + c.x * b2, a.y * b0 + b.y * b1 + c.y * b2};
         // p - p2 = (u - u2) dpdu + (v - v2) dpdv over the triangle, solved for dpdu and dpdv
         // (pbrt-v4 Triangle::InteractionFromIntersection). Texture-space-degenerate triangles
         // get none: their lookups are unfiltered.
@@ -101,7 +99,7 @@ void resolveTriangleHit(const GeometryRecord& rec, const RTCHit& rtcHit, Surface
         if (!std::isfinite(dpdu.x + dpdu.y + dpdu.z + dpdv.x + dpdv.y + dpdv.z))
             dpdu = dpdv = {0, 0, 0};
     }
-    hit->uv = uv;
+    hit->uv = triangleUv(rec, rtcHit.primID, b1, b2);
     if (rec.instance) {
         const Transform& renderFromObject = rec.placement.parentFromChild();
         hit->p = renderFromObject.point(p, pError, &hit->pError);

@@ -5,6 +5,7 @@
 
 #include <glint/glint.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -19,6 +20,11 @@ inline float floatIn(const ParamDict& params, const char* name, float lo, float 
         params.error(name, message.str());
     }
     return v;
+}
+
+/// `c` with every channel clamped to [0, 1]: a factor times a texture read as a reflectance.
+inline Colour clampUnit(const Colour& c) {
+    return {std::clamp(c.r, 0.f, 1.f), std::clamp(c.g, 0.f, 1.f), std::clamp(c.b, 0.f, 1.f)};
 }
 
 /// A colour parameter with every channel in [0, 1]: a reflectance, which more would make a

@@ -27,9 +27,12 @@ struct SurfaceHit {
     Vec2f uv;
     /// Render-space derivatives of p with respect to u and v (zero when the shape has none).
     Vec3f dpdu, dpdv;
-    /// Derivatives of uv across the footprint of the ray that found the hit, one pixel of the
-    /// image wide; set by the integrator (setFootprint), zero for a point lookup.
-    Vec2f duvdx, duvdy;
+    /// The cone of the ray that found the hit (one pixel of the image wide): its unit direction
+    /// and its width at the hit, set by the integrator (setFootprint); zero width for a point
+    /// lookup. The uv derivatives are derived from it only when a texture is looked up
+    /// (textureQuery()), not on every hit of every ray.
+    Vec3f footprintDirection;
+    float footprintWidth = 0;
     const Material* material = nullptr;
     /// The light this surface is, when its material emits and the host samples it as an area
     /// light: the path tracer weights emission found by BSDF sampling against that light's own
@@ -50,10 +53,16 @@ struct SurfaceHit {
 
     /// Sets the footprint of a ray cone `width` wide at the hit, arriving along unit `d`.
     void setFootprint(const Vec3f& d, float width) {
-        footprintDerivatives(d, ng, dpdu, dpdv, width, &duvdx, &duvdy);
+        footprintDirection = d;
+        footprintWidth = width;
     }
-    /// Where textures are looked up at this hit.
-    TextureQuery textureQuery() const { return {uv, duvdx, duvdy, p}; }
+    /// Where textures are looked up at this hit, with the footprint's uv derivatives.
+    TextureQuery textureQuery() const {
+        TextureQuery q{uv, {}, {}, p};
+        footprintDerivatives(footprintDirection, ng, dpdu, dpdv, footprintWidth, &q.duvdx,
+                             &q.duvdy);
+        return q;
+    }
 
     /// A ray leaving the surface in direction `d`, its origin offset by the hit's error bound to
     /// the side `d` points to, so it cannot hit the surface it starts on.
