@@ -2,6 +2,7 @@
 #include "render/renderer.h"
 
 #include "accel/embree_scene.h"
+#include "render/pixel_filter.h"
 #include "render/progress.h"
 #include "render/samplers.h"
 
@@ -11,6 +12,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -19,15 +21,53 @@ namespace glint {
 
 namespace {
 
+// The pixel filter accumulates samples into square blocks of pixels. A block's samples
+// are splatted, in a fixed order, into a buffer of its own that reaches `margin` pixels beyond
+// it; the pixels no other block reaches (its core) go to the image at once, and the rest (its
+// ring) is added to the image after the render in block order. Each pixel's sum is therefore
+// made in one order whatever the number of threads or the tile size, so the image is
+// bit-identical for all of them.
+// Splatted per pixel: r, g, b, alpha, weight.
+constexpr int kSplat = 5;
+
 struct ThreadState {
     RayStats stats;
     uint64_t nonFinite = 0;
     uint64_t tiles = 0;
+    std::vector<float> splat;
 };
 
 bool finite(const Colour& c) {
     return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b);
 }
+
+struct BlockGeometry {
+    int x0, y0;  // the block's first pixel
+    int width, height;
+    int margin;
+    int expandedWidth() const { return width + 2 * margin; }
+    int expandedHeight() const { return height + 2 * margin; }
+    /// Calls f(ex, ey, ringIndex) for each pixel of the expanded block outside its core, in the
+    /// order the ring is stored, ex and ey counted from the expanded block's corner.
+    template <class F>
+    void forEachRingPixel(F&& f) const {
+        const int m = margin, ew = expandedWidth(), eh = expandedHeight();
+        const bool hasCore = width > 2 * m && height > 2 * m;
+        int i = 0;
+        for (int ey = 0; ey < eh; ++ey) {
+            if (hasCore && ey >= 2 * m && ey < eh - 2 * m) {
+                for (int ex = 0; ex < 2 * m; ++ex) f(ex, ey, i++);
+                for (int ex = ew - 2 * m; ex < ew; ++ex) f(ex, ey, i++);
+            } else {
+                for (int ex = 0; ex < ew; ++ex) f(ex, ey, i++);
+            }
+        }
+    }
+    int ringSize() const {
+        int core = std::max(0, width - 2 * margin) * std::max(0, height - 2 * margin);
+        return expandedWidth() * expandedHeight() - core;
+    }
+};
 
 }  // namespace
 
@@ -44,9 +84,28 @@ RenderResult renderImage(const Camera& camera, Integrator& integrator, const Sce
     img.albedo.assign(3 * pixels, 0.f);
     img.normal.assign(3 * pixels, 0.f);
     img.depth.assign(pixels, 0.f);
+    std::vector<float> splat(kSplat * pixels, 0.f);
 
-    const int tilesX = (s.width + s.tileSize - 1) / s.tileSize;
-    const int tilesY = (s.height + s.tileSize - 1) / s.tileSize;
+    const PixelFilterWeights filter(s);
+    const int margin = filter.margin();
+    // A box filter's block is a tile: it has no ring. A wider filter's is at least four margins
+    // wide, so that its ring (the block expanded by the margin, less its core) stays within
+    // twice its area, and at least 16 pixels, so that the ring is no bigger than the block for
+    // the usual Gaussian.
+    const int block = margin == 0 ? s.tileSize : std::max(16, 4 * margin);
+    const int blocksX = (s.width + block - 1) / block;
+    const int blocksY = (s.height + block - 1) / block;
+    // Tiles, the unit of scheduling, are whole blocks.
+    const int tileBlocks = std::max(1, (s.tileSize + block - 1) / block);
+    const int tilesX = (blocksX + tileBlocks - 1) / tileBlocks;
+    const int tilesY = (blocksY + tileBlocks - 1) / tileBlocks;
+    std::vector<std::vector<float>> rings(size_t(blocksX) * size_t(blocksY));
+    auto blockAt = [&](int bx, int by) {
+        int x0 = bx * block, y0 = by * block;
+        return BlockGeometry{x0, y0, std::min(block, s.width - x0), std::min(block, s.height - y0),
+                             margin};
+    };
+
     const int spp = s.spp;
     // Strata: an nx x ny grid with exactly spp cells, one sample each, as square as spp's
     // divisors allow (a prime spp stratifies along x only). Leaving cells empty would bias the
@@ -55,9 +114,6 @@ RenderResult renderImage(const Camera& camera, Integrator& integrator, const Sce
     while (spp % nx != 0) --nx;
     nx = spp / nx;
     const int ny = spp / nx;
-    const bool gaussian = s.filter == PixelFilter::Gaussian;
-    const float radius = gaussian ? 3 * s.gaussianSigma : 0.5f;
-    const float invTwoSigma2 = 1.f / (2 * s.gaussianSigma * s.gaussianSigma);
 
     integrator.prepare(scene);
     tbb::enumerable_thread_specific<ThreadState> threadState;
@@ -65,42 +121,36 @@ RenderResult renderImage(const Camera& camera, Integrator& integrator, const Sce
     auto start = std::chrono::steady_clock::now();
 
     const RayCone cone = camera.pixelCone(s.width, s.height);
-    auto renderTile = [&](int tile) {
-        configureThreadForEmbree();
-        ThreadState& ts = threadState.local();
-        int x0 = (tile % tilesX) * s.tileSize, y0 = (tile / tilesX) * s.tileSize;
-        int x1 = std::min(x0 + s.tileSize, s.width), y1 = std::min(y0 + s.tileSize, s.height);
-        for (int y = y0; y < y1; ++y)
-            for (int x = x0; x < x1; ++x) {
+    const int window = 2 * margin + 1;
+    auto renderBlock = [&](ThreadState& ts, const BlockGeometry& b, std::vector<float>& ring) {
+        const int ew = b.expandedWidth();
+        ts.splat.assign(size_t(kSplat) * size_t(ew) * size_t(b.expandedHeight()), 0.f);
+        float wx[2 * 16 + 1], wy[2 * 16 + 1];  // margin <= 16: gaussian_sigma <= 4
+        for (int y = b.y0; y < b.y0 + b.height; ++y)
+            for (int x = b.x0; x < b.x0 + b.width; ++x) {
                 size_t index = size_t(y) * size_t(s.width) + size_t(x);
                 Rng rng(index, mixBits(s.seed ^ 0x9e3779b97f4a7c15ull));
                 IndependentSampler independent(rng);
                 SobolSampler sobol(s.seed, spp);
                 const bool useSobol = s.sampler == SamplerType::Sobol;
                 Sampler& sampler = useSobol ? static_cast<Sampler&>(sobol) : independent;
-                Colour sum;
-                float weightSum = 0, alpha = 0, depthSum = 0, depthWeight = 0;
+                float ownWeight = 0, depthSum = 0, depthWeight = 0;
                 Colour albedo;
                 Vec3f normal;
                 for (int i = 0; i < spp; ++i) {
-                    float dx = 0, dy = 0;  // offset from the pixel centre in pixels
+                    float u = 0.5f, v = 0.5f;  // the sample's place in its pixel
                     if (useSobol) {
                         // The first two dimensions place the sample in the pixel; with one
                         // sample per pixel they are scrambled too, not the pixel centre.
                         sobol.startPixelSample(index, uint32_t(i));
-                        Vec2f u = sobol.get2D();
-                        dx = (2 * u.x - 1) * radius;
-                        dy = (2 * u.y - 1) * radius;
+                        Vec2f p = sobol.get2D();
+                        u = p.x, v = p.y;
                     } else if (spp > 1) {
                         int column = i % nx, row = i / nx;  // the sample's stratum
-                        float u = (float(column) + rng.uniform()) / float(nx);
-                        float v = (float(row) + rng.uniform()) / float(ny);
-                        dx = (2 * u - 1) * radius;
-                        dy = (2 * v - 1) * radius;
+                        u = (float(column) + rng.uniform()) / float(nx);
+                        v = (float(row) + rng.uniform()) / float(ny);
                     }
-                    float w = gaussian ? std::exp(-(dx * dx + dy * dy) * invTwoSigma2) : 1.f;
-                    Ray ray = camera.generateRay({float(x) + 0.5f + dx, float(y) + 0.5f + dy},
-                                                 s.width, s.height);
+                    Ray ray = camera.generateRay({float(x) + u, float(y) + v}, s.width, s.height);
                     AovSample aov;
                     aov.depth = -1;
                     TraceContext ctx{&scene, &rng, &ts.stats, &aov, &sampler, cone};
@@ -109,11 +159,28 @@ RenderResult renderImage(const Camera& camera, Integrator& integrator, const Sce
                         ++ts.nonFinite;
                         L = Colour(0.f);
                     }
-                    sum += L * w;
-                    weightSum += w;
                     // Alpha is coverage over a transparent (black) background, as in POV-Ray;
                     // a coloured background is opaque. Colour is then premultiplied either way.
-                    if (aov.depth >= 0 || !scene.background(ray).isBlack()) alpha += w;
+                    const float covered =
+                        aov.depth >= 0 || !scene.background(ray).isBlack() ? 1.f : 0.f;
+                    for (int k = 0; k < window; ++k) {
+                        wx[k] = filter.weight1D(float(k - margin) + 0.5f - u);
+                        wy[k] = filter.weight1D(float(k - margin) + 0.5f - v);
+                    }
+                    const int lx = x - b.x0, ly = y - b.y0;  // the window's corner, expanded
+                    for (int j = 0; j < window; ++j) {
+                        if (wy[j] == 0) continue;
+                        float* row = &ts.splat[kSplat * (size_t(ly + j) * size_t(ew) + size_t(lx))];
+                        for (int k = 0; k < window; ++k) {
+                            float w = wx[k] * wy[j];
+                            float* px = row + kSplat * k;
+                            px[0] += L.r * w, px[1] += L.g * w, px[2] += L.b * w;
+                            px[3] += covered * w, px[4] += w;
+                        }
+                    }
+                    // The AOVs are the pixel's own samples, by their weight at its centre.
+                    const float w = wx[margin] * wy[margin];
+                    ownWeight += w;
                     if (aov.depth >= 0) {
                         albedo += aov.albedo * w;
                         normal += aov.normal * w;
@@ -121,12 +188,7 @@ RenderResult renderImage(const Camera& camera, Integrator& integrator, const Sce
                         depthWeight += w;
                     }
                 }
-                float inv = weightSum > 0 ? 1 / weightSum : 0;
-                float* px = &img.rgba[4 * index];
-                px[0] = sum.r * inv;
-                px[1] = sum.g * inv;
-                px[2] = sum.b * inv;
-                px[3] = alpha * inv;
+                float inv = ownWeight > 0 ? 1 / ownWeight : 0;
                 float* a = &img.albedo[3 * index];
                 a[0] = albedo.r * inv, a[1] = albedo.g * inv, a[2] = albedo.b * inv;
                 float nl = length(normal);
@@ -136,6 +198,27 @@ RenderResult renderImage(const Camera& camera, Integrator& integrator, const Sce
                 img.depth[index] = depthWeight > 0 ? depthSum / depthWeight
                                                    : std::numeric_limits<float>::infinity();
             }
+        // The core belongs to this block alone.
+        for (int ey = 2 * margin; ey < b.expandedHeight() - 2 * margin; ++ey)
+            for (int ex = 2 * margin; ex < ew - 2 * margin; ++ex) {
+                size_t index =
+                    size_t(b.y0 - margin + ey) * size_t(s.width) + size_t(b.x0 - margin + ex);
+                const float* from = &ts.splat[kSplat * (size_t(ey) * size_t(ew) + size_t(ex))];
+                std::copy(from, from + kSplat, &splat[kSplat * index]);
+            }
+        ring.resize(size_t(kSplat) * size_t(b.ringSize()));
+        b.forEachRingPixel([&](int ex, int ey, int i) {
+            const float* from = &ts.splat[kSplat * (size_t(ey) * size_t(ew) + size_t(ex))];
+            std::copy(from, from + kSplat, &ring[size_t(kSplat) * size_t(i)]);
+        });
+    };
+    auto renderTile = [&](int tile) {
+        configureThreadForEmbree();
+        ThreadState& ts = threadState.local();
+        int bx0 = (tile % tilesX) * tileBlocks, by0 = (tile / tilesX) * tileBlocks;
+        for (int by = by0; by < std::min(by0 + tileBlocks, blocksY); ++by)
+            for (int bx = bx0; bx < std::min(bx0 + tileBlocks, blocksX); ++bx)
+                renderBlock(ts, blockAt(bx, by), rings[size_t(by) * size_t(blocksX) + size_t(bx)]);
         ++ts.tiles;
         progress.advance();
     };
@@ -154,6 +237,23 @@ RenderResult renderImage(const Camera& camera, Integrator& integrator, const Sce
         run();
     }
     progress.finish();
+    // Rings in block order: the one order every pixel's sum is made in.
+    for (int by = 0; by < blocksY; ++by)
+        for (int bx = 0; bx < blocksX; ++bx) {
+            const BlockGeometry b = blockAt(bx, by);
+            const std::vector<float>& ring = rings[size_t(by) * size_t(blocksX) + size_t(bx)];
+            b.forEachRingPixel([&](int ex, int ey, int i) {
+                int x = b.x0 - margin + ex, y = b.y0 - margin + ey;
+                if (x < 0 || y < 0 || x >= s.width || y >= s.height) return;
+                float* to = &splat[kSplat * (size_t(y) * size_t(s.width) + size_t(x))];
+                for (int c = 0; c < kSplat; ++c) to[c] += ring[size_t(kSplat) * size_t(i) + c];
+            });
+        }
+    for (size_t i = 0; i < pixels; ++i) {
+        const float* from = &splat[kSplat * i];
+        float inv = from[4] > 0 ? 1 / from[4] : 0;
+        for (int c = 0; c < 4; ++c) img.rgba[4 * i + c] = from[c] * inv;
+    }
     result.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     for (const ThreadState& ts : threadState) {

@@ -25,7 +25,7 @@ struct RenderSettings {
     int spp = 1;
     uint64_t seed = 0;
     PixelFilter filter = PixelFilter::Box;
-    /// Standard deviation of the Gaussian filter, in pixels; its support is 3 sigma.
+    /// Standard deviation of the Gaussian filter, in pixels; its support is 4 sigma.
     float gaussianSigma = 0.5f;
     int tileSize = 16;
     /// 0: as many as the machine has.

@@ -25,8 +25,10 @@ constexpr ParamSpec kRenderParams[] = {
     {"seed", ParamType::Int, "0", "seed of the per-pixel random sequences"},
     {"filter", ParamType::String, "\"box\"", "pixel filter: box or gaussian"},
     {"gaussian_sigma", ParamType::Float, "0.5",
-     "standard deviation of the gaussian filter in pixels (support 3 sigma)"},
-    {"tile_size", ParamType::Int, "16", "edge of the square tiles scheduled on threads"},
+     "standard deviation of the gaussian filter in pixels (support 4 sigma)"},
+    {"tile_size", ParamType::Int, "16",
+     "edge of the square tiles scheduled on threads (with a gaussian filter, rounded up to "
+     "its blocks of at least 16 pixels)"},
     {"threads", ParamType::Int, "0", "render threads; 0 uses every core"},
     {"output", ParamType::Path, "\"\"", "image written when the command line names none"},
     {"sampler", ParamType::String, "\"independent\"",
@@ -112,8 +114,9 @@ void SceneBuilder::setRenderParams(const ParamSet& params, const FileLoc& loc) {
         p.error("filter", "must be \"box\" or \"gaussian\", not \"" + filter + "\"");
     s.gaussianSigma = p.getFloat("gaussian_sigma");
     // Below a thousandth of a pixel the filter is a point and its weights underflow.
-    if (!(s.gaussianSigma >= 1e-3f) || s.gaussianSigma > 16)
-        p.error("gaussian_sigma", "must be from 0.001 to 16 pixels");
+    // Above 4 pixels the render loop's splatting blocks (render/pixel_filter.h) grow large.
+    if (!(s.gaussianSigma >= 1e-3f) || s.gaussianSigma > 4)
+        p.error("gaussian_sigma", "must be from 0.001 to 4 pixels");
     s.tileSize = p.getInt("tile_size");
     if (s.tileSize < 1 || s.tileSize > 4096) p.error("tile_size", "must be from 1 to 4096");
     s.threads = p.getInt("threads");

@@ -111,9 +111,11 @@ TEST_P(TwoThreads, ThatBothRenderedTilesGiveTheOneThreadImage) {
 INSTANTIATE_TEST_SUITE_P(Determinism, TwoThreads, ::testing::Values("whitted", "path"));
 
 TEST(Determinism, TileSizeDoesNotChangeTheImage) {
-    // Pixel seeds must not depend on which tile a pixel is in, nor on how many tiles came before.
+    // Pixel seeds must not depend on which tile a pixel is in, nor on how many tiles came before,
+    // and the Gaussian's splats must be summed in one order whatever the tiles (1 and 7 round up
+    // to its 16-pixel blocks, 40 to 48, which splits the image into tiles of another shape).
     glint::RenderResult reference = glint::test::render(glint::test::loadScene(busyScene(16, 0)));
-    for (int tileSize : {1, 7, 64}) {
+    for (int tileSize : {1, 7, 40, 64}) {
         glint::RenderResult r = glint::test::render(glint::test::loadScene(busyScene(tileSize, 0)));
         expectIdentical(reference, r, "tile_size " + std::to_string(tileSize) + " against 16");
     }

@@ -285,6 +285,38 @@ TEST(PathTracer, EmittersShowTheirRadianceOnTheEmittingSideOnly) {
     }
 }
 
+TEST(PathTracer, AReflectiveLampAddsWhatItReflectsToWhatItEmits) {
+    // A dim lamp panel emitting 1e-5 downwards, seen straight on from below, with a point
+    // light 1 below its centre (POV-Ray units: a white matte surface facing it shows 1). The
+    // lamp is that dim so that next-event estimation all but always picks the point light (in
+    // proportion to power: 0.5 / (1 - 3e-6) when it does). Without a reflectance it shows
+    // 1e-5; with 0.5, mi.cornell_box()'s kind of lamp, 1e-5 + 0.5; seen from above, with the
+    // light above, it emits nothing and reflects 0.5 (Lambert is two-sided).
+    struct Case {
+        double eye, light;
+        const char* reflectance;
+        float expected;
+    };
+    for (const Case& c :
+         {Case{-5, -1, "0", 1e-5f}, Case{-5, -1, "0.5", 0.50001f}, Case{5, 1, "0.5", 0.5f}}) {
+        char buf[1024];
+        std::snprintf(buf, sizeof buf, R"({"render": {"resolution": [1, 1]},
+          "camera": {"type": "orthographic", "position": [0, %g, 0], "look_at": [0, 0, 0],
+                     "up": [0, 0, -1], "height": 0.001},
+          "integrator": {"type": "path", "max_depth": 1},
+          "lights": [{"type": "point", "position": [0, %g, 0]}],
+          "materials": [{"name": "lamp", "type": "emissive", "radiance": 1e-5,
+                         "reflectance": %s}],
+          "shapes": [{"type": "mesh", "material": "lamp",
+                      "positions": [[-1, 0, -1], [1, 0, -1], [1, 0, 1], [-1, 0, 1]],
+                      "indices": [0, 1, 2, 0, 2, 3]}]})",
+                      c.eye, c.light, c.reflectance);
+        // Within the pixel's half-width of 0.0005 cos theta is 1 to within 1e-6.
+        EXPECT_NEAR(pixel(render(loadScene(buf)).image, 0, 0).r, c.expected, 1e-5f)
+            << "reflectance " << c.reflectance << " seen from y = " << c.eye;
+    }
+}
+
 // Its determinism across threads is checked in determinism_test.cpp.
 
 }  // namespace

@@ -68,11 +68,16 @@ TEST(RenderLoop, AnySampleCountIsUnbiasedOnAnEdge) {
 TEST(RenderLoop, GaussianFilterReachesIntoNeighbouringPixels) {
     glint::RenderResult r =
         glint::test::render(glint::test::loadScene(edgeScene(1.0f, 1024, "gaussian")));
-    // The edge lies on the border of pixels 2 and 3, half a pixel (one sigma) from pixel 3's
-    // centre: pixel 3 gets the Gaussian's mass beyond one sigma, truncated at three,
-    // (Phi(-1) - Phi(-3)) / (Phi(3) - Phi(-3)) = 0.1577, where a box filter gives 0.
-    EXPECT_NEAR(pixel(r.image, 3, 0).r, 0.1577f, 0.02f);
-    EXPECT_NEAR(pixel(r.image, 2, 0).r, 1 - 0.1577f, 0.02f);
+    // The edge lies on the border of pixels 2 and 3 (x = 3 in pixel units). Every sample is
+    // splatted into the pixels within 4 sigma = 2 of it, with the weight
+    // w(d) = exp(-d^2 / (2 sigma^2)) - exp(-8); the image ends at x = 4. Pixel 3 (centre 3.5)
+    // gets the lit samples at x in [1.5, 3) over all of those in [1.5, 4):
+    // W(-2, -0.5) / W(-2, 0.5) = 0.1882, where a box filter gives 0, and pixel 2 (centre 2.5)
+    // W(-2, 0.5) / W(-2, 1.5) = 0.8426, and pixel 1 (centre 1.5, the image starting at x = 0)
+    // W(-1.5, 1.5) / W(-1.5, 2) = 0.99881. Weighting each pixel's own samples would give 0, 1, 1.
+    EXPECT_NEAR(pixel(r.image, 3, 0).r, 0.1882f, 0.01f);
+    EXPECT_NEAR(pixel(r.image, 2, 0).r, 0.8426f, 0.01f);
+    EXPECT_NEAR(pixel(r.image, 1, 0).r, 0.99881f, 2e-4f);
     glint::RenderResult box =
         glint::test::render(glint::test::loadScene(edgeScene(1.0f, 1024, "box")));
     EXPECT_EQ(pixel(box.image, 3, 0).r, 0.f);
