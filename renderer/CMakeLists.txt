@@ -7,6 +7,7 @@ add_library(glint_core SHARED
   core/names.cpp
   core/transform.cpp
   core/shape.cpp
+  core/material.cpp
   core/camera_frame.cpp
   core/cache_dir.cpp
   core/data_dir.cpp

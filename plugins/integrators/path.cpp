@@ -147,7 +147,7 @@ class PathTracer final : public glint::Integrator {
             Vec3f wo = frame.toLocal(wWorld);
             const glint::Material& m = *hit.material;
             if (depth == 0 && ctx.aov) {
-                ctx.aov->albedo = albedo(m, hit, wo);
+                ctx.aov->albedo = m.albedo(hit, wo);
                 ctx.aov->normal = hit.ns;
                 ctx.aov->depth = hit.t * glint::length(ray.d);
             }
@@ -250,22 +250,6 @@ class PathTracer final : public glint::Integrator {
         float lightPdf = selectPdf_[i] * ls.pdf;
         float w = strategy_ == Strategy::Light ? 1.f : powerHeuristic(lightPdf, m.pdf(hit, wo, wi));
         return f * Li * (cos * w / lightPdf);
-    }
-
-    // The albedo AOV: the material's directional albedo towards wo, from a few BSDF samples of
-    // a fixed pattern (a denoiser wants a noise-free guide, not an estimate).
-    static Colour albedo(const glint::Material& m, const glint::SurfaceHit& hit, const Vec3f& wo) {
-        constexpr int n = 4;
-        Colour sum;
-        for (int a = 0; a < n; ++a)
-            for (int b = 0; b < n; ++b) {
-                glint::BsdfSample bs;
-                glint::Vec2f u{(a + 0.5f) / n, (b + 0.5f) / n};
-                if (m.sample(hit, wo, (a * n + b + 0.5f) / (n * n), u, &bs) && bs.pdf > 0)
-                    sum += bs.f * (glint::absCosTheta(bs.wi) / bs.pdf);
-            }
-        Colour a = sum * (1.f / (n * n));
-        return finite(a) ? a : Colour{};
     }
 
     int maxDepth_ = 8, rrDepth_ = 3;

@@ -54,6 +54,7 @@ class Diffuse final : public glint::Material, public glint::ClassicShading {
     float pdf(const SurfaceHit& hit, const Vec3f& wo, const Vec3f& wi) const override {
         return lobeAt(hit).pdf(wo, wi);
     }
+    Colour albedo(const SurfaceHit& hit, const Vec3f&) const override { return reflectanceAt(hit); }
     Colour shadowTransmission(const SurfaceHit&) const override { return {}; }
     bool mayTransmit() const override { return false; }
 

@@ -57,6 +57,9 @@ class Emissive final : public glint::Material, public glint::ClassicShading {
         return lambert_.pdf(wo, wi);
     }
 
+    Colour albedo(const glint::SurfaceHit&, const Vec3f&) const override {
+        return lambert_.reflectance();
+    }
     bool isEmissive() const override { return !radiance_.isBlack(); }
     Colour emitted(const glint::SurfaceHit&, const Vec3f& wo) const override {
         // wo is local to the shading frame, whose normal ns is on the geometric normal's side.

@@ -225,6 +225,7 @@ int cmdRender(const Args& a) {
     // --threads bounds the BVH build too: Embree builds with TBB inside the calling arena.
     std::optional<tbb::task_arena> arena;
     if (scene.render.threads > 0) arena.emplace(scene.render.threads);
+    const double cpuBefore = glint::processCpuSeconds();
     std::unique_ptr<glint::EmbreeScene> accelPtr;
     auto build = [&] { accelPtr = std::make_unique<glint::EmbreeScene>(scene); };
     if (arena)
@@ -235,6 +236,7 @@ int cmdRender(const Args& a) {
     bool progress = !a.quiet;
     glint::RenderResult result =
         glint::renderImage(*scene.camera, *scene.integrator, accel, scene.render, progress);
+    const double renderCpuSeconds = glint::processCpuSeconds() - cpuBefore;
 
     glint::RenderMetadata meta;
     meta.software = std::string("Glint ") + GLINT_VERSION_STRING;
@@ -255,6 +257,7 @@ int cmdRender(const Args& a) {
         st.parseSeconds = parseSeconds;
         st.buildSeconds = accel.buildSeconds();
         st.renderSeconds = result.seconds;
+        st.renderCpuSeconds = renderCpuSeconds;
         st.rays = result.stats;
         st.acceleratorBytes = accel.acceleratorBytes();
         st.threads = scene.render.threads > 0 ? scene.render.threads

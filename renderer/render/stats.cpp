@@ -13,6 +13,13 @@
 
 namespace glint {
 
+double processCpuSeconds() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    auto seconds = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
+    return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
 int64_t peakMemoryBytes() {
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
@@ -46,6 +53,7 @@ void writeStatistics(const RunStatistics& s, const std::string& path) {
     j["parse_seconds"] = s.parseSeconds;
     j["bvh_build_seconds"] = s.buildSeconds;
     j["render_seconds"] = s.renderSeconds;
+    j["render_cpu_seconds"] = s.renderCpuSeconds;
     j["rays"] = {{"camera", s.rays.camera},
                  {"shadow", s.rays.shadow},
                  {"reflection", s.rays.reflection},

@@ -10,12 +10,18 @@ namespace glint {
 
 struct RunStatistics {
     double parseSeconds = 0, buildSeconds = 0, renderSeconds = 0;
+    /// CPU time (user + system, all threads) of the BVH build and the render: what a peer's
+    /// in-process timing measures, without the process start, the scene parse or the output.
+    double renderCpuSeconds = 0;
     RayStats rays;
     int64_t acceleratorBytes = 0;
     int threads = 0, spp = 0, width = 0, height = 0;
     uint64_t seed = 0, nonFiniteSamples = 0;
     std::string scene, integrator;
 };
+
+/// CPU time this process has used so far (user + system, all threads), in seconds.
+double processCpuSeconds();
 
 /// Peak resident memory of this process, in bytes.
 int64_t peakMemoryBytes();

@@ -78,7 +78,8 @@ TEST(Cli, StatsCountRaysAndOverridesApply) {
     EXPECT_EQ(j["threads"], 2);
     EXPECT_GT(j["rays_per_second"].get<double>(), 0);
     EXPECT_GT(j["peak_memory_bytes"].get<double>(), 1e6);
-    for (const char* key : {"parse_seconds", "bvh_build_seconds", "render_seconds"})
+    for (const char* key :
+         {"parse_seconds", "bvh_build_seconds", "render_seconds", "render_cpu_seconds"})
         EXPECT_GE(j[key].get<double>(), 0) << key;
     // Without a terminal, progress is plain lines.
     EXPECT_NE(o.output.find("glint: render 100%"), std::string::npos) << o.output;

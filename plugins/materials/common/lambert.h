@@ -14,6 +14,7 @@ class Lambert {
     /// reflectance in [0, 1] per channel: it is the lobe's directional albedo at every wo.
     explicit Lambert(const Colour& reflectance) : reflectance_(reflectance) {}
 
+    const Colour& reflectance() const { return reflectance_; }
     BsdfFlags flags() const {
         return reflectance_.isBlack() ? BsdfFlags::None : BsdfFlags::DiffuseReflection;
     }

@@ -80,6 +80,12 @@ class GLINT_API Material : public Object {
     /// place to replace hit->ns by a normal-mapped one. The default leaves the hit as it is.
     virtual void perturbShading(SurfaceHit* /*hit*/) const {}
 
+    /// The directional albedo towards wo: the fraction of light from all directions that
+    /// leaves towards wo, what a denoiser's albedo guide wants. The default estimates it from
+    /// sixteen BSDF samples of a fixed pattern (noise-free, but sixteen sample() calls a hit);
+    /// a material that knows it in closed form (Lambert: its reflectance) says so instead.
+    virtual Colour albedo(const SurfaceHit& hit, const Vec3f& wo) const;
+
     /// The classic finish for the Whitted integrator; every material plugin of Glint's gives one.
     virtual const ClassicShading* classicShading() const { return nullptr; }
 };
