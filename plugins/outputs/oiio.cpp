@@ -23,10 +23,11 @@
  * |             |          |            | (sRGB curve, clips above 1), "ACES" (ACES 1.0 SDR     |
  * |             |          |            | video, filmic) or "Raw" (no transform).               |
  * | aovs        | string[] | []         | Extra EXR layers: "albedo" (albedo.R/G/B), "normal"   |
- * |             |          |            | (N.X/N.Y/N.Z), "depth" (Z). Ignored by other formats. |
+ * |             |          |            | (N.X/N.Y/N.Z), "depth" (Z), "spp" (spp: the samples   |
+ * |             |          |            | each pixel took). Ignored by other formats.           |
  * | half        | bool     | true       | EXR colour, albedo and normal channels as 16-bit      |
- * |             |          |            | half (false: 32-bit float). Z is always float: half   |
- * |             |          |            | has a step of 0.5 at depth 1000.                      |
+ * |             |          |            | half (false: 32-bit float). Z and spp are always      |
+ * |             |          |            | float: half has a step of 0.5 at 1000.                |
  * | quality     | int      | 95         | JPEG quality, 1..100.                                 |
  * | ocio_config | path     | ""         | Path of an OpenColorIO config; a relative path is     |
  * |             |          |            | taken from the scene file's directory. Empty: $OCIO   |
@@ -137,6 +138,7 @@ struct AovNames {
     static constexpr std::string_view kAlbedo = "albedo";
     static constexpr std::string_view kNormal = "normal";
     static constexpr std::string_view kDepth = "depth";
+    static constexpr std::string_view kSpp = "spp";
 };
 
 /// Encodes an image in memory. Writing the bytes ourselves is what makes I/O errors visible:
@@ -171,7 +173,7 @@ class OiioOutput : public glint::Output {
   private:
     struct Settings {
         std::string display, view, configPath, sceneLinearSpace, displaySpace;
-        bool albedo = false, normal = false, depth = false;
+        bool albedo = false, normal = false, depth = false, spp = false;
         bool half = true;
         int quality = 95;
     };
@@ -197,7 +199,7 @@ constexpr glint::ParamSpec kParams[] = {
     {"view", glint::ParamType::String, R"("Standard")",
      "view of the display: Standard, ACES or Raw in Glint's config"},
     {"aovs", glint::ParamType::StringArray, "[]",
-     "extra EXR layers: any of \"albedo\", \"normal\", \"depth\""},
+     "extra EXR layers: any of \"albedo\", \"normal\", \"depth\", \"spp\""},
     {"half", glint::ParamType::Bool, "true", "EXR colour/albedo/normal as half (false: float)"},
     {"quality", glint::ParamType::Int, "95", "JPEG quality, 1..100"},
     {"ocio_config", glint::ParamType::Path, R"("")",
@@ -217,10 +219,11 @@ glint::Object* OiioOutput::create(const glint::ParamDict& params, const glint::F
         bool* flag = aov == AovNames::kAlbedo   ? &s.albedo
                      : aov == AovNames::kNormal ? &s.normal
                      : aov == AovNames::kDepth  ? &s.depth
+                     : aov == AovNames::kSpp    ? &s.spp
                                                 : nullptr;
         if (!flag)
-            params.error("aovs",
-                         "unknown AOV '" + aov + "'; available: \"albedo\", \"normal\", \"depth\"");
+            params.error("aovs", "unknown AOV '" + aov +
+                                     "'; available: \"albedo\", \"normal\", \"depth\", \"spp\"");
         if (*flag) params.error("aovs", "AOV '" + aov + "' is listed twice");
         *flag = true;
     }
@@ -345,6 +348,7 @@ void OiioOutput::validate(const glint::Image& image, const std::string& path) co
     if (s_.albedo) checkSize(image.albedo, 3, "albedo AOV");
     if (s_.normal) checkSize(image.normal, 3, "normal AOV");
     if (s_.depth) checkSize(image.depth, 1, "depth AOV");
+    if (s_.spp) checkSize(image.spp, 1, "spp AOV");
 }
 
 void OiioOutput::addMetadata(OIIO::ImageSpec& spec, const glint::RenderMetadata& meta) const {
@@ -368,6 +372,7 @@ std::vector<unsigned char> OiioOutput::encodeExr(const glint::Image& image,
     if (s_.albedo) names.insert(names.end(), {"albedo.R", "albedo.G", "albedo.B"});
     if (s_.normal) names.insert(names.end(), {"N.X", "N.Y", "N.Z"});
     if (s_.depth) names.push_back("Z");
+    if (s_.spp) names.push_back("spp");
     const int channels = int(names.size());
 
     const OIIO::TypeDesc colourType = s_.half ? OIIO::TypeHalf : OIIO::TypeFloat;
@@ -375,12 +380,13 @@ std::vector<unsigned char> OiioOutput::encodeExr(const glint::Image& image,
     OIIO::ImageSpec spec(image.width, image.height, channels, colourType);
     spec.channelnames = names;
     spec.alpha_channel = 3;
-    if (s_.depth) {
-        spec.z_channel = channels - 1;
-        if (s_.half) {
-            spec.channelformats.assign(channels, OIIO::TypeHalf);
-            spec.channelformats.back() = OIIO::TypeFloat;
-        }
+    // Z and spp, last, stay float.
+    const int floatChannels = int(s_.depth) + int(s_.spp);
+    if (s_.depth) spec.z_channel = channels - floatChannels;
+    if (s_.half && floatChannels > 0) {
+        spec.channelformats.assign(channels, OIIO::TypeHalf);
+        for (int c = channels - floatChannels; c < channels; ++c)
+            spec.channelformats[c] = OIIO::TypeFloat;
     }
     spec.attribute("compression", "zip");  // lossless; the EXR default, stated for clarity
     spec.attribute("oiio:ColorSpace", s_.sceneLinearSpace);
@@ -397,6 +403,7 @@ std::vector<unsigned char> OiioOutput::encodeExr(const glint::Image& image,
             for (int c = 0; c < 3; ++c) *out++ = finiteOr0(image.normal[p * 3 + c], limit);
         // No hit (infinite depth) is written as 0; see the doc block.
         if (s_.depth) *out++ = std::isfinite(image.depth[p]) ? image.depth[p] : 0.0f;
+        if (s_.spp) *out++ = image.spp[p];
     }
 
     return encode(path, spec, OIIO::TypeFloat, data.data(), path);

@@ -84,6 +84,7 @@ RenderResult renderImage(const Camera& camera, Integrator& integrator, const Sce
     img.albedo.assign(3 * pixels, 0.f);
     img.normal.assign(3 * pixels, 0.f);
     img.depth.assign(pixels, 0.f);
+    img.spp.assign(pixels, 0.f);
     std::vector<float> splat(kSplat * pixels, 0.f);
 
     const PixelFilterWeights filter(s);
@@ -107,13 +108,18 @@ RenderResult renderImage(const Camera& camera, Integrator& integrator, const Sce
     };
 
     const int spp = s.spp;
-    // Strata: an nx x ny grid with exactly spp cells, one sample each, as square as spp's
-    // divisors allow (a prime spp stratifies along x only). Leaving cells empty would bias the
-    // estimate, not merely add noise.
-    int nx = int(std::sqrt(double(spp)));
-    while (spp % nx != 0) --nx;
-    nx = spp / nx;
-    const int ny = spp / nx;
+    // Adaptive sampling takes samples in batches of min_spp and may stop after any batch.
+    const bool adaptive = s.noiseTarget > 0;
+    const int batch = adaptive ? std::min(s.minSpp, spp) : spp;
+    const double target2 = double(s.noiseTarget) * double(s.noiseTarget);
+    // Strata: each batch is an nx x ny grid with exactly `batch` cells, one sample each, as
+    // square as its divisors allow (a prime batch stratifies along x only). Leaving cells empty
+    // would bias the estimate, not merely add noise, which is why a pixel stops only between
+    // batches.
+    int nx = int(std::sqrt(double(batch)));
+    while (batch % nx != 0) --nx;
+    nx = batch / nx;
+    const int ny = batch / nx;
 
     integrator.prepare(scene);
     tbb::enumerable_thread_specific<ThreadState> threadState;
@@ -137,7 +143,21 @@ RenderResult renderImage(const Camera& camera, Integrator& integrator, const Sce
                 float ownWeight = 0, depthSum = 0, depthWeight = 0;
                 Colour albedo;
                 Vec3f normal;
+                // Each channel's mean and squared deviations over this pixel's own samples
+                // (Welford), for adaptive sampling.
+                double mean[3] = {0, 0, 0}, m2[3] = {0, 0, 0};
+                int taken = 0;
                 for (int i = 0; i < spp; ++i) {
+                    if (adaptive && i > 0 && i % batch == 0 && i >= s.minSpp) {
+                        // The squared relative standard error of the pixel's mean, relative as
+                        // relMSE is (tools/compare-peers), channel by channel against
+                        // mean^2 + 0.01 (so that a black pixel converges), averaged over them.
+                        double relVariance = 0;
+                        for (int c = 0; c < 3; ++c)
+                            relVariance += m2[c] / double(taken - 1) / double(taken) /
+                                           (mean[c] * mean[c] + 0.01);
+                        if (relVariance / 3 <= target2) break;
+                    }
                     float u = 0.5f, v = 0.5f;  // the sample's place in its pixel
                     if (useSobol) {
                         // The first two dimensions place the sample in the pixel; with one
@@ -146,7 +166,7 @@ RenderResult renderImage(const Camera& camera, Integrator& integrator, const Sce
                         Vec2f p = sobol.get2D();
                         u = p.x, v = p.y;
                     } else if (spp > 1) {
-                        int column = i % nx, row = i / nx;  // the sample's stratum
+                        int cell = i % batch, column = cell % nx, row = cell / nx;  // stratum
                         u = (float(column) + rng.uniform()) / float(nx);
                         v = (float(row) + rng.uniform()) / float(ny);
                     }
@@ -158,6 +178,13 @@ RenderResult renderImage(const Camera& camera, Integrator& integrator, const Sce
                     if (!finite(L)) {
                         ++ts.nonFinite;
                         L = Colour(0.f);
+                    }
+                    ++taken;
+                    const float channels[3] = {L.r, L.g, L.b};
+                    for (int c = 0; c < 3; ++c) {
+                        double delta = double(channels[c]) - mean[c];
+                        mean[c] += delta / taken;
+                        m2[c] += delta * (double(channels[c]) - mean[c]);
                     }
                     // Alpha is coverage over a transparent (black) background, as in POV-Ray;
                     // a coloured background is opaque. Colour is then premultiplied either way.
@@ -197,6 +224,7 @@ RenderResult renderImage(const Camera& camera, Integrator& integrator, const Sce
                 n[0] = normal.x, n[1] = normal.y, n[2] = normal.z;
                 img.depth[index] = depthWeight > 0 ? depthSum / depthWeight
                                                    : std::numeric_limits<float>::infinity();
+                img.spp[index] = float(taken);
             }
         // The core belongs to this block alone.
         for (int ey = 2 * margin; ey < b.expandedHeight() - 2 * margin; ++ey)

@@ -23,6 +23,10 @@ enum class SamplerType { Independent, Sobol };
 struct RenderSettings {
     int width = 640, height = 480;
     int spp = 1;
+    /// Adaptive sampling, off at 0: a pixel stops, at a multiple of minSpp samples, once the
+    /// relative standard error of its luminance is below this (render/renderer.cpp).
+    float noiseTarget = 0;
+    int minSpp = 16;
     uint64_t seed = 0;
     PixelFilter filter = PixelFilter::Box;
     /// Standard deviation of the Gaussian filter, in pixels; its support is 4 sigma.

@@ -22,6 +22,11 @@ constexpr ParamSpec kSceneParams[] = {
 constexpr ParamSpec kRenderParams[] = {
     {"resolution", ParamType::IntArray, "[640, 480]", "image width and height in pixels"},
     {"spp", ParamType::Int, "1", "samples per pixel (stratified; 1 traces the pixel centre)"},
+    {"noise_target", ParamType::Float, "0",
+     "adaptive sampling (0: off): a pixel stops once the relative standard error of its "
+     "luminance, sqrt(variance / n) / sqrt(mean^2 + 0.01), is below this"},
+    {"min_spp", ParamType::Int, "16",
+     "with noise_target: the samples every pixel takes first, and the batch between checks"},
     {"seed", ParamType::Int, "0", "seed of the per-pixel random sequences"},
     {"filter", ParamType::String, "\"box\"", "pixel filter: box or gaussian"},
     {"gaussian_sigma", ParamType::Float, "0.5",
@@ -102,6 +107,11 @@ void SceneBuilder::setRenderParams(const ParamSet& params, const FileLoc& loc) {
     s.height = res[1];
     s.spp = p.getInt("spp");
     if (s.spp < 1 || s.spp > 1 << 20) p.error("spp", "must be from 1 to 1048576");
+    s.noiseTarget = p.getFloat("noise_target");
+    if (!(s.noiseTarget >= 0) || !std::isfinite(s.noiseTarget))
+        p.error("noise_target", "must be 0 (off) or a positive relative error");
+    s.minSpp = p.getInt("min_spp");
+    if (s.minSpp < 1 || s.minSpp > 1 << 20) p.error("min_spp", "must be from 1 to 1048576");
     int seed = p.getInt("seed");
     if (seed < 0) p.error("seed", "must not be negative");
     s.seed = uint64_t(seed);

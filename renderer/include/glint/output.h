@@ -16,6 +16,7 @@ struct Image {
     std::vector<float> albedo;  // 3 per pixel
     std::vector<float> normal;  // 3 per pixel, unit shading normal of the first hit (or 0)
     std::vector<float> depth;   // 1 per pixel, camera-ray t of the first hit (infinity: none)
+    std::vector<float> spp;     // 1 per pixel, the samples it took (fewer with noise_target)
 };
 
 struct RenderMetadata {
