@@ -46,6 +46,7 @@ add_library(glint_engine STATIC
   scene/json_values.cpp
   scene/param_set.cpp
   scene/area_light.cpp
+  scene/shape_area_light.cpp
   scene/param_builder.cpp
   scene/scene_builder.cpp
   scene/importer.cpp

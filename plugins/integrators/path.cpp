@@ -19,8 +19,9 @@
  * estimation alone, specular lobes by BSDF sampling alone. Lights report a delta light's
  * arriving light as the radiance of a white Lambertian surface facing it (glint/light.h), so
  * its irradiance is pi times that: a classic scene keeps its brightness under both integrators.
- * Emissive triangle meshes are area lights (sampled by area); other emissive shapes are found by
- * BSDF sampling alone. A ray that
+ * Emissive triangle meshes are area lights (sampled by area), and so are emissive spheres (by
+ * the cone of directions they subtend) and disks (by area) under transforms that keep angles;
+ * other emissive shapes are found by BSDF sampling alone. A ray that
  * leaves the scene sees the environment lights, or the scene's background when it has none.
  * After rr_depth events a path survives with probability min(1, its throughput's largest
  * channel, eta-scaled as pbrt-v4 does), and its survivors are weighted up: unbiased.

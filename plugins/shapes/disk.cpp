@@ -10,6 +10,9 @@
  * | inner_radius | float  | 0         | radius of the hole (0 <= inner_radius < radius)    |
  * | method       | string | "robust"  | "robust" or "naive" (textbook float intersection)  |
  *
+ * With an emissive material it is an area light, sampled uniformly by area (one-sided emission
+ * leaves along +normal).
+ *
  * A surface, not a solid (it encloses nothing, so it cannot be a CSG operand). The geometric
  * normal is +normal whichever side a ray comes from. A hit is a point of the plane whose distance
  * r from the centre satisfies inner_radius <= r <= radius.
@@ -103,6 +106,35 @@ class Disk final : public glint::Shape {
         hit->ng = hit->ns = nf_;
         hit->uv = uv(glint::dot(Vec3d(s_), local), glint::dot(Vec3d(t_), local));
         return true;
+    }
+
+    // Area-light sampling: a point uniform on the disk (or annulus) by area, its density
+    // converted to solid angle at ref.
+    bool sampleFrom(const Vec3f& ref, glint::Vec2f u, glint::ShapeSample* s) const override {
+        double r2 = double(inner_) * inner_ +
+                    double(u.x) * (double(radius_) * radius_ - double(inner_) * inner_);
+        double r = std::sqrt(r2), phi = 2 * glint::kPiD * double(u.y);
+        Vec3d local = Vec3d(s_) * (r * std::cos(phi)) + Vec3d(t_) * (r * std::sin(phi));
+        Vec3d p = local + c_;
+        s->p = Vec3f(p);
+        // A few double roundings of |local| + |c|, then one float rounding.
+        Vec3f e = glint::abs(s->p) * glint::gamma(1) +
+                  Vec3f((glint::abs(local) + glint::abs(c_)) * glint::gammaD(8));
+        s->pError = {glint::nextFloatUp(e.x), glint::nextFloatUp(e.y), glint::nextFloatUp(e.z)};
+        s->n = nf_;
+        s->pdf = pdfFrom(ref, s->p, nf_);
+        return s->pdf > 0;
+    }
+    float pdfFrom(const Vec3f& ref, const Vec3f& onSurface, const Vec3f&) const override {
+        Vec3d wi = Vec3d(onSurface) - Vec3d(ref);
+        double dist2 = glint::dot(wi, wi);
+        double cos = std::abs(glint::dot(n_, wi)) / std::sqrt(dist2);
+        if (!(dist2 > 0) || !(cos > 0)) return 0;
+        float pdf = float(dist2 / (cos * double(area())));
+        return std::isfinite(pdf) ? pdf : 0;
+    }
+    float area() const override {
+        return float(glint::kPiD * (double(radius_) * radius_ - double(inner_) * inner_));
     }
 
     bool occluded(uint32_t, const glint::Ray& ray, float tMin, float tMax) const override {

@@ -9,6 +9,9 @@
  * | method    | string | "robust" | "robust", "naive" (textbook float quadratic) or "embree"
  * (Embree's native sphere points) |
  *
+ * With an emissive material it is an area light sampled exactly, by the cone of directions it
+ * subtends (uniformly over its surface from inside).
+ *
  * A closed solid, so it can be a CSG operand. With "embree" Embree intersects the sphere itself
  * (RTC_GEOMETRY_TYPE_SPHERE_POINT) and Glint only resolves the hit; it is there to be measured
  * against. Both roots are returned, so rays starting inside (refraction, rays from inside glass)
@@ -91,6 +94,60 @@ class Sphere final : public glint::Shape {
         return true;
     }
 
+    // Area-light sampling (pbrt-v4's Sphere::Sample, in double): from outside, a direction
+    // uniform in the cone the sphere subtends, whose density 1 / (2 pi (1 - cos theta_max)) is
+    // exact; from inside, a point uniform on the whole surface.
+    bool sampleFrom(const Vec3f& ref, glint::Vec2f u, glint::ShapeSample* s) const override {
+        const Vec3d c(center_), toCentre = c - Vec3d(ref);
+        const double r = radius_, d2 = glint::dot(toCentre, toCentre);
+        Vec3d n;
+        double pdf;
+        if (d2 <= r * r) {
+            double z = 1 - 2 * double(u.x), sinTheta = std::sqrt(std::max(0.0, 1 - z * z));
+            double phi = 2 * glint::kPiD * double(u.y);
+            n = {sinTheta * std::cos(phi), sinTheta * std::sin(phi), z};
+            Vec3d wi = c + n * r - Vec3d(ref);
+            double dist2 = glint::dot(wi, wi), cos = std::abs(glint::dot(n, wi)) / std::sqrt(dist2);
+            if (!(dist2 > 0) || !(cos > 0)) return false;
+            pdf = dist2 / (cos * 4 * glint::kPiD * r * r);
+        } else {
+            // 1 - cos theta from sin^2 / (1 + cos), which does not cancel for a distant sphere.
+            double sin2Max = r * r / d2, sinMax = std::sqrt(sin2Max);
+            double oneMinusCosMax = sin2Max / (1 + std::sqrt(std::max(0.0, 1 - sin2Max)));
+            double oneMinusCos = double(u.x) * oneMinusCosMax, cosTheta = 1 - oneMinusCos;
+            double sin2Theta = oneMinusCos * (2 - oneMinusCos);
+            // The angle at the centre between the point and the direction back to ref.
+            double cosAlpha =
+                sin2Theta / sinMax + cosTheta * std::sqrt(std::max(0.0, 1 - sin2Theta / sin2Max));
+            double sinAlpha = std::sqrt(std::max(0.0, 1 - cosAlpha * cosAlpha));
+            double phi = 2 * glint::kPiD * double(u.y);
+            Vec3d z = toCentre / std::sqrt(d2), x, y;
+            basis(z, &x, &y);
+            n = -(x * (sinAlpha * std::cos(phi)) + y * (sinAlpha * std::sin(phi)) + z * cosAlpha);
+            pdf = 1 / (2 * glint::kPiD * oneMinusCosMax);
+        }
+        Vec3d local = n * r;
+        s->p = Vec3f(local + c);
+        s->pError = errorBound(local, s->p);
+        s->n = Vec3f(n);
+        s->pdf = float(pdf);
+        return std::isfinite(s->pdf) && s->pdf > 0;
+    }
+    float pdfFrom(const Vec3f& ref, const Vec3f& onSurface, const Vec3f& n) const override {
+        const Vec3d toCentre = Vec3d(center_) - Vec3d(ref);
+        const double r = radius_, d2 = glint::dot(toCentre, toCentre);
+        if (d2 <= r * r) {
+            Vec3d wi = Vec3d(onSurface) - Vec3d(ref);
+            double dist2 = glint::dot(wi, wi);
+            double cos = std::abs(glint::dot(Vec3d(n), wi)) / std::sqrt(dist2);
+            if (!(dist2 > 0) || !(cos > 0)) return 0;
+            return float(dist2 / (cos * 4 * glint::kPiD * r * r));
+        }
+        double sin2Max = r * r / d2;
+        return float(1 / (2 * glint::kPiD * sin2Max / (1 + std::sqrt(std::max(0.0, 1 - sin2Max)))));
+    }
+    float area() const override { return float(4 * glint::kPiD) * radius_ * radius_; }
+
     bool occluded(uint32_t, const glint::Ray& ray, float tMin, float tMax) const override {
         if (method_ == glint::IntersectMethod::Naive) {
             glint::ShapeHit hit;
@@ -136,6 +193,13 @@ class Sphere final : public glint::Shape {
         Vec3d doubleError = (glint::abs(local) + glint::abs(Vec3d(center_))) * glint::gammaD(8);
         Vec3f e = glint::abs(p) * glint::gamma(1) + Vec3f(doubleError);
         return {glint::nextFloatUp(e.x), glint::nextFloatUp(e.y), glint::nextFloatUp(e.z)};
+    }
+
+    // An orthonormal basis with z (Duff et al. 2017), in double.
+    static void basis(const Vec3d& z, Vec3d* x, Vec3d* y) {
+        double sign = std::copysign(1.0, z.z), a = -1 / (sign + z.z), b = z.x * z.y * a;
+        *x = {1 + sign * z.x * z.x * a, sign * b, -sign * z.x};
+        *y = {b, sign + z.y * z.y * a, -z.y};
     }
 
     // The textbook version: b^2 - 4ac in float, the subtractive root, p = o + t d, and an

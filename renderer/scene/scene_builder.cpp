@@ -2,6 +2,7 @@
 #include "scene/scene_builder.h"
 
 #include "scene/area_light.h"
+#include "scene/shape_area_light.h"
 
 #include <glint/camera.h>
 
@@ -423,16 +424,22 @@ SceneDescription SceneBuilder::finish() {
         scene_.shapes.push_back(std::move(rec));
     }
     for (auto& texture : textures_) scene_.textures.push_back(std::move(texture));
-    // Emissive triangle meshes become area lights, one per placement, after every placement's
-    // final render-space transform is known.
+    // Emissive triangle meshes and emissive shapes that sample themselves become area lights,
+    // one per placement, after every placement's final render-space transform is known.
     for (ShapeRecord& rec : scene_.shapes) {
         NativeGeometry native = rec.shape->nativeGeometry();
-        if (native.type != NativeGeometry::Type::Triangles) continue;
         for (ShapePlacement& p : rec.placements) {
             if (!p.material || !p.material->isEmissive()) continue;
-            auto light =
-                std::make_unique<MeshAreaLight>(*native.mesh, p.renderFromObject, *p.material);
-            if (!(light->area() > 0)) continue;
+            std::unique_ptr<Light> light;
+            if (native.type == NativeGeometry::Type::Triangles) {
+                auto mesh =
+                    std::make_unique<MeshAreaLight>(*native.mesh, p.renderFromObject, *p.material);
+                if (mesh->area() > 0) light = std::move(mesh);
+            } else if (auto shape =
+                           ShapeAreaLight::make(*rec.shape, p.renderFromObject, *p.material)) {
+                light = std::make_unique<ShapeAreaLight>(std::move(*shape));
+            }
+            if (!light) continue;
             p.light = light.get();
             scene_.lights.push_back(std::move(light));
         }

@@ -317,6 +317,68 @@ TEST(PathTracer, AReflectiveLampAddsWhatItReflectsToWhatItEmits) {
     }
 }
 
+// An emitter of radiance 10 above a plane of albedo 0.5, its centre at height 1 over the
+// plane's origin, which one pixel looks at from the side.
+std::string analyticLightOverPlane(const std::string& emitter, const char* strategy, int spp) {
+    char buf[2048];
+    std::snprintf(buf, sizeof buf, R"({"render": {"resolution": [1, 1], "spp": %d},
+      "camera": {"type": "orthographic", "position": [4, 0.2, 0], "look_at": [0, 0, 0],
+                 "height": 0.001},
+      "integrator": {"type": "path", "max_depth": 1, "strategy": "%s"},
+      "materials": [{"name": "lamp", "type": "emissive", "radiance": 10},
+                    {"name": "m", "type": "diffuse", "reflectance": 0.5}],
+      "shapes": [%s,
+                 {"type": "mesh", "material": "m",
+                  "positions": [[-10, 0, -10], [10, 0, -10], [10, 0, 10], [-10, 0, 10]],
+                  "indices": [0, 2, 1, 0, 3, 2]}]})",
+                  spp, strategy, emitter.c_str());
+    return buf;
+}
+
+TEST(PathTracer, EmissiveSpheresAndDisksAreLightsThatMatchTheirClosedForms) {
+    // A sphere of radius R seen from a point whose normal points at its centre, h away,
+    // delivers E = pi L (R / h)^2; a disk of radius R facing the point on its axis
+    // E = pi L R^2 / (h^2 + R^2). The plane then shows 0.5 / pi E. The sphere is scaled
+    // uniformly and rotated (a similarity: still sampled by its cone), and once stretched, which
+    // leaves it to BSDF sampling alone: every strategy must agree with the closed form either way.
+    struct Case {
+        const char* what;
+        std::string emitter;
+        double expected;
+        bool light;  // sampled by next-event estimation
+    };
+    const double R = 0.25;
+    const Case cases[] = {
+        {"sphere", R"({"type": "sphere", "material": "lamp", "radius": 0.125,
+                       "transform": [{"rotate_x": 30}, {"scale": 2}, {"translate": [0, 1, 0]}]})",
+         0.5 * 10 * R * R, true},
+        {"disk", R"({"type": "disk", "material": "lamp", "radius": 0.25, "normal": [0, -1, 0],
+                     "center": [0, 1, 0]})",
+         0.5 * 10 * R * R / (1 + R * R), true},
+        {"stretched sphere",
+         R"({"type": "sphere", "material": "lamp", "radius": 0.25,
+             "transform": [{"scale": [1, 1, 1.0000001]}, {"translate": [0, 1, 0]}]})",
+         0.5 * 10 * R * R, false},
+    };
+    for (const Case& c : cases) {
+        glint::SceneDescription scene = loadScene(analyticLightOverPlane(c.emitter, "mis", 1));
+        EXPECT_EQ(scene.lights.size(), c.light ? 1u : 0u) << c.what;
+        for (std::string strategy : {"mis", "light", "bsdf"}) {
+            if (!c.light && strategy == "light") continue;  // nothing to sample
+            // BSDF sampling alone reaches the emitter with probability (R / h)^2 = 1/16 per
+            // sample: 2^18 samples give it a standard deviation of 0.75%, allowed 3.3 of them;
+            // light sampling has almost no noise.
+            const bool bsdfOnly = strategy == "bsdf" || !c.light;
+            Colour v = pixel(render(loadScene(analyticLightOverPlane(c.emitter, strategy.c_str(),
+                                                                     bsdfOnly ? 1 << 18 : 4096)))
+                                 .image,
+                             0, 0);
+            EXPECT_NEAR(v.r, c.expected, (bsdfOnly ? 0.025 : 0.005) * c.expected)
+                << c.what << ", " << strategy;
+        }
+    }
+}
+
 // Its determinism across threads is checked in determinism_test.cpp.
 
 }  // namespace

@@ -38,6 +38,14 @@ struct ShapeHit {
     float curvatureRadius = std::numeric_limits<float>::infinity();
 };
 
+/// A point an emissive shape chose on its surface for a shaded point (Shape::sampleFrom).
+struct ShapeSample {
+    /// The point, a bound on its absolute error, and the unit outward (geometric) normal there.
+    Vec3f p, pError, n;
+    /// Density of the direction from the shaded point to p, per unit solid angle.
+    float pdf = 0;
+};
+
 /// Triangles in object space. Indices are validated by the shape before it returns the mesh.
 struct TriangleMesh {
     std::vector<Vec3f> positions;
@@ -107,6 +115,25 @@ class GLINT_API Shape : public Object {
     /// implicit function evaluated in double precision (points on the boundary are outside).
     /// Double, so that a point mapped through a transform is classified before any rounding.
     virtual bool inside(const Vec3d& p) const;
+
+    /// Area-light sampling, for shapes that can do it exactly (a sphere by the cone of
+    /// directions it subtends, a disk by area). Placed with an emissive material and a transform
+    /// that keeps angles (rotation, uniform scale, translation: solid angles are the same in
+    /// object and render space), such a one-primitive shape becomes a light that next-event
+    /// estimation samples; other emissive shapes are found by BSDF sampling alone.
+    /// All in object space: a point on the surface chosen for `ref`, u in [0, 1)^2; false when
+    /// none (the default: the shape cannot be sampled).
+    virtual bool sampleFrom(const Vec3f& /*ref*/, Vec2f /*u*/, ShapeSample* /*sample*/) const {
+        return false;
+    }
+    /// The density per unit solid angle with which sampleFrom(ref) picks `onSurface`, a point
+    /// of the surface with normal `n` that a ray from ref reached first.
+    virtual float pdfFrom(const Vec3f& /*ref*/, const Vec3f& /*onSurface*/,
+                          const Vec3f& /*n*/) const {
+        return 0;
+    }
+    /// Surface area in object space, for light selection by power; 0 when not sampleable.
+    virtual float area() const { return 0; }
 };
 
 /// Which intersector an analytic shape uses. Every analytic shape takes a "method" parameter:
