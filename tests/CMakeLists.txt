@@ -36,6 +36,8 @@ glint_add_header_test(glint_bsdf_tests bsdf_test.cpp ${PROJECT_SOURCE_DIR}/plugi
 # The environment light's 2D distribution (plugins/lights/common).
 glint_add_header_test(glint_distribution_tests distribution_test.cpp
                       ${PROJECT_SOURCE_DIR}/plugins/lights)
+# The implicit surface's tape, enclosures and root finders (plugins/shapes/implicit).
+glint_add_header_test(glint_implicit_tests implicit_tape_test.cpp ${PROJECT_SOURCE_DIR}/plugins/shapes)
 glint_add_test_executable(glint_unit_tests ${unit_sources})
 add_dependencies(glint_unit_tests glint)
 # Tests load plugins from the build tree: build them first.

@@ -1,0 +1,413 @@
+// SPDX-License-Identifier: Apache-2.0
+/**
+ * implicit — POV-Ray's isosurface: the solid f(p) < threshold within a `contained_by` box or
+ * sphere, for f an expression in POV-Ray's function syntax or a built-in, found by a choice of
+ * root finders.
+ *
+ * | parameter        | type     | default        | meaning                                       |
+ * |------------------|----------|----------------|-----------------------------------------------|
+ * | expression       | string   | ""             | f(x, y, z) in POV-Ray's function syntax       |
+ * | builtin          | string   | ""             | or a built-in f (see below)                   |
+ * | functions        | string[] | []             | user functions "name(a, b) = body"            |
+ * | threshold        | float    | 0              | the surface is f = threshold                  |
+ * | open             | bool     | false          | no caps where the solid meets the container   |
+ * | max_gradient     | float    | 1.1            | bound on abs(grad f) (POV-Ray's)              |
+ * | accuracy         | float    | 0.001          | length where the searches stop subdividing    |
+ * | max_trace        | int      | 0              | crossings per ray (0: all, see below)         |
+ * | method           | string   | "auto"         | root finder (see below)                       |
+ * | step             | float    | 0.01           | sample spacing of "newton"                    |
+ * | contained_by     | string   | "box"          | "box" or "sphere"                             |
+ * | container_min    | vec3     | [-1, -1, -1]   | the box's lower corner                        |
+ * | container_max    | vec3     | [1, 1, 1]      | the box's upper corner                        |
+ * | container_center | vec3     | [0, 0, 0]      | the sphere's centre                           |
+ * | container_radius | float    | 1              | the sphere's radius                           |
+ * | radius           | float    | 1              | builtin "sphere"                              |
+ * | major_radius     | float    | 1              | builtin "torus" (about y)                     |
+ * | minor_radius     | float    | 0.25           | builtin "torus"                               |
+ * | period           | float    | 1              | builtin "gyroid"                              |
+ * | exponents        | float[]  | [1, 1]         | builtin "superellipsoid": POV-Ray's e, n      |
+ * | centers          | vec3[]   | []             | builtins "blob" and "sdf": component centres  |
+ * | radii            | float[]  | []             | builtins "blob" and "sdf": component radii    |
+ * | strengths        | float[]  | []             | builtin "blob": component strengths           |
+ * | smoothness       | float    | 0.25           | builtin "sdf": smooth-union radius            |
+ *
+ * The expression uses x, y, z, pi, + - * / ^, unary minus, < <= = != >= > & |, and abs min max
+ * sqrt pow exp log (base 10, as POV-Ray's) ln sin cos tan asin acos atan2 floor mod select, and
+ * the user functions. It is compiled once into a tape that evaluates f, its gradient (forward-
+ * mode automatic differentiation) and enclosures of f and of its slope over a ray segment
+ * (interval arithmetic, each bound rounded outward by an ulp). Built-ins: "sphere", "torus",
+ * "gyroid" (sin kx cos ky + sin ky cos kz + sin kz cos kx, k = 2 pi / period), "superellipsoid",
+ * "blob" (POV-Ray's field, sum of strength (1 - r^2 / radius^2)^2; the solid is where the
+ * field exceeds threshold, which must be positive), "sdf" (spheres of `centers` and `radii`,
+ * smooth union), "heart", "barth" (Barth's sextic). sphere, torus and sdf are distance
+ * functions and gyroid has a known bound (sqrt 3 k): they declare a Lipschitz bound.
+ *
+ * "method": "interval" (subdivision on interval enclosures down to the float resolution of t,
+ * guaranteed to find the first crossing: the reference), "bisection" (POV-Ray's, on the bound
+ * max_gradient, with POV-Ray's warning at the end when a larger gradient was seen), "sphere"
+ * and "sphere_relaxed" (sphere tracing on the bound, plain and over-relaxed), "segment"
+ * (segment tracing on local bounds from the enclosure of the slope), "newton" (brackets found
+ * by sampling every `step`, refined by safeguarded Newton). "auto" is "segment" when a bound is
+ * declared (max_gradient given, or a built-in's own) and "interval" otherwise. The bound used
+ * by bisection and the tracers is max_gradient when given, else the built-in's, else 1.1.
+ * Every method refines the crossing it finds to the float resolution of t; `accuracy` is where
+ * its search stops looking. Normals are grad f; the hit's error bound is the bracket's width
+ * along the ray plus abs(f) / abs(grad f) at the hit. A tangent touch that does not cross is
+ * not a hit. Unless `open`, the solid is closed by the container where f < threshold there
+ * (POV-Ray's caps), so it is a CSG operand. POV-Ray reports one crossing per ray unless
+ * max_trace is raised; Glint's CSG and shadows need them all, so 0 (all) is the default, and
+ * max_trace N reports only the first N crossings after the ray's origin.
+ */
+#include <glint/glint.h>
+
+#include "implicit/builtins.h"
+#include "implicit/container.h"
+#include "implicit/parser.h"
+#include "implicit/root_finders.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace {
+
+using glint::Vec3d;
+using glint::Vec3f;
+namespace im = glint::implicit;
+
+struct Config {
+    im::Tape tape;
+    double level = 0;
+    im::Container container;
+    bool open = false;
+    int maxTrace = 0;
+    im::FinderSettings finder;
+    bool monitored = false;  // the method relies on the bound: POV-Ray's warning applies
+    glint::FileLoc gradientLoc;
+};
+
+// The compiled function, from the expression or the built-in; errors at the parameter.
+void compileFunction(const glint::ParamDict& params, Config* cfg, double* declaredBound) {
+    std::string expression = params.getString("expression");
+    std::string builtin = params.getString("builtin");
+    std::vector<std::string> functions = params.getStrings("functions");
+    im::BuiltinParams bp;
+    bp.radius = params.getDouble("radius");
+    bp.majorRadius = params.getDouble("major_radius");
+    bp.minorRadius = params.getDouble("minor_radius");
+    bp.period = params.getDouble("period");
+    bp.smoothness = params.getDouble("smoothness");
+    std::vector<float> exps = params.getFloats("exponents");
+    bp.centers = params.getVec3ds("centers");
+    for (float r : params.getFloats("radii")) bp.radii.push_back(double(r));
+    for (float s : params.getFloats("strengths")) bp.strengths.push_back(double(s));
+    for (const char* name : {"radius", "major_radius", "minor_radius", "period", "exponents",
+                             "centers", "radii", "strengths", "smoothness"})
+        if (params.given(name) && !im::builtinUses(builtin, name))
+            params.error(name, builtin.empty() ? "is a parameter of built-in functions only"
+                                               : "is not used by builtin \"" + builtin + "\"");
+    if (expression.empty() == builtin.empty())
+        params.error(expression.empty() ? "builtin" : "expression",
+                     "give exactly one of \"expression\" and \"builtin\"");
+    if (!builtin.empty() && !functions.empty())
+        params.error("functions", "user functions are for \"expression\"");
+    if (exps.size() != 2) params.error("exponents", "must hold two values, e and n");
+    bp.exponentE = double(exps[0]);
+    bp.exponentN = double(exps[1]);
+
+    im::TapeBuilder builder;
+    im::ExpressionParser parser(builder);
+    *declaredBound = std::numeric_limits<double>::infinity();
+    if (!builtin.empty()) {
+        im::BuiltinFunction bf;
+        try {
+            bf = im::builtinFunction(builtin, bp);
+        } catch (const std::invalid_argument& e) {
+            std::string m = e.what();
+            size_t colon = m.find(": ");
+            params.error(m.substr(0, colon), m.substr(colon + 2));
+        }
+        if (bf.solidAbove && !(params.getDouble("threshold") > 0))
+            params.error("threshold", "must be positive for a blob (POV-Ray's default is 1)");
+        cfg->tape = builder.finish(parser.parse(bf.expression));
+        if (bf.solidAbove) cfg->level = -cfg->level;
+        *declaredBound = bf.lipschitz;
+        return;
+    }
+    for (size_t i = 0; i < functions.size(); ++i) {
+        try {
+            parser.declare(functions[i]);
+        } catch (const im::ParseError& e) {
+            params.error("functions", "entry " + std::to_string(i + 1) + ", column " +
+                                          std::to_string(e.column) + ": " + e.what());
+        } catch (const std::exception& e) {
+            params.error("functions", "entry " + std::to_string(i + 1) + ": " + e.what());
+        }
+    }
+    try {
+        cfg->tape = builder.finish(parser.parse(expression));
+    } catch (const im::ParseError& e) {
+        params.error("expression", "column " + std::to_string(e.column) + ": " + e.what());
+    } catch (const std::exception& e) {
+        params.error("expression", e.what());
+    }
+}
+
+class Implicit final : public glint::Shape {
+  public:
+    explicit Implicit(Config cfg) : cfg_(std::move(cfg)) {
+        if (cfg_.monitored) {
+            monitor_ = std::make_unique<im::GradientMonitor>(cfg_.finder.lipschitz);
+            cfg_.finder.monitor = monitor_.get();
+        }
+    }
+    // POV-Ray warns once the render is over; a shape lives as long as the render.
+    ~Implicit() override {
+        if (monitor_ && monitor_->exceeded())
+            std::fprintf(stderr, "%s: warning: implicit: %s\n", cfg_.gradientLoc.toString().c_str(),
+                         monitor_->warning().c_str());
+    }
+
+    static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
+        Config cfg;
+        cfg.level = params.getDouble("threshold");
+        if (!std::isfinite(cfg.level)) params.error("threshold", "must be finite");
+        double declared;
+        compileFunction(params, &cfg, &declared);
+        cfg.open = params.getBool("open");
+        double maxGradient = params.getDouble("max_gradient");
+        if (!(maxGradient > 0) || std::isinf(maxGradient))
+            params.error("max_gradient", "must be positive and finite");
+        double accuracy = params.getDouble("accuracy");
+        if (!(accuracy > 0) || std::isinf(accuracy))
+            params.error("accuracy", "must be positive and finite");
+        cfg.maxTrace = params.getInt("max_trace");
+        if (cfg.maxTrace < 0) params.error("max_trace", "must be 0 (all crossings) or more");
+        double step = params.getDouble("step");
+        if (!(step > 0) || std::isinf(step)) params.error("step", "must be positive and finite");
+
+        std::string kind = params.getString("contained_by");
+        Vec3d lo = params.getVec3d("container_min"), hi = params.getVec3d("container_max");
+        Vec3d c = params.getVec3d("container_center");
+        double r = params.getDouble("container_radius");
+        if (kind == "box") {
+            for (const char* n : {"container_center", "container_radius"})
+                if (params.given(n)) params.error(n, "is for \"contained_by\": \"sphere\"");
+            for (int i = 0; i < 3; ++i)
+                if (!(lo[i] < hi[i]) || std::isinf(lo[i]) || std::isinf(hi[i]))
+                    params.error(params.given("container_max") ? "container_max" : "container_min",
+                                 "container_max must exceed container_min on every axis");
+            cfg.container.lo = lo;
+            cfg.container.hi = hi;
+        } else if (kind == "sphere") {
+            for (const char* n : {"container_min", "container_max"})
+                if (params.given(n)) params.error(n, "is for \"contained_by\": \"box\"");
+            if (!(r > 0) || std::isinf(r))
+                params.error("container_radius", "must be positive and finite");
+            if (!std::isfinite(c.x + c.y + c.z)) params.error("container_center", "must be finite");
+            cfg.container.kind = im::Container::Kind::Sphere;
+            cfg.container.center = c;
+            cfg.container.radius = r;
+        } else {
+            params.error("contained_by", "must be \"box\" or \"sphere\", not \"" + kind + "\"");
+        }
+
+        std::string m = params.getString("method");
+        bool given = params.given("max_gradient");
+        bool hasBound = given || std::isfinite(declared);
+        cfg.finder.lipschitz = given || !std::isfinite(declared) ? maxGradient : declared;
+        cfg.finder.accuracy = accuracy;
+        cfg.finder.step = step;
+        cfg.gradientLoc = params.loc("max_gradient");
+        static const std::pair<const char*, im::Method> kMethods[] = {
+            {"bisection", im::Method::Bisection},
+            {"sphere", im::Method::Sphere},
+            {"sphere_relaxed", im::Method::SphereRelaxed},
+            {"segment", im::Method::Segment},
+            {"interval", im::Method::Interval},
+            {"newton", im::Method::Newton}};
+        bool known = m == "auto";
+        cfg.finder.method = hasBound ? im::Method::Segment : im::Method::Interval;
+        for (const auto& [name, method] : kMethods) {
+            if (m != name) continue;
+            known = true;
+            cfg.finder.method = method;
+        }
+        if (!known)
+            params.error("method",
+                         "must be \"auto\", \"interval\", \"bisection\", \"sphere\", "
+                         "\"sphere_relaxed\", \"segment\" or \"newton\", not \"" +
+                             m + "\"");
+        // Segment tracing takes its bounds from the enclosures; a declared bound only caps them.
+        if (cfg.finder.method == im::Method::Segment && !hasBound)
+            cfg.finder.lipschitz = std::numeric_limits<double>::infinity();
+        cfg.monitored = cfg.finder.method == im::Method::Bisection ||
+                        cfg.finder.method == im::Method::Sphere ||
+                        cfg.finder.method == im::Method::SphereRelaxed;
+        return new Implicit(std::move(cfg));
+    }
+
+    bool isSolid() const override { return !cfg_.open; }
+    bool inside(const Vec3d& p) const override {
+        if (!cfg_.container.contains(p)) return false;
+        return im::evaluateTape<double>(cfg_.tape, p.x, p.y, p.z) - cfg_.level < 0;
+    }
+    glint::Bounds3f bounds(uint32_t) const override { return cfg_.container.bounds(); }
+
+    bool intersect(uint32_t, const glint::Ray& ray, float tMin, float tMax,
+                   glint::ShapeHit* hit) const override {
+        Found f;
+        if (!first(ray, tMin, tMax, &f)) return false;
+        fill(f, hit);
+        return true;
+    }
+    bool occluded(uint32_t, const glint::Ray& ray, float tMin, float tMax) const override {
+        Found f;
+        return first(ray, tMin, tMax, &f);
+    }
+
+  private:
+    struct Found {
+        Vec3d o, d;
+        im::Crossing c;
+        bool cap = false;
+    };
+
+    // The first crossing after `from` whose float t is in (tMin, tMax): container caps where
+    // the ray enters or leaves it inside the solid, and roots of f - threshold between.
+    bool next(const Vec3d& o, const Vec3d& d, double from, float tMin, float tMax,
+              Found* out) const {
+        double tin, tout;
+        if (!cfg_.container.clip(o, d, &tin, &tout)) return false;
+        im::EvalCounts counts;
+        im::RayFunction g(cfg_.tape, cfg_.level, o, d, &counts);
+        out->o = o;
+        out->d = d;
+        auto cap = [&](double t, bool entering) {
+            if (cfg_.open || !(t > from) || !glint::inOpenRange(t, tMin, tMax)) return false;
+            if (!(g.value(t) < 0)) return false;
+            out->cap = true;
+            out->c = {t, t, t, !entering};
+            return true;
+        };
+        if (cap(tin, true)) return true;
+        double a = std::max(tin, from), b = std::min(tout, double(tMax));
+        im::Crossing c;
+        while (a < b && im::findCrossing(g, a, b, cfg_.finder, &c)) {
+            if (glint::inOpenRange(c.t, tMin, tMax)) {
+                out->cap = false;
+                out->c = c;
+                return true;
+            }
+            if (float(c.t) >= tMax) return false;
+            a = std::max(c.hi, std::nextafter(a, b));  // at or before tMin: search on past it
+        }
+        return cap(tout, false);
+    }
+
+    bool first(const glint::Ray& ray, float tMin, float tMax, Found* out) const {
+        Vec3d o(ray.o), d(ray.d);
+        if (!(glint::dot(d, d) > 0)) return false;
+        if (cfg_.maxTrace == 0) return next(o, d, double(tMin), tMin, tMax, out);
+        // Only the first max_trace crossings after the origin exist (POV-Ray's max_trace).
+        double from = 0;
+        constexpr float kInf = std::numeric_limits<float>::infinity();
+        for (int k = 0; k < cfg_.maxTrace; ++k) {
+            if (!next(o, d, from, 0.f, kInf, out)) return false;
+            if (glint::inOpenRange(out->c.t, tMin, tMax)) return true;
+            if (float(out->c.t) >= tMax) return false;
+            from = out->c.hi;
+        }
+        return false;
+    }
+
+    void fill(const Found& f, glint::ShapeHit* hit) const {
+        const im::Container& box = cfg_.container;
+        Vec3d p = f.o + f.d * f.c.t;
+        double dn = glint::length(f.d);
+        bool entering = !f.c.negativeBefore;
+        Vec3d n;
+        Vec3d err;
+        if (f.cap) {
+            p = box.snap(p);
+            n = box.normal(p);
+            // The snapped point is on the container to within a few roundings of its largest
+            // coordinate (the sphere's normalisation; the box's face is exact).
+            double e = glint::gammaD(8) * box.magnitude();
+            err = {e, e, e};
+        } else {
+            using J = im::Jet<double, 3>;
+            J x = J::constant(p.x), y = J::constant(p.y), z = J::constant(p.z);
+            x.d[0] = y.d[1] = z.d[2] = 1;
+            J v = im::evaluateTape<J>(cfg_.tape, x, y, z);
+            Vec3d grad{v.d[0], v.d[1], v.d[2]};
+            double gl = glint::length(grad);
+            // |f| at the hit, with the rounding of its evaluation (an enclosure at the point),
+            // over |grad f|: the distance to the surface to first order.
+            im::Interval fp =
+                im::evaluateTape<im::Interval>(cfg_.tape, p.x, p.y, p.z) - im::Interval(cfg_.level);
+            double across = gl > 0 && std::isfinite(gl) ? fp.magnitude() / gl : 0;
+            if (!std::isfinite(across)) across = box.extent();
+            double along = (f.c.hi - f.c.lo);
+            for (int i = 0; i < 3; ++i)
+                err[i] = std::min(along * std::abs(f.d[i]) + across, box.extent()) +
+                         glint::gammaD(4) * std::abs(p[i]);
+            n = gl > 0 && std::isfinite(gl) ? grad / gl : Vec3d{};
+            // The normal must say which way the ray crosses (CSG reads entering from it); a
+            // gradient that vanishes or disagrees with the sign change (a crease of min/max)
+            // gives way to the ray's own direction.
+            double nd = glint::dot(n, f.d);
+            if (!(gl > 0) || !std::isfinite(gl) || (entering ? nd >= 0 : nd <= 0))
+                n = f.d * ((entering ? -1 : 1) / dn);
+        }
+        hit->t = float(f.c.t);
+        hit->p = Vec3f(p);
+        for (int i = 0; i < 3; ++i)
+            hit->pError[i] = glint::nextFloatUp(
+                float(err[i] + double(glint::gamma(1)) * std::abs(double(hit->p[i]))));
+        hit->ng = hit->ns = glint::normalize(Vec3f(n));
+        hit->uv = {0, 0};
+    }
+
+    Config cfg_;
+    std::unique_ptr<im::GradientMonitor> monitor_;
+};
+
+constexpr glint::ParamSpec kParams[] = {
+    {"expression", glint::ParamType::String, "\"\"", "f(x, y, z) in POV-Ray's function syntax"},
+    {"builtin", glint::ParamType::String, "\"\"",
+     "or a built-in: sphere torus gyroid superellipsoid blob sdf heart barth"},
+    {"functions", glint::ParamType::StringArray, "[]", "user functions \"name(a, b) = body\""},
+    {"threshold", glint::ParamType::Float, "0", "the surface is f = threshold"},
+    {"open", glint::ParamType::Bool, "false", "no caps where the solid meets the container"},
+    {"max_gradient", glint::ParamType::Float, "1.1", "bound on |grad f| (POV-Ray's)"},
+    {"accuracy", glint::ParamType::Float, "0.001", "length where the searches stop subdividing"},
+    {"max_trace", glint::ParamType::Int, "0", "crossings reported per ray (0: all)"},
+    {"method", glint::ParamType::String, "\"auto\"",
+     "auto, interval, bisection, sphere, sphere_relaxed, segment or newton"},
+    {"step", glint::ParamType::Float, "0.01", "sample spacing of \"newton\""},
+    {"contained_by", glint::ParamType::String, "\"box\"", "\"box\" or \"sphere\""},
+    {"container_min", glint::ParamType::Vec3, "[-1, -1, -1]", "the box's lower corner"},
+    {"container_max", glint::ParamType::Vec3, "[1, 1, 1]", "the box's upper corner"},
+    {"container_center", glint::ParamType::Vec3, "[0, 0, 0]", "the sphere's centre"},
+    {"container_radius", glint::ParamType::Float, "1", "the sphere's radius"},
+    {"radius", glint::ParamType::Float, "1", "builtin \"sphere\""},
+    {"major_radius", glint::ParamType::Float, "1", "builtin \"torus\" (about y)"},
+    {"minor_radius", glint::ParamType::Float, "0.25", "builtin \"torus\""},
+    {"period", glint::ParamType::Float, "1", "builtin \"gyroid\""},
+    {"exponents", glint::ParamType::FloatArray, "[1, 1]",
+     "builtin \"superellipsoid\": POV-Ray's e, n"},
+    {"centers", glint::ParamType::Vec3Array, "[]", "builtins \"blob\" and \"sdf\": centres"},
+    {"radii", glint::ParamType::FloatArray, "[]", "builtins \"blob\" and \"sdf\": radii"},
+    {"strengths", glint::ParamType::FloatArray, "[]", "builtin \"blob\": strengths"},
+    {"smoothness", glint::ParamType::Float, "0.25", "builtin \"sdf\": smooth-union radius"},
+};
+
+}  // namespace
+
+GLINT_PLUGIN(glint::Kind::Shape, "implicit",
+             "implicit surface f(p) = threshold in a container (POV-Ray's isosurface)", kParams,
+             Implicit::create)

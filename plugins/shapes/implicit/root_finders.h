@@ -1,0 +1,335 @@
+// SPDX-License-Identifier: Apache-2.0
+// Root finders for g(t) = f(o + t d) - level along a ray: each finds the first t in (t0, t1)
+// where the sign of g changes (g < 0 is inside), brackets it and refines the bracket to the
+// float resolution of t by safeguarded Newton iteration. They differ in how they search:
+//
+// - Bisection: POV-Ray's isosurface method. Segments are bisected down to `accuracy`; one is
+//   dropped when the Lipschitz bound `max_gradient` proves g cannot reach 0 in it
+//   (|g(a)| + |g(b)| > L |b - a|). Misses roots where the bound is too small (and the monitor
+//   sees a larger gradient) and pairs of roots closer than `accuracy`.
+// - Sphere tracing (Hart 1996): steps of |g| / L, safe for a correct bound L; the over-relaxed
+//   variant (Keinert et al. 2014) steps 1.6 times as far and steps back when the unbounding
+//   spheres of two steps do not overlap. Near the surface (a step below `accuracy`) it probes
+//   2 accuracy ahead for the sign change.
+// - Segment tracing (Galin et al. 2020): like sphere tracing, but L is a local bound over the
+//   segment ahead, here the interval enclosure of g' over it, and the segment grows while
+//   steps reach its end. Where no finite bound exists (|x|^0.5 at x = 0) it halves the segment,
+//   and below `accuracy` steps blindly: it can then step over a crossing.
+// - Interval subdivision: a segment is dropped when the enclosure of g over it (intersected
+//   with the centred form g(m) + g'([a, b]) ([a, b] - m)) keeps one sign, and resolved when the
+//   enclosure of g' proves it monotonic; otherwise it is split, left half first, down to the
+//   float resolution of t. With enclosures that hold (interval.h) it finds the first crossing;
+//   it misses only touching pairs of roots closer than that resolution. The reference.
+// - Newton: g sampled at `step` intervals; the first bracket found is refined. Misses shells
+//   thinner than the step.
+#pragma once
+
+#include "ray_function.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace glint::implicit {
+
+enum class Method { Bisection, Sphere, SphereRelaxed, Segment, Interval, Newton };
+
+inline const char* methodName(Method m) {
+    switch (m) {
+        case Method::Bisection:
+            return "bisection";
+        case Method::Sphere:
+            return "sphere";
+        case Method::SphereRelaxed:
+            return "sphere_relaxed";
+        case Method::Segment:
+            return "segment";
+        case Method::Interval:
+            return "interval";
+        case Method::Newton:
+            return "newton";
+    }
+    return "?";
+}
+
+struct FinderSettings {
+    Method method = Method::Interval;
+    /// A bound on |grad f| in object units (max_gradient, or the built-in's own), used by
+    /// bisection and sphere tracing and as a cap on segment tracing's local bounds; infinite
+    /// when none is known.
+    double lipschitz = std::numeric_limits<double>::infinity();
+    /// Object-space length at which the searches stop refining (POV-Ray's accuracy).
+    double accuracy = 1e-3;
+    /// Object-space distance between Newton's samples.
+    double step = 1e-2;
+    /// Where bisection and sphere tracing report the gradients they see (may be null).
+    GradientMonitor* monitor = nullptr;
+};
+
+/// A crossing: the root estimate t within its bracket [lo, hi], and whether g < 0 before it.
+struct Crossing {
+    double t = 0, lo = 0, hi = 0;
+    bool negativeBefore = false;
+};
+
+/// The float resolution of t on [t0, t1]: below it the t a hit reports cannot change.
+inline double tResolution(double t0, double t1) {
+    return double(kMachineEpsilon) * std::max({std::abs(t0), std::abs(t1), DBL_MIN});
+}
+
+/// Shrinks the bracket [a, b] (sign predicate g < 0 is `negA` at a and differs at b) to `tol`:
+/// Newton steps from the middle while they stay inside and halve the step, bisection otherwise
+/// (Numerical Recipes' rtsafe). When a Newton step is below `tol` the bracket is closed around
+/// it by two probes, so the result is always a bracket.
+inline Crossing refineCrossing(const RayFunction& g, double a, double b, bool negA, double tol) {
+    double x = 0.5 * (a + b), dxOld = b - a, dx = dxOld;
+    for (int iter = 0; iter < 200 && b - a > tol; ++iter) {
+        auto [fx, dfx] = g.valueSlope(x);
+        if ((fx < 0) == negA)
+            a = x;
+        else
+            b = x;
+        if (!(b - a > tol)) break;
+        double xn = (dfx != 0 && std::isfinite(dfx)) ? x - fx / dfx : a;
+        if (!(xn > a && xn < b) || std::abs(2 * fx) > std::abs(dxOld * dfx)) {
+            dxOld = dx;
+            dx = 0.5 * (b - a);
+            x = a + dx;
+            continue;
+        }
+        dxOld = dx;
+        dx = xn - x;
+        x = xn;
+        if (std::abs(dx) <= tol) {
+            double lo = std::max(a, x - tol), hi = std::min(b, x + tol);
+            if (lo > a && (g.value(lo) < 0) == negA) a = lo;
+            if (hi < b && (g.value(hi) < 0) != negA) b = hi;
+            x = 0.5 * (a + b);
+        }
+    }
+    return {0.5 * (a + b), a, b, negA};
+}
+
+namespace detail {
+
+// The near-surface probe of the tracers: a crossing within `reach` after t, bracketed.
+inline bool probe(const RayFunction& g, double t, double reach, double t1, bool neg0, double tol,
+                  Crossing* out, double* tNext, double* gNext) {
+    double tp = std::min(t + reach, t1);
+    double gp = g.value(tp);
+    if ((gp < 0) != neg0) {
+        *out = refineCrossing(g, t, tp, neg0, tol);
+        return true;
+    }
+    *tNext = tp;
+    *gNext = gp;
+    return false;
+}
+
+inline constexpr int kMaxSteps = 1 << 16;
+
+inline bool bisection(const RayFunction& g, double t0, double t1, const FinderSettings& s,
+                      Crossing* out) {
+    double tol = tResolution(t0, t1), acc = s.accuracy / g.speed(), L = s.lipschitz * g.speed();
+    struct Seg {
+        double a, b, ga, gb;
+    };
+    std::vector<Seg> stack;
+    stack.push_back({t0, t1, g.value(t0), g.value(t1)});
+    double seen = 0;
+    int work = 0;
+    bool found = false;
+    while (!stack.empty() && ++work < kMaxSteps) {
+        Seg sg = stack.back();
+        stack.pop_back();
+        seen = std::max(seen, std::abs(sg.gb - sg.ga) / ((sg.b - sg.a) * g.speed()));
+        bool na = sg.ga < 0, nb = sg.gb < 0;
+        if (na == nb) {
+            // With |g'| <= L, g cannot change sign between a and b.
+            if (std::abs(sg.ga) + std::abs(sg.gb) > L * (sg.b - sg.a)) continue;
+            if (sg.b - sg.a <= acc) continue;
+        } else if (sg.b - sg.a <= acc) {
+            *out = refineCrossing(g, sg.a, sg.b, na, tol);
+            found = true;
+            break;
+        }
+        double m = 0.5 * (sg.a + sg.b), gm = g.value(m);
+        stack.push_back({m, sg.b, gm, sg.gb});
+        stack.push_back({sg.a, m, sg.ga, gm});
+    }
+    if (s.monitor) s.monitor->observe(seen);
+    return found;
+}
+
+inline bool sphereTrace(const RayFunction& g, double t0, double t1, const FinderSettings& s,
+                        bool relaxed, Crossing* out) {
+    double tol = tResolution(t0, t1), acc = s.accuracy / g.speed(), L = s.lipschitz * g.speed();
+    double t = t0, gt = g.value(t0), seen = 0;
+    bool neg0 = gt < 0, found = false;
+    double omega = relaxed ? 1.6 : 1.0;
+    for (int k = 0; k < kMaxSteps; ++k) {
+        double r = std::abs(gt) / L;
+        if (r < acc) {
+            double tn, gn;
+            if (probe(g, t, 2 * acc, t1, neg0, tol, out, &tn, &gn)) {
+                found = true;
+                break;
+            }
+            seen = std::max(seen, std::abs(gn - gt) / ((tn - t) * g.speed()));
+            if (tn >= t1) break;
+            t = tn;
+            gt = gn;
+            continue;
+        }
+        double tn = std::min(t + omega * r, t1), gn = g.value(tn);
+        if (omega > 1 && (gn < 0) == neg0 && std::abs(gn) / L + r < tn - t) {
+            // The spheres of t and tn do not overlap: the relaxed step may have passed a
+            // surface. Take the safe step instead, unrelaxed from here on.
+            omega = 1;
+            tn = std::min(t + r, t1);
+            gn = g.value(tn);
+        }
+        seen = std::max(seen, std::abs(gn - gt) / ((tn - t) * g.speed()));
+        if ((gn < 0) != neg0) {
+            *out = refineCrossing(g, t, tn, neg0, tol);
+            found = true;
+            break;
+        }
+        if (tn >= t1) break;
+        t = tn;
+        gt = gn;
+    }
+    if (s.monitor) s.monitor->observe(seen);
+    return found;
+}
+
+inline bool segmentTrace(const RayFunction& g, double t0, double t1, const FinderSettings& s,
+                         Crossing* out) {
+    double tol = tResolution(t0, t1), acc = s.accuracy / g.speed();
+    double cap = s.lipschitz * g.speed();
+    double t = t0, gt = g.value(t0), len = t1 - t0;
+    bool neg0 = gt < 0;
+    for (int k = 0; k < kMaxSteps; ++k) {
+        double e = std::min(t + len, t1);
+        Jet<Interval, 1> j = g.range(t, e);
+        double lambda = std::min(j.d[0].magnitude(), cap);
+        bool signKept = j.v.lo >= 0 || j.v.hi < 0;
+        if (!signKept && !(lambda < std::numeric_limits<double>::infinity())) {
+            // No finite local bound: shrink the segment; below accuracy, step blindly.
+            len *= 0.5;
+            if (len >= acc) continue;
+            double tn, gn;
+            if (probe(g, t, acc, t1, neg0, tol, out, &tn, &gn)) return true;
+            if (tn >= t1) return false;
+            t = tn;
+            gt = gn;
+            len = 2 * acc;
+            continue;
+        }
+        double r = signKept ? e - t : std::abs(gt) / lambda;
+        if (r >= e - t) {
+            // No root on the whole segment: move to its end and try a longer one.
+            double ge = g.value(e);
+            if ((ge < 0) != neg0) {
+                *out = refineCrossing(g, t, e, neg0, tol);
+                return true;
+            }
+            if (e >= t1) return false;
+            t = e;
+            gt = ge;
+            len *= 2;
+            continue;
+        }
+        if (r < acc) {
+            double tn, gn;
+            if (probe(g, t, 2 * acc, t1, neg0, tol, out, &tn, &gn)) return true;
+            if (tn >= t1) return false;
+            t = tn;
+            gt = gn;
+            continue;
+        }
+        double tn = t + r, gn = g.value(tn);
+        if ((gn < 0) != neg0) {
+            *out = refineCrossing(g, t, tn, neg0, tol);
+            return true;
+        }
+        t = tn;
+        gt = gn;
+        len = 2 * r;  // Galin et al.'s kappa = 2
+    }
+    return false;
+}
+
+inline bool intervalSubdivision(const RayFunction& g, double t0, double t1, Crossing* out) {
+    double tol = tResolution(t0, t1);
+    struct Seg {
+        double a, b;
+    };
+    std::vector<Seg> stack{{t0, t1}};
+    // Each split adds one segment to the stack and at most about 50 splits separate t1 - t0
+    // from the resolution, so the cap only stops a function that no enclosure can resolve
+    // (f == 0 on a whole stretch).
+    for (int work = 0; !stack.empty() && work < 4 * kMaxSteps; ++work) {
+        Seg sg = stack.back();
+        stack.pop_back();
+        Jet<Interval, 1> j = g.range(sg.a, sg.b);
+        if (j.v.lo >= 0 || j.v.hi < 0) continue;
+        double m = 0.5 * (sg.a + sg.b);
+        if (std::isfinite(j.d[0].lo) && std::isfinite(j.d[0].hi)) {
+            Interval centred = Interval(g.value(m)) + j.d[0] * Interval(sg.a - m, sg.b - m);
+            if (centred.lo >= 0 || centred.hi < 0) continue;
+        }
+        bool monotonic = j.d[0].lo > 0 || j.d[0].hi < 0;
+        if (monotonic || sg.b - sg.a <= tol) {
+            bool na = g.value(sg.a) < 0, nb = g.value(sg.b) < 0;
+            if (na == nb) continue;
+            *out = monotonic ? refineCrossing(g, sg.a, sg.b, na, tol) : Crossing{m, sg.a, sg.b, na};
+            return true;
+        }
+        stack.push_back({m, sg.b});
+        stack.push_back({sg.a, m});
+    }
+    return false;
+}
+
+inline bool sampledNewton(const RayFunction& g, double t0, double t1, const FinderSettings& s,
+                          Crossing* out) {
+    double tol = tResolution(t0, t1), h = s.step / g.speed();
+    double t = t0, gt = g.value(t0);
+    while (t < t1) {
+        double tn = std::min(t + h, t1), gn = g.value(tn);
+        if ((gn < 0) != (gt < 0)) {
+            *out = refineCrossing(g, t, tn, gt < 0, tol);
+            return true;
+        }
+        t = tn;
+        gt = gn;
+    }
+    return false;
+}
+
+}  // namespace detail
+
+/// The first crossing of g in (t0, t1) by the method of `s`.
+inline bool findCrossing(const RayFunction& g, double t0, double t1, const FinderSettings& s,
+                         Crossing* out) {
+    if (!(t1 > t0) || !(g.speed() > 0)) return false;
+    switch (s.method) {
+        case Method::Bisection:
+            return detail::bisection(g, t0, t1, s, out);
+        case Method::Sphere:
+            return detail::sphereTrace(g, t0, t1, s, false, out);
+        case Method::SphereRelaxed:
+            return detail::sphereTrace(g, t0, t1, s, true, out);
+        case Method::Segment:
+            return detail::segmentTrace(g, t0, t1, s, out);
+        case Method::Interval:
+            return detail::intervalSubdivision(g, t0, t1, out);
+        case Method::Newton:
+            return detail::sampledNewton(g, t0, t1, s, out);
+    }
+    return false;
+}
+
+}  // namespace glint::implicit

@@ -1,0 +1,362 @@
+// SPDX-License-Identifier: Apache-2.0
+// The implicit surface's compiled functions and root finders (plugins/shapes/implicit), without
+// plugins or scenes: the parser's precedence and POV-Ray's function semantics, the tape's
+// gradient against central differences and hand derivatives, interval enclosures against
+// sampled values, each root finder's first crossing against long-double roots, and POV-Ray's
+// max_gradient warning.
+#include "implicit/builtins.h"
+#include "implicit/parser.h"
+#include "implicit/root_finders.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace im = glint::implicit;
+using glint::Vec3d;
+using Real = long double;
+
+im::Tape compile(const std::string& expr, const std::vector<std::string>& functions = {}) {
+    im::TapeBuilder b;
+    im::ExpressionParser p(b);
+    for (const std::string& f : functions) p.declare(f);
+    return b.finish(p.parse(expr));
+}
+double eval(const std::string& expr, double x = 0, double y = 0, double z = 0) {
+    return im::evaluateTape<double>(compile(expr), x, y, z);
+}
+int errorColumn(const std::string& expr) {
+    try {
+        compile(expr);
+    } catch (const im::ParseError& e) {
+        return e.column;
+    }
+    return 0;
+}
+
+constexpr im::Method kAllMethods[] = {im::Method::Bisection,     im::Method::Sphere,
+                                      im::Method::SphereRelaxed, im::Method::Segment,
+                                      im::Method::Interval,      im::Method::Newton};
+
+TEST(ImplicitParser, PrecedenceAndPovRaySemantics) {
+    EXPECT_EQ(eval("-x^2", 3), -9);    // unary minus binds looser than ^
+    EXPECT_EQ(eval("2^3^2"), 512);     // right-associative
+    EXPECT_EQ(eval("x^-2", 2), 0.25);  // a signed exponent
+    EXPECT_EQ(eval("1 + 2 * 3 - 4 / 2"), 5);
+    EXPECT_EQ(eval("-x*-2", 3), 6);         // as POV-Ray 3.7 gives
+    EXPECT_EQ(eval("(-2)^3"), -8);          // integer powers of negative bases are exact
+    EXPECT_DOUBLE_EQ(eval("log(100)"), 2);  // POV-Ray's log is base 10 (measured)
+    EXPECT_DOUBLE_EQ(eval("ln(exp(1.5))"), 1.5);
+    EXPECT_EQ(eval("mod(-7, 3)"), -1);         // C's fmod, as POV-Ray (measured)
+    EXPECT_EQ(eval("select(x, 1, 2)", 0), 2);  // a < 0 ? b : c (measured)
+    EXPECT_EQ(eval("select(x, 1, 2)", -1), 1);
+    EXPECT_EQ(eval("select(x, 1, 2, 3)", 0), 2);  // a = 0 picks the third (measured)
+    EXPECT_EQ(eval("select(x, 1, 2, 3)", 1e-300), 3);
+    EXPECT_EQ(eval("(x < 1) & y", 0, 2), 1);  // (measured: 1)
+    EXPECT_EQ(eval("x < 1 | y", 5, 0), 0);
+    EXPECT_EQ(eval("x <= 1", 1) + eval("x >= 2", 1) + eval("x != 1", 1) + eval("x = 1", 1), 2);
+    EXPECT_EQ(eval("min(3, x, 2, 5)", 1), 1);
+    EXPECT_EQ(eval("max(3, x, 2, 5)", 1), 5);
+    EXPECT_DOUBLE_EQ(eval("atan2(1, 0)"), 0.5 * glint::kPiD);
+    EXPECT_DOUBLE_EQ(eval("pow(x, 0.5)", 2), std::sqrt(2.0));
+    EXPECT_EQ(eval("floor(-0.5)"), -1);
+    // Outside their domains the functions take their domain edge's value, never NaN.
+    EXPECT_EQ(eval("sqrt(x)", -4), 0);
+    EXPECT_EQ(eval("asin(x)", 2), eval("asin(1)"));
+    EXPECT_TRUE(std::isfinite(eval("ln(x)", -1)));
+    EXPECT_EQ(eval("mod(x, 0)", 3), 0);
+}
+
+TEST(ImplicitParser, UserFunctionsExpandInline) {
+    im::Tape t = compile("sq(x) + sq(y) + norm2(x, y, z)",
+                         {"sq(a) = a*a", "norm2(a, b, c) = sq(a) + sq(b) + sq(c)"});
+    EXPECT_DOUBLE_EQ(im::evaluateTape<double>(t, 1, 2, 3), 1 + 4 + 14);
+    // Shared subexpressions: sq(x) and sq(y) are computed once.
+    EXPECT_LE(t.size(), 10u);
+    EXPECT_THROW(compile("f(x)", {"f(a) = g(a)"}), im::ParseError);  // g is declared after
+    EXPECT_THROW(compile("sq(x, y)", {"sq(a) = a*a"}), im::ParseError);
+}
+
+TEST(ImplicitParser, ErrorsPointAtTheColumn) {
+    EXPECT_EQ(errorColumn("x + * y"), 5);
+    EXPECT_EQ(errorColumn("foo(x)"), 1);
+    EXPECT_EQ(errorColumn("x + q"), 5);
+    EXPECT_EQ(errorColumn("sqrt(x, y)"), 1);
+    EXPECT_EQ(errorColumn("(x + y"), 7);
+    EXPECT_EQ(errorColumn("x y"), 3);
+    EXPECT_EQ(errorColumn("x # 2"), 3);
+    EXPECT_EQ(errorColumn(""), 1);
+    EXPECT_EQ(errorColumn("select(x, 1)"), 1);
+    // Constant subexpressions that are undefined are refused when compiled.
+    EXPECT_THROW(compile("x + 1/0"), std::domain_error);
+}
+
+// ---- Gradients --------------------------------------------------------------------------------
+
+Vec3d gradient(const im::Tape& t, const Vec3d& p, double* value = nullptr) {
+    using J = im::Jet<double, 3>;
+    J x = J::constant(p.x), y = J::constant(p.y), z = J::constant(p.z);
+    x.d[0] = y.d[1] = z.d[2] = 1;
+    J v = im::evaluateTape<J>(t, x, y, z);
+    if (value) *value = v.v;
+    return {v.d[0], v.d[1], v.d[2]};
+}
+
+TEST(ImplicitTape, GradientMatchesHandDerivatives) {
+    im::Tape t = compile("sin(x)*y^2 + exp(z)/x + atan2(y, x) + sqrt(x*x + z*z)");
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(0.2, 2);
+    for (int i = 0; i < 200; ++i) {
+        double x = u(rng), y = u(rng) - 1, z = u(rng) - 1;
+        double r = std::sqrt(x * x + z * z);
+        Vec3d hand{std::cos(x) * y * y - std::exp(z) / (x * x) - y / (x * x + y * y) + x / r,
+                   2 * std::sin(x) * y + x / (x * x + y * y), std::exp(z) / x + z / r};
+        double v;
+        Vec3d g = gradient(t, {x, y, z}, &v);
+        EXPECT_DOUBLE_EQ(v, im::evaluateTape<double>(t, x, y, z));
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(g[k], hand[k], 1e-13 * (1 + std::abs(hand[k])));
+    }
+}
+
+TEST(ImplicitTape, GradientMatchesCentralDifferences) {
+    // Every differentiable operation, away from its kinks.
+    const char* exprs[] = {"x^3 - 2*x*y + z^-2",
+                           "pow(x, 2.5) + pow(y, z)",
+                           "sqrt(x) * ln(y) / log(z + 3)",
+                           "sin(x)*cos(y)*tan(z/2)",
+                           "asin(x/3) + acos(y/3)",
+                           "atan2(z, x) * exp(-y)",
+                           "abs(x - 5) + min(x, y) + max(y, z)",
+                           "mod(x * 7, 1.3) + floor(0.1 * y)",
+                           "select(x - 1.05, y, z) + select(y - 9, 1, 2, 3)",
+                           "(x < 9) * y + (x > 9 | z > 9) * z"};
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(1.1, 2.2);
+    for (const char* e : exprs) {
+        im::Tape t = compile(e);
+        for (int i = 0; i < 100; ++i) {
+            Vec3d p{u(rng), u(rng), u(rng)};
+            Vec3d g = gradient(t, p);
+            for (int k = 0; k < 3; ++k) {
+                // A step where truncation (h^2 f''') and rounding (eps / h) errors balance.
+                double h = 1e-5;
+                Vec3d a = p, b = p;
+                a[k] -= h;
+                b[k] += h;
+                double fd = (im::evaluateTape<double>(t, b.x, b.y, b.z) -
+                             im::evaluateTape<double>(t, a.x, a.y, a.z)) /
+                            (2 * h);
+                // mod and floor jump: skip probes that straddle a jump.
+                if (std::string(e).find("mod") != std::string::npos &&
+                    std::floor(a.x * 7 / 1.3) != std::floor(b.x * 7 / 1.3))
+                    continue;
+                EXPECT_NEAR(g[k], fd, 1e-6 * (1 + std::abs(fd))) << e << " axis " << k;
+            }
+        }
+    }
+}
+
+// ---- Interval enclosures ----------------------------------------------------------------------
+
+TEST(ImplicitTape, EnclosuresContainSampledValuesAndSlopes) {
+    const char* exprs[] = {"x^2 + y^2 + z^2 - 1",
+                           "x^3 - 2*x*y + z^-2",
+                           "sin(7*x)*cos(5*y) + tan(z)",
+                           "sqrt(abs(x)) - 0.3",
+                           "pow(abs(y), 0.7) + pow(abs(x) + 1, z)",
+                           "exp(x) * ln(abs(y)) + log(abs(z) + 1)",
+                           "asin(x) + acos(y/2) + atan2(y, x)",
+                           "floor(3*x) + mod(5*y, 0.7) + select(z, x, y) + select(x, 1, 2, 3)",
+                           "min(x, y, z) - max(x*y, z) + (x < y) + (y >= z & x != 0)",
+                           "x / (y - 0.25)",
+                           "sin(1000*x) + cos(x*y*z*100)"};
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> u(-1.5, 1.5);
+    im::EvalCounts counts;
+    for (const char* e : exprs) {
+        im::Tape t = compile(e);
+        for (int i = 0; i < 300; ++i) {
+            Vec3d o{u(rng), u(rng), u(rng)}, d{u(rng), u(rng), u(rng)};
+            im::RayFunction g(t, 0.1, o, d, &counts);
+            double t0 = u(rng), t1 = t0 + std::pow(10.0, -4 * std::abs(u(rng)));
+            im::Jet<im::Interval, 1> r = g.range(t0, t1);
+            for (int k = 0; k <= 16; ++k) {
+                double tk = t0 + (t1 - t0) * k / 16;
+                double v = g.value(tk);
+                // Values clamped to the double range are still enclosed by infinite bounds.
+                EXPECT_TRUE(r.v.contains(v) || (v == DBL_MAX && r.v.hi == INFINITY) ||
+                            (v == -DBL_MAX && r.v.lo == -INFINITY))
+                    << e << " at t " << tk << ": " << v << " not in [" << r.v.lo << ", " << r.v.hi
+                    << "]";
+                double s = g.valueSlope(tk).second;
+                if (!std::isfinite(s)) continue;
+                EXPECT_TRUE(r.d[0].contains(s))
+                    << e << " slope at t " << tk << ": " << s << " not in [" << r.d[0].lo << ", "
+                    << r.d[0].hi << "]";
+            }
+        }
+    }
+    EXPECT_GT(counts.interval, 3000u);
+}
+
+TEST(ImplicitTape, EnclosuresAreRoundedOutward) {
+    // 0.1 + 0.2 is not representable: the enclosure must straddle the exact sum.
+    im::Interval s = im::Interval(0.1) + im::Interval(0.2);
+    Real exact = Real(0.1) + Real(0.2);
+    EXPECT_LT(Real(s.lo), exact);
+    EXPECT_GT(Real(s.hi), exact);
+    im::Interval q = im::Interval(1.0) / im::Interval(3.0);
+    EXPECT_LT(Real(q.lo), 1.0L / 3);
+    EXPECT_GT(Real(q.hi), 1.0L / 3);
+    // Even powers of intervals holding 0 start at 0; sin reaches its crest.
+    im::Interval sq = im::powIntOf(im::Interval(-1, 2), 2);
+    EXPECT_EQ(sq.lo, 0);
+    EXPECT_GE(sq.hi, 4);
+    im::Interval sn = im::sinOf(im::Interval(1, 2));
+    EXPECT_EQ(sn.hi, 1);
+    EXPECT_LE(sn.lo, std::sin(1.0));
+    EXPECT_EQ(im::tanOf(im::Interval(1.5, 1.6)).hi, INFINITY);
+}
+
+// ---- Root finders -----------------------------------------------------------------------------
+
+struct Case {
+    const char* name;
+    std::string expr;
+    double lipschitz;
+    Vec3d o, d;
+    Real root;  // first root along the ray, long double
+};
+
+// The first root of the unit sphere along o + t d, in long double from the float-exact ray.
+Real sphereRoot(const Vec3d& o, const Vec3d& d, Real radius, bool second = false) {
+    Real a = Real(d.x) * d.x + Real(d.y) * d.y + Real(d.z) * d.z;
+    Real b = Real(o.x) * d.x + Real(o.y) * d.y + Real(o.z) * d.z;
+    Real c = Real(o.x) * o.x + Real(o.y) * o.y + Real(o.z) * o.z - radius * radius;
+    Real disc = std::sqrt(b * b - a * c);
+    return second ? (-b + disc) / a : (-b - disc) / a;
+}
+
+TEST(ImplicitRoots, EveryMethodFindsTheFirstRoot) {
+    std::vector<Case> cases;
+    Vec3d o{-3, 0.31, 0.17}, d{1, 0.02, -0.01};
+    cases.push_back({"sphere distance", "sqrt(x^2+y^2+z^2) - 1", 1, o, d, sphereRoot(o, d, 1)});
+    cases.push_back({"sphere quadratic", "x^2+y^2+z^2 - 1", 30, o, d, sphereRoot(o, d, 1)});
+    // From inside: the first crossing is the way out.
+    Vec3d oi{0.1, -0.2, 0.05}, di{0.3, 0.9, -0.4};
+    cases.push_back({"from inside", "x^2+y^2+z^2 - 1", 45, oi, di, sphereRoot(oi, di, 1, true)});
+    // Two spheres on the ray: the nearer one's root, though the ray continues into the other.
+    cases.push_back(
+        {"nearer of two", "min(sqrt((x+1.5)^2+y^2+z^2) - 0.5, sqrt((x-1)^2+y^2+z^2) - 1)", 1,
+         Vec3d{-4, 0.1, 0}, Vec3d{1, 0, 0}, sphereRoot(Vec3d{-2.5, 0.1, 0}, Vec3d{1, 0, 0}, 0.5)});
+    // (The bounds hold on the whole search range t in [0, 10]: |grad f| grows along it.)
+    // A cubic along x: x^3 - 2x - 5 = 0 at Wallis' root.
+    Real wallis = 2.0945514815423265914823865405793029638573061056282391803041285290L;
+    cases.push_back(
+        {"Wallis cubic", "(x^3 - 2*x - 5) / 20", 15, Vec3d{0, 0, 0}, Vec3d{1, 0, 0}, wallis});
+    for (const Case& c : cases) {
+        im::Tape t = compile(c.expr);
+        for (im::Method m : kAllMethods) {
+            im::EvalCounts counts;
+            im::RayFunction g(t, 0, c.o, c.d, &counts);
+            im::FinderSettings s;
+            s.method = m;
+            s.lipschitz = c.lipschitz;
+            s.accuracy = 1e-3;
+            s.step = 1e-2;
+            im::Crossing x;
+            ASSERT_TRUE(im::findCrossing(g, 0, 10, s, &x)) << c.name << " " << im::methodName(m);
+            // The bracket holds the long-double root and is at the float resolution of t.
+            EXPECT_LE(Real(x.lo), c.root) << c.name << " " << im::methodName(m);
+            EXPECT_GE(Real(x.hi), c.root) << c.name << " " << im::methodName(m);
+            EXPECT_LE(x.hi - x.lo, im::tResolution(0, 10)) << c.name << " " << im::methodName(m);
+            EXPECT_GT(counts.total(), 0u);
+        }
+    }
+}
+
+TEST(ImplicitRoots, TorusAgainstLongDoubleRoots) {
+    im::BuiltinParams p;
+    p.majorRadius = 1;
+    p.minorRadius = 0.3;
+    im::Tape t = compile(im::builtinFunction("torus", p).expression);
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> u(-1, 1);
+    int hits = 0;
+    for (int i = 0; i < 300; ++i) {
+        // Rays in the plane y = y0 along x: (sqrt(x^2 + z0^2) - R)^2 + y0^2 = r^2 has
+        // x = -sqrt((R + sqrt(r^2 - y0^2))^2 - z0^2) as its first root.
+        double y0 = 0.29 * u(rng), z0 = 1.2 * u(rng);
+        Real h = std::sqrt(0.09L - Real(y0) * y0);
+        Real outer = (1 + h) * (1 + h) - Real(z0) * z0;
+        if (outer <= 0) continue;
+        Real root = 3 - std::sqrt(outer);  // o.x = -3
+        for (im::Method m : kAllMethods) {
+            im::EvalCounts counts;
+            im::RayFunction g(t, 0, {-3, y0, z0}, {1, 0, 0}, &counts);
+            im::FinderSettings s;
+            s.method = m;
+            s.lipschitz = 1;
+            s.accuracy = 1e-4;
+            s.step = 1e-3;
+            im::Crossing x;
+            ASSERT_TRUE(im::findCrossing(g, 0, 6, s, &x)) << im::methodName(m) << " ray " << i;
+            EXPECT_LE(Real(x.lo), root + 1e-15L) << im::methodName(m);
+            EXPECT_GE(Real(x.hi), root - 1e-15L) << im::methodName(m);
+        }
+        ++hits;
+    }
+    EXPECT_GT(hits, 100);
+}
+
+TEST(ImplicitRoots, MaxGradientWarningFiresExactlyWhenExceeded) {
+    // f = 3x: every pair of evaluations sees gradient 3 along a ray down the x axis.
+    im::Tape t = compile("3*x");
+    for (double bound : {2.0, 3 * (1 - 1e-9), 3 * (1 + 1e-9), 4.0}) {
+        for (im::Method m : {im::Method::Bisection, im::Method::Sphere}) {
+            im::GradientMonitor monitor(bound);
+            im::EvalCounts counts;
+            im::RayFunction g(t, 0, {-2, 0, 0}, {1, 0, 0}, &counts);
+            im::FinderSettings s;
+            s.method = m;
+            s.lipschitz = bound;
+            s.monitor = &monitor;
+            im::Crossing x;
+            EXPECT_TRUE(im::findCrossing(g, 0, 4, s, &x));
+            EXPECT_NEAR(monitor.seen(), 3, 1e-12);
+            EXPECT_EQ(monitor.exceeded(), bound < 3) << bound;
+            EXPECT_EQ(monitor.warning().empty(), bound >= 3);
+        }
+    }
+    im::GradientMonitor m(2);
+    m.observe(2);
+    EXPECT_FALSE(m.exceeded());
+    m.observe(std::nextafter(2.0, 3.0));
+    EXPECT_TRUE(m.exceeded());
+    EXPECT_NE(m.warning().find("max_gradient is 2"), std::string::npos);
+}
+
+TEST(ImplicitRoots, IntervalsFindAThinShellTheSamplersMiss) {
+    // A shell 1e-4 thick at x = 0.5037, between samples: sampling every 1e-2 steps over it;
+    // intervals do not.
+    im::Tape t = compile("abs(x - 0.5037) - 0.5e-4");
+    im::EvalCounts counts;
+    im::RayFunction g(t, 0, {-1, 0.3, 0}, {1, 0, 0}, &counts);
+    im::FinderSettings s;
+    s.step = 1e-2;
+    s.accuracy = 1e-2;
+    s.lipschitz = 1;
+    im::Crossing x;
+    s.method = im::Method::Newton;
+    EXPECT_FALSE(im::findCrossing(g, 0, 3, s, &x));
+    s.method = im::Method::Interval;
+    ASSERT_TRUE(im::findCrossing(g, 0, 3, s, &x));
+    EXPECT_NEAR(x.t, 1.5037 - 0.5e-4, 1e-6);
+}
+
+}  // namespace
