@@ -68,6 +68,8 @@ gtest_discover_tests(glint_unit_tests DISCOVERY_TIMEOUT 60)
 file(GLOB stability_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stability/*.cpp)
 glint_add_test_executable(glint_stability_tests ${stability_sources})
 add_dependencies(glint_stability_tests glint ${plugin_targets})
+# The implicit surface's failure maps run its root finders directly.
+target_include_directories(glint_stability_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/shapes)
 add_test(NAME stability COMMAND glint_stability_tests)
 set_tests_properties(stability PROPERTIES LABELS stability TIMEOUT 600)
 add_subdirectory(bench)  # builds only when GLINT_BUILD_BENCHMARKS is ON (checked inside)

@@ -46,7 +46,8 @@
  * guaranteed to find the first crossing: the reference), "bisection" (POV-Ray's, on the bound
  * max_gradient, with POV-Ray's warning at the end when a larger gradient was seen), "sphere"
  * and "sphere_relaxed" (sphere tracing on the bound, plain and over-relaxed), "segment"
- * (segment tracing on local bounds from the enclosure of the slope), "newton" (brackets found
+ * (segment tracing on local bounds from the enclosure of the slope: it needs no declared bound
+ * and ignores one), "newton" (brackets found
  * by sampling every `step`, refined by safeguarded Newton). "auto" is "segment" when a bound is
  * declared (max_gradient given, or a built-in's own) and "interval" otherwise. The bound used
  * by bisection and the tracers is max_gradient when given, else the built-in's, else 1.1.
@@ -241,9 +242,6 @@ class Implicit final : public glint::Shape {
                          "must be \"auto\", \"interval\", \"bisection\", \"sphere\", "
                          "\"sphere_relaxed\", \"segment\" or \"newton\", not \"" +
                              m + "\"");
-        // Segment tracing takes its bounds from the enclosures; a declared bound only caps them.
-        if (cfg.finder.method == im::Method::Segment && !hasBound)
-            cfg.finder.lipschitz = std::numeric_limits<double>::infinity();
         cfg.monitored = cfg.finder.method == im::Method::Bisection ||
                         cfg.finder.method == im::Method::Sphere ||
                         cfg.finder.method == im::Method::SphereRelaxed;

@@ -12,9 +12,10 @@
 //   spheres of two steps do not overlap. Near the surface (a step below `accuracy`) it probes
 //   2 accuracy ahead for the sign change.
 // - Segment tracing (Galin et al. 2020): like sphere tracing, but L is a local bound over the
-//   segment ahead, here the interval enclosure of g' over it, and the segment grows while
-//   steps reach its end. Where no finite bound exists (|x|^0.5 at x = 0) it halves the segment,
-//   and below `accuracy` steps blindly: it can then step over a crossing.
+//   segment ahead, here the interval enclosure of g' over it (so no declared bound is used,
+//   right or wrong), and the segment grows while steps reach its end. Where no finite bound exists
+//   (|x|^0.5 at x = 0) it halves the segment, and below `accuracy` steps blindly: it can then step
+//   over a crossing.
 // - Interval subdivision: a segment is dropped when the enclosure of g over it (intersected
 //   with the centred form g(m) + g'([a, b]) ([a, b] - m)) keeps one sign, and resolved when the
 //   enclosure of g' proves it monotonic; otherwise it is split, left half first, down to the
@@ -56,8 +57,7 @@ inline const char* methodName(Method m) {
 struct FinderSettings {
     Method method = Method::Interval;
     /// A bound on |grad f| in object units (max_gradient, or the built-in's own), used by
-    /// bisection and sphere tracing and as a cap on segment tracing's local bounds; infinite
-    /// when none is known.
+    /// bisection and sphere tracing; infinite when none is known.
     double lipschitz = std::numeric_limits<double>::infinity();
     /// Object-space length at which the searches stop refining (POV-Ray's accuracy).
     double accuracy = 1e-3;
@@ -207,13 +207,12 @@ inline bool sphereTrace(const RayFunction& g, double t0, double t1, const Finder
 inline bool segmentTrace(const RayFunction& g, double t0, double t1, const FinderSettings& s,
                          Crossing* out) {
     double tol = tResolution(t0, t1), acc = s.accuracy / g.speed();
-    double cap = s.lipschitz * g.speed();
     double t = t0, gt = g.value(t0), len = t1 - t0;
     bool neg0 = gt < 0;
     for (int k = 0; k < kMaxSteps; ++k) {
         double e = std::min(t + len, t1);
         Jet<Interval, 1> j = g.range(t, e);
-        double lambda = std::min(j.d[0].magnitude(), cap);
+        double lambda = j.d[0].magnitude();
         bool signKept = j.v.lo >= 0 || j.v.hi < 0;
         if (!signKept && !(lambda < std::numeric_limits<double>::infinity())) {
             // No finite local bound: shrink the segment; below accuracy, step blindly.
