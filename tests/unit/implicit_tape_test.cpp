@@ -210,6 +210,13 @@ TEST(ImplicitTape, EnclosuresAreRoundedOutward) {
     Real exact = Real(0.1) + Real(0.2);
     EXPECT_LT(Real(s.lo), exact);
     EXPECT_GT(Real(s.hi), exact);
+    // The bound steps are std::nextafter's.
+    for (double v : {0.0, -0.0, 1.0, -1.0, 0.1, -3e-310, DBL_MAX, -DBL_MAX, DBL_TRUE_MIN, 1e300}) {
+        EXPECT_EQ(im::roundUp(v), std::nextafter(v, INFINITY)) << v;
+        EXPECT_EQ(im::roundDown(v), std::nextafter(v, -INFINITY)) << v;
+    }
+    EXPECT_EQ(im::roundUp(INFINITY), INFINITY);
+    EXPECT_EQ(im::roundDown(-INFINITY), -INFINITY);
     im::Interval q = im::Interval(1.0) / im::Interval(3.0);
     EXPECT_LT(Real(q.lo), 1.0L / 3);
     EXPECT_GT(Real(q.hi), 1.0L / 3);

@@ -2,9 +2,9 @@
 // Interval arithmetic in double, rounded outward, for the implicit surface's tape.
 //
 // Every operation computes its bounds in round-to-nearest and then moves each bound one ulp
-// outward (std::nextafter). That covers the half-ulp rounding of + - * / and sqrt and the
-// sub-ulp error of glibc's exp, log, sin, cos, tan, asin, acos, atan2 and pow, so the result
-// encloses the exact value of the operation on every point of its arguments. Bounds may be
+// outward (to the next double, as std::nextafter). That covers the half-ulp rounding of + - * / and
+// sqrt and the sub-ulp error of glibc's exp, log, sin, cos, tan, asin, acos, atan2 and pow, so the
+// result encloses the exact value of the operation on every point of its arguments. Bounds may be
 // infinite (log near 0, division by an interval holding 0); they are never NaN: an operation
 // that would produce one (inf - inf, 0 * inf) yields the whole line instead.
 //
@@ -15,8 +15,10 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace glint::implicit {
@@ -36,11 +38,18 @@ struct Interval {
     double magnitude() const { return std::max(std::abs(lo), std::abs(hi)); }
 };
 
-inline double roundDown(double v) {
-    return std::nextafter(v, -std::numeric_limits<double>::infinity());
-}
+// The next double towards -inf / +inf: std::nextafter's result, by stepping the bit pattern
+// inline instead of a library call on every bound (pbrt-v4's NextFloatUp, in double).
 inline double roundUp(double v) {
-    return std::nextafter(v, std::numeric_limits<double>::infinity());
+    if (std::isinf(v) && v > 0) return v;
+    if (std::isnan(v)) return v;
+    if (v == 0) v = 0.0;  // -0 steps up like +0
+    uint64_t bits = std::bit_cast<uint64_t>(v);
+    bits = v >= 0 ? bits + 1 : bits - 1;
+    return std::bit_cast<double>(bits);
+}
+inline double roundDown(double v) {
+    return -roundUp(-v);
 }
 
 /// [lo, hi] widened by one ulp each way; NaN bounds (an undefined combination) become infinite.
@@ -102,15 +111,27 @@ inline Interval lnOf(const Interval& a) {
     return outward(std::log(std::max(a.lo, DBL_MIN)), std::log(std::max(a.hi, DBL_MIN)));
 }
 
+// a^n for a >= 0 by repeated multiplication, each product stepped down (up): one ulp per step
+// covers its half-ulp rounding. std::pow would be a library call per bound.
+inline double powDown(double a, int n) {
+    double r = 1;
+    for (int i = 0; i < n; ++i) r = std::max(0.0, roundDown(r * a));
+    return r;
+}
+inline double powUp(double a, int n) {
+    double r = 1;
+    for (int i = 0; i < n; ++i) r = roundUp(r * a);
+    return r;
+}
 /// x^n for an integer n (the tape's power with a constant integer exponent).
 inline Interval powIntOf(const Interval& a, int n) {
     if (n == 0) return 1.0;
     if (n < 0) return Interval(1.0) / powIntOf(a, -n);
-    double pl = std::pow(a.lo, n), ph = std::pow(a.hi, n);
-    if (n % 2 == 1) return outward(pl, ph);
-    if (a.lo >= 0) return outward(pl, ph);
-    if (a.hi <= 0) return outward(ph, pl);
-    return {0, roundUp(std::max(pl, ph))};
+    if (n % 2 == 1)
+        return {a.lo < 0 ? -powUp(-a.lo, n) : powDown(a.lo, n),
+                a.hi < 0 ? -powDown(-a.hi, n) : powUp(a.hi, n)};
+    Interval m = absOf(a);
+    return {powDown(m.lo, n), powUp(m.hi, n)};
 }
 /// x^c for a constant real c, with x clamped into its domain as the point evaluation does
 /// (x >= 0 for c > 0, x >= DBL_MIN for c < 0): monotonic in x there.

@@ -40,6 +40,12 @@ inline double lnOf(double a) {
     return std::log(std::max(a, DBL_MIN));
 }
 inline double powIntOf(double a, int n) {
+    // Small exponents multiply out (the common x^2 costs one product, not a library call).
+    if (n >= 0 && n <= 4) {
+        double r = 1;
+        for (int i = 0; i < n; ++i) r *= a;
+        return r;
+    }
     return std::pow(a, n);
 }
 inline double powConstOf(double a, double c) {

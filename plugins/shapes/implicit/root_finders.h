@@ -262,10 +262,11 @@ inline bool segmentTrace(const RayFunction& g, double t0, double t1, const Finde
 
 inline bool intervalSubdivision(const RayFunction& g, double t0, double t1, Crossing* out) {
     double tol = tResolution(t0, t1);
+    // g at each segment's ends rides along: a split's midpoint value serves both halves.
     struct Seg {
-        double a, b;
+        double a, b, ga, gb;
     };
-    std::vector<Seg> stack{{t0, t1}};
+    std::vector<Seg> stack{{t0, t1, g.value(t0), g.value(t1)}};
     // Each split adds one segment to the stack and at most about 50 splits separate t1 - t0
     // from the resolution, so the cap only stops a function that no enclosure can resolve
     // (f == 0 on a whole stretch).
@@ -274,20 +275,26 @@ inline bool intervalSubdivision(const RayFunction& g, double t0, double t1, Cros
         stack.pop_back();
         Jet<Interval, 1> j = g.range(sg.a, sg.b);
         if (j.v.lo >= 0 || j.v.hi < 0) continue;
-        double m = 0.5 * (sg.a + sg.b);
+        double m = 0.5 * (sg.a + sg.b), gm = g.value(m);
         if (std::isfinite(j.d[0].lo) && std::isfinite(j.d[0].hi)) {
-            Interval centred = Interval(g.value(m)) + j.d[0] * Interval(sg.a - m, sg.b - m);
+            Interval centred = Interval(gm) + j.d[0] * Interval(sg.a - m, sg.b - m);
             if (centred.lo >= 0 || centred.hi < 0) continue;
         }
         bool monotonic = j.d[0].lo > 0 || j.d[0].hi < 0;
         if (monotonic || sg.b - sg.a <= tol) {
-            bool na = g.value(sg.a) < 0, nb = g.value(sg.b) < 0;
+            bool na = sg.ga < 0, nb = sg.gb < 0;
             if (na == nb) continue;
-            *out = monotonic ? refineCrossing(g, sg.a, sg.b, na, tol) : Crossing{m, sg.a, sg.b, na};
+            if (!monotonic) {
+                *out = {m, sg.a, sg.b, na};
+            } else if ((gm < 0) == na) {
+                *out = refineCrossing(g, m, sg.b, na, tol);
+            } else {
+                *out = refineCrossing(g, sg.a, m, na, tol);
+            }
             return true;
         }
-        stack.push_back({m, sg.b});
-        stack.push_back({sg.a, m});
+        stack.push_back({m, sg.b, gm, sg.gb});
+        stack.push_back({sg.a, m, sg.ga, gm});
     }
     return false;
 }
