@@ -279,3 +279,21 @@ TEST_F(ImplicitCli, MaxGradientWarningOnlyWhenExceeded) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(ImplicitCli, ShippedSceneRendersBothIntegrators) {
+    // scenes/implicit.json at a small size, through the command line as a user runs it, with
+    // each integrator: no errors, no warnings, an image written.
+    for (const char* integrator : {"whitted", "path"}) {
+        std::string out = dir + "/implicit-" + integrator + ".exr";
+        glint::test::CommandResult r = glint::test::runGlint(
+            "render '" + std::string(GLINT_SOURCE_DIR) + "/scenes/implicit.json' -o " + out +
+            " --resolution 96x60 --spp 1 --quiet --integrator " + integrator);
+        EXPECT_EQ(r.status, 0) << r.output;
+        EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+        EXPECT_TRUE(std::filesystem::exists(out));
+    }
+}
+
+}  // namespace
