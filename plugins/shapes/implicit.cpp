@@ -274,51 +274,49 @@ class Implicit final : public glint::Shape {
         bool cap = false;
     };
 
-    // The first crossing after `from` whose float t is in (tMin, tMax): container caps where
-    // the ray enters or leaves it inside the solid, and roots of f - threshold between.
-    bool next(const Vec3d& o, const Vec3d& d, double from, float tMin, float tMax,
-              Found* out) const {
+    // The first crossing whose float t is in (tMin, tMax), among the ray's crossings in order:
+    // the container's caps where the ray enters or leaves it inside the solid, and the roots
+    // of f - threshold between. The crossings are always enumerated from the ray's origin (or
+    // the container, if later), never from tMin: a search started at tMin -- the float t of
+    // the crossing a CSG walk or a shadow ray just stepped to -- would find that crossing
+    // again whenever its exact root lies above its rounded t, and report it twice with t a
+    // rounding apart. Enumerated from a fixed start, every call finds the same crossings with
+    // the same rounded t, and the one at tMin fails the t > tMin test. That costs a walk over
+    // the crossings before tMin, a few per ray in CSG.
+    bool first(const glint::Ray& ray, float tMin, float tMax, Found* out) const {
+        Vec3d o(ray.o), d(ray.d);
+        if (!(glint::dot(d, d) > 0)) return false;
         double tin, tout;
         if (!cfg_.container.clip(o, d, &tin, &tout)) return false;
+        double start = std::max(tin, std::min(0.0, double(tMin)));
+        if (!(start < tout)) return false;
         im::EvalCounts counts;
         im::RayFunction g(cfg_.tape, cfg_.level, o, d, &counts);
         out->o = o;
         out->d = d;
-        auto cap = [&](double t, bool entering) {
-            if (cfg_.open || !(t > from) || !glint::inOpenRange(t, tMin, tMax)) return false;
-            if (!(g.value(t) < 0)) return false;
-            out->cap = true;
-            out->c = {t, t, t, !entering};
-            return true;
+        // POV-Ray's max_trace: only the first crossings exist.
+        int left = cfg_.maxTrace > 0 ? cfg_.maxTrace : std::numeric_limits<int>::max();
+        enum class Verdict { Report, Stop, Next };
+        auto consider = [&](const im::Crossing& c, bool cap) {
+            if (left-- <= 0 || !(float(c.t) < tMax)) return Verdict::Stop;
+            if (!(float(c.t) > tMin)) return Verdict::Next;
+            out->c = c;
+            out->cap = cap;
+            return Verdict::Report;
         };
-        if (cap(tin, true)) return true;
-        double a = std::max(tin, from), b = std::min(tout, double(tMax));
+        if (!cfg_.open && tin >= start && g.value(tin) < 0) {
+            Verdict v = consider({tin, tin, tin, false}, true);
+            if (v != Verdict::Next) return v == Verdict::Report;
+        }
+        double a = start, b = std::min(tout, double(tMax));
         im::Crossing c;
         while (a < b && im::findCrossing(g, a, b, cfg_.finder, &c)) {
-            if (glint::inOpenRange(c.t, tMin, tMax)) {
-                out->cap = false;
-                out->c = c;
-                return true;
-            }
-            if (float(c.t) >= tMax) return false;
-            a = std::max(c.hi, std::nextafter(a, b));  // at or before tMin: search on past it
+            Verdict v = consider(c, false);
+            if (v != Verdict::Next) return v == Verdict::Report;
+            a = c.hi;
         }
-        return cap(tout, false);
-    }
-
-    bool first(const glint::Ray& ray, float tMin, float tMax, Found* out) const {
-        Vec3d o(ray.o), d(ray.d);
-        if (!(glint::dot(d, d) > 0)) return false;
-        if (cfg_.maxTrace == 0) return next(o, d, double(tMin), tMin, tMax, out);
-        // Only the first max_trace crossings after the origin exist (POV-Ray's max_trace).
-        double from = 0;
-        constexpr float kInf = std::numeric_limits<float>::infinity();
-        for (int k = 0; k < cfg_.maxTrace; ++k) {
-            if (!next(o, d, from, 0.f, kInf, out)) return false;
-            if (glint::inOpenRange(out->c.t, tMin, tMax)) return true;
-            if (float(out->c.t) >= tMax) return false;
-            from = out->c.hi;
-        }
+        if (!cfg_.open && tout < double(tMax) && g.value(tout) < 0)
+            return consider({tout, tout, tout, true}, true) == Verdict::Report;
         return false;
     }
 

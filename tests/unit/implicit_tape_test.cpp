@@ -161,6 +161,48 @@ TEST(ImplicitTape, GradientMatchesCentralDifferences) {
     }
 }
 
+TEST(ImplicitTape, BuiltinsDifferentiateAndEncloseTheirFunctions) {
+    im::BuiltinParams p;
+    p.centers = {{-0.3, 0, 0}, {0.4, 0.1, 0.05}};
+    p.radii = {0.6, 0.5};
+    p.strengths = {1, 0.8};
+    p.exponentE = 0.5;
+    p.exponentN = 0.8;
+    std::mt19937 rng(21);
+    std::uniform_real_distribution<double> u(-1, 1);
+    im::EvalCounts counts;
+    for (const char* name : im::kBuiltinNames) {
+        im::BuiltinFunction bf = im::builtinFunction(name, p);
+        im::Tape t = compile(bf.expression);
+        for (int i = 0; i < 200; ++i) {
+            Vec3d q{u(rng), u(rng), u(rng)};
+            Vec3d g = gradient(t, q);
+            // The declared Lipschitz bound holds.
+            if (std::isfinite(bf.lipschitz)) {
+                EXPECT_LE(glint::length(g), bf.lipschitz * (1 + 1e-12)) << name;
+            }
+            double fq = im::evaluateTape<double>(t, q.x, q.y, q.z);
+            for (int k = 0; k < 3; ++k) {
+                double h = 1e-6;
+                Vec3d a = q, b = q;
+                a[k] -= h;
+                b[k] += h;
+                double fa = im::evaluateTape<double>(t, a.x, a.y, a.z);
+                double fb = im::evaluateTape<double>(t, b.x, b.y, b.z);
+                double fd = (fb - fa) / (2 * h);
+                // A probe across a kink (abs at 0 in the superellipsoid, max(0, .) at a blob's
+                // rim, the smooth union's blend edge) has one-sided slopes that disagree.
+                if (std::abs((fb - fq) - (fq - fa)) / h > 1e-2 * (1 + std::abs(fd))) continue;
+                EXPECT_NEAR(g[k], fd, 1e-4 * (1 + std::abs(fd))) << name << " axis " << k;
+            }
+            Vec3d d{u(rng), u(rng), u(rng)};
+            im::RayFunction rf(t, 0, q, d, &counts);
+            im::Jet<im::Interval, 1> r = rf.range(0, 0.05);
+            for (int k = 0; k <= 8; ++k) EXPECT_TRUE(r.v.contains(rf.value(0.05 * k / 8))) << name;
+        }
+    }
+}
+
 // ---- Interval enclosures ----------------------------------------------------------------------
 
 TEST(ImplicitTape, EnclosuresContainSampledValuesAndSlopes) {
