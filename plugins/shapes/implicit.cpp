@@ -133,6 +133,7 @@ void compileFunction(const glint::ParamDict& params, Config* cfg, double* declar
         }
         if (bf.solidAbove && !(params.getDouble("threshold") > 0))
             params.error("threshold", "must be positive for a blob (POV-Ray's default is 1)");
+        for (const std::string& fn : bf.functions) parser.declare(fn);
         cfg->tape = builder.finish(parser.parse(bf.expression));
         if (bf.solidAbove) cfg->level = -cfg->level;
         *declaredBound = bf.lipschitz;

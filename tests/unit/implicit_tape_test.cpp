@@ -173,7 +173,7 @@ TEST(ImplicitTape, BuiltinsDifferentiateAndEncloseTheirFunctions) {
     im::EvalCounts counts;
     for (const char* name : im::kBuiltinNames) {
         im::BuiltinFunction bf = im::builtinFunction(name, p);
-        im::Tape t = compile(bf.expression);
+        im::Tape t = compile(bf.expression, bf.functions);
         for (int i = 0; i < 200; ++i) {
             Vec3d q{u(rng), u(rng), u(rng)};
             Vec3d g = gradient(t, q);
@@ -201,6 +201,24 @@ TEST(ImplicitTape, BuiltinsDifferentiateAndEncloseTheirFunctions) {
             for (int k = 0; k <= 8; ++k) EXPECT_TRUE(r.v.contains(rf.value(0.05 * k / 8))) << name;
         }
     }
+}
+
+TEST(ImplicitTape, SmoothUnionGrowsLinearly) {
+    // Forty spheres: each operand compiled once (written inline, the union's text would double
+    // per sphere).
+    im::BuiltinParams p;
+    for (int i = 0; i < 40; ++i) {
+        p.centers.push_back({1.0 * i, 0, 0});
+        p.radii.push_back(0.1);
+    }
+    im::BuiltinFunction bf = im::builtinFunction("sdf", p);
+    EXPECT_LT(bf.expression.size(), 40u * 120);
+    im::Tape t = compile(bf.expression, bf.functions);
+    EXPECT_LT(t.size(), 40u * 30);
+    // Inside a sphere it is negative; on the axis beyond the first sphere, where the others'
+    // distances exceed its own by more than the smoothness (no blend), it is the distance.
+    EXPECT_LT(im::evaluateTape<double>(t, 39, 0.05, 0), 0);
+    EXPECT_NEAR(im::evaluateTape<double>(t, -5, 0, 0), 5 - 0.1, 1e-12);
 }
 
 // ---- Interval enclosures ----------------------------------------------------------------------

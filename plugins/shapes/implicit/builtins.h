@@ -31,6 +31,8 @@ struct BuiltinFunction {
     /// The solid is where the function is *above* the threshold (POV-Ray's blob: the field
     /// exceeds it): the expression is then the negated field, compared with -threshold.
     bool solidAbove = false;
+    /// User functions the expression calls (declared before it is parsed).
+    std::vector<std::string> functions;
 };
 
 inline const char* const kBuiltinNames[] = {"sphere", "torus", "gyroid", "superellipsoid",
@@ -118,17 +120,19 @@ inline BuiltinFunction builtinFunction(const std::string& name, const BuiltinPar
         // Quilez's polynomial smooth minimum: min(a, b) - h^2 k / 4 with h = max(k - |a - b|,
         // 0) / k. Its gradient is a convex combination of the operands' (weights (k - |a-b|) /
         // 2k and the rest), so the union of distance functions keeps Lipschitz bound 1.
-        std::string k = number(p.smoothness), acc;
+        // smin is a function, so that each operand is compiled once: written out inline, the
+        // accumulated union would appear twice per level and the text double per sphere.
+        std::string k = number(p.smoothness);
+        f.functions.push_back("smin(a, b) = min(a, b) - (max(" + k + " - abs(a - b), 0) / " + k +
+                              ")^2 * " + k + " / 4");
+        std::string acc;
         for (size_t i = 0; i < p.centers.size(); ++i) {
             positive("radii", p.radii[i]);
-            std::string d =
-                "(sqrt(" + squaredDistance(p.centers[i]) + ")-" + number(p.radii[i]) + ")";
-            if (i == 0) {
-                acc = d;
-                continue;
-            }
-            std::string h = "(max(" + k + "-abs(" + acc + "-" + d + "),0)/" + k + ")";
-            acc = "(min(" + acc + "," + d + ")-" + h + "^2*" + k + "/4)";
+            std::string d = "sqrt(";
+            d += squaredDistance(p.centers[i]);
+            d += ")-";
+            d += number(p.radii[i]);
+            acc = i == 0 ? d : "smin(" + acc + ", " + d + ")";
         }
         f.expression = acc;
         f.lipschitz = 1;
