@@ -244,6 +244,67 @@ TEST(ImplicitFailureMap, HighFrequencyGyroid) {
     EXPECT_EQ(to["segment (auto)"].failures, 0);
 }
 
+// Rays grazing the surface: from a surface point p (found by intervals along a random ray) the
+// ray runs along a random tangent, tilted into the solid by 10^-4 to 10^-1 of a radian, from
+// well before p. Its first crossing is near p, the chord through the solid short.
+std::vector<RayCase> grazingRays(const im::Tape& tape, int n, std::mt19937& rng) {
+    std::vector<RayCase> rays;
+    std::uniform_real_distribution<double> u(0, 1);
+    im::EvalCounts counts;
+    while (int(rays.size()) < n) {
+        Vec3d o = Vec3d(test::randomUnit(rng)) * 3.0;
+        Vec3d target = Vec3d(test::randomUnit(rng)) * 0.3;
+        im::RayFunction g(tape, 0, o, target - o, &counts);
+        im::FinderSettings s;
+        s.method = im::Method::Interval;
+        double t0, t1;
+        im::Crossing x;
+        if (!clip(o, target - o, -1, 1, &t0, &t1) || !im::findCrossing(g, t0, t1, s, &x)) continue;
+        Vec3d p = o + (target - o) * x.t;
+        using J = im::Jet<double, 3>;
+        J jx = J::constant(p.x), jy = J::constant(p.y), jz = J::constant(p.z);
+        jx.d[0] = jy.d[1] = jz.d[2] = 1;
+        J v = im::evaluateTape<J>(tape, jx, jy, jz);
+        Vec3d nrm = normalize(Vec3d{v.d[0], v.d[1], v.d[2]});
+        Vec3d tangent = normalize(cross(nrm, Vec3d(test::randomUnit(rng))));
+        double tilt = std::pow(10.0, -4 + 3 * u(rng));
+        Vec3d d = normalize(tangent - nrm * tilt);
+        rays.push_back({p - d * 1.5, d, std::nullopt});
+    }
+    return rays;
+}
+
+TEST(ImplicitFailureMap, GrazingRays) {
+    // A two-component blob, whose gradient is at most 8 / (3 sqrt 3 radius) per unit strength,
+    // and a boxy superellipsoid (e = n = 0.3: flat faces, rounded edges, gradient up to ~7 in
+    // the unit cube), each given its true bound.
+    im::BuiltinParams bp;
+    bp.centers = {{-0.3, 0, 0}, {0.35, 0.1, 0}};
+    bp.radii = {0.7, 0.6};
+    bp.strengths = {1, 1};
+    im::BuiltinFunction blob = im::builtinFunction("blob", bp);
+    // The blob's level is -threshold on the negated field: fold it into the expression.
+    MapCase b{"grazing a blob", compile(blob.expression + "+0.3"), -1, 1, {}, {}};
+    b.base.lipschitz = 8 / (3 * std::sqrt(3.0)) * (1 / 0.7 + 1 / 0.6);
+    b.base.step = 0.01;
+    std::mt19937 rng(15);
+    b.rays = grazingRays(b.tape, 1000, rng);
+    auto tb = runCase(b, kAll);
+    EXPECT_EQ(tb["interval"].failures, 0);
+    bp.exponentE = bp.exponentN = 0.3;
+    MapCase e{"grazing a superellipsoid",
+              compile(im::builtinFunction("superellipsoid", bp).expression),
+              -1.05,
+              1.05,
+              {},
+              {}};
+    // |grad| of (|x|^a + |y|^a)^(1) + |z|^a - 1 with a = 2 / 0.3: a |x|^(a-1) <= a in the cube.
+    e.base.lipschitz = std::sqrt(3.0) * (2 / 0.3) * std::pow(1.05, 2 / 0.3 - 1);
+    e.base.step = 0.01;
+    e.rays = grazingRays(e.tape, 1000, rng);
+    runCase(e, kAll);
+}
+
 TEST(ImplicitFailureMap, EasySphereEveryMethodRight) {
     // A distance function with its exact bound: every method must find every root.
     MapCase c{"sphere distance (easy)", compile("sqrt(x^2+y^2+z^2) - 0.7"), -1, 1, {}, {}};
