@@ -11,6 +11,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace glint::implicit {
@@ -132,7 +133,16 @@ inline BuiltinFunction builtinFunction(const std::string& name, const BuiltinPar
             d += squaredDistance(p.centers[i]);
             d += ")-";
             d += number(p.radii[i]);
-            acc = i == 0 ? d : "smin(" + acc + ", " + d + ")";
+            if (i == 0) {
+                acc = d;
+                continue;
+            }
+            std::string next = "smin(";
+            next += acc;
+            next += ", ";
+            next += d;
+            next += ")";
+            acc = std::move(next);
         }
         f.expression = acc;
         f.lipschitz = 1;
