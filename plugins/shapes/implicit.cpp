@@ -48,8 +48,10 @@
  * and "sphere_relaxed" (sphere tracing on the bound, plain and over-relaxed), "segment"
  * (segment tracing on local bounds from the enclosure of the slope: it needs no declared bound
  * and ignores one), "newton" (brackets found
- * by sampling every `step`, refined by safeguarded Newton). "auto" is "segment" when a bound is
- * declared (max_gradient given, or a built-in's own) and "interval" otherwise. The bound used
+ * by sampling every `step`, refined by safeguarded Newton), "polynomial" (for f a polynomial of
+ * degree up to 16: exact real-root isolation of its restriction to the ray). "auto" is
+ * "polynomial" for a polynomial f, else "segment" when a bound is declared (max_gradient given,
+ * or a built-in's own), else "interval". The bound used
  * by bisection and the tracers is max_gradient when given, else the built-in's, else 1.1.
  * Every method refines the crossing it finds to the float resolution of t; `accuracy` is where
  * its search stops looking. Normals are grad f; the hit's error bound is the bracket's width
@@ -230,9 +232,14 @@ class Implicit final : public glint::Shape {
             {"sphere_relaxed", im::Method::SphereRelaxed},
             {"segment", im::Method::Segment},
             {"interval", im::Method::Interval},
-            {"newton", im::Method::Newton}};
+            {"newton", im::Method::Newton},
+            {"polynomial", im::Method::Polynomial}};
+        cfg.finder.degree = im::polynomialDegree(cfg.tape);
+        bool polynomial = cfg.finder.degree >= 1;
         bool known = m == "auto";
-        cfg.finder.method = hasBound ? im::Method::Segment : im::Method::Interval;
+        cfg.finder.method = polynomial ? im::Method::Polynomial
+                            : hasBound ? im::Method::Segment
+                                       : im::Method::Interval;
         for (const auto& [name, method] : kMethods) {
             if (m != name) continue;
             known = true;
@@ -241,8 +248,13 @@ class Implicit final : public glint::Shape {
         if (!known)
             params.error("method",
                          "must be \"auto\", \"interval\", \"bisection\", \"sphere\", "
-                         "\"sphere_relaxed\", \"segment\" or \"newton\", not \"" +
+                         "\"sphere_relaxed\", \"segment\", \"newton\" or \"polynomial\", not \"" +
                              m + "\"");
+        if (cfg.finder.method == im::Method::Polynomial && !polynomial)
+            params.error("method",
+                         "\"polynomial\" needs f to be a polynomial in x, y, z (+ - * "
+                         "and integer powers) of degree 1 to " +
+                             std::to_string(im::kMaxPolynomialDegree));
         cfg.monitored = cfg.finder.method == im::Method::Bisection ||
                         cfg.finder.method == im::Method::Sphere ||
                         cfg.finder.method == im::Method::SphereRelaxed;
@@ -384,7 +396,7 @@ constexpr glint::ParamSpec kParams[] = {
     {"accuracy", glint::ParamType::Float, "0.001", "length where the searches stop subdividing"},
     {"max_trace", glint::ParamType::Int, "0", "crossings reported per ray (0: all)"},
     {"method", glint::ParamType::String, "\"auto\"",
-     "auto, interval, bisection, sphere, sphere_relaxed, segment or newton"},
+     "auto, interval, bisection, sphere, sphere_relaxed, segment, newton or polynomial"},
     {"step", glint::ParamType::Float, "0.01", "sample spacing of \"newton\""},
     {"contained_by", glint::ParamType::String, "\"box\"", "\"box\" or \"sphere\""},
     {"container_min", glint::ParamType::Vec3, "[-1, -1, -1]", "the box's lower corner"},

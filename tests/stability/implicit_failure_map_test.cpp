@@ -305,6 +305,30 @@ TEST(ImplicitFailureMap, GrazingRays) {
     runCase(e, kAll);
 }
 
+TEST(ImplicitFailureMap, BarthSextic) {
+    // Barth's sextic: 65 nodes where sheets meet, roots pairing up along many rays. The
+    // polynomial method against the interval reference (no useful Lipschitz bound: its
+    // gradient grows as |p|^5), and Newton's sampling.
+    im::BuiltinParams bp;
+    MapCase c{"Barth sextic (degree 6)",
+              compile(im::builtinFunction("barth", bp).expression),
+              -1.2,
+              1.2,
+              {},
+              {}};
+    c.base.step = 0.01;
+    c.base.degree = im::polynomialDegree(c.tape);
+    std::mt19937 rng(16);
+    std::uniform_real_distribution<double> u(-1, 1);
+    c.rays = shootAt(2000, rng, [&](const Vec3d&) {
+        return std::pair{Vec3d{u(rng), u(rng), u(rng)}, std::optional<Real>()};
+    });
+    auto t = runCase(c, {{"polynomial", im::Method::Polynomial},
+                         {"newton", im::Method::Newton},
+                         {"interval", im::Method::Interval}});
+    EXPECT_EQ(t["polynomial"].failures, 0);
+}
+
 TEST(ImplicitFailureMap, EasySphereEveryMethodRight) {
     // A distance function with its exact bound: every method must find every root.
     MapCase c{"sphere distance (easy)", compile("sqrt(x^2+y^2+z^2) - 0.7"), -1, 1, {}, {}};

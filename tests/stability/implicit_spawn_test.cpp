@@ -17,7 +17,7 @@ struct ImplicitSubject {
 };
 const ImplicitSubject kSubjects[] = {
     {"implicit sphere (segment)", R"({"type": "implicit", "builtin": "sphere", "radius": 0.8})", 2},
-    {"implicit quadratic (interval)",
+    {"implicit quadratic (polynomial)",
      R"({"type": "implicit", "expression": "x^2 + 2*y^2 + z^2 - 0.6"})", 2},
     {"implicit torus (bisection)",
      R"({"type": "implicit", "builtin": "torus", "major_radius": 0.6, "minor_radius": 0.25,

@@ -39,9 +39,9 @@ int errorColumn(const std::string& expr) {
     return 0;
 }
 
-constexpr im::Method kAllMethods[] = {im::Method::Bisection,     im::Method::Sphere,
-                                      im::Method::SphereRelaxed, im::Method::Segment,
-                                      im::Method::Interval,      im::Method::Newton};
+constexpr im::Method kAllMethods[] = {
+    im::Method::Bisection, im::Method::Sphere, im::Method::SphereRelaxed, im::Method::Segment,
+    im::Method::Interval,  im::Method::Newton, im::Method::Polynomial};
 
 TEST(ImplicitParser, PrecedenceAndPovRaySemantics) {
     EXPECT_EQ(eval("-x^2", 3), -9);    // unary minus binds looser than ^
@@ -334,6 +334,7 @@ TEST(ImplicitRoots, EveryMethodFindsTheFirstRoot) {
             im::FinderSettings s;
             s.method = m;
             s.lipschitz = c.lipschitz;
+            s.degree = im::polynomialDegree(t);  // -1 for the distance functions: intervals
             s.accuracy = 1e-3;
             s.step = 1e-2;
             im::Crossing x;
@@ -379,6 +380,58 @@ TEST(ImplicitRoots, TorusAgainstLongDoubleRoots) {
         ++hits;
     }
     EXPECT_GT(hits, 100);
+}
+
+TEST(ImplicitRoots, PolynomialDegreeAndSeries) {
+    EXPECT_EQ(im::polynomialDegree(compile("x^2 + y^2 + z^2 - 1")), 2);
+    EXPECT_EQ(im::polynomialDegree(compile("(x*y - z)^3 / 4")), 6);
+    EXPECT_EQ(im::polynomialDegree(compile("x / y")), -1);
+    EXPECT_EQ(im::polynomialDegree(compile("sqrt(x)")), -1);
+    EXPECT_EQ(im::polynomialDegree(compile("x^17")), -1);  // above the method's limit
+    im::BuiltinParams bp;
+    EXPECT_EQ(im::polynomialDegree(compile(im::builtinFunction("heart", bp).expression)), 6);
+    EXPECT_EQ(im::polynomialDegree(compile(im::builtinFunction("barth", bp).expression)), 6);
+    // The series along a ray is the polynomial in s: check it against the tape at a few s.
+    im::Tape t = compile("(x^2 + 9/4*y^2 + z^2 - 1)^3 - x^2*z^3 - 9/80*y^2*z^3");
+    Vec3d o{0.3, -0.2, 0.5}, d{0.7, 0.4, -0.6};
+    im::Series ps = im::seriesAlongRay(t, o, d);
+    EXPECT_EQ(ps.degree, 6);
+    for (double sv : {-1.0, -0.3, 0.0, 0.4, 1.2}) {
+        Vec3d p = o + d * sv;
+        double direct = im::evaluateTape<double>(t, p.x, p.y, p.z);
+        EXPECT_NEAR(im::hornerSeries(ps.c.data(), ps.degree, sv), direct,
+                    1e-13 * (1 + std::abs(direct)));
+    }
+}
+
+TEST(ImplicitRoots, PolynomialAgreesWithIntervalsOnSextics) {
+    // The heart and Barth's sextic (65 nodes, roots pairing up): the polynomial method's first
+    // crossing is the interval reference's on every ray.
+    im::BuiltinParams bp;
+    std::mt19937 rng(31);
+    for (const char* name : {"heart", "barth"}) {
+        im::Tape t = compile(im::builtinFunction(name, bp).expression);
+        int degree = im::polynomialDegree(t), hits = 0;
+        for (int i = 0; i < 500; ++i) {
+            std::uniform_real_distribution<double> u(-1, 1);
+            Vec3d o{3 * u(rng), 3 * u(rng), 3}, target{u(rng), u(rng), u(rng)};
+            im::EvalCounts counts;
+            im::RayFunction g(t, 0, o, target - o, &counts);
+            im::FinderSettings s;
+            s.degree = degree;
+            im::Crossing ref, x;
+            s.method = im::Method::Interval;
+            bool hr = im::findCrossing(g, 0, 2, s, &ref);
+            s.method = im::Method::Polynomial;
+            bool hp = im::findCrossing(g, 0, 2, s, &x);
+            ASSERT_EQ(hr, hp) << name << " ray " << i;
+            if (!hr) continue;
+            ++hits;
+            EXPECT_NEAR(x.t, ref.t, (x.hi - x.lo) + (ref.hi - ref.lo) + 4 * im::tResolution(0, 2))
+                << name << " ray " << i;
+        }
+        EXPECT_GT(hits, 100) << name;
+    }
 }
 
 TEST(ImplicitRoots, MaxGradientWarningFiresExactlyWhenExceeded) {

@@ -21,8 +21,8 @@ using glint::Vec3d;
 using glint::Vec3f;
 using Real = long double;
 constexpr float kInf = std::numeric_limits<float>::infinity();
-const char* const kMethods[] = {"interval", "bisection", "sphere", "sphere_relaxed",
-                                "segment",  "newton",    "auto"};
+const char* const kMethods[] = {"interval", "bisection", "sphere",     "sphere_relaxed",
+                                "segment",  "newton",    "polynomial", "auto"};
 
 std::shared_ptr<glint::Shape> makeImplicit(const std::string& json) {
     return std::dynamic_pointer_cast<glint::Shape>(
@@ -65,6 +65,8 @@ TEST(Implicit, SphereHitsForEveryMethod) {
     for (const char* m : kMethods) {
         for (const char* f : {R"("builtin": "sphere", "radius": 0.8)",
                               R"("expression": "x^2 + y^2 + z^2 - 0.64", "max_gradient": 4)"}) {
+            // "polynomial" is only for polynomials (the built-in sphere is a distance).
+            if (std::string(m) == "polynomial" && f[1] == 'b') continue;
             auto s = makeImplicit(std::string("{") + f + R"(, "method": ")" + m +
                                   R"(", "accuracy": 1e-4})");
             for (int i = 0; i < 200; ++i) {
@@ -246,6 +248,8 @@ TEST_F(ImplicitCli, BadExpressionsAndParametersAreErrorsAtTheirLine) {
          "parameter 'radius' of 'implicit': must be positive"},
         {R"j({"type": "implicit", "expression": "x", "method": "magic"})j", "\"magic\"",
          "parameter 'method' of 'implicit': must be \"auto\""},
+        {R"j({"type": "implicit", "expression": "sin(x)", "method": "polynomial"})j",
+         "\"polynomial\"", "\"polynomial\" needs f to be a polynomial"},
         {R"j({"type": "implicit", "expression": "x", "accuracy": 0})j", "0}",
          "parameter 'accuracy' of 'implicit': must be positive"},
         {R"j({"type": "implicit", "expression": "x", "container_min": [1, 0, 0]})j", "[1, 0, 0]",

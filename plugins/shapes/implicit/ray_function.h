@@ -65,6 +65,10 @@ class RayFunction {
     RayFunction(const Tape& tape, double level, const Vec3d& o, const Vec3d& d, EvalCounts* counts)
         : tape_(tape), level_(level), o_(o), d_(d), speed_(length(d)), counts_(counts) {}
 
+    const Tape& tape() const { return tape_; }
+    double level() const { return level_; }
+    const Vec3d& direction() const { return d_; }
+    EvalCounts& counts() const { return *counts_; }
     /// |d|: object-space distance per unit of t.
     double speed() const { return speed_; }
     Vec3d at(double t) const { return o_ + d_ * t; }

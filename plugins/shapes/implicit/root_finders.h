@@ -23,8 +23,13 @@
 //   it misses only touching pairs of roots closer than that resolution. The reference.
 // - Newton: g sampled at `step` intervals; the first bracket found is refined. Misses shells
 //   thinner than the step.
+// - Polynomial (f a polynomial of degree <= 16): the coefficients of g along the ray, about
+//   the segment's middle, and the monotonic pieces between the real roots of g' (polynomial.h);
+//   the piece ends' signs come from the tape itself, the crossing is refined on the tape. Exact
+//   up to the rounding of the coefficients, which can hide a pair of roots closer than it.
 #pragma once
 
+#include "polynomial.h"
 #include "ray_function.h"
 
 #include <algorithm>
@@ -34,7 +39,7 @@
 
 namespace glint::implicit {
 
-enum class Method { Bisection, Sphere, SphereRelaxed, Segment, Interval, Newton };
+enum class Method { Bisection, Sphere, SphereRelaxed, Segment, Interval, Newton, Polynomial };
 
 inline const char* methodName(Method m) {
     switch (m) {
@@ -50,6 +55,8 @@ inline const char* methodName(Method m) {
             return "interval";
         case Method::Newton:
             return "newton";
+        case Method::Polynomial:
+            return "polynomial";
     }
     return "?";
 }
@@ -63,6 +70,9 @@ struct FinderSettings {
     double accuracy = 1e-3;
     /// Object-space distance between Newton's samples.
     double step = 1e-2;
+    /// f's degree as a polynomial (polynomialDegree), for Method::Polynomial; -1 when f is none,
+    /// and the method then falls back to interval subdivision.
+    int degree = -1;
     /// Where bisection and sphere tracing report the gradients they see (may be null).
     GradientMonitor* monitor = nullptr;
 };
@@ -299,6 +309,32 @@ inline bool intervalSubdivision(const RayFunction& g, double t0, double t1, Cros
     return false;
 }
 
+inline bool polynomialRoots(const RayFunction& g, double t0, double t1, int degree, Crossing* out) {
+    if (degree < 1) return intervalSubdivision(g, t0, t1, out);
+    double tol = tResolution(t0, t1), tm = 0.5 * (t0 + t1);
+    ++g.counts().f;  // the expansion costs about one evaluation per power of t
+    Series p = seriesAlongRay(g.tape(), g.at(tm), g.direction());
+    p.c[0] -= g.level();
+    double lo = t0 - tm, hi = t1 - tm;
+    double dc[kMaxPolynomialDegree];
+    for (int i = 0; i < p.degree; ++i) dc[i] = (i + 1) * p.c[size_t(i + 1)];
+    double ends[kMaxPolynomialDegree + 1];
+    ends[0] = lo;
+    int ne = 1 + isolateRoots(dc, p.degree - 1, lo, hi, ends + 1);
+    ends[ne++] = hi;
+    bool negA = g.value(t0) < 0;
+    for (int i = 0; i + 1 < ne; ++i) {
+        double b = i + 2 == ne ? t1 : tm + ends[i + 1];
+        bool negB = g.value(b) < 0;
+        if (negA != negB) {
+            *out = refineCrossing(g, i == 0 ? t0 : tm + ends[i], b, negA, tol);
+            return true;
+        }
+        negA = negB;
+    }
+    return false;
+}
+
 inline bool sampledNewton(const RayFunction& g, double t0, double t1, const FinderSettings& s,
                           Crossing* out) {
     double tol = tResolution(t0, t1), h = s.step / g.speed();
@@ -334,6 +370,8 @@ inline bool findCrossing(const RayFunction& g, double t0, double t1, const Finde
             return detail::intervalSubdivision(g, t0, t1, out);
         case Method::Newton:
             return detail::sampledNewton(g, t0, t1, s, out);
+        case Method::Polynomial:
+            return detail::polynomialRoots(g, t0, t1, s.degree, out);
     }
     return false;
 }

@@ -1,0 +1,189 @@
+// SPDX-License-Identifier: Apache-2.0
+// Exact real-root isolation for polynomial f (the heart, Barth's sextic, any expression of
+// + - * and integer powers): along a ray f is a polynomial in t, whose coefficients the tape
+// yields when evaluated on truncated power series; its real roots are isolated by the
+// monotonic-interval method the torus uses (Yuksel, HPG 2022): the roots of the derivative,
+// found the same way one degree down, split the segment into pieces on which the polynomial is
+// monotonic, so each holds at most one root.
+#pragma once
+
+#include "tape.h"
+
+#include <glint/math.h>
+#include <glint/roots.h>
+
+#include <algorithm>
+#include <array>
+#include <cfloat>
+#include <cmath>
+#include <vector>
+
+namespace glint::implicit {
+
+/// The highest degree the polynomial method takes (POV-Ray's poly stops at 35; beyond ~16 the
+/// double coefficients of a ray's restriction lose their roots to cancellation).
+inline constexpr int kMaxPolynomialDegree = 16;
+
+/// The degree of f as a polynomial in x, y, z, or -1 when the tape is not one (or exceeds
+/// kMaxPolynomialDegree).
+inline int polynomialDegree(const Tape& tape) {
+    std::vector<int> deg(tape.code.size(), -1);
+    for (size_t i = 0; i < tape.code.size(); ++i) {
+        const Instr& in = tape.code[i];
+        auto a = [&] { return deg[size_t(in.a)]; };
+        auto b = [&] { return deg[size_t(in.b)]; };
+        int d = -1;
+        switch (in.op) {
+            case Op::Const:
+                d = 0;
+                break;
+            case Op::X:
+            case Op::Y:
+            case Op::Z:
+                d = 1;
+                break;
+            case Op::Neg:
+                d = a();
+                break;
+            case Op::Add:
+            case Op::Sub:
+                d = (a() < 0 || b() < 0) ? -1 : std::max(a(), b());
+                break;
+            case Op::Mul:
+                d = (a() < 0 || b() < 0) ? -1 : a() + b();
+                break;
+            case Op::Div:
+                d = (b() == 0) ? a() : -1;
+                break;
+            case Op::PowInt:
+                d = (in.n >= 0 && a() >= 0) ? a() * in.n : -1;
+                break;
+            default:
+                d = -1;
+        }
+        if (d > kMaxPolynomialDegree) d = -1;
+        deg[i] = d;
+    }
+    return tape.code.empty() ? -1 : deg.back();
+}
+
+/// A polynomial in s, coefficient i of s^i.
+struct Series {
+    std::array<double, kMaxPolynomialDegree + 1> c;
+    int degree;
+};
+
+/// The coefficients of f(o + s d) in s. Only for tapes with polynomialDegree >= 0.
+inline Series seriesAlongRay(const Tape& tape, const Vec3d& o, const Vec3d& d) {
+    thread_local std::vector<Series> regs;
+    if (regs.size() < tape.code.size()) regs.resize(tape.code.size());
+    auto constant = [](double v) {
+        Series s{};
+        s.c[0] = v;
+        s.degree = 0;
+        return s;
+    };
+    auto mul = [](const Series& a, const Series& b) {
+        Series r{};
+        r.degree = std::min(a.degree + b.degree, kMaxPolynomialDegree);
+        for (int i = 0; i <= a.degree; ++i)
+            for (int j = 0; j <= b.degree && i + j <= kMaxPolynomialDegree; ++j)
+                r.c[size_t(i + j)] += a.c[size_t(i)] * b.c[size_t(j)];
+        return r;
+    };
+    for (size_t i = 0; i < tape.code.size(); ++i) {
+        const Instr& in = tape.code[i];
+        Series& r = regs[i];
+        switch (in.op) {
+            case Op::Const:
+                r = constant(in.k);
+                break;
+            case Op::X:
+            case Op::Y:
+            case Op::Z: {
+                int axis = in.op == Op::X ? 0 : in.op == Op::Y ? 1 : 2;
+                r = constant(o[axis]);
+                r.c[1] = d[axis];
+                r.degree = 1;
+                break;
+            }
+            case Op::Neg:
+                r = regs[size_t(in.a)];
+                for (double& v : r.c) v = -v;
+                break;
+            case Op::Add:
+            case Op::Sub: {
+                const Series &a = regs[size_t(in.a)], &b = regs[size_t(in.b)];
+                double sign = in.op == Op::Add ? 1 : -1;
+                Series t{};
+                t.degree = std::max(a.degree, b.degree);
+                for (size_t k = 0; k < t.c.size(); ++k) t.c[k] = a.c[k] + sign * b.c[k];
+                r = t;
+                break;
+            }
+            case Op::Mul:
+                r = mul(regs[size_t(in.a)], regs[size_t(in.b)]);
+                break;
+            case Op::Div: {
+                Series t = regs[size_t(in.a)];
+                double q = regs[size_t(in.b)].c[0];
+                for (double& v : t.c) v /= q;
+                r = t;
+                break;
+            }
+            case Op::PowInt: {
+                Series p = constant(1), base = regs[size_t(in.a)];
+                for (int k = 0; k < in.n; ++k) p = mul(p, base);
+                r = p;
+                break;
+            }
+            default:
+                r = constant(0);
+                break;  // not reached for polynomial tapes
+        }
+    }
+    Series out = regs[tape.code.size() - 1];
+    while (out.degree > 0 && out.c[size_t(out.degree)] == 0) --out.degree;
+    return out;
+}
+
+inline double hornerSeries(const double* c, int n, double s) {
+    double v = c[n];
+    for (int i = n - 1; i >= 0; --i) v = v * s + c[i];
+    return v;
+}
+
+/// The real roots of c[0] + ... + c[n] s^n in (lo, hi), ascending: the roots of the
+/// derivative split the range into monotonic pieces, each searched by safeguarded Newton where
+/// its ends differ in sign. Returns their number.
+inline int isolateRoots(const double* c, int n, double lo, double hi, double* roots) {
+    if (n <= 0) return 0;
+    if (n == 1) {
+        if (c[1] == 0) return 0;
+        double r = -c[0] / c[1];
+        if (!(r > lo && r < hi)) return 0;
+        roots[0] = r;
+        return 1;
+    }
+    double dc[kMaxPolynomialDegree];
+    for (int i = 0; i < n; ++i) dc[i] = (i + 1) * c[i + 1];
+    double ends[kMaxPolynomialDegree + 1];
+    ends[0] = lo;
+    int ne = 1 + isolateRoots(dc, n - 1, lo, hi, ends + 1);
+    ends[ne++] = hi;
+    // The double resolution of the range: roots are not resolved below it.
+    double tol = 4 * DBL_EPSILON * std::max({std::abs(lo), std::abs(hi), DBL_MIN});
+    auto f = [&](double s) { return hornerSeries(c, n, s); };
+    auto df = [&](double s) { return hornerSeries(dc, n - 1, s); };
+    int count = 0;
+    double va = f(ends[0]);
+    for (int i = 0; i + 1 < ne; ++i) {
+        double vb = f(ends[i + 1]);
+        if ((va < 0) != (vb < 0))
+            roots[count++] = bracketedRoot(f, df, ends[i], ends[i + 1], va < 0, tol);
+        va = vb;
+    }
+    return count;
+}
+
+}  // namespace glint::implicit
