@@ -88,7 +88,7 @@ inline Series seriesAlongRay(const Tape& tape, const Vec3d& o, const Vec3d& d) {
         r.degree = std::min(a.degree + b.degree, kMaxPolynomialDegree);
         for (int i = 0; i <= a.degree; ++i)
             for (int j = 0; j <= b.degree && i + j <= kMaxPolynomialDegree; ++j)
-                r.c[size_t(i + j)] += a.c[size_t(i)] * b.c[size_t(j)];
+                r.c[size_t(i) + size_t(j)] += a.c[size_t(i)] * b.c[size_t(j)];
         return r;
     };
     for (size_t i = 0; i < tape.code.size(); ++i) {

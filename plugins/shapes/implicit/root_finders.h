@@ -317,7 +317,7 @@ inline bool polynomialRoots(const RayFunction& g, double t0, double t1, int degr
     p.c[0] -= g.level();
     double lo = t0 - tm, hi = t1 - tm;
     double dc[kMaxPolynomialDegree];
-    for (int i = 0; i < p.degree; ++i) dc[i] = (i + 1) * p.c[size_t(i + 1)];
+    for (int i = 0; i < p.degree; ++i) dc[i] = (i + 1) * p.c[size_t(i) + 1];
     double ends[kMaxPolynomialDegree + 1];
     ends[0] = lo;
     int ne = 1 + isolateRoots(dc, p.degree - 1, lo, hi, ends + 1);
