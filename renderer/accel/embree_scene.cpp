@@ -149,6 +149,61 @@ void resolveSpherePointHit(const GeometryRecord& rec, const Ray& ray, float t, S
     hit->light = rec.light;
 }
 
+// A subdivision surface Embree tessellated itself: the point is where the ray met Embree's
+// triangles, o + t d, with the bound of that (hit_error.h), so that a spawned ray clears the
+// surface Embree actually intersects, and the image shows that surface's position error. The
+// shading frame is the limit surface's (rtcInterpolate): its derivatives and their normal.
+void resolveSubdivisionHit(const GeometryRecord& rec, const Ray& ray, const RTCRayHit& rh,
+                           SurfaceHit* hit) {
+    // Instanced cages are intersected in object space, where Embree's rounded ray is.
+    Ray local = rec.instance ? rec.placement.toChild(ray) : ray;
+    // Embree maps an instance's ray with its float transform: three more roundings.
+    constexpr int kInstanceRoundings = 3;
+    auto [p, pError] =
+        accel::rayPoint(local.o, local.d, rh.ray.tfar, rec.instance ? kInstanceRoundings : 0);
+    alignas(16) float P[4], dPdu[4], dPdv[4];
+    RTCInterpolateArguments args{};
+    args.geometry = rec.subdivision;
+    args.primID = rh.hit.primID;
+    args.u = rh.hit.u;
+    args.v = rh.hit.v;
+    args.bufferType = RTC_BUFFER_TYPE_VERTEX;
+    args.bufferSlot = 0;
+    args.P = P;
+    args.dPdu = dPdu;
+    args.dPdv = dPdv;
+    args.valueCount = 3;
+    rtcInterpolate(&args);
+    Vec3f dpdu{dPdu[0], dPdu[1], dPdu[2]}, dpdv{dPdv[0], dPdv[1], dPdv[2]};
+    // Embree's Ng is that of the triangle it hit (object space for instances): the plane a
+    // spawned ray's offset has to clear.
+    Vec3f ng = normalize(Vec3f{rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z});
+    Vec3f n = cross(dpdu, dpdv);
+    float len = length(n);
+    // At an extraordinary vertex the derivatives can vanish: the facet's normal stands in.
+    Vec3f ns = len > 0 && std::isfinite(len) ? n / len : ng;
+    if (!std::isfinite(ng.x + ng.y + ng.z)) ng = ns;
+    ng = faceForward(ng, ns);
+    hit->uv = {rh.hit.u, rh.hit.v};
+    if (rec.instance) {
+        const Transform& renderFromObject = rec.placement.parentFromChild();
+        hit->p = renderFromObject.point(p, pError, &hit->pError);
+        hit->ng = normalize(renderFromObject.normal(ng));
+        hit->ns = normalize(renderFromObject.normal(ns));
+        hit->dpdu = renderFromObject.vector(dpdu);
+        hit->dpdv = renderFromObject.vector(dpdv);
+    } else {
+        hit->p = p;
+        hit->pError = pError;
+        hit->ng = ng;
+        hit->ns = ns;
+        hit->dpdu = dpdu;
+        hit->dpdv = dpdv;
+    }
+    hit->material = rec.material;
+    hit->light = rec.light;
+}
+
 // The render-space hit of the record Embree reported, by the record's type. User geometry was
 // resolved by its intersect callback already.
 void resolveHit(const GeometryRecord& rec, const Ray& ray, const RTCRayHit& rh,
@@ -162,6 +217,9 @@ void resolveHit(const GeometryRecord& rec, const Ray& ray, const RTCRayHit& rh,
             return;
         case NativeGeometry::Type::SpherePoints:
             resolveSpherePointHit(rec, ray, rh.ray.tfar, hit);
+            return;
+        case NativeGeometry::Type::Subdivision:
+            resolveSubdivisionHit(rec, ray, rh, hit);
             return;
     }
 }

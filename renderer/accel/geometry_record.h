@@ -8,6 +8,8 @@
 #include <glint/placement.h>
 #include <glint/shape.h>
 
+#include <embree3/rtcore.h>
+
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -43,6 +45,10 @@ struct GeometryRecord {
     const uint32_t* indices = nullptr;
     const Vec3f* normals = nullptr;
     const Vec2f* uvs = nullptr;
+
+    // Subdivision: the Embree geometry, for rtcInterpolate (its vertices are in the space of
+    // renderFromObject, as triangles' are). The scene holds the reference.
+    RTCGeometry subdivision = nullptr;
 
     // SpherePoints: centre and radius in render space.
     Vec3f sphereCenter;

@@ -14,6 +14,18 @@ PointWithError barycentricPoint(const Vec3f& p0, const Vec3f& p1, const Vec3f& p
     return {p, pError};
 }
 
+PointWithError rayPoint(const Vec3f& o, const Vec3f& d, float t, int roundings) {
+    Vec3d exact = Vec3d(o) + Vec3d(d) * double(t);
+    Vec3f p(exact);
+    // Embree's t: v0 - o (1 rounding), the edges and their cross product (3), the two dot
+    // products of three terms (3 each, on numerator and denominator) and its reciprocal refined
+    // by one Newton step (2): 9 relative errors on the distance from o, whose terms are at most
+    // |o| and |t d| in size; and 1 for rounding the point once.
+    Vec3f along = abs(o) + abs(d * t);
+    Vec3f pError = along * gamma(9 + roundings) + abs(p) * gamma(1);
+    return {p, {nextFloatUp(pError.x), nextFloatUp(pError.y), nextFloatUp(pError.z)}};
+}
+
 Vec3f addEmbreePlaneError(const Vec3f& pError, const Vec3f& p0, const Vec3f& p1, const Vec3f& p2) {
     Vec3d v0(p0), v1(p1), v2(p2);
     Vec3d a = abs(v0 - v1), b = abs(v2 - v0), c = abs(v2 - v1);

@@ -24,6 +24,14 @@ struct PointWithError {
 PointWithError barycentricPoint(const Vec3f& p0, const Vec3f& p1, const Vec3f& p2, float b0,
                                 float b1, float b2);
 
+/// The point o + t d of a hit on triangles Embree made itself (the grid it tessellates a
+/// subdivision patch into), which Glint cannot rebuild from barycentrics. The bound covers the
+/// point's rounding and the error of Embree's float t: its triangle test rounds the vertex
+/// offset from o, the normal and two dot products, and approximates the division, each a
+/// relative error on the point's distance along the ray and from o. `roundings` adds the
+/// roundings of the ray itself (an instance's object-space ray is mapped by Embree in float).
+PointWithError rayPoint(const Vec3f& o, const Vec3f& d, float t, int roundings = 0);
+
 /// Embree intersects a triangle with the plane of its float normal e2 x e1 (Moeller-Trumbore),
 /// whose cross product cancels for long thin triangles: the plane it tests may be tilted against
 /// the true one by the normal's error across it, and so lie off the triangle by that tilt times

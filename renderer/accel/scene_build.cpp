@@ -78,6 +78,45 @@ void checkMesh(const TriangleMesh* mesh, std::span<const Transform> placements,
     for (const Transform& t : placements) checkBounds(t.bounds(objectBounds), s);
 }
 
+// As for meshes: the cage is data from outside, and Embree reads its buffers unchecked.
+void checkCage(const SubdivisionCage* cage, std::span<const Transform> placements,
+               const ShapeOrigin& s) {
+    auto fail = [&](const std::string& what) {
+        throwError(s.loc, "shape '" + s.typeName + "' gave an invalid subdivision cage: " + what);
+    };
+    if (!cage) fail("the cage pointer is null");
+    size_t corners = 0;
+    for (uint32_t n : cage->faceSizes) {
+        if (n < 3 || n > 15) fail("a face has " + std::to_string(n) + " corners (Embree: 3 to 15)");
+        corners += n;
+    }
+    if (cage->faceSizes.empty() || corners != cage->indices.size())
+        fail("the face sizes do not add up to the index count");
+    size_t nv = cage->positions.size();
+    for (uint32_t i : cage->indices)
+        if (i >= nv)
+            fail("index " + std::to_string(i) + " exceeds the " + std::to_string(nv) + " vertices");
+    if (cage->creaseEdges.size() != 2 * cage->creaseSharpness.size())
+        fail("the creases and their sharpness differ in number");
+    if (cage->cornerVertices.size() != cage->cornerSharpness.size())
+        fail("the corners and their sharpness differ in number");
+    for (uint32_t i : cage->creaseEdges)
+        if (i >= nv) fail("a crease names vertex " + std::to_string(i));
+    for (uint32_t i : cage->cornerVertices)
+        if (i >= nv) fail("a corner names vertex " + std::to_string(i));
+    for (uint32_t f : cage->holes)
+        if (f >= cage->faceSizes.size()) fail("a hole names face " + std::to_string(f));
+    if (!(cage->segmentsPerEdge >= 1 && cage->segmentsPerEdge <= 4096))
+        fail("the tessellation rate is not 1 to 4096 segments per edge");
+    Bounds3f objectBounds;
+    for (const Vec3f& p : cage->positions) {
+        if (!std::isfinite(p.x + p.y + p.z)) fail("a vertex position is not finite");
+        objectBounds.extend(p);
+    }
+    // The limit surface lies in the cage's convex hull.
+    for (const Transform& t : placements) checkBounds(t.bounds(objectBounds), s);
+}
+
 // Embree's native spheres are round in render space: their transform may rotate, translate and
 // scale uniformly, but not stretch or shear.
 bool uniformScale(const Transform& t, double* scale) {
@@ -109,9 +148,9 @@ class GeometryBuilder {
     void finish(const FileLoc& sceneLoc);
 
   private:
-    // Places a shared mesh once per placement, each an Embree instance of the one child scene
-    // every shape with this mesh uses, with the placement's material.
-    void instanceMesh(const Shape& shape, const TriangleMesh& mesh,
+    // Places a shared mesh (or subdivision cage) once per placement, each an Embree instance of
+    // the one child scene every shape with this geometry uses, with the placement's material.
+    void instanceMesh(const Shape& shape, const NativeGeometry& native,
                       std::span<const ShapePlacement> placements, const ShapeOrigin& origin);
     // Adds `shape` at one placement as a geometry of its own.
     void addPlaced(const Shape& shape, const NativeGeometry& native,
@@ -126,6 +165,8 @@ class GeometryBuilder {
                                   GeometryRecord* rec);
     RTCGeometry buildTriangles(const TriangleMesh& mesh, const Transform& renderFromObject,
                                GeometryRecord* rec);
+    RTCGeometry buildSubdivision(const SubdivisionCage& cage, const Transform& renderFromObject,
+                                 GeometryRecord* rec);
     RTCGeometry buildSpherePoint(const NativeGeometry& sphere, const Transform& renderFromObject,
                                  const ShapeOrigin& origin, GeometryRecord* rec);
 
@@ -149,18 +190,23 @@ void GeometryBuilder::add(const ShapeRecord& s) {
     for (const ShapePlacement& p : s.placements) transforms.push_back(p.renderFromObject);
     if (native.type == Type::Triangles)
         checkMesh(native.mesh, transforms, origin);
+    else if (native.type == Type::Subdivision)
+        checkCage(native.cage, transforms, origin);
     else if (shape.bounded())
         checkBounds(shape, transforms, origin);
-    if (native.type == Type::Triangles && s.placements.size() > 1) {
-        instanceMesh(shape, *native.mesh, s.placements, origin);
+    bool shareable = native.type == Type::Triangles || native.type == Type::Subdivision;
+    if (shareable && s.placements.size() > 1) {
+        instanceMesh(shape, native, s.placements, origin);
         return;
     }
     for (const ShapePlacement& p : s.placements) addPlaced(shape, native, p, origin);
 }
 
-void GeometryBuilder::instanceMesh(const Shape& shape, const TriangleMesh& mesh,
+void GeometryBuilder::instanceMesh(const Shape& shape, const NativeGeometry& native,
                                    std::span<const ShapePlacement> placements,
                                    const ShapeOrigin& origin) {
+    // Cut-outs look up texture coordinates the way triangles interpolate them.
+    bool cutouts = native.type == Type::Triangles;
     bool anyFiltered = false;
     for (const ShapePlacement& p : placements)
         anyFiltered = anyFiltered || (p.material && p.material->mayTransmit()) || p.light;
@@ -168,13 +214,13 @@ void GeometryBuilder::instanceMesh(const Shape& shape, const TriangleMesh& mesh,
     out_.childScenes.push_back(child);
     auto ownedMeshRec = std::make_unique<GeometryRecord>();
     GeometryRecord* meshRec = ownedMeshRec.get();
-    meshRec->type = Type::Triangles;
+    meshRec->type = native.type;
     meshRec->shape = &shape;
     meshRec->material = placements.front().material;
     meshRec->filtered = anyFiltered;
     for (const ShapePlacement& p : placements)
-        meshRec->cutout = meshRec->cutout || (p.material && p.material->hasCutouts());
-    attach(child, buildTriangles(mesh, Transform{}, meshRec), meshRec);
+        meshRec->cutout = meshRec->cutout || (cutouts && p.material && p.material->hasCutouts());
+    attach(child, build(shape, native, Transform{}, origin, meshRec), meshRec);
     rtcCommitScene(child);
     dev_.check(origin.loc);
     out_.meshRecords.push_back(std::move(ownedMeshRec));  // the child geometry points at it
@@ -187,7 +233,7 @@ void GeometryBuilder::instanceMesh(const Shape& shape, const TriangleMesh& mesh,
         rec->material = p.material;
         rec->light = p.light;
         rec->filtered = (p.material && p.material->mayTransmit()) || p.light;
-        rec->cutout = p.material && p.material->hasCutouts();
+        rec->cutout = cutouts && p.material && p.material->hasCutouts();
         rec->placement = Placement(t);
         RTCGeometry inst = rtcNewGeometry(dev_.handle(), RTC_GEOMETRY_TYPE_INSTANCE);
         rtcSetGeometryInstancedScene(inst, child);
@@ -236,6 +282,8 @@ RTCGeometry GeometryBuilder::build(const Shape& shape, const NativeGeometry& nat
             return buildTriangles(*native.mesh, renderFromObject, rec);
         case Type::SpherePoints:
             return buildSpherePoint(native, renderFromObject, origin, rec);
+        case Type::Subdivision:
+            return buildSubdivision(*native.cage, renderFromObject, rec);
     }
     // A plugin built against another SDK may name a type this host does not know.
     throwError(origin.loc, "shape '" + origin.typeName + "' gave an unknown native geometry type " +
@@ -283,6 +331,94 @@ RTCGeometry GeometryBuilder::buildTriangles(const TriangleMesh& mesh,
         rec->normals = normals;
     }
     if (!mesh.uvs.empty()) rec->uvs = mesh.uvs.data();
+    return geom;
+}
+
+RTCSubdivisionMode embreeBoundary(SubdivisionCage::Boundary b) {
+    switch (b) {
+        case SubdivisionCage::Boundary::None:
+            return RTC_SUBDIVISION_MODE_NO_BOUNDARY;
+        case SubdivisionCage::Boundary::EdgeOnly:
+            return RTC_SUBDIVISION_MODE_SMOOTH_BOUNDARY;
+        case SubdivisionCage::Boundary::EdgeAndCorner:
+            break;
+    }
+    return RTC_SUBDIVISION_MODE_PIN_CORNERS;
+}
+
+// OpenSubdiv's infinite sharpness (10 and more) is Embree's infinity: the two agree on every
+// sharpness below it, and infinitely sharp features must stay sharp at any rate in both.
+float embreeSharpness(float s) {
+    return s >= SubdivisionCage::kInfiniteSharpness ? std::numeric_limits<float>::infinity() : s;
+}
+
+template <typename T>
+T* newBuffer(RTCGeometry geom, RTCBufferType type, RTCFormat format, size_t count) {
+    return static_cast<T*>(rtcSetNewGeometryBuffer(geom, type, 0, format, sizeof(T), count));
+}
+
+// Baked into render space as triangles are, unless the placement is the identity (a child
+// scene's cage). One tessellation rate for the whole cage: every edge gets it on both sides.
+RTCGeometry GeometryBuilder::buildSubdivision(const SubdivisionCage& cage,
+                                              const Transform& renderFromObject,
+                                              GeometryRecord* rec) {
+    const Transform* bake = renderFromObject.isIdentity() ? nullptr : &renderFromObject;
+    RTCGeometry geom = rtcNewGeometry(dev_.handle(), RTC_GEOMETRY_TYPE_SUBDIVISION);
+    auto* faces =
+        newBuffer<uint32_t>(geom, RTC_BUFFER_TYPE_FACE, RTC_FORMAT_UINT, cage.faceSizes.size());
+    auto* idx =
+        newBuffer<uint32_t>(geom, RTC_BUFFER_TYPE_INDEX, RTC_FORMAT_UINT, cage.indices.size());
+    // Embree's subdivision kernels load vertices four floats at a time and check all four are
+    // finite: a 16-byte stride with a zero fourth component (as its tutorials' Vec3fa).
+    auto* pos = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                            RTC_FORMAT_FLOAT3, 4 * sizeof(float),
+                                                            cage.positions.size()));
+    if (!faces || !idx || !pos) return geom;
+    std::copy(cage.faceSizes.begin(), cage.faceSizes.end(), faces);
+    std::copy(cage.indices.begin(), cage.indices.end(), idx);
+    for (size_t i = 0; i < cage.positions.size(); ++i) {
+        Vec3f p = bake ? bake->point(cage.positions[i]) : cage.positions[i];
+        pos[4 * i] = p.x, pos[4 * i + 1] = p.y, pos[4 * i + 2] = p.z, pos[4 * i + 3] = 0;
+    }
+    // A mirroring transform reverses the winding of baked faces: reverse each face after its
+    // first corner, which keeps the corner the face's parametrisation starts at.
+    if (bake && bake->determinant() < 0) {
+        uint32_t* face = idx;
+        for (uint32_t n : cage.faceSizes) {
+            std::reverse(face + 1, face + n);
+            face += n;
+        }
+    }
+    if (!cage.creaseEdges.empty()) {
+        auto* edges = static_cast<uint32_t*>(
+            rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_EDGE_CREASE_INDEX, 0, RTC_FORMAT_UINT2,
+                                    2 * sizeof(uint32_t), cage.creaseSharpness.size()));
+        auto* weights = newBuffer<float>(geom, RTC_BUFFER_TYPE_EDGE_CREASE_WEIGHT, RTC_FORMAT_FLOAT,
+                                         cage.creaseSharpness.size());
+        if (!edges || !weights) return geom;
+        std::copy(cage.creaseEdges.begin(), cage.creaseEdges.end(), edges);
+        std::transform(cage.creaseSharpness.begin(), cage.creaseSharpness.end(), weights,
+                       embreeSharpness);
+    }
+    if (!cage.cornerVertices.empty()) {
+        auto* vertices = newBuffer<uint32_t>(geom, RTC_BUFFER_TYPE_VERTEX_CREASE_INDEX,
+                                             RTC_FORMAT_UINT, cage.cornerVertices.size());
+        auto* weights = newBuffer<float>(geom, RTC_BUFFER_TYPE_VERTEX_CREASE_WEIGHT,
+                                         RTC_FORMAT_FLOAT, cage.cornerSharpness.size());
+        if (!vertices || !weights) return geom;
+        std::copy(cage.cornerVertices.begin(), cage.cornerVertices.end(), vertices);
+        std::transform(cage.cornerSharpness.begin(), cage.cornerSharpness.end(), weights,
+                       embreeSharpness);
+    }
+    if (!cage.holes.empty()) {
+        auto* holes =
+            newBuffer<uint32_t>(geom, RTC_BUFFER_TYPE_HOLE, RTC_FORMAT_UINT, cage.holes.size());
+        if (!holes) return geom;
+        std::copy(cage.holes.begin(), cage.holes.end(), holes);
+    }
+    rtcSetGeometrySubdivisionMode(geom, 0, embreeBoundary(cage.boundary));
+    rtcSetGeometryTessellationRate(geom, cage.segmentsPerEdge);
+    rec->subdivision = geom;
     return geom;
 }
 

@@ -23,3 +23,14 @@ endforeach()
 # computes a wrong prefix ("/include"); pkg-config is right.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OpenColorIO REQUIRED IMPORTED_TARGET OpenColorIO)
+
+# Debian's OpenSubdivTargets.cmake names static archives (libosdCPU.a) the package does not ship,
+# so find_package(OpenSubdiv) fails: find the header and the shared library, and make the target.
+find_path(OpenSubdiv_INCLUDE_DIR opensubdiv/version.h REQUIRED)
+find_library(OpenSubdiv_osdCPU_LIBRARY osdCPU REQUIRED)
+if(NOT TARGET Glint::OpenSubdiv)
+  add_library(Glint::OpenSubdiv UNKNOWN IMPORTED)
+  set_target_properties(Glint::OpenSubdiv PROPERTIES
+                        IMPORTED_LOCATION "${OpenSubdiv_osdCPU_LIBRARY}"
+                        INTERFACE_INCLUDE_DIRECTORIES "${OpenSubdiv_INCLUDE_DIR}")
+endif()

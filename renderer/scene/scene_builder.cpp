@@ -254,6 +254,10 @@ ChildShape SceneBuilder::createChild(const ObjectDesc& desc) const {
         throwError(desc.loc, "shape '" + child.typeName +
                                  "' is a triangle mesh, not an analytic solid: it cannot be "
                                  "nested here");
+    if (child.shape->nativeGeometry().type == NativeGeometry::Type::Subdivision)
+        throwError(desc.loc, "shape '" + child.typeName +
+                                 "' is a subdivision surface, not an analytic solid: it cannot "
+                                 "be nested here");
     return child;
 }
 

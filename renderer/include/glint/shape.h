@@ -47,19 +47,43 @@ struct TriangleMesh {
     uint32_t triangleCount() const { return uint32_t(indices.size() / 3); }
 };
 
+/// A Catmull-Clark control cage in object space: faces of any size (Embree takes 3 to 15
+/// corners), with OpenSubdiv's and Embree's common feature set. Validated by the shape.
+struct SubdivisionCage {
+    /// How the surface meets the cage's boundary edges (OpenSubdiv's VtxBoundaryInterpolation).
+    enum class Boundary {
+        None,      ///< faces on the boundary are not rendered (they only shape their neighbours)
+        EdgeOnly,  ///< boundary edges are sharp creases; corners stay smooth
+        EdgeAndCorner,  ///< boundary edges sharp, and vertices of one face pinned as corners
+    };
+    std::vector<Vec3f> positions;
+    std::vector<uint32_t> faceSizes;     // corners per face
+    std::vector<uint32_t> indices;       // the faces' corners, counter-clockwise seen from outside
+    std::vector<uint32_t> creaseEdges;   // vertex pairs of sharpened edges
+    std::vector<float> creaseSharpness;  // one per pair; kInfiniteSharpness or more: infinite
+    std::vector<uint32_t> cornerVertices;  // sharpened vertices
+    std::vector<float> cornerSharpness;    // one per vertex
+    std::vector<uint32_t> holes;           // faces left out of the surface
+    Boundary boundary = Boundary::EdgeAndCorner;
+    /// Embree's tessellation: segments along every edge (one rate, so shared edges agree).
+    float segmentsPerEdge = 8;
+    /// OpenSubdiv's convention: a sharpness of 10 or more is infinitely sharp.
+    static constexpr float kInfiniteSharpness = 10;
+};
+
 /// Geometry a shape hands the host for Embree to intersect natively, in object space. `type`
 /// says which of the fields below describe it; the others keep their defaults. A shape whose
 /// type is not None is placed and intersected by Embree itself: its analytic intersect() and
 /// occluded() are never called, and it cannot be nested in CSG.
 ///
-/// One case per kind of Embree geometry. A new kind (Catmull-Clark subdivision: a cage of face
-/// vertex counts, indices, creases and a tessellation rate) takes a Type, a pointer to its data
-/// here, and in the Embree layer one builder and one hit resolver.
+/// One case per kind of Embree geometry: a new kind takes a Type, a pointer to its data here, and
+/// in the Embree layer one builder and one hit resolver.
 struct NativeGeometry {
     enum class Type {
         None,          ///< analytic: the host calls the shape's intersect() (Embree user geometry)
         Triangles,     ///< `mesh` (RTC_GEOMETRY_TYPE_TRIANGLE)
         SpherePoints,  ///< a sphere of `radius` about `center` (RTC_GEOMETRY_TYPE_SPHERE_POINT)
+        Subdivision,   ///< `subdiv` (RTC_GEOMETRY_TYPE_SUBDIVISION), since ABI 5.1
     };
     Type type = Type::None;
     /// Triangles. Owned by the shape and alive as long as it is; shapes that return the same
@@ -68,12 +92,18 @@ struct NativeGeometry {
     /// SpherePoints.
     Vec3f center;
     float radius = 0;
+    /// Subdivision. Owned by the shape and alive as long as it is; shared and placed as meshes
+    /// are.
+    const SubdivisionCage* cage = nullptr;
 
     static NativeGeometry triangles(const TriangleMesh* mesh) {
-        return {Type::Triangles, mesh, {}, 0};
+        return {Type::Triangles, mesh, {}, 0, nullptr};
     }
     static NativeGeometry spherePoint(const Vec3f& center, float radius) {
-        return {Type::SpherePoints, nullptr, center, radius};
+        return {Type::SpherePoints, nullptr, center, radius, nullptr};
+    }
+    static NativeGeometry subdivision(const SubdivisionCage* cage) {
+        return {Type::Subdivision, nullptr, {}, 0, cage};
     }
 };
 

@@ -1,0 +1,191 @@
+// SPDX-License-Identifier: Apache-2.0
+/**
+ * subdiv — Catmull-Clark subdivision surface of a control cage.
+ *
+ * | parameter        | type    | default           | meaning                                              |
+ * |------------------|---------|-------------------|------------------------------------------------------|
+ * | file             | path    | ""                | Wavefront OBJ cage (its v and f statements)          |
+ * | positions        | vec3[]  | []                | inline cage vertices (flat or [[x,y,z], ...])        |
+ * | face_sizes       | int[]   | []                | corners of each face; empty: every face is a quad    |
+ * | indices          | int[]   | []                | the faces' vertex indices, counter-clockwise         |
+ * | creases          | int[]   | []                | vertex pairs of sharpened edges                      |
+ * | crease_sharpness | float[] | []                | one per crease, or one for all; 10 or more: infinite |
+ * | corners          | int[]   | []                | sharpened vertices                                   |
+ * | corner_sharpness | float[] | []                | one per corner, or one for all; 10 or more: infinite |
+ * | holes            | int[]   | []                | faces left out of the surface                        |
+ * | boundary         | string  | "edge_and_corner" | "none", "edge_only" or "edge_and_corner"             |
+ * | method           | string  | "embree"          | "embree" (native subdivision) or "osd" (OpenSubdiv)  |
+ * | rate             | float   | 8                 | embree: tessellation segments per edge (>= 1)        |
+ * | level            | int     | 3                 | osd: uniform refinement level (1 to 8)               |
+ *
+ * Give either `file` or `positions` + `indices`; the sharpness, corner and hole arrays index the
+ * cage either way. `boundary` is OpenSubdiv's vertex boundary interpolation (Embree's
+ * NO_BOUNDARY, SMOOTH_BOUNDARY and PIN_CORNERS). "embree" hands the cage to Embree's native
+ * subdivision geometry, tessellated at `rate` segments along every edge (one rate for the whole
+ * cage, so a shared edge is diced alike on both sides: no cracks); faces take 3 to 15 corners.
+ * "osd" refines the cage with OpenSubdiv Far uniformly to `level`, moves every vertex to its limit
+ * position with its limit normal, and renders the triangles as a `mesh` would (area lights
+ * included). A cage is an asset as meshes are: placed more than once it is built once and
+ * instanced by Embree.
+ */
+#include "subdiv/cage_check.h"
+#include "subdiv/obj_cage.h"
+#include "subdiv/osd_refiner.h"
+
+#include <glint/glint.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace {
+
+using glint::FileLoc;
+using glint::SubdivisionCage;
+using glint::Vec3f;
+namespace subdiv = glint::shapes::subdiv;
+
+// Embree's subdivision faces have at most 15 corners; OpenSubdiv takes any.
+constexpr uint32_t kEmbreeMaxFaceSize = 15;
+// Each level multiplies the faces by four: level 8 makes 65536 quads of every cage face, past
+// which a cage would not fit in memory anyway.
+constexpr int kMaxLevel = 8;
+
+std::vector<uint32_t> indicesFrom(const glint::ParamDict& params, const char* name) {
+    std::vector<uint32_t> out;
+    for (int i : params.getInts(name)) {
+        if (i < 0) params.error(name, "index " + std::to_string(i) + " is negative");
+        out.push_back(uint32_t(i));
+    }
+    return out;
+}
+
+// One sharpness per feature, or one given for all of them.
+std::vector<float> sharpnessFrom(const glint::ParamDict& params, const char* name, size_t count) {
+    std::vector<float> s = params.getFloats(name);
+    if (s.size() == 1 && count > 1) s.assign(count, s[0]);
+    return s;
+}
+
+SubdivisionCage::Boundary boundaryFrom(const glint::ParamDict& params) {
+    std::string b = params.getString("boundary");
+    if (b == "none") return SubdivisionCage::Boundary::None;
+    if (b == "edge_only") return SubdivisionCage::Boundary::EdgeOnly;
+    if (b != "edge_and_corner")
+        params.error("boundary",
+                     "must be \"none\", \"edge_only\" or \"edge_and_corner\", not \"" + b + "\"");
+    return SubdivisionCage::Boundary::EdgeAndCorner;
+}
+
+class Subdiv final : public glint::Shape {
+  public:
+    // Embree's native subdivision of `cage`.
+    explicit Subdiv(std::shared_ptr<const SubdivisionCage> cage) : cage_(std::move(cage)) {
+        for (const Vec3f& p : cage_->positions) bounds_.extend(p);
+    }
+    // OpenSubdiv's refinement, as triangles.
+    explicit Subdiv(std::shared_ptr<const glint::TriangleMesh> mesh) : mesh_(std::move(mesh)) {
+        for (const Vec3f& p : mesh_->positions) bounds_.extend(p);
+    }
+
+    static glint::Object* create(const glint::ParamDict& params, const FileLoc& loc) {
+        std::string file = params.getPath("file");
+        std::string method = params.getString("method");
+        if (method != "embree" && method != "osd")
+            params.error("method", "must be \"embree\" or \"osd\", not \"" + method + "\"");
+        bool embree = method == "embree";
+        // Each method's own parameter is an error with the other, rather than silently unused.
+        float rate = params.getFloat("rate");
+        int level = params.getInt("level");
+        if (embree && params.given("level"))
+            params.error("level", "applies to \"method\": \"osd\"; Embree's is \"rate\"");
+        if (!embree && params.given("rate"))
+            params.error("rate", "applies to \"method\": \"embree\"; OpenSubdiv's is \"level\"");
+        if (!(rate >= 1 && rate <= 4096))
+            params.error("rate", "must be 1 to 4096 segments per edge (Embree's limit)");
+        if (level < 1 || level > kMaxLevel)
+            params.error("level", "must be 1 to " + std::to_string(kMaxLevel));
+
+        auto cage = std::make_shared<SubdivisionCage>();
+        subdiv::CageLocations where;
+        std::vector<Vec3f> positions = params.getVec3s("positions");
+        std::vector<uint32_t> faceSizes = indicesFrom(params, "face_sizes");
+        std::vector<uint32_t> indices = indicesFrom(params, "indices");
+        if (!file.empty()) {
+            for (const char* inline_ : {"positions", "face_sizes", "indices"})
+                if (params.given(inline_))
+                    params.error(inline_, "give either \"file\" or inline arrays, not both");
+            subdiv::readObjCage(file, params.loc("file"), cage.get(), &where);
+        } else {
+            if (positions.empty()) glint::throwError(loc, "subdiv needs \"file\" or \"positions\"");
+            if (indices.empty()) params.error("indices", "the cage needs faces");
+            if (faceSizes.empty()) {
+                if (indices.size() % 4 != 0)
+                    params.error("indices", "without \"face_sizes\" every face is a quad: needs "
+                                            "four indices per face, got " +
+                                                std::to_string(indices.size()));
+                faceSizes.assign(indices.size() / 4, 4);
+            }
+            cage->positions = std::move(positions);
+            cage->faceSizes = std::move(faceSizes);
+            cage->indices = std::move(indices);
+            where.positions = params.loc("positions");
+            where.indices = params.loc("indices");
+        }
+        where.faceSizes = params.loc("face_sizes");
+        cage->creaseEdges = indicesFrom(params, "creases");
+        cage->creaseSharpness =
+            sharpnessFrom(params, "crease_sharpness", cage->creaseEdges.size() / 2);
+        cage->cornerVertices = indicesFrom(params, "corners");
+        cage->cornerSharpness =
+            sharpnessFrom(params, "corner_sharpness", cage->cornerVertices.size());
+        cage->holes = indicesFrom(params, "holes");
+        cage->boundary = boundaryFrom(params);
+        cage->segmentsPerEdge = rate;
+        where.creases = params.loc("creases");
+        where.creaseSharpness = params.loc("crease_sharpness");
+        where.corners = params.loc("corners");
+        where.cornerSharpness = params.loc("corner_sharpness");
+        where.holes = params.loc("holes");
+        subdiv::checkCage(*cage, where, embree ? kEmbreeMaxFaceSize : UINT32_MAX);
+        if (embree) return new Subdiv(std::shared_ptr<const SubdivisionCage>(std::move(cage)));
+        return new Subdiv(std::make_shared<const glint::TriangleMesh>(
+            subdiv::refineToLimit(*cage, level, file.empty() ? loc : params.loc("file"))));
+    }
+
+    glint::NativeGeometry nativeGeometry() const override {
+        if (mesh_) return glint::NativeGeometry::triangles(mesh_.get());
+        return glint::NativeGeometry::subdivision(cage_.get());
+    }
+    // Catmull-Clark's weights are positive and sum to one (creases and corners included), so
+    // the limit surface lies in the cage's convex hull, and inside its box.
+    glint::Bounds3f bounds(uint32_t) const override { return bounds_; }
+
+  private:
+    std::shared_ptr<const SubdivisionCage> cage_;
+    std::shared_ptr<const glint::TriangleMesh> mesh_;
+    glint::Bounds3f bounds_;
+};
+
+constexpr glint::ParamSpec kParams[] = {
+    {"file", glint::ParamType::Path, "\"\"", "Wavefront OBJ cage"},
+    {"positions", glint::ParamType::Vec3Array, "[]", "inline cage vertices"},
+    {"face_sizes", glint::ParamType::IntArray, "[]", "corners of each face (empty: quads)"},
+    {"indices", glint::ParamType::IntArray, "[]", "the faces' vertex indices"},
+    {"creases", glint::ParamType::IntArray, "[]", "vertex pairs of sharpened edges"},
+    {"crease_sharpness", glint::ParamType::FloatArray, "[]", "per crease, or one for all"},
+    {"corners", glint::ParamType::IntArray, "[]", "sharpened vertices"},
+    {"corner_sharpness", glint::ParamType::FloatArray, "[]", "per corner, or one for all"},
+    {"holes", glint::ParamType::IntArray, "[]", "faces left out"},
+    {"boundary", glint::ParamType::String, "\"edge_and_corner\"",
+     "\"none\", \"edge_only\" or \"edge_and_corner\""},
+    {"method", glint::ParamType::String, "\"embree\"", "\"embree\" or \"osd\""},
+    {"rate", glint::ParamType::Float, "8", "embree: segments per edge"},
+    {"level", glint::ParamType::Int, "3", "osd: refinement level"},
+};
+
+}  // namespace
+
+GLINT_PLUGIN(glint::Kind::Shape, "subdiv",
+             "Catmull-Clark subdivision surface (Embree native or OpenSubdiv)", kParams,
+             Subdiv::create)
