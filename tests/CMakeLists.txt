@@ -36,6 +36,12 @@ glint_add_header_test(glint_bsdf_tests bsdf_test.cpp ${PROJECT_SOURCE_DIR}/plugi
 # The environment light's 2D distribution (plugins/lights/common).
 glint_add_header_test(glint_distribution_tests distribution_test.cpp
                       ${PROJECT_SOURCE_DIR}/plugins/lights)
+# The subdiv shape against OpenSubdiv's limit surface: the one test that links OpenSubdiv.
+list(FILTER unit_sources EXCLUDE REGEX "/subdiv_test.cpp$")
+glint_add_test_executable(glint_subdiv_tests unit/subdiv_test.cpp)
+target_link_libraries(glint_subdiv_tests PRIVATE Glint::OpenSubdiv)
+add_dependencies(glint_subdiv_tests glint_subdiv)
+gtest_discover_tests(glint_subdiv_tests DISCOVERY_TIMEOUT 60)
 glint_add_test_executable(glint_unit_tests ${unit_sources})
 add_dependencies(glint_unit_tests glint)
 # Tests load plugins from the build tree: build them first.

@@ -2,21 +2,21 @@
 /**
  * subdiv — Catmull-Clark subdivision surface of a control cage.
  *
- * | parameter        | type    | default           | meaning                                              |
- * |------------------|---------|-------------------|------------------------------------------------------|
- * | file             | path    | ""                | Wavefront OBJ cage (its v and f statements)          |
- * | positions        | vec3[]  | []                | inline cage vertices (flat or [[x,y,z], ...])        |
- * | face_sizes       | int[]   | []                | corners of each face; empty: every face is a quad    |
- * | indices          | int[]   | []                | the faces' vertex indices, counter-clockwise         |
- * | creases          | int[]   | []                | vertex pairs of sharpened edges                      |
- * | crease_sharpness | float[] | []                | one per crease, or one for all; 10 or more: infinite |
- * | corners          | int[]   | []                | sharpened vertices                                   |
- * | corner_sharpness | float[] | []                | one per corner, or one for all; 10 or more: infinite |
- * | holes            | int[]   | []                | faces left out of the surface                        |
- * | boundary         | string  | "edge_and_corner" | "none", "edge_only" or "edge_and_corner"             |
- * | method           | string  | "embree"          | "embree" (native subdivision) or "osd" (OpenSubdiv)  |
- * | rate             | float   | 8                 | embree: tessellation segments per edge (>= 1)        |
- * | level            | int     | 3                 | osd: uniform refinement level (1 to 8)               |
+ * | parameter        | type    | default           | meaning                                   |
+ * |------------------|---------|-------------------|-------------------------------------------|
+ * | file             | path    | ""                | Wavefront OBJ cage (v and f statements)   |
+ * | positions        | vec3[]  | []                | inline cage vertices                      |
+ * | face_sizes       | int[]   | []                | corners per face; empty: all quads        |
+ * | indices          | int[]   | []                | faces' vertex indices, counter-clockwise  |
+ * | creases          | int[]   | []                | vertex pairs of sharpened edges           |
+ * | crease_sharpness | float[] | []                | per crease or one for all; >= 10: infinite |
+ * | corners          | int[]   | []                | sharpened vertices                        |
+ * | corner_sharpness | float[] | []                | per corner or one for all; >= 10: infinite |
+ * | holes            | int[]   | []                | faces left out of the surface             |
+ * | boundary         | string  | "edge_and_corner" | "none", "edge_only", "edge_and_corner"    |
+ * | method           | string  | "embree"          | "embree" (native) or "osd" (OpenSubdiv)   |
+ * | rate             | float   | 8                 | embree: segments per edge (1 to 4096)     |
+ * | level            | int     | 3                 | osd: uniform refinement level (1 to 8)    |
  *
  * Give either `file` or `positions` + `indices`; the sharpness, corner and hole arrays index the
  * cage either way. `boundary` is OpenSubdiv's vertex boundary interpolation (Embree's
@@ -121,9 +121,10 @@ class Subdiv final : public glint::Shape {
             if (indices.empty()) params.error("indices", "the cage needs faces");
             if (faceSizes.empty()) {
                 if (indices.size() % 4 != 0)
-                    params.error("indices", "without \"face_sizes\" every face is a quad: needs "
-                                            "four indices per face, got " +
-                                                std::to_string(indices.size()));
+                    params.error("indices",
+                                 "without \"face_sizes\" every face is a quad: needs "
+                                 "four indices per face, got " +
+                                     std::to_string(indices.size()));
                 faceSizes.assign(indices.size() / 4, 4);
             }
             cage->positions = std::move(positions);

@@ -37,8 +37,7 @@ void checkSharpness(const std::vector<float>& sharpness, size_t count, const Fil
                             std::to_string(count) + "), got " + std::to_string(sharpness.size()));
     for (size_t i = 0; i < sharpness.size(); ++i)
         if (!(std::isfinite(sharpness[i]) && sharpness[i] >= 0))
-            throwError(loc, "sharpness " + std::to_string(i) +
-                                " is not a finite number >= 0 (" +
+            throwError(loc, "sharpness " + std::to_string(i) + " is not a finite number >= 0 (" +
                                 std::to_string(SubdivisionCage::kInfiniteSharpness) +
                                 " or more is infinitely sharp)");
 }
@@ -81,9 +80,9 @@ void checkCage(const SubdivisionCage& cage, const CageLocations& where, uint32_t
         const uint32_t* face = cage.indices.data() + first;
         for (uint32_t k = 0; k < n; ++k)
             if (face[k] >= nv)
-                throwError(faceLoc(f), "face " + std::to_string(f) + " uses vertex " +
-                                           std::to_string(face[k]) + ", out of range (the cage has " +
-                                           std::to_string(nv) + " vertices)");
+                throwError(faceLoc(f),
+                           "face " + std::to_string(f) + " uses vertex " + std::to_string(face[k]) +
+                               ", out of range (the cage has " + std::to_string(nv) + " vertices)");
         for (uint32_t k = 0; k < n; ++k)
             for (uint32_t j = k + 1; j < n; ++j)
                 if (face[k] == face[j])
@@ -98,13 +97,11 @@ void checkCage(const SubdivisionCage& cage, const CageLocations& where, uint32_t
                 use.firstForward = forward;
             } else if (use.faces == 1 && use.firstForward == forward) {
                 throwError(faceLoc(f), "faces " + std::to_string(use.firstFace) + " and " +
-                                           std::to_string(f) + " run along edge " +
-                                           edgeName(a, b) +
+                                           std::to_string(f) + " run along edge " + edgeName(a, b) +
                                            " in the same direction: their orientations "
                                            "disagree, or a face is repeated");
             } else if (use.faces >= 2) {
-                throwError(faceLoc(f), "edge " + edgeName(a, b) + " of face " +
-                                           std::to_string(f) +
+                throwError(faceLoc(f), "edge " + edgeName(a, b) + " of face " + std::to_string(f) +
                                            " is shared by more than two faces: the cage is "
                                            "non-manifold there");
             }

@@ -13,8 +13,7 @@ namespace glint::shapes::subdiv {
 void readObjCage(const std::string& path, const FileLoc& paramLoc, SubdivisionCage* cage,
                  CageLocations* where) {
     std::ifstream in(path);
-    if (!in)
-        throwError(paramLoc, "cannot open cage file '" + path + "': " + std::strerror(errno));
+    if (!in) throwError(paramLoc, "cannot open cage file '" + path + "': " + std::strerror(errno));
     std::string line;
     int lineNo = 0;
     auto fail = [&](const char* at, const std::string& message) {

@@ -114,8 +114,8 @@ TriangleMesh refineToLimit(const SubdivisionCage& cage, int level, const FileLoc
         // Catmull-Clark faces are quads from level 1 on.
         uint32_t a = uint32_t(q[0]), b = uint32_t(q[1]), c = uint32_t(q[2]), d = uint32_t(q[3]);
         mesh.indices.insert(mesh.indices.end(), {a, b, c, a, c, d});
-        Vec3f area = cross(mesh.positions[c] - mesh.positions[a],
-                           mesh.positions[d] - mesh.positions[b]);
+        Vec3f area =
+            cross(mesh.positions[c] - mesh.positions[a], mesh.positions[d] - mesh.positions[b]);
         for (uint32_t v : {a, b, c, d}) faceSum[v] = faceSum[v] + area;
     }
     mesh.normals.resize(n);

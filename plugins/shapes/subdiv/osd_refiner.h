@@ -10,7 +10,8 @@ namespace glint::shapes::subdiv {
 
 /// Each face of the cage becomes 4^level quads (a non-quad face n 4^(level-1)), each split
 /// into two triangles. Holes, and with Boundary::None the faces on the boundary, are left out.
-/// Errors are reported at `loc`. `level` is at least 1: the cage itself (level 0) has no limit-surface vertices to speak of.
+/// Errors are reported at `loc`. `level` is at least 1: the cage itself (level 0) has no
+/// limit-surface vertices to speak of.
 TriangleMesh refineToLimit(const SubdivisionCage& cage, int level, const FileLoc& loc);
 
 }  // namespace glint::shapes::subdiv

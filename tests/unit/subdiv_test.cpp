@@ -1,0 +1,279 @@
+// SPDX-License-Identifier: Apache-2.0
+// The subdiv shape against OpenSubdiv's exact limit surface (Far::PatchTable, evaluated in
+// double): Embree's hits lie within the bound its tessellation rate gives, an infinitely sharp
+// crease keeps a cube's edge, a smooth cube's faces move in by what OpenSubdiv says, and bad
+// cages are errors at file:line.
+#include "test_support.h"
+
+#include <opensubdiv/far/patchMap.h>
+#include <opensubdiv/far/patchTable.h>
+#include <opensubdiv/far/patchTableFactory.h>
+#include <opensubdiv/far/primvarRefiner.h>
+#include <opensubdiv/far/topologyDescriptor.h>
+#include <opensubdiv/far/topologyRefinerFactory.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace OpenSubdiv;
+using glint::Vec3d;
+using glint::Vec3f;
+
+// The cube [-1, 1]^3: 8 vertices, 6 quads counter-clockwise from outside, 12 edges.
+const std::vector<Vec3d> kCubeVertices = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
+                                          {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
+const std::vector<int> kCubeIndices = {0, 3, 2, 1, 4, 5, 6, 7, 0, 1, 5, 4,
+                                       3, 7, 6, 2, 0, 4, 7, 3, 1, 2, 6, 5};
+const std::vector<int> kCubeEdges = {0, 1, 1, 2, 2, 3, 3, 0, 4, 5, 5, 6,
+                                     6, 7, 7, 4, 0, 4, 1, 5, 2, 6, 3, 7};
+constexpr int kTopFace = 1;  // +z: u runs along +x, v along +y
+
+const char* kCubeJson =
+    R"("positions": [[-1,-1,-1],[1,-1,-1],[1,1,-1],[-1,1,-1],[-1,-1,1],[1,-1,1],[1,1,1],[-1,1,1]],
+       "indices": [0,3,2,1, 4,5,6,7, 0,1,5,4, 3,7,6,2, 0,4,7,3, 1,2,6,5])";
+const char* kAllEdgesCreased =
+    R"(, "creases": [0,1, 1,2, 2,3, 3,0, 4,5, 5,6, 6,7, 7,4, 0,4, 1,5, 2,6, 3,7],
+       "crease_sharpness": [10])";
+
+struct PointD {
+    double x = 0, y = 0, z = 0;
+    void Clear(void* = nullptr) { x = y = z = 0; }
+    void AddWithWeight(const PointD& s, double w) {
+        x += w * s.x;
+        y += w * s.y;
+        z += w * s.z;
+    }
+};
+
+// OpenSubdiv's limit surface of the cube cage, from its feature-adaptive patch table.
+class CubeLimit {
+  public:
+    struct Eval {
+        Vec3d p, du, dv, duu, duv, dvv;
+    };
+
+    explicit CubeLimit(bool creased) {
+        std::vector<int> sizes(6, 4);
+        std::vector<float> sharpness(12, 10.f);
+        Far::TopologyDescriptor desc;
+        desc.numVertices = 8;
+        desc.numFaces = 6;
+        desc.numVertsPerFace = sizes.data();
+        desc.vertIndicesPerFace = kCubeIndices.data();
+        if (creased) {
+            desc.numCreases = 12;
+            desc.creaseVertexIndexPairs = kCubeEdges.data();
+            desc.creaseWeights = sharpness.data();
+        }
+        Sdc::Options options;
+        options.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER);
+        using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
+        refiner_.reset(Factory::Create(desc, Factory::Options(Sdc::SCHEME_CATMARK, options)));
+        Far::PatchTableFactory::Options patchOptions;
+        // Infinitely sharp features as exact patches, not approximated by isolating them.
+        patchOptions.useInfSharpPatch = true;
+        refiner_->RefineAdaptive(patchOptions.GetRefineAdaptiveOptions());
+        patches_.reset(Far::PatchTableFactory::Create(*refiner_, patchOptions));
+        int refined = refiner_->GetNumVerticesTotal();
+        vertices_.resize(size_t(refined + patches_->GetNumLocalPoints()));
+        for (size_t i = 0; i < 8; ++i)
+            vertices_[i] = {kCubeVertices[i].x, kCubeVertices[i].y, kCubeVertices[i].z};
+        Far::PrimvarRefinerReal<double> primvar(*refiner_);
+        PointD* src = vertices_.data();
+        for (int l = 1; l < refiner_->GetNumLevels(); ++l) {
+            PointD* dst = src + refiner_->GetLevel(l - 1).GetNumVertices();
+            primvar.Interpolate(l, src, dst);
+            src = dst;
+        }
+        if (patches_->GetNumLocalPoints() > 0)
+            patches_->ComputeLocalPointValues(vertices_.data(), vertices_.data() + refined);
+        map_ = std::make_unique<Far::PatchMap>(*patches_);
+    }
+
+    Eval at(int face, double u, double v) const {
+        const Far::PatchTable::PatchHandle* h = map_->FindPatch(face, u, v);
+        EXPECT_NE(h, nullptr);
+        double w[6][20];
+        patches_->EvaluateBasis(*h, u, v, w[0], w[1], w[2], w[3], w[4], w[5]);
+        Far::ConstIndexArray cvs = patches_->GetPatchVertices(*h);
+        Vec3d out[6];
+        for (int k = 0; k < 6; ++k)
+            for (int i = 0; i < cvs.size(); ++i) {
+                const PointD& c = vertices_[size_t(cvs[i])];
+                out[k] = out[k] + Vec3d{c.x, c.y, c.z} * w[k][i];
+            }
+        return {out[0], out[1], out[2], out[3], out[4], out[5]};
+    }
+
+    // The largest |P_uu| + |P_uv| + |P_vv| over the cell [u0, u0 + h] x [v0, v0 + h] of
+    // `face`, sampled densely: it bounds the second derivative along any unit direction in
+    // (u, v) there.
+    double maxSecondDerivative(int face, double u0, double v0, double h) const {
+        constexpr int n = 8;
+        double m = 0;
+        for (int i = 0; i <= n; ++i)
+            for (int j = 0; j <= n; ++j) {
+                Eval e = at(face, std::clamp(u0 + h * i / n, 0.0, 1.0),
+                            std::clamp(v0 + h * j / n, 0.0, 1.0));
+                m = std::max(m, length(e.duu) + length(e.duv) + length(e.dvv));
+            }
+        return m;
+    }
+
+  private:
+    std::unique_ptr<Far::TopologyRefiner> refiner_;
+    std::unique_ptr<Far::PatchTable> patches_;
+    std::vector<PointD> vertices_;
+    std::unique_ptr<Far::PatchMap> map_;
+};
+
+glint::SceneDescription cubeScene(const std::string& extra) {
+    return glint::test::loadScene(R"({"camera": {"type": "perspective"}, "shapes": [
+        {"type": "subdiv", )" + std::string(kCubeJson) +
+                                  extra + "}]}");
+}
+
+// Embree dices each face into rate x rate cells of (u, v) and splits each into two triangles
+// whose corners x_i lie on the limit surface. A point of a triangle is sum b_i P(x_i), at the
+// parameter x = sum b_i x_i; by Taylor about x, P(x_i) = P(x) + P'(x)(x_i - x) + R_i with
+// |R_i| <= M |x_i - x|^2 / 2 (M: the cell's largest second derivative along a unit direction),
+// and the first-order terms cancel since sum b_i (x_i - x) = 0. |x_i - x| is at most the cell's
+// diagonal, sqrt(2) h: the triangle is within M h^2 of the surface at the same parameter.
+double rateBound(const CubeLimit& limit, int face, double u, double v, double rate) {
+    double h = 1 / rate;
+    double u0 = std::floor(u * rate) * h, v0 = std::floor(v * rate) * h;
+    return limit.maxSecondDerivative(face, u0, v0, h) * h * h;
+}
+
+TEST(Subdiv, EmbreeHitsLieOnOpenSubdivsLimitSurfaceWithinTheRateBound) {
+    CubeLimit limit(false);
+    for (double rate : {4.0, 16.0}) {
+        glint::SceneDescription desc = cubeScene(R"(, "rate": )" + std::to_string(rate));
+        glint::EmbreeScene accel(desc);
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<float> u(-0.5f, 0.5f);
+        double worst = 0, worstOfBound = 0;
+        int hits = 0;
+        for (int k = 0; k < 4000; ++k) {
+            Vec3f o = glint::test::randomUnit(rng) * 6.f;
+            Vec3f target{u(rng), u(rng), u(rng)};
+            glint::SurfaceHit hit;
+            if (!accel.intersect({o, normalize(target - o)}, 1e30f, &hit)) continue;
+            ++hits;
+            CubeLimit::Eval e = limit.at(int(hit.primitiveId), double(hit.uv.x), double(hit.uv.y));
+            double d = length(Vec3d(hit.p) - e.p);
+            double bound =
+                rateBound(limit, int(hit.primitiveId), double(hit.uv.x), double(hit.uv.y), rate);
+            worst = std::max(worst, d);
+            worstOfBound = std::max(worstOfBound, d / bound);
+            ASSERT_LE(d, bound + length(Vec3d(hit.pError))) << "rate " << rate;
+        }
+        EXPECT_EQ(hits, 4000);
+        std::printf(
+            "[subdiv] rate %g: hits within %.3g of the limit surface, at most %.2f of "
+            "their cell's bound\n",
+            rate, worst, worstOfBound);
+        // The bound is not vacuous: the tessellation's distance is of its order.
+        EXPECT_GT(worstOfBound, 1.0 / 16) << "rate " << rate;
+    }
+}
+
+// Straight down at (x, y) onto the top of the cube: the height of the hit.
+float heightAt(const glint::EmbreeScene& accel, float x, float y) {
+    glint::SurfaceHit hit;
+    if (!accel.intersect({{x, y, 5}, {0, 0, -1}}, 1e30f, &hit)) return -1e30f;
+    return hit.p.z;
+}
+
+TEST(Subdiv, SmoothCubeMovesInByWhatOpenSubdivSaysAndACreaseKeepsItsEdge) {
+    // The face centre of the smooth cube: one Catmull-Clark step makes it a regular vertex
+    // whose edge neighbours are at 3/4 and diagonal ones (the corners' new points) at 5/9; the
+    // limit mask (16, 4, 1) / 36 of a valence-4 vertex puts it at 68/81.
+    CubeLimit smooth(false), creased(true);
+    EXPECT_NEAR(smooth.at(kTopFace, 0.5, 0.5).p.z, 68.0 / 81.0, 1e-12);
+    EXPECT_NEAR(creased.at(kTopFace, 0.5, 0.5).p.z, 1.0, 1e-12);
+    // Infinitely sharp edges and corners: the limit is the cube itself, up to its edges.
+    for (double t : {0.0, 0.01, 0.5, 0.99, 1.0}) {
+        CubeLimit::Eval e = creased.at(kTopFace, t, 0.5);
+        EXPECT_NEAR(e.p.z, 1.0, 1e-12);
+        EXPECT_NEAR(e.p.x, -1 + 2 * t, 1e-12);
+    }
+    for (const char* method :
+         {R"(, "method": "embree", "rate": 16)", R"(, "method": "osd", "level": 4)"}) {
+        glint::SceneDescription smoothDesc = cubeScene(method);
+        glint::SceneDescription creasedDesc = cubeScene(method + std::string(kAllEdgesCreased));
+        glint::EmbreeScene smoothAccel(smoothDesc), creasedAccel(creasedDesc);
+        // At the face centre, a vertex of every tessellation and refinement: the limit point.
+        // Float rounding of Embree's patch evaluation and of the hit is all that separates them.
+        float centreError = 4 * glint::gamma(8);
+        EXPECT_NEAR(heightAt(smoothAccel, 0, 0), 68.0 / 81.0, centreError) << method;
+        EXPECT_NEAR(heightAt(creasedAccel, 0, 0), 1.0, centreError) << method;
+        // 1 % of the way from the edge the creased cube is still flat; the smooth one has
+        // rounded off by more than its centre moved in. Embree evaluates patches next to sharp
+        // features by subdividing towards them a finite number of times, not exactly: its
+        // creased face sags there by a few 1e-4 (measured 2.7e-4), a thousandth of the smooth
+        // cube's 0.16.
+        float featureError = 1e-3f;
+        EXPECT_NEAR(heightAt(creasedAccel, 0.98f, 0), 1.0, featureError) << method;
+        EXPECT_LT(heightAt(smoothAccel, 0.98f, 0), 68.0f / 81.0f) << method;
+        glint::SurfaceHit side;
+        ASSERT_TRUE(creasedAccel.intersect({{5, 0, 0.98f}, {-1, 0, 0}}, 1e30f, &side));
+        EXPECT_NEAR(side.p.x, 1.0, featureError) << method;
+    }
+}
+
+// The error of loading `shapeJson` (the shape on line 3 of the scene).
+std::string shapeError(const std::string& shapeJson, const std::string& dir = ".") {
+    return glint::test::errorOf([&] {
+        glint::test::loadScene(
+            "{\"camera\": {\"type\": \"perspective\"},\n \"shapes\": [\n" + shapeJson + "]}", dir);
+    });
+}
+
+TEST(Subdiv, BadCagesAreErrorsAtFileAndLine) {
+    const std::string cube8 =
+        R"("positions": [[-1,-1,-1],[1,-1,-1],[1,1,-1],[-1,1,-1],[-1,-1,1],[1,-1,1],[1,1,1],[-1,1,1]])";
+    auto expect = [](const std::string& error, const std::string& where, const std::string& what) {
+        EXPECT_NE(error.find(where), std::string::npos) << error;
+        EXPECT_NE(error.find(what), std::string::npos) << error;
+    };
+    expect(shapeError(R"({"type": "subdiv", )" + cube8 + R"(, "indices": [0, 3, 2, 9]})"),
+           "test-scene.json:3:", "uses vertex 9, out of range");
+    expect(
+        shapeError(R"({"type": "subdiv", )" + cube8 + R"(, "indices": [0, 1, 2, 3, 0, 1, 5, 4]})"),
+        "test-scene.json:3:", "in the same direction");
+    expect(shapeError(R"({"type": "subdiv", )" + cube8 +
+                      R"(, "indices": [0, 1, 2, 3, 1, 0, 4, 5, 0, 1, 6, 7]})"),
+           "test-scene.json:3:", "non-manifold");
+    expect(shapeError(R"({"type": "subdiv", )" + std::string(kCubeJson) +
+                      R"(, "creases": [0, 6], "crease_sharpness": [2]})"),
+           "test-scene.json:4:", "crease 0 (0, 6) is not an edge");
+    expect(shapeError(R"({"type": "subdiv", )" + std::string(kCubeJson) + R"(, "level": 2})"),
+           "test-scene.json:4:", "applies to \"method\": \"osd\"");
+
+    // From an OBJ file: the error is at the file's line.
+    std::string dir = glint::test::makeTempDir();
+    glint::test::writeFile(dir + "/nan.obj", "v 0 0 0\nv 1 0 0\nv 1 nan 0\nf 1 2 3\n");
+    expect(shapeError(R"({"type": "subdiv", "file": "nan.obj"})", dir), "nan.obj:3:", "not finite");
+    glint::test::writeFile(dir + "/fan.obj",
+                           "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\n"
+                           "f 1 2 3\nf 2 1 4\nf 1 2 5\n");
+    expect(shapeError(R"({"type": "subdiv", "file": "fan.obj"})", dir),
+           "fan.obj:8:", "non-manifold");
+    glint::test::writeFile(dir + "/range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n");
+    expect(shapeError(R"({"type": "subdiv", "file": "range.obj"})", dir),
+           "range.obj:4:", "out of range");
+    std::filesystem::remove_all(dir);
+}
+
+}  // namespace
