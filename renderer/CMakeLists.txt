@@ -57,6 +57,7 @@ add_library(glint_engine STATIC
   host/plugin_host.cpp
   accel/device.cpp
   accel/hit_error.cpp
+  accel/tessellation_rate.cpp
   accel/user_geometry.cpp
   accel/transmission_filter.cpp
   accel/scene_build.cpp

@@ -16,13 +16,17 @@
  * | boundary         | string  | "edge_and_corner" | "none", "edge_only", "edge_and_corner"    |
  * | method           | string  | "embree"          | "embree" (native) or "osd" (OpenSubdiv)   |
  * | rate             | float   | 8                 | embree: segments per edge (1 to 4096)     |
+ * | pixels_per_segment | float | 0                 | embree: > 0: rate from size on screen     |
  * | level            | int     | 3                 | osd: uniform refinement level (1 to 8)    |
  *
  * Give either `file` or `positions` + `indices`; the sharpness, corner and hole arrays index the
  * cage either way. `boundary` is OpenSubdiv's vertex boundary interpolation (Embree's
  * NO_BOUNDARY, SMOOTH_BOUNDARY and PIN_CORNERS). "embree" hands the cage to Embree's native
  * subdivision geometry, tessellated at `rate` segments along every edge (one rate for the whole
- * cage, so a shared edge is diced alike on both sides: no cracks); faces take 3 to 15 corners.
+ * cage, so a shared edge is diced alike on both sides: no cracks), or with `pixels_per_segment`
+ * at as many segments along each cage edge as make each that many pixels of the image where
+ * the edge comes nearest the camera (one rate per edge, crack-free as well); faces take 3 to 15
+ * corners.
  * "osd" refines the cage with OpenSubdiv Far uniformly to `level`, moves every vertex to its limit
  * position with its limit normal, and renders the triangles as a `mesh` would (area lights
  * included). A cage is an asset as meshes are: placed more than once it is built once and
@@ -34,6 +38,7 @@
 
 #include <glint/glint.h>
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -96,11 +101,20 @@ class Subdiv final : public glint::Shape {
         bool embree = method == "embree";
         // Each method's own parameter is an error with the other, rather than silently unused.
         float rate = params.getFloat("rate");
+        float pixelsPerSegment = params.getFloat("pixels_per_segment");
         int level = params.getInt("level");
         if (embree && params.given("level"))
             params.error("level", "applies to \"method\": \"osd\"; Embree's is \"rate\"");
         if (!embree && params.given("rate"))
             params.error("rate", "applies to \"method\": \"embree\"; OpenSubdiv's is \"level\"");
+        if (!embree && params.given("pixels_per_segment"))
+            params.error("pixels_per_segment",
+                         "applies to \"method\": \"embree\"; OpenSubdiv's is \"level\"");
+        if (params.given("rate") && params.given("pixels_per_segment"))
+            params.error("pixels_per_segment", "give either \"rate\" or \"pixels_per_segment\"");
+        if (params.given("pixels_per_segment") &&
+            !(pixelsPerSegment > 0 && std::isfinite(pixelsPerSegment)))
+            params.error("pixels_per_segment", "must be a positive number of pixels");
         if (!(rate >= 1 && rate <= 4096))
             params.error("rate", "must be 1 to 4096 segments per edge (Embree's limit)");
         if (level < 1 || level > kMaxLevel)
@@ -143,6 +157,7 @@ class Subdiv final : public glint::Shape {
         cage->holes = indicesFrom(params, "holes");
         cage->boundary = boundaryFrom(params);
         cage->segmentsPerEdge = rate;
+        cage->pixelsPerSegment = params.given("pixels_per_segment") ? pixelsPerSegment : 0;
         where.creases = params.loc("creases");
         where.creaseSharpness = params.loc("crease_sharpness");
         where.corners = params.loc("corners");
@@ -182,6 +197,7 @@ constexpr glint::ParamSpec kParams[] = {
      "\"none\", \"edge_only\" or \"edge_and_corner\""},
     {"method", glint::ParamType::String, "\"embree\"", "\"embree\" or \"osd\""},
     {"rate", glint::ParamType::Float, "8", "embree: segments per edge"},
+    {"pixels_per_segment", glint::ParamType::Float, "0", "embree: rate from size on screen"},
     {"level", glint::ParamType::Int, "3", "osd: refinement level"},
 };
 

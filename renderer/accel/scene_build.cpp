@@ -3,6 +3,7 @@
 
 #include "accel/device.h"
 #include "accel/hit_error.h"
+#include "accel/tessellation_rate.h"
 #include "accel/transmission_filter.h"
 #include "accel/user_geometry.h"
 
@@ -15,6 +16,7 @@
 #include <limits>
 #include <span>
 #include <string>
+#include <unordered_map>
 #include <utility>
 
 namespace glint::accel {
@@ -108,6 +110,8 @@ void checkCage(const SubdivisionCage* cage, std::span<const Transform> placement
         if (f >= cage->faceSizes.size()) fail("a hole names face " + std::to_string(f));
     if (!(cage->segmentsPerEdge >= 1 && cage->segmentsPerEdge <= 4096))
         fail("the tessellation rate is not 1 to 4096 segments per edge");
+    if (!(cage->pixelsPerSegment >= 0 && std::isfinite(cage->pixelsPerSegment)))
+        fail("the pixels per segment are not a finite number >= 0");
     Bounds3f objectBounds;
     for (const Vec3f& p : cage->positions) {
         if (!std::isfinite(p.x + p.y + p.z)) fail("a vertex position is not finite");
@@ -142,7 +146,8 @@ void setUpAnalytic(GeometryRecord& rec, const Shape& shape, const Transform& ren
 
 class GeometryBuilder {
   public:
-    explicit GeometryBuilder(BuiltScene& out);
+    /// `footprint`: the camera's pixels, which screen-space tessellation rates follow.
+    GeometryBuilder(BuiltScene& out, const PixelFootprint& footprint);
     void add(const ShapeRecord& s);
     /// Commits the scene, once every shape was added.
     void finish(const FileLoc& sceneLoc);
@@ -166,7 +171,11 @@ class GeometryBuilder {
     RTCGeometry buildTriangles(const TriangleMesh& mesh, const Transform& renderFromObject,
                                GeometryRecord* rec);
     RTCGeometry buildSubdivision(const SubdivisionCage& cage, const Transform& renderFromObject,
-                                 GeometryRecord* rec);
+                                 const ShapeOrigin& origin, GeometryRecord* rec);
+    // The level of every face edge of `cage` (indices as Embree has them), one per undirected
+    // edge: the finest any placement in viewedFrom_ needs on screen.
+    void setEdgeLevels(RTCGeometry geom, const SubdivisionCage& cage, const uint32_t* indices,
+                       const ShapeOrigin& origin);
     RTCGeometry buildSpherePoint(const NativeGeometry& sphere, const Transform& renderFromObject,
                                  const ShapeOrigin& origin, GeometryRecord* rec);
 
@@ -176,9 +185,13 @@ class GeometryBuilder {
     BuiltScene& out_;
     Device& dev_;
     RecordTable unboundedRecords_;
+    PixelFootprint footprint_;
+    // The placements of the geometry being built, which its screen-space rates follow.
+    std::vector<Transform> viewedFrom_;
 };
 
-GeometryBuilder::GeometryBuilder(BuiltScene& out) : out_(out), dev_(device()) {}
+GeometryBuilder::GeometryBuilder(BuiltScene& out, const PixelFootprint& footprint)
+    : out_(out), dev_(device()), footprint_(footprint) {}
 
 // An asset with more than one placement is an Embree instance per placement of one mesh BVH;
 // an asset placed once is baked into render space (triangles) or wrapped as it is.
@@ -212,6 +225,8 @@ void GeometryBuilder::instanceMesh(const Shape& shape, const NativeGeometry& nat
         anyFiltered = anyFiltered || (p.material && p.material->mayTransmit()) || p.light;
     RTCScene child = rtcNewScene(dev_.handle());
     out_.childScenes.push_back(child);
+    viewedFrom_.clear();
+    for (const ShapePlacement& p : placements) viewedFrom_.push_back(p.renderFromObject);
     auto ownedMeshRec = std::make_unique<GeometryRecord>();
     GeometryRecord* meshRec = ownedMeshRec.get();
     meshRec->type = native.type;
@@ -265,6 +280,7 @@ void GeometryBuilder::addPlaced(const Shape& shape, const NativeGeometry& native
         unboundedRecords_.push_back(std::move(rec));
         return;
     }
+    viewedFrom_.assign(1, renderFromObject);
     RTCGeometry g = build(shape, native, renderFromObject, origin, rec.get());
     // Geometry IDs are assigned in attach order; records are looked up by them.
     unsigned id = attach(out_.scene, g, rec.get());
@@ -283,7 +299,7 @@ RTCGeometry GeometryBuilder::build(const Shape& shape, const NativeGeometry& nat
         case Type::SpherePoints:
             return buildSpherePoint(native, renderFromObject, origin, rec);
         case Type::Subdivision:
-            return buildSubdivision(*native.cage, renderFromObject, rec);
+            return buildSubdivision(*native.cage, renderFromObject, origin, rec);
     }
     // A plugin built against another SDK may name a type this host does not know.
     throwError(origin.loc, "shape '" + origin.typeName + "' gave an unknown native geometry type " +
@@ -361,7 +377,7 @@ T* newBuffer(RTCGeometry geom, RTCBufferType type, RTCFormat format, size_t coun
 // scene's cage). One tessellation rate for the whole cage: every edge gets it on both sides.
 RTCGeometry GeometryBuilder::buildSubdivision(const SubdivisionCage& cage,
                                               const Transform& renderFromObject,
-                                              GeometryRecord* rec) {
+                                              const ShapeOrigin& origin, GeometryRecord* rec) {
     const Transform* bake = renderFromObject.isIdentity() ? nullptr : &renderFromObject;
     RTCGeometry geom = rtcNewGeometry(dev_.handle(), RTC_GEOMETRY_TYPE_SUBDIVISION);
     auto* faces =
@@ -417,9 +433,42 @@ RTCGeometry GeometryBuilder::buildSubdivision(const SubdivisionCage& cage,
         std::copy(cage.holes.begin(), cage.holes.end(), holes);
     }
     rtcSetGeometrySubdivisionMode(geom, 0, embreeBoundary(cage.boundary));
-    rtcSetGeometryTessellationRate(geom, cage.segmentsPerEdge);
+    if (cage.pixelsPerSegment > 0)
+        setEdgeLevels(geom, cage, idx, origin);
+    else
+        rtcSetGeometryTessellationRate(geom, cage.segmentsPerEdge);
     rec->subdivision = geom;
     return geom;
+}
+
+void GeometryBuilder::setEdgeLevels(RTCGeometry geom, const SubdivisionCage& cage,
+                                    const uint32_t* indices, const ShapeOrigin& origin) {
+    if (!footprint_.known())
+        throwError(origin.loc, "shape '" + origin.typeName +
+                                   "': a tessellation rate in pixels needs a camera that "
+                                   "reports its pixel footprint; give a fixed rate instead");
+    auto* levels =
+        newBuffer<float>(geom, RTC_BUFFER_TYPE_LEVEL, RTC_FORMAT_FLOAT, cage.indices.size());
+    if (!levels) return;
+    // Keyed by the undirected edge: both faces of an edge read one value, so its two sides
+    // are diced alike and the tessellation has no cracks.
+    std::unordered_map<uint64_t, float> edgeLevel;
+    size_t first = 0;
+    for (uint32_t n : cage.faceSizes) {
+        for (uint32_t k = 0; k < n; ++k) {
+            uint32_t a = indices[first + k], b = indices[first + (k + 1) % n];
+            uint64_t key = a < b ? (uint64_t(a) << 32 | b) : (uint64_t(b) << 32 | a);
+            auto [it, inserted] = edgeLevel.try_emplace(key, 1.f);
+            if (inserted)
+                for (const Transform& t : viewedFrom_)
+                    it->second =
+                        std::max(it->second, edgeSegments(t.point(cage.positions[a]),
+                                                          t.point(cage.positions[b]), footprint_,
+                                                          cage.pixelsPerSegment));
+            levels[first + k] = it->second;
+        }
+        first += n;
+    }
 }
 
 RTCGeometry GeometryBuilder::buildSpherePoint(const NativeGeometry& sphere,
@@ -481,7 +530,10 @@ std::unique_ptr<BuiltScene> buildScene(const SceneDescription& desc, bool robust
     dev.check(sceneLoc);
     built->scene = rtcNewScene(dev.handle());
     rtcSetSceneFlags(built->scene, robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
-    GeometryBuilder builder(*built);
+    PixelFootprint footprint;
+    if (desc.camera)
+        footprint = pixelFootprint(*desc.camera, desc.render.width, desc.render.height);
+    GeometryBuilder builder(*built, footprint);
     for (const ShapeRecord& s : desc.shapes) builder.add(s);
     builder.finish(sceneLoc);
     return built;

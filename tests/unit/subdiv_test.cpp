@@ -5,6 +5,8 @@
 // cages are errors at file:line.
 #include "test_support.h"
 
+#include "accel/tessellation_rate.h"
+
 #include <opensubdiv/far/patchMap.h>
 #include <opensubdiv/far/patchTable.h>
 #include <opensubdiv/far/patchTableFactory.h>
@@ -230,6 +232,52 @@ TEST(Subdiv, SmoothCubeMovesInByWhatOpenSubdivSaysAndACreaseKeepsItsEdge) {
         ASSERT_TRUE(creasedAccel.intersect({{5, 0, 0.98f}, {-1, 0, 0}}, 1e30f, &side));
         EXPECT_NEAR(side.p.x, 1.0, featureError) << method;
     }
+}
+
+TEST(Subdiv, EdgeSegmentsFollowTheEdgesSizeOnScreen) {
+    // A pinhole whose pixels are 1/128 wide at distance 1 (powers of two: exact in float).
+    glint::accel::PixelFootprint f{{0, 0, 0}, {0, 1.f / 128}};
+    // 1 long at distance 8: 16 pixels, 8 segments of 2 pixels; the same read from either end.
+    EXPECT_EQ(glint::accel::edgeSegments({0, 0, -8}, {1, 0, -8}, f, 2), 8);
+    EXPECT_EQ(glint::accel::edgeSegments({1, 0, -8}, {0, 0, -8}, f, 2), 8);
+    // The nearest point of the edge decides: this one passes 8 from the eye at its middle.
+    EXPECT_EQ(glint::accel::edgeSegments({-1, 0, -8}, {1, 0, -8}, f, 2), 16);
+    // Rounded up, at least 1, at most Embree's 4096.
+    EXPECT_EQ(glint::accel::edgeSegments({0, 0, -8}, {1, 0, -8}, f, 3), 6);
+    EXPECT_EQ(glint::accel::edgeSegments({0, 0, -1024}, {1, 0, -1024}, f, 2), 1);
+    EXPECT_EQ(glint::accel::edgeSegments({0, 0, 0}, {1, 0, 0}, f, 2), 4096);
+    // An orthographic camera: every pixel 1/16 wide, however far.
+    glint::accel::PixelFootprint ortho{{0, 0, 0}, {1.f / 16, 0}};
+    EXPECT_EQ(glint::accel::edgeSegments({0, 0, -1024}, {1, 0, -1024}, ortho, 2), 8);
+}
+
+// Rays from inside a closed cage must all leave through its surface: a crack between faces
+// diced at different rates would let some through. Near the camera and far from it, with one
+// rate per edge from its size on screen.
+TEST(Subdiv, ScreenSpaceRatesLeaveNoCracks) {
+    for (const char* place : {R"([{"rotate": [30, 1, 1, 0]}, {"translate": [0.3, -0.2, -3]}])",
+                              R"([{"rotate": [30, 1, 1, 0]}, {"translate": [0.3, -0.2, -40]}])"}) {
+        glint::SceneDescription desc = glint::test::loadScene(
+            R"({"render": {"resolution": [320, 240]}, "camera": {"type": "perspective"},
+                "shapes": [{"type": "subdiv", )" +
+            std::string(kCubeJson) + R"(, "pixels_per_segment": 3, "transform": )" + place + "}]}");
+        glint::EmbreeScene accel(desc);
+        Vec3f centre = desc.shapes[0].placements[0].renderFromObject.point(Vec3f{0, 0, 0});
+        std::mt19937 rng(3);
+        int escaped = 0;
+        for (int k = 0; k < 20000; ++k) {
+            glint::SurfaceHit hit;
+            escaped += !accel.intersect({centre, glint::test::randomUnit(rng)}, 1e30f, &hit);
+        }
+        EXPECT_EQ(escaped, 0) << place;
+    }
+    // A camera that reports no pixel footprint cannot give one.
+    EXPECT_NE(glint::test::errorOf([] {
+                  glint::SceneDescription desc = cubeScene(R"(, "pixels_per_segment": 2)");
+                  desc.camera.reset();
+                  glint::EmbreeScene accel(desc);
+              }),
+              "no error");
 }
 
 // The error of loading `shapeJson` (the shape on line 3 of the scene).

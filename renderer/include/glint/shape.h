@@ -65,8 +65,12 @@ struct SubdivisionCage {
     std::vector<float> cornerSharpness;    // one per vertex
     std::vector<uint32_t> holes;           // faces left out of the surface
     Boundary boundary = Boundary::EdgeAndCorner;
-    /// Embree's tessellation: segments along every edge (one rate, so shared edges agree).
+    /// Embree's tessellation: segments along every edge (one rate, so shared edges agree)...
     float segmentsPerEdge = 8;
+    /// ...or, when positive, as many along each edge as make each segment this many pixels of
+    /// the image where the edge comes nearest the camera (one rate per edge, so shared edges
+    /// agree; the finest of the placements of an instanced cage).
+    float pixelsPerSegment = 0;
     /// OpenSubdiv's convention: a sharpness of 10 or more is infinitely sharp.
     static constexpr float kInfiniteSharpness = 10;
 };
