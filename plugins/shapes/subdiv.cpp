@@ -2,22 +2,22 @@
 /**
  * subdiv — Catmull-Clark subdivision surface of a control cage.
  *
- * | parameter        | type    | default           | meaning                                   |
- * |------------------|---------|-------------------|-------------------------------------------|
- * | file             | path    | ""                | Wavefront OBJ cage (v and f statements)   |
- * | positions        | vec3[]  | []                | inline cage vertices                      |
- * | face_sizes       | int[]   | []                | corners per face; empty: all quads        |
- * | indices          | int[]   | []                | faces' vertex indices, counter-clockwise  |
- * | creases          | int[]   | []                | vertex pairs of sharpened edges           |
- * | crease_sharpness | float[] | []                | per crease or one for all; >= 10: infinite |
- * | corners          | int[]   | []                | sharpened vertices                        |
- * | corner_sharpness | float[] | []                | per corner or one for all; >= 10: infinite |
- * | holes            | int[]   | []                | faces left out of the surface             |
- * | boundary         | string  | "edge_and_corner" | "none", "edge_only", "edge_and_corner"    |
- * | method           | string  | "embree"          | "embree" (native) or "osd" (OpenSubdiv)   |
- * | rate             | float   | 8                 | embree: segments per edge (1 to 4096)     |
- * | pixels_per_segment | float | 0                 | embree: > 0: rate from size on screen     |
- * | level            | int     | 3                 | osd: uniform refinement level (1 to 8)    |
+ * | parameter          | type    | default           | meaning                                    |
+ * |--------------------|---------|-------------------|--------------------------------------------|
+ * | file               | path    | ""                | Wavefront OBJ cage (v and f statements)    |
+ * | positions          | vec3[]  | []                | inline cage vertices                       |
+ * | face_sizes         | int[]   | []                | corners per face; empty: all quads         |
+ * | indices            | int[]   | []                | faces' vertex indices, counter-clockwise   |
+ * | creases            | int[]   | []                | vertex pairs of sharpened edges            |
+ * | crease_sharpness   | float[] | []                | per crease or one for all; >= 10: infinite |
+ * | corners            | int[]   | []                | sharpened vertices                         |
+ * | corner_sharpness   | float[] | []                | per corner or one for all; >= 10: infinite |
+ * | holes              | int[]   | []                | faces left out of the surface              |
+ * | boundary           | string  | "edge_and_corner" | "none", "edge_only", "edge_and_corner"     |
+ * | method             | string  | "embree"          | "embree" (native) or "osd" (OpenSubdiv)    |
+ * | rate               | float   | 8                 | embree: segments per edge (1 to 4096)      |
+ * | pixels_per_segment | float   | 0                 | embree: > 0: rate from size on screen      |
+ * | level              | int     | 3                 | osd: uniform refinement level (1 to 8)     |
  *
  * Give either `file` or `positions` + `indices`; the sharpness, corner and hole arrays index the
  * cage either way. `boundary` is OpenSubdiv's vertex boundary interpolation (Embree's
