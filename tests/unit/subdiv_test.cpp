@@ -87,7 +87,7 @@ class CubeLimit {
         refiner_->RefineAdaptive(patchOptions.GetRefineAdaptiveOptions());
         patches_.reset(Far::PatchTableFactory::Create(*refiner_, patchOptions));
         int refined = refiner_->GetNumVerticesTotal();
-        vertices_.resize(size_t(refined + patches_->GetNumLocalPoints()));
+        vertices_.resize(size_t(refined) + size_t(patches_->GetNumLocalPoints()));
         for (size_t i = 0; i < 8; ++i)
             vertices_[i] = {kCubeVertices[i].x, kCubeVertices[i].y, kCubeVertices[i].z};
         Far::PrimvarRefinerReal<double> primvar(*refiner_);
@@ -278,6 +278,59 @@ TEST(Subdiv, ScreenSpaceRatesLeaveNoCracks) {
                   glint::EmbreeScene accel(desc);
               }),
               "no error");
+}
+
+// The start of issue 11's accuracy measurement: every camera ray of a small image that hits the
+// cube, its hit's distance from OpenSubdiv's limit point at the same (u, v), in pixels of the
+// image there (the camera's pixel cone at the hit's distance). A fixed rate's error shrinks on
+// screen as the cube moves away. Dicing by pixels does not hold the error in pixels: a facet h
+// long sags h^2 k / 8 from a surface of curvature k, so at h = s pixels of width w the sag is
+// s^2 w k / 8 pixels, which grows with w, i.e. with distance; and it falls as s^2.
+TEST(Subdiv, PositionErrorInPixelsFollowsPixelsPerSegment) {
+    CubeLimit limit(false);
+    struct Row {
+        std::string rate;
+        float distance;
+        double meanPixels = 0, maxPixels = 0;
+    };
+    std::vector<Row> rows;
+    for (const char* rate :
+         {R"("rate": 8)", R"("pixels_per_segment": 8)", R"("pixels_per_segment": 2)"})
+        for (float distance : {4.f, 16.f}) {
+            std::string camera = R"({"type": "perspective", "position": [0.4, 0.9, )" +
+                                 std::to_string(distance) + R"(], "look_at": [0, 0, 0]})";
+            glint::SceneDescription desc = glint::test::loadScene(
+                R"({"render": {"resolution": [96, 72]}, "camera": )" + camera +
+                R"(, "shapes": [{"type": "subdiv", )" + kCubeJson + ", " + rate + "}]}");
+            glint::EmbreeScene accel(desc);
+            const glint::Camera& cam = *desc.camera;
+            glint::RayCone cone = cam.pixelCone(96, 72);
+            Row row{rate, distance};
+            int hits = 0;
+            for (int y = 0; y < 72; ++y)
+                for (int x = 0; x < 96; ++x) {
+                    glint::Ray ray = cam.generateRay({float(x) + 0.5f, float(y) + 0.5f}, 96, 72);
+                    glint::SurfaceHit hit;
+                    if (!accel.intersect(ray, 1e30f, &hit)) continue;
+                    CubeLimit::Eval e =
+                        limit.at(int(hit.primitiveId), double(hit.uv.x), double(hit.uv.y));
+                    double pixels = length(Vec3d(hit.p) - e.p) / double(cone.widthAt(hit.t));
+                    row.meanPixels += pixels;
+                    row.maxPixels = std::max(row.maxPixels, pixels);
+                    ++hits;
+                }
+            ASSERT_GT(hits, 0);
+            row.meanPixels /= hits;
+            rows.push_back(row);
+        }
+    std::printf("[subdiv] position error against the limit surface, in pixels (96x72):\n");
+    for (const Row& r : rows)
+        std::printf("[subdiv]   %-26s at %4.0f: mean %.4f, max %.4f\n", r.rate.c_str(),
+                    double(r.distance), r.meanPixels, r.maxPixels);
+    EXPECT_GT(rows[0].maxPixels, 2 * rows[1].maxPixels);  // fixed rate: nearer is worse
+    EXPECT_GT(rows[3].maxPixels, rows[2].maxPixels);      // by pixels: farther is worse
+    EXPECT_LT(4 * rows[4].maxPixels, rows[2].maxPixels);  // 4x finer: many times better
+    EXPECT_LT(4 * rows[5].maxPixels, rows[3].maxPixels);
 }
 
 // The error of loading `shapeJson` (the shape on line 3 of the scene).
