@@ -333,6 +333,45 @@ TEST(Subdiv, PositionErrorInPixelsFollowsPixelsPerSegment) {
     EXPECT_LT(4 * rows[5].maxPixels, rows[3].maxPixels);
 }
 
+// A cage with "instances" is built once and placed by Embree instances, each hit resolved in
+// its placement: both methods, the Embree one against the limit surface through the inverse
+// placement (a scale by 0.5 and a translation, so object-space distances halve).
+TEST(Subdiv, InstancedCagesAreSharedAndResolvedInTheirPlacement) {
+    CubeLimit limit(false);
+    for (const char* method : {R"("method": "embree", "rate": 16)", R"("method": "osd")"}) {
+        glint::SceneDescription desc = glint::test::loadScene(
+            R"({"camera": {"type": "perspective"}, "shapes": [{"type": "subdiv", )" +
+            std::string(kCubeJson) + ", " + method +
+            R"(, "instances": [[{"translate": [-3, 0, 0]}], [{"scale": 0.5}, {"translate": [3, 0, 0]}]]}]})");
+        glint::EmbreeScene accel(desc);
+        EXPECT_EQ(accel.sharedMeshes(), 1) << method;
+        EXPECT_EQ(accel.instances(), 2) << method;
+        glint::SurfaceHit left, right;
+        ASSERT_TRUE(accel.intersect({{-3, 0, 5}, {0, 0, -1}}, 1e30f, &left)) << method;
+        ASSERT_TRUE(accel.intersect({{3, 0, 5}, {0, 0, -1}}, 1e30f, &right)) << method;
+        // Face centres: vertices of every dicing, so the limit point up to rounding.
+        float centreError = 4 * glint::gamma(8);
+        EXPECT_NEAR(left.p.z, 68.0 / 81.0, centreError) << method;
+        EXPECT_NEAR(right.p.z, 0.5 * 68.0 / 81.0, centreError) << method;
+        // The limit normal there is +z by symmetry; the facet's leans by its curvature.
+        EXPECT_NEAR(right.ns.z, 1, centreError) << method;
+        EXPECT_GT(right.ng.z, 0) << method;
+        if (std::string(method).find("embree") == std::string::npos) continue;
+        // Off the centre, within the rate's bound of the limit surface, in object space.
+        std::mt19937 rng(9);
+        std::uniform_real_distribution<float> u(-0.2f, 0.2f);
+        for (int k = 0; k < 200; ++k) {
+            glint::SurfaceHit hit;
+            ASSERT_TRUE(accel.intersect({{3 + u(rng), u(rng), 5}, {0, 0, -1}}, 1e30f, &hit));
+            CubeLimit::Eval e = limit.at(int(hit.primitiveId), double(hit.uv.x), double(hit.uv.y));
+            Vec3d object = (Vec3d(hit.p) - Vec3d{3, 0, 0}) * 2.0;
+            double bound =
+                rateBound(limit, int(hit.primitiveId), double(hit.uv.x), double(hit.uv.y), 16);
+            EXPECT_LE(length(object - e.p), bound + 2 * length(Vec3d(hit.pError)));
+        }
+    }
+}
+
 // The error of loading `shapeJson` (the shape on line 3 of the scene).
 std::string shapeError(const std::string& shapeJson, const std::string& dir = ".") {
     return glint::test::errorOf([&] {
