@@ -3,6 +3,7 @@
 
 #include "accel/device.h"
 #include "accel/hit_error.h"
+#include "accel/tessellation_rate.h"
 #include "accel/transmission_filter.h"
 #include "accel/user_geometry.h"
 
@@ -15,6 +16,7 @@
 #include <limits>
 #include <span>
 #include <string>
+#include <unordered_map>
 #include <utility>
 
 namespace glint::accel {
@@ -78,6 +80,47 @@ void checkMesh(const TriangleMesh* mesh, std::span<const Transform> placements,
     for (const Transform& t : placements) checkBounds(t.bounds(objectBounds), s);
 }
 
+// As for meshes: the cage is data from outside, and Embree reads its buffers unchecked.
+void checkCage(const SubdivisionCage* cage, std::span<const Transform> placements,
+               const ShapeOrigin& s) {
+    auto fail = [&](const std::string& what) {
+        throwError(s.loc, "shape '" + s.typeName + "' gave an invalid subdivision cage: " + what);
+    };
+    if (!cage) fail("the cage pointer is null");
+    size_t corners = 0;
+    for (uint32_t n : cage->faceSizes) {
+        if (n < 3 || n > 15) fail("a face has " + std::to_string(n) + " corners (Embree: 3 to 15)");
+        corners += n;
+    }
+    if (cage->faceSizes.empty() || corners != cage->indices.size())
+        fail("the face sizes do not add up to the index count");
+    size_t nv = cage->positions.size();
+    for (uint32_t i : cage->indices)
+        if (i >= nv)
+            fail("index " + std::to_string(i) + " exceeds the " + std::to_string(nv) + " vertices");
+    if (cage->creaseEdges.size() != 2 * cage->creaseSharpness.size())
+        fail("the creases and their sharpness differ in number");
+    if (cage->cornerVertices.size() != cage->cornerSharpness.size())
+        fail("the corners and their sharpness differ in number");
+    for (uint32_t i : cage->creaseEdges)
+        if (i >= nv) fail("a crease names vertex " + std::to_string(i));
+    for (uint32_t i : cage->cornerVertices)
+        if (i >= nv) fail("a corner names vertex " + std::to_string(i));
+    for (uint32_t f : cage->holes)
+        if (f >= cage->faceSizes.size()) fail("a hole names face " + std::to_string(f));
+    if (!(cage->segmentsPerEdge >= 1 && cage->segmentsPerEdge <= 4096))
+        fail("the tessellation rate is not 1 to 4096 segments per edge");
+    if (!(cage->pixelsPerSegment >= 0 && std::isfinite(cage->pixelsPerSegment)))
+        fail("the pixels per segment are not a finite number >= 0");
+    Bounds3f objectBounds;
+    for (const Vec3f& p : cage->positions) {
+        if (!std::isfinite(p.x + p.y + p.z)) fail("a vertex position is not finite");
+        objectBounds.extend(p);
+    }
+    // The limit surface lies in the cage's convex hull.
+    for (const Transform& t : placements) checkBounds(t.bounds(objectBounds), s);
+}
+
 // Embree's native spheres are round in render space: their transform may rotate, translate and
 // scale uniformly, but not stretch or shear.
 bool uniformScale(const Transform& t, double* scale) {
@@ -103,15 +146,16 @@ void setUpAnalytic(GeometryRecord& rec, const Shape& shape, const Transform& ren
 
 class GeometryBuilder {
   public:
-    explicit GeometryBuilder(BuiltScene& out);
+    /// `footprint`: the camera's pixels, which screen-space tessellation rates follow.
+    GeometryBuilder(BuiltScene& out, const PixelFootprint& footprint);
     void add(const ShapeRecord& s);
     /// Commits the scene, once every shape was added.
     void finish(const FileLoc& sceneLoc);
 
   private:
-    // Places a shared mesh once per placement, each an Embree instance of the one child scene
-    // every shape with this mesh uses, with the placement's material.
-    void instanceMesh(const Shape& shape, const TriangleMesh& mesh,
+    // Places a shared mesh (or subdivision cage) once per placement, each an Embree instance of
+    // the one child scene every shape with this geometry uses, with the placement's material.
+    void instanceMesh(const Shape& shape, const NativeGeometry& native,
                       std::span<const ShapePlacement> placements, const ShapeOrigin& origin);
     // Adds `shape` at one placement as a geometry of its own.
     void addPlaced(const Shape& shape, const NativeGeometry& native,
@@ -126,6 +170,12 @@ class GeometryBuilder {
                                   GeometryRecord* rec);
     RTCGeometry buildTriangles(const TriangleMesh& mesh, const Transform& renderFromObject,
                                GeometryRecord* rec);
+    RTCGeometry buildSubdivision(const SubdivisionCage& cage, const Transform& renderFromObject,
+                                 const ShapeOrigin& origin, GeometryRecord* rec);
+    // The level of every face edge of `cage` (indices as Embree has them), one per undirected
+    // edge: the finest any placement in viewedFrom_ needs on screen.
+    void setEdgeLevels(RTCGeometry geom, const SubdivisionCage& cage, const uint32_t* indices,
+                       const ShapeOrigin& origin);
     RTCGeometry buildSpherePoint(const NativeGeometry& sphere, const Transform& renderFromObject,
                                  const ShapeOrigin& origin, GeometryRecord* rec);
 
@@ -135,9 +185,13 @@ class GeometryBuilder {
     BuiltScene& out_;
     Device& dev_;
     RecordTable unboundedRecords_;
+    PixelFootprint footprint_;
+    // The placements of the geometry being built, which its screen-space rates follow.
+    std::vector<Transform> viewedFrom_;
 };
 
-GeometryBuilder::GeometryBuilder(BuiltScene& out) : out_(out), dev_(device()) {}
+GeometryBuilder::GeometryBuilder(BuiltScene& out, const PixelFootprint& footprint)
+    : out_(out), dev_(device()), footprint_(footprint) {}
 
 // An asset with more than one placement is an Embree instance per placement of one mesh BVH;
 // an asset placed once is baked into render space (triangles) or wrapped as it is.
@@ -149,32 +203,39 @@ void GeometryBuilder::add(const ShapeRecord& s) {
     for (const ShapePlacement& p : s.placements) transforms.push_back(p.renderFromObject);
     if (native.type == Type::Triangles)
         checkMesh(native.mesh, transforms, origin);
+    else if (native.type == Type::Subdivision)
+        checkCage(native.cage, transforms, origin);
     else if (shape.bounded())
         checkBounds(shape, transforms, origin);
-    if (native.type == Type::Triangles && s.placements.size() > 1) {
-        instanceMesh(shape, *native.mesh, s.placements, origin);
+    bool shareable = native.type == Type::Triangles || native.type == Type::Subdivision;
+    if (shareable && s.placements.size() > 1) {
+        instanceMesh(shape, native, s.placements, origin);
         return;
     }
     for (const ShapePlacement& p : s.placements) addPlaced(shape, native, p, origin);
 }
 
-void GeometryBuilder::instanceMesh(const Shape& shape, const TriangleMesh& mesh,
+void GeometryBuilder::instanceMesh(const Shape& shape, const NativeGeometry& native,
                                    std::span<const ShapePlacement> placements,
                                    const ShapeOrigin& origin) {
+    // Cut-outs look up texture coordinates the way triangles interpolate them.
+    bool cutouts = native.type == Type::Triangles;
     bool anyFiltered = false;
     for (const ShapePlacement& p : placements)
         anyFiltered = anyFiltered || (p.material && p.material->mayTransmit()) || p.light;
     RTCScene child = rtcNewScene(dev_.handle());
     out_.childScenes.push_back(child);
+    viewedFrom_.clear();
+    for (const ShapePlacement& p : placements) viewedFrom_.push_back(p.renderFromObject);
     auto ownedMeshRec = std::make_unique<GeometryRecord>();
     GeometryRecord* meshRec = ownedMeshRec.get();
-    meshRec->type = Type::Triangles;
+    meshRec->type = native.type;
     meshRec->shape = &shape;
     meshRec->material = placements.front().material;
     meshRec->filtered = anyFiltered;
     for (const ShapePlacement& p : placements)
-        meshRec->cutout = meshRec->cutout || (p.material && p.material->hasCutouts());
-    attach(child, buildTriangles(mesh, Transform{}, meshRec), meshRec);
+        meshRec->cutout = meshRec->cutout || (cutouts && p.material && p.material->hasCutouts());
+    attach(child, build(shape, native, Transform{}, origin, meshRec), meshRec);
     rtcCommitScene(child);
     dev_.check(origin.loc);
     out_.meshRecords.push_back(std::move(ownedMeshRec));  // the child geometry points at it
@@ -187,7 +248,7 @@ void GeometryBuilder::instanceMesh(const Shape& shape, const TriangleMesh& mesh,
         rec->material = p.material;
         rec->light = p.light;
         rec->filtered = (p.material && p.material->mayTransmit()) || p.light;
-        rec->cutout = p.material && p.material->hasCutouts();
+        rec->cutout = cutouts && p.material && p.material->hasCutouts();
         rec->placement = Placement(t);
         RTCGeometry inst = rtcNewGeometry(dev_.handle(), RTC_GEOMETRY_TYPE_INSTANCE);
         rtcSetGeometryInstancedScene(inst, child);
@@ -219,6 +280,7 @@ void GeometryBuilder::addPlaced(const Shape& shape, const NativeGeometry& native
         unboundedRecords_.push_back(std::move(rec));
         return;
     }
+    viewedFrom_.assign(1, renderFromObject);
     RTCGeometry g = build(shape, native, renderFromObject, origin, rec.get());
     // Geometry IDs are assigned in attach order; records are looked up by them.
     unsigned id = attach(out_.scene, g, rec.get());
@@ -236,6 +298,8 @@ RTCGeometry GeometryBuilder::build(const Shape& shape, const NativeGeometry& nat
             return buildTriangles(*native.mesh, renderFromObject, rec);
         case Type::SpherePoints:
             return buildSpherePoint(native, renderFromObject, origin, rec);
+        case Type::Subdivision:
+            return buildSubdivision(*native.cage, renderFromObject, origin, rec);
     }
     // A plugin built against another SDK may name a type this host does not know.
     throwError(origin.loc, "shape '" + origin.typeName + "' gave an unknown native geometry type " +
@@ -284,6 +348,127 @@ RTCGeometry GeometryBuilder::buildTriangles(const TriangleMesh& mesh,
     }
     if (!mesh.uvs.empty()) rec->uvs = mesh.uvs.data();
     return geom;
+}
+
+RTCSubdivisionMode embreeBoundary(SubdivisionCage::Boundary b) {
+    switch (b) {
+        case SubdivisionCage::Boundary::None:
+            return RTC_SUBDIVISION_MODE_NO_BOUNDARY;
+        case SubdivisionCage::Boundary::EdgeOnly:
+            return RTC_SUBDIVISION_MODE_SMOOTH_BOUNDARY;
+        case SubdivisionCage::Boundary::EdgeAndCorner:
+            break;
+    }
+    return RTC_SUBDIVISION_MODE_PIN_CORNERS;
+}
+
+// OpenSubdiv's infinite sharpness (10 and more) is Embree's infinity: the two agree on every
+// sharpness below it, and infinitely sharp features must stay sharp at any rate in both.
+float embreeSharpness(float s) {
+    return s >= SubdivisionCage::kInfiniteSharpness ? std::numeric_limits<float>::infinity() : s;
+}
+
+template <typename T>
+T* newBuffer(RTCGeometry geom, RTCBufferType type, RTCFormat format, size_t count) {
+    return static_cast<T*>(rtcSetNewGeometryBuffer(geom, type, 0, format, sizeof(T), count));
+}
+
+// Baked into render space as triangles are, unless the placement is the identity (a child
+// scene's cage). One tessellation rate for the whole cage: every edge gets it on both sides.
+RTCGeometry GeometryBuilder::buildSubdivision(const SubdivisionCage& cage,
+                                              const Transform& renderFromObject,
+                                              const ShapeOrigin& origin, GeometryRecord* rec) {
+    const Transform* bake = renderFromObject.isIdentity() ? nullptr : &renderFromObject;
+    RTCGeometry geom = rtcNewGeometry(dev_.handle(), RTC_GEOMETRY_TYPE_SUBDIVISION);
+    auto* faces =
+        newBuffer<uint32_t>(geom, RTC_BUFFER_TYPE_FACE, RTC_FORMAT_UINT, cage.faceSizes.size());
+    auto* idx =
+        newBuffer<uint32_t>(geom, RTC_BUFFER_TYPE_INDEX, RTC_FORMAT_UINT, cage.indices.size());
+    // Embree's subdivision kernels load vertices four floats at a time and check all four are
+    // finite: a 16-byte stride with a zero fourth component (as its tutorials' Vec3fa).
+    auto* pos = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                            RTC_FORMAT_FLOAT3, 4 * sizeof(float),
+                                                            cage.positions.size()));
+    if (!faces || !idx || !pos) return geom;
+    std::copy(cage.faceSizes.begin(), cage.faceSizes.end(), faces);
+    std::copy(cage.indices.begin(), cage.indices.end(), idx);
+    for (size_t i = 0; i < cage.positions.size(); ++i) {
+        Vec3f p = bake ? bake->point(cage.positions[i]) : cage.positions[i];
+        pos[4 * i] = p.x, pos[4 * i + 1] = p.y, pos[4 * i + 2] = p.z, pos[4 * i + 3] = 0;
+    }
+    // A mirroring transform reverses the winding of baked faces: reverse each face after its
+    // first corner, which keeps the corner the face's parametrisation starts at.
+    if (bake && bake->determinant() < 0) {
+        uint32_t* face = idx;
+        for (uint32_t n : cage.faceSizes) {
+            std::reverse(face + 1, face + n);
+            face += n;
+        }
+    }
+    if (!cage.creaseEdges.empty()) {
+        auto* edges = static_cast<uint32_t*>(
+            rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_EDGE_CREASE_INDEX, 0, RTC_FORMAT_UINT2,
+                                    2 * sizeof(uint32_t), cage.creaseSharpness.size()));
+        auto* weights = newBuffer<float>(geom, RTC_BUFFER_TYPE_EDGE_CREASE_WEIGHT, RTC_FORMAT_FLOAT,
+                                         cage.creaseSharpness.size());
+        if (!edges || !weights) return geom;
+        std::copy(cage.creaseEdges.begin(), cage.creaseEdges.end(), edges);
+        std::transform(cage.creaseSharpness.begin(), cage.creaseSharpness.end(), weights,
+                       embreeSharpness);
+    }
+    if (!cage.cornerVertices.empty()) {
+        auto* vertices = newBuffer<uint32_t>(geom, RTC_BUFFER_TYPE_VERTEX_CREASE_INDEX,
+                                             RTC_FORMAT_UINT, cage.cornerVertices.size());
+        auto* weights = newBuffer<float>(geom, RTC_BUFFER_TYPE_VERTEX_CREASE_WEIGHT,
+                                         RTC_FORMAT_FLOAT, cage.cornerSharpness.size());
+        if (!vertices || !weights) return geom;
+        std::copy(cage.cornerVertices.begin(), cage.cornerVertices.end(), vertices);
+        std::transform(cage.cornerSharpness.begin(), cage.cornerSharpness.end(), weights,
+                       embreeSharpness);
+    }
+    if (!cage.holes.empty()) {
+        auto* holes =
+            newBuffer<uint32_t>(geom, RTC_BUFFER_TYPE_HOLE, RTC_FORMAT_UINT, cage.holes.size());
+        if (!holes) return geom;
+        std::copy(cage.holes.begin(), cage.holes.end(), holes);
+    }
+    rtcSetGeometrySubdivisionMode(geom, 0, embreeBoundary(cage.boundary));
+    if (cage.pixelsPerSegment > 0)
+        setEdgeLevels(geom, cage, idx, origin);
+    else
+        rtcSetGeometryTessellationRate(geom, cage.segmentsPerEdge);
+    rec->subdivision = geom;
+    return geom;
+}
+
+void GeometryBuilder::setEdgeLevels(RTCGeometry geom, const SubdivisionCage& cage,
+                                    const uint32_t* indices, const ShapeOrigin& origin) {
+    if (!footprint_.known())
+        throwError(origin.loc, "shape '" + origin.typeName +
+                                   "': a tessellation rate in pixels needs a camera that "
+                                   "reports its pixel footprint; give a fixed rate instead");
+    auto* levels =
+        newBuffer<float>(geom, RTC_BUFFER_TYPE_LEVEL, RTC_FORMAT_FLOAT, cage.indices.size());
+    if (!levels) return;
+    // Keyed by the undirected edge: both faces of an edge read one value, so its two sides
+    // are diced alike and the tessellation has no cracks.
+    std::unordered_map<uint64_t, float> edgeLevel;
+    size_t first = 0;
+    for (uint32_t n : cage.faceSizes) {
+        for (uint32_t k = 0; k < n; ++k) {
+            uint32_t a = indices[first + k], b = indices[first + (k + 1) % n];
+            uint64_t key = a < b ? (uint64_t(a) << 32 | b) : (uint64_t(b) << 32 | a);
+            auto [it, inserted] = edgeLevel.try_emplace(key, 1.f);
+            if (inserted)
+                for (const Transform& t : viewedFrom_)
+                    it->second =
+                        std::max(it->second, edgeSegments(t.point(cage.positions[a]),
+                                                          t.point(cage.positions[b]), footprint_,
+                                                          cage.pixelsPerSegment));
+            levels[first + k] = it->second;
+        }
+        first += n;
+    }
 }
 
 RTCGeometry GeometryBuilder::buildSpherePoint(const NativeGeometry& sphere,
@@ -345,7 +530,10 @@ std::unique_ptr<BuiltScene> buildScene(const SceneDescription& desc, bool robust
     dev.check(sceneLoc);
     built->scene = rtcNewScene(dev.handle());
     rtcSetSceneFlags(built->scene, robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
-    GeometryBuilder builder(*built);
+    PixelFootprint footprint;
+    if (desc.camera)
+        footprint = pixelFootprint(*desc.camera, desc.render.width, desc.render.height);
+    GeometryBuilder builder(*built, footprint);
     for (const ShapeRecord& s : desc.shapes) builder.add(s);
     builder.finish(sceneLoc);
     return built;
