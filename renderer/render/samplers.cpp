@@ -2,6 +2,7 @@
 #include "render/samplers.h"
 
 #include <algorithm>
+#include <bit>
 
 namespace glint {
 
@@ -46,15 +47,21 @@ uint32_t owenScramble(uint32_t v, uint32_t seed) {
 }  // namespace
 
 float sobolOwen(uint32_t a, int dimension, uint32_t scramble) {
+    // Dimension 0's matrix is the bit reversal itself; dimension 1's columns are XORed for the
+    // index's set bits only. The sampler's cost is here, paid at every dimension of every path.
     uint32_t v = 0;
-    for (int i = 0; a != 0; a >>= 1, ++i)
-        if (a & 1) v ^= kSobol.m[dimension][i];
+    if (dimension == 0) {
+        v = reverseBits(a);
+    } else {
+        for (; a != 0; a &= a - 1) v ^= kSobol.m[dimension][std::countr_zero(a)];
+    }
     v = owenScramble(v, scramble);
     // The largest float below one: 0x1p-32 * v may round up to 1.
     return std::min(float(v) * 0x1p-32f, 0x1.fffffep-1f);
 }
 
 uint32_t permutationElement(uint32_t i, uint32_t n, uint32_t p) {
+    const bool powerOfTwo = (n & (n - 1)) == 0;
     uint32_t w = n - 1;
     w |= w >> 1;
     w |= w >> 2;
@@ -83,7 +90,8 @@ uint32_t permutationElement(uint32_t i, uint32_t n, uint32_t p) {
         i &= w;
         i ^= i >> 5;
     } while (i >= n);
-    return (i + p) % n;
+    // The usual spp is a power of two: the modulo is then a mask, not a division.
+    return powerOfTwo ? (i + p) & w : (i + p) % n;
 }
 
 float SobolSampler::get1D() {
