@@ -23,6 +23,9 @@
  * the cone of directions they subtend) and disks (by area) under transforms that keep angles;
  * other emissive shapes are found by BSDF sampling alone. A ray that
  * leaves the scene sees the environment lights, or the scene's background when it has none.
+ * The path keeps the stack of media (solid dielectrics) it has entered, so that a boundary
+ * refracts against the medium outside it, not against air: glass in water bends light by
+ * 1.5 / 1.33 (media must nest; there are no priorities for coincident boundaries).
  * After rr_depth events a path survives with probability min(1, its throughput's largest
  * channel, eta-scaled as pbrt-v4 does), and its survivors are weighted up: unbiased.
  */
@@ -57,6 +60,37 @@ bool finite(const Colour& c) {
 }
 
 enum class Strategy { Mis, Light, Bsdf };
+
+// The media (solid dielectrics) a path is inside, innermost last: nested glass and water.
+class MediumStack {
+  public:
+    /// The index of refraction outside `m`'s boundary at a hit: the medium entered last when
+    /// the path enters `m`, the one it returns to when it leaves.
+    float outsideOf(const glint::Material& m, bool entering) const {
+        int top = count_ - 1;
+        if (!entering && top >= 0 && media_[top] == &m) --top;
+        return top >= 0 ? media_[top]->interiorIor() : 1.f;
+    }
+    /// A refraction through `m`'s boundary.
+    void cross(const glint::Material& m, bool entering) {
+        if (entering) {
+            // Deeper than this, media stop being tracked (the outside is taken as the 8th).
+            if (count_ < kMax) media_[count_++] = &m;
+            return;
+        }
+        for (int i = count_ - 1; i >= 0; --i)
+            if (media_[i] == &m) {
+                for (int j = i; j + 1 < count_; ++j) media_[j] = media_[j + 1];
+                --count_;
+                return;
+            }
+    }
+
+  private:
+    static constexpr int kMax = 8;
+    const glint::Material* media_[kMax] = {};
+    int count_ = 0;
+};
 
 class PathTracer final : public glint::Integrator {
   public:
@@ -133,6 +167,7 @@ class PathTracer final : public glint::Integrator {
         // surfaces, which would widen it, is not modelled, so indirect lookups err on the sharp
         // side (a little noise, no blur).
         glint::RayCone cone = ctx.cameraCone;
+        MediumStack media;
         for (int depth = 0;; ++depth) {
             ctx.stats->maxDepth = std::max(ctx.stats->maxDepth, uint32_t(depth + 1));
             glint::SurfaceHit hit;
@@ -147,6 +182,10 @@ class PathTracer final : public glint::Integrator {
             glint::Frame frame = glint::Frame::fromNormal(hit.ns);
             Vec3f wo = frame.toLocal(wWorld);
             const glint::Material& m = *hit.material;
+            // A boundary of a medium refracts against the medium outside it.
+            const bool medium = m.interiorIor() > 0;
+            const bool entering = glint::dot(wWorld, hit.ng) > 0;
+            if (medium) hit.outsideIor = media.outsideOf(m, entering);
             if (depth == 0 && ctx.aov) {
                 ctx.aov->albedo = m.albedo(hit, wo);
                 ctx.aov->normal = hit.ns;
@@ -171,6 +210,7 @@ class PathTracer final : public glint::Integrator {
             if (bs.isTransmission()) {
                 ++ctx.stats->refraction;
                 etaScale *= bs.eta * bs.eta;
+                if (medium) media.cross(m, entering);
             } else {
                 ++ctx.stats->reflection;
             }

@@ -4,7 +4,7 @@
  *
  * | parameter | type  | default | meaning                                                  |
  * |-----------|-------|---------|----------------------------------------------------------|
- * | ior       | float | 1.5     | index of refraction inside, relative to outside (> 0)    |
+ * | ior       | float | 1.5     | index of refraction inside, relative to vacuum (> 0)     |
  * | roughness | float | 0       | glTF perceptual roughness, 0..1: GGX alpha =             |
  * |           |       |         | roughness^2; 0: smooth                                   |
  * | thin      | bool  | false   | a thin sheet: transmission leaves undeviated             |
@@ -15,6 +15,13 @@
  * with the Trowbridge-Reitz (GGX) distribution, sampled through the visible normals. Below an
  * alpha of 10^-3 (roughness 0.0316) it is smooth. Transmission omits pbrt-v4's factor
  * 1 / eta'^2 on radiance (plugins/materials/common/dielectric.h says why): R + T = 1.
+ *
+ * Nested media (glass in water): a solid dielectric is a medium, and the path tracer keeps the
+ * stack of those a path has entered. A boundary refracts by the ratio of this index to that of
+ * the medium outside it there (the one entered before, or vacuum), so a glass marble of index
+ * 1.5 under water of 1.33 bends light by 1.5 / 1.33, and one of 1.33 is invisible. Media are
+ * expected to nest (a marble wholly inside the water); coincident boundaries need priorities,
+ * which Glint does not have.
  *
  * thin: a sheet whose two faces are too close to tell apart (a window pane, a bubble, glTF's
  * thin-walled transmission), reflecting 2 r / (1 + r) of the light for a face's reflectance r
@@ -42,6 +49,45 @@
 namespace {
 
 namespace gm = glint::materials;
+using glint::Colour;
+using glint::SurfaceHit;
+using glint::Vec3f;
+
+// A solid dielectric bounds a medium: its boundary refracts by the ratio of its index to that of
+// the medium outside it, which the path tracer gives per hit (SurfaceHit::outsideIor).
+class MediumDielectric final : public glint::Material, public glint::ClassicShading {
+  public:
+    MediumDielectric(float ior, const glint::TrowbridgeReitz& distribution,
+                     const glint::ClassicFinish& finish)
+        : ior_(ior), distribution_(distribution), inAir_(ior, distribution), finish_(finish) {}
+
+    glint::BsdfFlags flags() const override { return inAir_.flags(); }
+    Colour eval(const SurfaceHit& hit, const Vec3f& wo, const Vec3f& wi) const override {
+        return lobeAt(hit).eval(wo, wi);
+    }
+    bool sample(const SurfaceHit& hit, const Vec3f& wo, float uLobe, glint::Vec2f u,
+                glint::BsdfSample* s) const override {
+        return lobeAt(hit).sample(wo, uLobe, u, s);
+    }
+    float pdf(const SurfaceHit& hit, const Vec3f& wo, const Vec3f& wi) const override {
+        return lobeAt(hit).pdf(wo, wi);
+    }
+    Colour shadowTransmission(const SurfaceHit&) const override { return {}; }
+    bool mayTransmit() const override { return false; }
+    float interiorIor() const override { return ior_; }
+
+    const glint::ClassicShading* classicShading() const override { return this; }
+    glint::ClassicFinish classic(const SurfaceHit&) const override { return finish_; }
+
+  private:
+    gm::Dielectric lobeAt(const SurfaceHit& hit) const {
+        return hit.outsideIor == 1 ? inAir_ : gm::Dielectric(ior_ / hit.outsideIor, distribution_);
+    }
+    float ior_;
+    glint::TrowbridgeReitz distribution_;
+    gm::Dielectric inAir_;
+    glint::ClassicFinish finish_;
+};
 
 glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
     float ior = params.getFloat("ior");
@@ -62,13 +108,11 @@ glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
     finish.transmission = glint::Colour(1);
     finish.ior = ior;
     finish.fresnel = true;
-    gm::Dielectric lobe(ior, distribution);
-    return std::make_unique<gm::LobeMaterial<gm::Dielectric>>(lobe, finish).release();
+    return std::make_unique<MediumDielectric>(ior, distribution, finish).release();
 }
 
 constexpr glint::ParamSpec kParams[] = {
-    {"ior", glint::ParamType::Float, "1.5",
-     "index of refraction inside, relative to outside (> 0)"},
+    {"ior", glint::ParamType::Float, "1.5", "index of refraction inside, relative to vacuum (> 0)"},
     {"roughness", glint::ParamType::Float, "0",
      "glTF perceptual roughness 0..1 (GGX alpha = roughness^2); 0: smooth"},
     {"thin", glint::ParamType::Bool, "false", "a thin sheet: transmission leaves undeviated"},

@@ -379,6 +379,48 @@ TEST(PathTracer, EmissiveSpheresAndDisksAreLightsThatMatchTheirClosedForms) {
     }
 }
 
+// A water ball (index 1.33) in front of emissive stripes, with a marble of index `marbleIor`
+// in its middle (none at 0), seen by an orthographic camera through the path tracer.
+glint::Image marbleInWater(double marbleIor) {
+    std::string marble =
+        marbleIor > 0 ? R"(, {"type": "sphere", "material": "marble", "radius": 0.5})" : "";
+    char buf[4096];
+    std::snprintf(buf, sizeof buf, R"({"render": {"resolution": [32, 32], "spp": 256},
+      "camera": {"type": "orthographic", "position": [0, 0, 5], "look_at": [0, 0, 0],
+                 "height": 2.2},
+      "integrator": {"type": "path", "max_depth": 32},
+      "materials": [{"name": "lamp", "type": "emissive", "radiance": 1},
+                    {"name": "water", "type": "dielectric", "ior": 1.33},
+                    {"name": "marble", "type": "dielectric", "ior": %.9g}],
+      "shapes": [{"type": "sphere", "material": "water", "radius": 1}%s,
+                 {"type": "mesh", "material": "lamp", "positions":
+                   [[-1.2, -2, -3], [-0.8, -2, -3], [-0.8, 2, -3], [-1.2, 2, -3],
+                    [-0.4, -2, -3], [0, -2, -3], [0, 2, -3], [-0.4, 2, -3],
+                    [0.4, -2, -3], [0.8, -2, -3], [0.8, 2, -3], [0.4, 2, -3]],
+                  "indices": [0, 1, 2, 0, 2, 3, 4, 5, 6, 4, 6, 7, 8, 9, 10, 8, 10, 11]}]})",
+                  marbleIor > 0 ? marbleIor : 1.0, marble.c_str());
+    return render(loadScene(buf)).image;
+}
+
+double meanAbsoluteDifference(const glint::Image& a, const glint::Image& b) {
+    double sum = 0;
+    for (size_t i = 0; i < a.rgba.size(); i += 4) sum += std::abs(a.rgba[i] - b.rgba[i]);
+    return sum / double(a.rgba.size() / 4);
+}
+
+TEST(PathTracer, NestedDielectricsRefractByTheRatioOfTheirIndices) {
+    // A marble of water's own index inside the water is no boundary at all (1.33 / 1.33 = 1):
+    // the image is the water ball's alone, but for the noise of the Fresnel reflections
+    // (measured: a mean absolute difference of 0.002 at 256 spp). Were every boundary taken
+    // against air, it would bend light as a 1.33 lens inside the ball (0.12); a glass marble
+    // (1.5 / 1.33) does visibly (0.10).
+    const glint::Image water = marbleInWater(0);
+    const double matched = meanAbsoluteDifference(water, marbleInWater(1.33));
+    const double glass = meanAbsoluteDifference(water, marbleInWater(1.5));
+    EXPECT_LT(matched, 0.01);
+    EXPECT_GT(glass, 0.05);
+}
+
 // Its determinism across threads is checked in determinism_test.cpp.
 
 }  // namespace

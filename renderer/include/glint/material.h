@@ -86,6 +86,12 @@ class GLINT_API Material : public Object {
     /// a material that knows it in closed form (Lambert: its reflectance) says so instead.
     virtual Colour albedo(const SurfaceHit& hit, const Vec3f& wo) const;
 
+    /// For a material that bounds a refracting medium (a non-thin dielectric): the index of
+    /// refraction inside, relative to vacuum. The path tracer then keeps the stack of media a
+    /// path is in and sets SurfaceHit::outsideIor, so that the boundary refracts by the ratio
+    /// of the two (glass in water). 0, the default: no medium.
+    virtual float interiorIor() const { return 0; }
+
     /// The classic finish for the Whitted integrator; every material plugin of Glint's gives one.
     virtual const ClassicShading* classicShading() const { return nullptr; }
 };

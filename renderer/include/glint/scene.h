@@ -49,6 +49,10 @@ struct SurfaceHit {
     /// ray's origin never passes its light).
     Vec3f (*settleOrigin)(const SurfaceHit& hit, const Vec3f& origin, const Vec3f& d,
                           float reach) = nullptr;
+    /// Index of refraction of the medium on the outside of the surface here, for materials
+    /// that bound a medium (Material::interiorIor()): 1 in vacuum or air, another dielectric's
+    /// index where the path tracer finds this surface inside it (glass in water).
+    float outsideIor = 1;
     const void* solid = nullptr;  // the host's record for settleOrigin
 
     /// Sets the footprint of a ray cone `width` wide at the hit, arriving along unit `d`.
