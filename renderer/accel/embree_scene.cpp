@@ -62,6 +62,29 @@ void initContext(QueryContext& ctx, const BuiltScene& built) {
 
 // ---- Hit resolvers: one per NativeGeometry type ------------------------------------------------
 
+// A hit Embree found in a record's object space, in render space: through the instance's
+// placement when the record is an instance (a BVH shared between placements), as it is when not.
+void placeHit(const GeometryRecord& rec, const Vec3f& p, const Vec3f& pError, const Vec3f& ng,
+              const Vec3f& ns, const Vec3f& dpdu, const Vec3f& dpdv, SurfaceHit* hit) {
+    if (rec.instance) {
+        const Transform& renderFromObject = rec.placement.parentFromChild();
+        hit->p = renderFromObject.point(p, pError, &hit->pError);
+        hit->ng = normalize(renderFromObject.normal(ng));
+        hit->ns = normalize(renderFromObject.normal(ns));
+        hit->dpdu = renderFromObject.vector(dpdu);
+        hit->dpdv = renderFromObject.vector(dpdv);
+    } else {
+        hit->p = p;
+        hit->pError = pError;
+        hit->ng = ng;
+        hit->ns = ns;
+        hit->dpdu = dpdu;
+        hit->dpdv = dpdv;
+    }
+    hit->material = rec.material;
+    hit->light = rec.light;
+}
+
 // Triangles: the point is rebuilt from the barycentrics (hit_error.h), its bound grown by the
 // tilt of the plane Embree tested; normals and uvs are interpolated where the mesh has them.
 void resolveTriangleHit(const GeometryRecord& rec, const RTCHit& rtcHit, SurfaceHit* hit) {
@@ -100,23 +123,7 @@ void resolveTriangleHit(const GeometryRecord& rec, const RTCHit& rtcHit, Surface
             dpdu = dpdv = {0, 0, 0};
     }
     hit->uv = triangleUv(rec, rtcHit.primID, b1, b2);
-    if (rec.instance) {
-        const Transform& renderFromObject = rec.placement.parentFromChild();
-        hit->p = renderFromObject.point(p, pError, &hit->pError);
-        hit->ng = normalize(renderFromObject.normal(ng));
-        hit->ns = normalize(renderFromObject.normal(ns));
-        hit->dpdu = renderFromObject.vector(dpdu);
-        hit->dpdv = renderFromObject.vector(dpdv);
-    } else {
-        hit->p = p;
-        hit->pError = pError;
-        hit->ng = ng;
-        hit->ns = ns;
-        hit->dpdu = dpdu;
-        hit->dpdv = dpdv;
-    }
-    hit->material = rec.material;
-    hit->light = rec.light;
+    placeHit(rec, p, pError, ng, ns, dpdu, dpdv, hit);
 }
 
 // A sphere Embree intersected natively: Embree gives t and an unnormalised normal; the point is
@@ -185,23 +192,7 @@ void resolveSubdivisionHit(const GeometryRecord& rec, const Ray& ray, const RTCR
     if (!std::isfinite(ng.x + ng.y + ng.z)) ng = ns;
     ng = faceForward(ng, ns);
     hit->uv = {rh.hit.u, rh.hit.v};
-    if (rec.instance) {
-        const Transform& renderFromObject = rec.placement.parentFromChild();
-        hit->p = renderFromObject.point(p, pError, &hit->pError);
-        hit->ng = normalize(renderFromObject.normal(ng));
-        hit->ns = normalize(renderFromObject.normal(ns));
-        hit->dpdu = renderFromObject.vector(dpdu);
-        hit->dpdv = renderFromObject.vector(dpdv);
-    } else {
-        hit->p = p;
-        hit->pError = pError;
-        hit->ng = ng;
-        hit->ns = ns;
-        hit->dpdu = dpdu;
-        hit->dpdv = dpdv;
-    }
-    hit->material = rec.material;
-    hit->light = rec.light;
+    placeHit(rec, p, pError, ng, ns, dpdu, dpdv, hit);
 }
 
 // The render-space hit of the record Embree reported, by the record's type. User geometry was
