@@ -107,10 +107,11 @@ RenderResult renderImage(const Camera& camera, Integrator& integrator, const Sce
                              margin};
     };
 
-    const int spp = s.spp;
-    // Adaptive sampling takes samples in batches of min_spp and may stop after any batch.
+    // Adaptive sampling takes samples in batches of min_spp and may stop after any batch; it
+    // takes at most the whole batches within spp.
     const bool adaptive = s.noiseTarget > 0;
-    const int batch = adaptive ? std::min(s.minSpp, spp) : spp;
+    const int batch = adaptive ? std::min(s.minSpp, s.spp) : s.spp;
+    const int spp = s.spp - s.spp % batch;
     const double target2 = double(s.noiseTarget) * double(s.noiseTarget);
     // Strata: each batch is an nx x ny grid with exactly `batch` cells, one sample each, as
     // square as its divisors allow (a prime batch stratifies along x only). Leaving cells empty
