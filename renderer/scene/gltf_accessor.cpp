@@ -82,6 +82,10 @@ double decode(const unsigned char* p, int componentType, bool normalized) {
     }
 }
 
+// The most values (elements times components) an accessor without a buffer view may have: 2^25
+// doubles, 256 MB. With a buffer view, the view's bytes bound the count instead.
+constexpr size_t kMaxValuesWithoutView = size_t(1) << 25;
+
 // Whether `count` elements of `elementBytes`, `stride` apart from `offset`, fit in `length`
 // bytes, without overflowing on absurd counts.
 bool fits(size_t offset, size_t stride, size_t count, size_t elementBytes, size_t length) {
@@ -149,8 +153,6 @@ AccessorData AccessorReader::read(int index, std::initializer_list<int> types,
     size_t comps = size_t(out.components), elementBytes = comps * size_t(bytes);
     if (a.count > std::vector<double>().max_size() / comps)
         fail("count " + std::to_string(a.count) + " is too large", ptr + "/count");
-    // An accessor without a buffer view is zeros, unless sparse values replace some.
-    out.values.assign(a.count * comps, 0.0);
     auto readElements = [&](const unsigned char* src, size_t stride, size_t count, double* dst) {
         for (size_t e = 0; e < count; ++e)
             for (size_t c = 0; c < comps; ++c)
@@ -184,7 +186,19 @@ AccessorData AccessorReader::read(int index, std::initializer_list<int> types,
                      std::to_string(a.byteOffset) + ", do not fit in buffer view " +
                      std::to_string(a.bufferView) + " (" + std::to_string(length) + " bytes)",
                  ptr);
+        // Allocated only now that the file's own bytes vouch for the count.
+        out.values.assign(a.count * comps, 0.0);
         readElements(view + a.byteOffset, stride, a.count, out.values.data());
+    } else {
+        // An accessor without a buffer view is zeros, unless sparse values replace some: its
+        // count is backed by no data, so it is held to a fixed bound before allocation.
+        if (a.count > kMaxValuesWithoutView / comps)
+            fail("count " + std::to_string(a.count) +
+                     " of an accessor without a bufferView is above Glint's limit of " +
+                     std::to_string(kMaxValuesWithoutView / comps) + " " + typeName(a.type) +
+                     " elements",
+                 ptr + "/count");
+        out.values.assign(a.count * comps, 0.0);
     }
     if (a.sparse.isSparse) {
         std::string sp = ptr + "/sparse";
