@@ -24,6 +24,7 @@ set(GLINT_DATA_SUBDIR ${CMAKE_INSTALL_DATADIR}/glint)
 option(GLINT_BUILD_TESTS "Build the test suite" ON)
 option(GLINT_BUILD_BENCHMARKS "Build the benchmarks" ON)
 include(GlintWarnings)    # Glint::warnings, GLINT_WERROR
+include(GlintFuzz)        # GLINT_FUZZ: before GlintSanitize, whose GLINT_SANITIZE it sets
 include(GlintSanitize)    # GLINT_SANITIZE: before the targets, which it applies to
 
 find_package(embree 3 REQUIRED)

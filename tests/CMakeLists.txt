@@ -80,6 +80,7 @@ add_test(NAME stability COMMAND glint_stability_tests)
 set_tests_properties(stability PROPERTIES LABELS stability TIMEOUT 600)
 add_subdirectory(bench)  # builds only when GLINT_BUILD_BENCHMARKS is ON (checked inside)
 add_subdirectory(outoftree)
+add_subdirectory(fuzz)  # loader fuzz targets: corpus replays always, libFuzzer with GLINT_FUZZ
 
 # The SDK boundary: libglint exports only what the SDK headers mark GLINT_API, and every plugin
 # imports only that (tests/sdk/check_exports.py).

@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: Apache-2.0
+// What the loader fuzz targets share: the plugin host of the build tree, a private scratch
+// directory, and the rule that a glint::Error is the expected way to refuse an input while any
+// other exception is a finding (printed, then abort(), which libFuzzer and the replay driver
+// both report as a crash).
+#pragma once
+
+#include "fuzz_entry.h"
+#include "host/plugin_host.h"
+
+#include <glint/error.h>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <string>
+#include <system_error>
+
+namespace glint::fuzz {
+
+/// Every plugin of the build tree, loaded once per process.
+inline const PluginHost& host() {
+    static PluginHost* instance = [] {
+        auto* h = new PluginHost;
+        h->discover({GLINT_FUZZ_PLUGIN_DIR});
+        return h;
+    }();
+    return *instance;
+}
+
+/// An empty directory of this process's own under the system temp directory, removed at exit:
+/// the scene's relative paths resolve there, so a fuzzed scene finds no files of the build tree.
+inline const std::filesystem::path& scratchDir() {
+    struct Scratch {
+        std::filesystem::path dir =
+            std::filesystem::temp_directory_path() / ("glint-fuzz-" + std::to_string(::getpid()));
+        Scratch() { std::filesystem::create_directories(dir); }
+        Scratch(const Scratch&) = delete;
+        Scratch& operator=(const Scratch&) = delete;
+        ~Scratch() {
+            std::error_code ec;
+            std::filesystem::remove_all(dir, ec);
+        }
+    };
+    static const Scratch scratch;
+    return scratch.dir;
+}
+
+/// Runs `load`; a glint::Error is an expected outcome, anything else aborts.
+template <typename F>
+void expectOnlyGlintErrors(const char* target, F&& load) {
+    try {
+        load();
+    } catch (const Error&) {
+        // The loader refused the input with a file:line:col message: what it should do.
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s: exception other than glint::Error: %s\n", target, e.what());
+        std::abort();
+    } catch (...) {
+        std::fprintf(stderr, "%s: exception of unknown type\n", target);
+        std::abort();
+    }
+}
+
+}  // namespace glint::fuzz
