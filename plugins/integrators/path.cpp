@@ -187,7 +187,7 @@ class PathTracer final : public glint::Integrator {
             const bool entering = glint::dot(wWorld, hit.ng) > 0;
             if (medium) hit.outsideIor = media.outsideOf(m, entering);
             if (depth == 0 && ctx.aov) {
-                ctx.aov->albedo = m.albedo(hit, wo);
+                if (ctx.aov->albedoWanted) ctx.aov->albedo = m.albedo(hit, wo);
                 ctx.aov->normal = hit.ns;
                 ctx.aov->depth = hit.t * glint::length(ray.d);
             }

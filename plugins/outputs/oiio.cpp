@@ -167,6 +167,7 @@ class OiioOutput : public glint::Output {
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc& loc);
 
     void checkPath(const std::string& path) const override;
+    bool writesAlbedo() const override { return s_.albedo; }
     void write(const glint::Image& image, const glint::RenderMetadata& meta,
                const std::string& path) const override;
 

@@ -220,6 +220,7 @@ int cmdRender(const Args& a) {
         throw UsageError{"no output file: give -o OUT or \"output\" in the scene's \"render\""};
     // Fail before the render, not after it, when an output cannot be written.
     scene.output->checkPath(output);
+    scene.render.albedoAov = scene.output->writesAlbedo();
     if (!a.stats.empty()) glint::checkStatisticsPath(a.stats);
 
     // --threads bounds the BVH build too: Embree builds with TBB inside the calling arena.

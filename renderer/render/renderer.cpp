@@ -174,6 +174,7 @@ RenderResult renderImage(const Camera& camera, Integrator& integrator, const Sce
                     Ray ray = camera.generateRay({float(x) + u, float(y) + v}, s.width, s.height);
                     AovSample aov;
                     aov.depth = -1;
+                    aov.albedoWanted = s.albedoAov;
                     TraceContext ctx{&scene, &rng, &ts.stats, &aov, &sampler, cone};
                     Colour L = integrator.radiance(ray, ctx);
                     if (!finite(L)) {

@@ -36,6 +36,8 @@ struct RenderSettings {
     int threads = 0;
     RenderSpace renderSpace = RenderSpace::Camera;
     SamplerType sampler = SamplerType::Independent;
+    /// Whether the albedo AOV is computed (the output writes it).
+    bool albedoAov = true;
     /// Bound on OpenImageIO's shared tile cache, which every image texture reads through.
     int textureCacheMb = 1024;
 };

@@ -479,3 +479,30 @@ TEST_F(OiioOutputTest, OcioConfigParameterAndEnvironmentChooseTheConfig) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(OiioOutputTest, TheRenderComputesTheAlbedoAovOnlyForAnOutputThatWritesIt) {
+    // The output tells the render whether it writes the albedo (Output::writesAlbedo), and the
+    // path tracer then fills it: a Lambert plane of reflectance 0.3 has albedo 0.3.
+    EXPECT_TRUE(makeOutput(R"({"aovs": ["albedo"]})")->writesAlbedo());
+    EXPECT_FALSE(makeOutput(R"({"aovs": ["depth"]})")->writesAlbedo());
+    const fs::path scene = dir_ / "plane.json", out = dir_ / "plane.exr";
+    glint::test::writeFile(scene.string(), R"({"render": {"resolution": [2, 2]},
+      "camera": {"type": "orthographic", "position": [0, 5, 0], "look_at": [0, 0, 0],
+                 "up": [0, 0, -1], "height": 1},
+      "integrator": {"type": "path"},
+      "output": {"type": "oiio", "aovs": ["albedo"], "half": false},
+      "lights": [{"type": "point", "position": [0, 1, 0]}],
+      "materials": [{"name": "m", "type": "diffuse", "reflectance": 0.3}],
+      "shapes": [{"type": "mesh", "material": "m",
+                  "positions": [[-9, 0, -9], [9, 0, -9], [9, 0, 9], [-9, 0, 9]],
+                  "indices": [0, 2, 1, 0, 3, 2]}]})");
+    glint::test::CommandResult r =
+        glint::test::runGlint("render " + scene.string() + " -o " + out.string() + " --quiet");
+    ASSERT_EQ(r.status, 0) << r.output;
+    ReadBack exr = readImage(out);
+    for (int p = 0; p < 4; ++p) EXPECT_FLOAT_EQ(exr.at(p, "albedo.R"), 0.3f) << "pixel " << p;
+}
+
+}  // namespace

@@ -43,6 +43,9 @@ struct AovSample {
     Colour albedo;
     Vec3f normal;
     float depth = -1;
+    /// False when no output writes the albedo: an integrator may then skip Material::albedo,
+    /// which costs a material without a closed form sixteen sample() calls.
+    bool albedoWanted = true;
 };
 
 /// Per-sample state handed to the integrator.

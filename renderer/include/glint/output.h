@@ -35,6 +35,9 @@ class GLINT_API Output : public Object {
     virtual void checkPath(const std::string& path) const = 0;
     /// Writes the image. Must never leave a truncated file at `path` or replace an existing one
     /// unless the new file is complete: write through glint::AtomicFile (glint/files.h).
+    /// Whether write() uses the albedo AOV (Image::albedo); when not, the render may skip
+    /// computing it. The default says it does.
+    virtual bool writesAlbedo() const { return true; }
     virtual void write(const Image& image, const RenderMetadata& meta,
                        const std::string& path) const = 0;
 };
