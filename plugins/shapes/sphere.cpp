@@ -106,14 +106,11 @@ class Sphere final : public glint::Shape {
             double z = 1 - 2 * double(u.x), sinTheta = std::sqrt(std::max(0.0, 1 - z * z));
             double phi = 2 * glint::kPiD * double(u.y);
             n = {sinTheta * std::cos(phi), sinTheta * std::sin(phi), z};
-            Vec3d wi = c + n * r - Vec3d(ref);
-            double dist2 = glint::dot(wi, wi), cos = std::abs(glint::dot(n, wi)) / std::sqrt(dist2);
-            if (!(dist2 > 0) || !(cos > 0)) return false;
-            pdf = dist2 / (cos * 4 * glint::kPiD * r * r);
+            pdf = areaPdf(Vec3d(ref), c + n * r, n);
+            if (!(pdf > 0)) return false;
         } else {
-            // 1 - cos theta from sin^2 / (1 + cos), which does not cancel for a distant sphere.
             double sin2Max = r * r / d2, sinMax = std::sqrt(sin2Max);
-            double oneMinusCosMax = sin2Max / (1 + std::sqrt(std::max(0.0, 1 - sin2Max)));
+            double oneMinusCosMax = oneMinusCosThetaMax(sin2Max);
             double oneMinusCos = double(u.x) * oneMinusCosMax, cosTheta = 1 - oneMinusCos;
             double sin2Theta = oneMinusCos * (2 - oneMinusCos);
             // The angle at the centre between the point and the direction back to ref.
@@ -136,15 +133,8 @@ class Sphere final : public glint::Shape {
     float pdfFrom(const Vec3f& ref, const Vec3f& onSurface, const Vec3f& n) const override {
         const Vec3d toCentre = Vec3d(center_) - Vec3d(ref);
         const double r = radius_, d2 = glint::dot(toCentre, toCentre);
-        if (d2 <= r * r) {
-            Vec3d wi = Vec3d(onSurface) - Vec3d(ref);
-            double dist2 = glint::dot(wi, wi);
-            double cos = std::abs(glint::dot(Vec3d(n), wi)) / std::sqrt(dist2);
-            if (!(dist2 > 0) || !(cos > 0)) return 0;
-            return float(dist2 / (cos * 4 * glint::kPiD * r * r));
-        }
-        double sin2Max = r * r / d2;
-        return float(1 / (2 * glint::kPiD * sin2Max / (1 + std::sqrt(std::max(0.0, 1 - sin2Max)))));
+        if (d2 <= r * r) return float(areaPdf(Vec3d(ref), Vec3d(onSurface), Vec3d(n)));
+        return float(1 / (2 * glint::kPiD * oneMinusCosThetaMax(r * r / d2)));
     }
     float area() const override { return float(4 * glint::kPiD) * radius_ * radius_; }
 
@@ -193,6 +183,21 @@ class Sphere final : public glint::Shape {
         Vec3d doubleError = (glint::abs(local) + glint::abs(Vec3d(center_))) * glint::gammaD(8);
         Vec3f e = glint::abs(p) * glint::gamma(1) + Vec3f(doubleError);
         return {glint::nextFloatUp(e.x), glint::nextFloatUp(e.y), glint::nextFloatUp(e.z)};
+    }
+
+    // 1 - cos theta_max of the cone the sphere subtends, from sin^2 / (1 + cos), which does not
+    // cancel for a distant sphere.
+    static double oneMinusCosThetaMax(double sin2Max) {
+        return sin2Max / (1 + std::sqrt(std::max(0.0, 1 - sin2Max)));
+    }
+    // From inside: the density per solid angle at ref of a point p (normal n) uniform on the
+    // surface by area; 0 where the direction is degenerate.
+    double areaPdf(const Vec3d& ref, const Vec3d& p, const Vec3d& n) const {
+        Vec3d wi = p - ref;
+        double dist2 = glint::dot(wi, wi), cos = std::abs(glint::dot(n, wi)) / std::sqrt(dist2);
+        if (!(dist2 > 0) || !(cos > 0)) return 0;
+        double r = radius_;
+        return dist2 / (cos * 4 * glint::kPiD * r * r);
     }
 
     // An orthonormal basis with z (Duff et al. 2017), in double.
