@@ -40,7 +40,8 @@ glint_add_header_test(glint_distribution_tests distribution_test.cpp
 glint_add_header_test(glint_implicit_tests implicit_tape_test.cpp ${PROJECT_SOURCE_DIR}/plugins/shapes)
 target_link_libraries(glint_implicit_tests PRIVATE glint_povray_noise)  # f_noise3d
 # The bicubic patch's intersectors and tessellation (plugins/shapes/bezier).
-glint_add_header_test(glint_bezier_tests bezier_test.cpp ${PROJECT_SOURCE_DIR}/plugins/shapes)
+glint_add_header_test(glint_bezier_tests bezier_test.cpp ${PROJECT_SOURCE_DIR}/plugins/shapes
+                      ${CMAKE_CURRENT_SOURCE_DIR}/stability)  # the cases the maps share
 # The subdiv shape against OpenSubdiv's limit surface: the one test that links OpenSubdiv.
 list(FILTER unit_sources EXCLUDE REGEX "/subdiv_test.cpp$")
 glint_add_test_executable(glint_subdiv_tests unit/subdiv_test.cpp)

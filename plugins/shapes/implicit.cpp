@@ -30,6 +30,15 @@
  * | radii            | float[]  | []             | builtins "blob" and "sdf": component radii    |
  * | strengths        | float[]  | []             | builtin "blob": component strengths           |
  * | smoothness       | float    | 0.25           | builtin "sdf": smooth-union radius            |
+ * | box_centers      | vec3[]   | []             | builtin "sdf": box centres                    |
+ * | box_half_sizes   | vec3[]   | []             | builtin "sdf": box half sizes                 |
+ * | box_rounding     | float    | 0              | builtin "sdf": boxes' edge radius             |
+ * | capsule_starts   | vec3[]   | []             | builtin "sdf": capsules' ends                 |
+ * | capsule_ends     | vec3[]   | []             | builtin "sdf": capsules' other ends           |
+ * | capsule_radii    | float[]  | []             | builtin "sdf": capsule radii                  |
+ * | torus_centers    | vec3[]   | []             | builtin "sdf": tori (about y)                 |
+ * | torus_major_radii | float[] | []             | builtin "sdf": tori's ring radii              |
+ * | torus_minor_radii | float[] | []             | builtin "sdf": tori's tube radii              |
  * | amplitude        | float    | 0.25           | builtin "noise": displacement                 |
  * | frequency        | float    | 4              | builtin "noise": noise cells per unit         |
  *
@@ -41,15 +50,18 @@
  * its slope over a ray segment (interval arithmetic, each bound rounded outward by an ulp).
  * Built-ins: "sphere", "torus", "gyroid" (sin kx cos ky + sin ky cos kz + sin kz cos kx, k = 2 pi /
  * period), "superellipsoid", "blob" (POV-Ray's field, sum of strength (1 - r^2 / radius^2)^2; the
- * solid is where the field exceeds threshold, which must be positive), "sdf" (spheres of `centers`
- * and `radii`, smooth union), "heart", "barth" (Barth's sextic), "noise" (the sphere of `radius`
- * displaced outward by amplitude f_noise3d(frequency p)). sphere, torus and sdf are distance
- * functions, gyroid has a known bound (sqrt 3 k) and noise 1 + sqrt 3 |amplitude| frequency 3.43
- * (the noise's slope along an axis is at most 7 x 0.48985582 = 3.43, derived in
- * common/noise/povray_noise.h): they declare a Lipschitz bound. f_noise3d's enclosure over a box is
- * its value at the centre plus or minus 3.43 times the sum of the half-widths, widened by its
- * evaluation error (a bound on rounding and on the 1e-19 steps where POV-Ray's cells below zero
- * begin 1e-10 early), rounded outward; its slope's is 3.43 per axis.
+ * solid is where the field exceeds threshold, which must be positive), "sdf" (the smooth union, of
+ * radius `smoothness`, of exact distance functions: spheres of `centers` and `radii`, boxes of
+ * `box_centers` and `box_half_sizes` with edges rounded by `box_rounding`, capsules from
+ * `capsule_starts` to `capsule_ends` of `capsule_radii`, and tori about y at `torus_centers`),
+ * "heart", "barth" (Barth's sextic), "noise" (the sphere of `radius` displaced outward by amplitude
+ * f_noise3d(frequency p)). sphere, torus and sdf are distance functions, gyroid has a known bound
+ * (sqrt 3 k) and noise 1 + sqrt 3 |amplitude| frequency 3.43 (the noise's slope along an axis is at
+ * most 7 x 0.48985582 = 3.43, derived in common/noise/povray_noise.h): they declare a Lipschitz
+ * bound. f_noise3d's enclosure over a box is its value at the centre plus or minus 3.43 times the
+ * sum of the half-widths, widened by its evaluation error (a bound on rounding and on the 1e-19
+ * steps where POV-Ray's cells below zero begin 1e-10 early), rounded outward; its slope's is 3.43
+ * per axis.
  *
  * "method": "interval" (subdivision on interval enclosures down to the float resolution of t,
  * guaranteed to find the first crossing: the reference), "bisection" (POV-Ray's, on the bound
@@ -116,11 +128,27 @@ void compileFunction(const glint::ParamDict& params, Config* cfg, double* declar
     bp.frequency = params.getDouble("frequency");
     std::vector<float> exps = params.getFloats("exponents");
     bp.centers = params.getVec3ds("centers");
-    for (float r : params.getFloats("radii")) bp.radii.push_back(double(r));
-    for (float s : params.getFloats("strengths")) bp.strengths.push_back(double(s));
-    for (const char* name :
-         {"radius", "major_radius", "minor_radius", "period", "exponents", "centers", "radii",
-          "strengths", "smoothness", "amplitude", "frequency"})
+    auto doubles = [&](const char* name) {
+        std::vector<double> v;
+        for (float x : params.getFloats(name)) v.push_back(double(x));
+        return v;
+    };
+    bp.radii = doubles("radii");
+    bp.strengths = doubles("strengths");
+    bp.boxCenters = params.getVec3ds("box_centers");
+    bp.boxHalfSizes = params.getVec3ds("box_half_sizes");
+    bp.boxRounding = params.getDouble("box_rounding");
+    bp.capsuleStarts = params.getVec3ds("capsule_starts");
+    bp.capsuleEnds = params.getVec3ds("capsule_ends");
+    bp.capsuleRadii = doubles("capsule_radii");
+    bp.torusCenters = params.getVec3ds("torus_centers");
+    bp.torusMajorRadii = doubles("torus_major_radii");
+    bp.torusMinorRadii = doubles("torus_minor_radii");
+    std::vector<const char*> builtinParams = {
+        "radius", "major_radius", "minor_radius", "period",    "exponents", "centers",
+        "radii",  "strengths",    "smoothness",   "amplitude", "frequency"};
+    for (const char* name : im::kSdfPrimitiveParams) builtinParams.push_back(name);
+    for (const char* name : builtinParams)
         if (params.given(name) && !im::builtinUses(builtin, name))
             params.error(name, builtin.empty() ? "is a parameter of built-in functions only"
                                                : "is not used by builtin \"" + builtin + "\"");
@@ -446,6 +474,15 @@ constexpr glint::ParamSpec kParams[] = {
     {"radii", glint::ParamType::FloatArray, "[]", "builtins \"blob\" and \"sdf\": radii"},
     {"strengths", glint::ParamType::FloatArray, "[]", "builtin \"blob\": strengths"},
     {"smoothness", glint::ParamType::Float, "0.25", "builtin \"sdf\": smooth-union radius"},
+    {"box_centers", glint::ParamType::Vec3Array, "[]", "builtin \"sdf\": box centres"},
+    {"box_half_sizes", glint::ParamType::Vec3Array, "[]", "builtin \"sdf\": box half sizes"},
+    {"box_rounding", glint::ParamType::Float, "0", "builtin \"sdf\": boxes' edge radius"},
+    {"capsule_starts", glint::ParamType::Vec3Array, "[]", "builtin \"sdf\": capsules' ends"},
+    {"capsule_ends", glint::ParamType::Vec3Array, "[]", "builtin \"sdf\": capsules' other ends"},
+    {"capsule_radii", glint::ParamType::FloatArray, "[]", "builtin \"sdf\": capsule radii"},
+    {"torus_centers", glint::ParamType::Vec3Array, "[]", "builtin \"sdf\": tori (about y)"},
+    {"torus_major_radii", glint::ParamType::FloatArray, "[]", "builtin \"sdf\": tori's rings"},
+    {"torus_minor_radii", glint::ParamType::FloatArray, "[]", "builtin \"sdf\": tori's tubes"},
     {"amplitude", glint::ParamType::Float, "0.25", "builtin \"noise\": displacement"},
     {"frequency", glint::ParamType::Float, "4", "builtin \"noise\": noise cells per unit"},
 };

@@ -106,14 +106,16 @@ inline Outcome judgeTriangles(const bz::Tessellation& tess, const bz::Patch& pat
 
 // ---- The saddle ----------------------------------------------------------------------------
 
-/// The saddle z = 4 (x - 1/2)(y - 1/2), x = u, y = v, a bilinear surface written as a bicubic.
+/// The saddle z = 4 (x - 1/2)(y - 1/2), x = u, y = v.
+inline Vec3d saddlePoint(double u, double v) {
+    return {u, v, 4 * (u - 0.5) * (v - 0.5)};
+}
+/// The saddle as a bicubic: a bilinear map's Bernstein coefficients are its values at (j / 3,
+/// i / 3) (degree elevation), so the bicubic is exactly the saddle.
 inline bz::Patch saddlePatch() {
     bz::Patch p;
     for (size_t i = 0; i < 4; ++i)
-        for (size_t j = 0; j < 4; ++j) {
-            double u = double(j) / 3, v = double(i) / 3;
-            p.P[i][j] = {u, v, 4 * (u - 0.5) * (v - 0.5)};
-        }
+        for (size_t j = 0; j < 4; ++j) p.P[i][j] = saddlePoint(double(j) / 3, double(i) / 3);
     return p;
 }
 inline std::vector<Exact> saddleCrossings(const bz::RayD& r) {

@@ -486,10 +486,19 @@ inline std::vector<MapCase> benchSurfaces() {
     s.push_back(barth(0));
     s.back().mode = "Barth sextic (degree 6)";
     im::BuiltinParams sdf;
-    sdf.centers = {{0, 0, 0}, {0.55, 0.3, 0}, {-0.3, 0.55, 0.2}};
-    sdf.radii = {0.5, 0.32, 0.28};
-    sdf.smoothness = 0.3;
-    s.push_back(builtinSurface("sdf smooth union (3 spheres)", "sdf", sdf, -1, 1));
+    sdf.centers = {{0, 0.1, 0}};
+    sdf.radii = {0.4};
+    sdf.boxCenters = {{0.45, -0.45, 0.1}};
+    sdf.boxHalfSizes = {{0.35, 0.2, 0.3}};
+    sdf.boxRounding = 0.05;
+    sdf.capsuleStarts = {{-0.7, -0.5, 0}};
+    sdf.capsuleEnds = {{-0.2, 0.6, 0.2}};
+    sdf.capsuleRadii = {0.15};
+    sdf.torusCenters = {{0.3, 0.55, -0.1}};
+    sdf.torusMajorRadii = {0.3};
+    sdf.torusMinorRadii = {0.1};
+    sdf.smoothness = 0.2;
+    s.push_back(builtinSurface("sdf union of sphere + box + capsule + torus", "sdf", sdf, -1, 1));
     for (MapCase& c : s) {
         c.base.step = 0.01;
         c.grid = Grid::View;

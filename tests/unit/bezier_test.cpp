@@ -9,6 +9,7 @@
 #include "bezier/newton.h"
 #include "bezier/solid.h"
 #include "bezier/tessellate.h"
+#include "bezier_cases.h"
 
 #include <gtest/gtest.h>
 
@@ -33,9 +34,7 @@ Patch bilinearPatch(F f) {
     return p;
 }
 
-struct Exact {
-    Real t, u, v;
-};
+using bezier_cases::Exact;
 
 enum class Which { Newton, Clipping };
 
@@ -113,41 +112,19 @@ TEST(Bezier, CrossingOnSharedCellCornersIsFoundOnce) {
         }
 }
 
-// The saddle z = 4 (x - 1/2)(y - 1/2) over x = u, y = v: o + t d meets it where a quadratic in
-// t vanishes; a ray can cross it twice.
-Vec3d saddle(double u, double v) {
-    return {u, v, 4 * (u - 0.5) * (v - 0.5)};
-}
-std::vector<Exact> saddleCrossings(const RayD& r) {
-    Real ox = r.o.x - 0.5L, oy = r.o.y - 0.5L, oz = r.o.z, dx = r.d.x, dy = r.d.y, dz = r.d.z;
-    // 4 (ox + t dx)(oy + t dy) - (oz + t dz) = 0
-    Real a = 4 * dx * dy, b = 4 * (ox * dy + oy * dx) - dz, c = 4 * ox * oy - oz;
-    std::vector<Real> ts;
-    if (a == 0) {
-        ts.push_back(-c / b);
-    } else {
-        Real disc = b * b - 4 * a * c;
-        if (disc < 0) return {};
-        Real q = -0.5L * (b + std::copysign(std::sqrt(disc), b));
-        ts = {q / a, c / q};
-    }
-    std::vector<Exact> out;
-    for (Real t : ts) {
-        Real u = r.o.x + t * dx, v = r.o.y + t * dy;
-        if (t > 0 && u >= 0 && u <= 1 && v >= 0 && v <= 1) out.push_back({t, u, v});
-    }
-    std::sort(out.begin(), out.end(), [](const Exact& x, const Exact& y) { return x.t < y.t; });
-    return out;
-}
+// The saddle (bezier_cases.h): o + t d meets it where a quadratic in t vanishes; a ray can
+// cross it twice.
+using bezier_cases::saddleCrossings;
+using bezier_cases::saddlePoint;
 
 TEST(Bezier, SaddleBothCrossings) {
-    PatchData pd = makePatchData(bilinearPatch(saddle));
+    PatchData pd = makePatchData(bezier_cases::saddlePatch());
     std::mt19937 rng(2);
     std::uniform_real_distribution<double> U(0.02, 0.98), S(-1, 1);
     int twice = 0;
     for (int n = 0; n < 400; ++n) {
         // Rays through a point of the saddle, from all around it: some cross it twice.
-        Vec3d target = saddle(U(rng), U(rng));
+        Vec3d target = saddlePoint(U(rng), U(rng));
         Vec3d o = target + normalize(Vec3d{S(rng), S(rng), S(rng)}) * 3.0;
         RayD r{o, target - o};
         std::vector<Exact> want = saddleCrossings(r);
@@ -167,7 +144,7 @@ TEST(Bezier, NewtonStartInTheSaddle) {
     // horizontal: Newton started at the cell corner (0.5, 0.5) of the hierarchy meets a
     // Jacobian that vanishes there. The hierarchy's cells there are split by their normal
     // cones instead; every crossing must be found.
-    PatchData pd = makePatchData(bilinearPatch(saddle));
+    PatchData pd = makePatchData(bezier_cases::saddlePatch());
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> S(-1, 1), H(-1e-3, 1e-3);
     for (int n = 0; n < 300; ++n) {
@@ -185,13 +162,13 @@ TEST(Bezier, NewtonGrazingRaysFindBothCrossings) {
     // Rays from a point of the saddle along a tangent, tilted into the surface by 1e-6 to 1e-3
     // rad: two crossings a hair apart (or none, tilted out). Newton's deepest cells still fold
     // over such rays; there it clips, and must find every crossing (it found half before).
-    PatchData pd = makePatchData(bilinearPatch(saddle));
+    PatchData pd = makePatchData(bezier_cases::saddlePatch());
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> U(0.1, 0.9), S(-1, 1), E(0, 1);
     int rays = 0, twice = 0;
     long long clipped = 0;
     while (rays < 300) {
-        Vec3d target = saddle(U(rng), U(rng));
+        Vec3d target = saddlePoint(U(rng), U(rng));
         // Su x Sv of the saddle at the target.
         Vec3d n =
             normalize(cross(Vec3d{1, 0, 4 * (target.y - 0.5)}, Vec3d{0, 1, 4 * (target.x - 0.5)}));
@@ -223,52 +200,18 @@ TEST(Bezier, NewtonGrazingRaysFindBothCrossings) {
     EXPECT_GT(clipped, 0);  // the fallback is what finds them
 }
 
-// A patch folded over itself: x(u) = 0 (1-u)^3 + 2.2 3u(1-u)^2 - 1.2 3u^2(1-u) + 1 u^3 runs
-// forward, back and forward again, z(u) rises; y = v. A ray along z meets it where x(u) = x0:
-// up to three crossings.
-Patch foldedPatch() {
-    const double xs[4] = {0, 2.2, -1.2, 1}, zs[4] = {0, 0.4, 0.8, 1.2};
-    Patch p;
-    for (size_t i = 0; i < 4; ++i)
-        for (size_t j = 0; j < 4; ++j) p.P[i][j] = {xs[j], double(i) / 3, zs[j]};
-    return p;
-}
-
 TEST(Bezier, FoldedPatchAllCrossings) {
-    PatchData pd = makePatchData(foldedPatch());
-    const Real xs[4] = {0, 2.2L, -1.2L, 1}, zs[4] = {0, 0.4L, 0.8L, 1.2L};
-    auto bez = [](const Real c[4], Real u) {
-        Real s = 1 - u;
-        return c[0] * s * s * s + 3 * c[1] * u * s * s + 3 * c[2] * u * u * s + c[3] * u * u * u;
-    };
+    // The patch folded over itself (bezier_cases.h): a ray along z meets it where x(u) = x0, up
+    // to three times.
+    PatchData pd = makePatchData(bezier_cases::foldedPatch());
     std::mt19937 rng(4);
     std::uniform_real_distribution<double> X(0.05, 0.6), Y(0.05, 0.95);
     int triple = 0;
     for (int n = 0; n < 200; ++n) {
-        double x0 = X(rng), y0 = Y(rng);
-        RayD r{{x0, y0, -1}, {0, 0, 1}};
-        // The roots of x(u) = x0 by sign changes on a fine grid, bisected in long double.
-        std::vector<Exact> want;
-        const int kGrid = 4096;
-        for (int k = 0; k < kGrid; ++k) {
-            Real a = Real(k) / kGrid, b = Real(k + 1) / kGrid;
-            Real fa = bez(xs, a) - x0, fb = bez(xs, b) - x0;
-            if ((fa < 0) == (fb < 0)) continue;
-            for (int it = 0; it < 80; ++it) {
-                Real m = (a + b) / 2, fm = bez(xs, m) - x0;
-                if ((fm < 0) == (fa < 0)) {
-                    a = m;
-                    fa = fm;
-                } else {
-                    b = m;
-                }
-            }
-            Real u = (a + b) / 2;
-            want.push_back({bez(zs, u) + 1, u, Real(y0)});
-        }
-        triple += want.size() == 3;
-        expectCrossings(crossings(Which::Newton, pd, r), want, r, "newton");
-        expectCrossings(crossings(Which::Clipping, pd, r), want, r, "clipping");
+        bezier_cases::PatchRay pr = bezier_cases::foldRay(X(rng), Y(rng));
+        triple += pr.exact.size() == 3;
+        expectCrossings(crossings(Which::Newton, pd, pr.ray), pr.exact, pr.ray, "newton");
+        expectCrossings(crossings(Which::Clipping, pd, pr.ray), pr.exact, pr.ray, "clipping");
     }
     EXPECT_GT(triple, 100);
 }
@@ -356,7 +299,7 @@ TEST(Bezier, FlatnessStopsTheHierarchy) {
     EXPECT_EQ(PatchHierarchy(pd, hs).leaves().size(), 64u);
     hs.flatness = 1e-9;
     EXPECT_EQ(PatchHierarchy(pd, hs).leaves().size(), 1u);
-    PatchData curved = makePatchData(bilinearPatch(saddle));
+    PatchData curved = makePatchData(bezier_cases::saddlePatch());
     // The saddle's sag over a cell of hu x hv is at most 0.5 * 2 * 4 hu hv (Suv = 4, Suu =
     // Svv = 0): flatness 0.3 needs hu hv <= 0.075, 4 x 4 cells; 0.1 needs 0.025, 8 x 8.
     hs.flatness = 0.3;

@@ -11,7 +11,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
@@ -220,6 +222,151 @@ TEST(ImplicitTape, SmoothUnionGrowsLinearly) {
     // distances exceed its own by more than the smoothness (no blend), it is the distance.
     EXPECT_LT(im::evaluateTape<double>(t, 39, 0.05, 0), 0);
     EXPECT_NEAR(im::evaluateTape<double>(t, -5, 0, 0), 5 - 0.1, 1e-12);
+}
+
+namespace sdf {
+
+using Real = long double;
+struct P3 {
+    Real x, y, z;
+};
+Real norm(Real x, Real y, Real z) {
+    return std::sqrt(x * x + y * y + z * z);
+}
+// Independent closed forms, in long double: the distance to a box by clamping, to a segment
+// by projecting, to a torus by its ring.
+Real boxDistance(P3 p, const glint::Vec3d& c, const glint::Vec3d& h, Real r) {
+    Real q[3] = {std::abs(p.x - c.x) - (h.x - r), std::abs(p.y - c.y) - (h.y - r),
+                 std::abs(p.z - c.z) - (h.z - r)};
+    Real outside = norm(std::max(q[0], Real(0)), std::max(q[1], Real(0)), std::max(q[2], Real(0)));
+    return outside + std::min(std::max({q[0], q[1], q[2]}), Real(0)) - r;
+}
+Real capsuleDistance(P3 p, const glint::Vec3d& a, const glint::Vec3d& b, Real r) {
+    Real ba[3] = {Real(b.x) - a.x, Real(b.y) - a.y, Real(b.z) - a.z};
+    Real pa[3] = {p.x - a.x, p.y - a.y, p.z - a.z};
+    Real h = (pa[0] * ba[0] + pa[1] * ba[1] + pa[2] * ba[2]) /
+             (ba[0] * ba[0] + ba[1] * ba[1] + ba[2] * ba[2]);
+    h = std::clamp(h, Real(0), Real(1));
+    return norm(pa[0] - h * ba[0], pa[1] - h * ba[1], pa[2] - h * ba[2]) - r;
+}
+Real torusDistance(P3 p, const glint::Vec3d& c, Real major, Real minor) {
+    Real ring = std::sqrt((p.x - c.x) * (p.x - c.x) + (p.z - c.z) * (p.z - c.z)) - major;
+    return std::sqrt(ring * ring + (p.y - c.y) * (p.y - c.y)) - minor;
+}
+
+}  // namespace sdf
+
+TEST(ImplicitTape, SdfPrimitivesAreExactDistances) {
+    // Each primitive alone (a one-operand union is the operand) against its closed form, at
+    // points inside and out, and |grad f| = 1 wherever the distance is differentiable: inside
+    // a sharp box too, where the exterior part is a square root of 0 (whose derivative taken
+    // as 0.5 / 0 times 0 made the gradient NaN).
+    struct Case {
+        const char* what;
+        im::BuiltinParams p;
+        std::function<sdf::Real(sdf::P3)> exact;
+    };
+    std::vector<Case> cases;
+    {
+        im::BuiltinParams p;
+        p.boxCenters = {{0.1, -0.2, 0.3}};
+        p.boxHalfSizes = {{0.5, 0.3, 0.2}};
+        cases.push_back({"box", p, [p](sdf::P3 q) {
+                             return sdf::boxDistance(q, p.boxCenters[0], p.boxHalfSizes[0], 0);
+                         }});
+        p.boxRounding = 0.15;
+        cases.push_back({"rounded box", p, [p](sdf::P3 q) {
+                             return sdf::boxDistance(q, p.boxCenters[0], p.boxHalfSizes[0], 0.15);
+                         }});
+    }
+    {
+        im::BuiltinParams p;
+        p.capsuleStarts = {{-0.4, 0.1, 0}};
+        p.capsuleEnds = {{0.5, -0.2, 0.3}};
+        p.capsuleRadii = {0.2};
+        cases.push_back({"capsule", p, [p](sdf::P3 q) {
+                             return sdf::capsuleDistance(q, p.capsuleStarts[0], p.capsuleEnds[0],
+                                                         0.2);
+                         }});
+    }
+    {
+        im::BuiltinParams p;
+        p.torusCenters = {{0, 0.1, -0.1}};
+        p.torusMajorRadii = {0.6};
+        p.torusMinorRadii = {0.2};
+        cases.push_back({"torus", p, [p](sdf::P3 q) {
+                             return sdf::torusDistance(q, p.torusCenters[0], 0.6, 0.2);
+                         }});
+    }
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1.2, 1.2);
+    using J = im::Jet<double, 3>;
+    for (const Case& c : cases) {
+        im::BuiltinFunction bf = im::builtinFunction("sdf", c.p);
+        EXPECT_EQ(bf.lipschitz, 1) << c.what;
+        im::Tape t = compile(bf.expression, bf.functions);
+        int inside = 0;
+        for (int i = 0; i < 2000; ++i) {
+            double x = u(rng), y = u(rng), z = u(rng);
+            sdf::Real exact = c.exact({x, y, z});
+            EXPECT_NEAR(im::evaluateTape<double>(t, x, y, z), double(exact), 1e-14)
+                << c.what << " at " << x << " " << y << " " << z;
+            inside += exact < 0;
+            J jx = J::constant(x), jy = J::constant(y), jz = J::constant(z);
+            jx.d[0] = jy.d[1] = jz.d[2] = 1;
+            J v = im::evaluateTape<J>(t, jx, jy, jz);
+            EXPECT_NEAR(std::sqrt(v.d[0] * v.d[0] + v.d[1] * v.d[1] + v.d[2] * v.d[2]), 1, 1e-12)
+                << c.what << " at " << x << " " << y << " " << z;
+        }
+        EXPECT_GT(inside, 20) << c.what;  // the samples reach inside
+    }
+}
+
+TEST(ImplicitTape, SdfParameterErrorsNameTheirParameter) {
+    auto error = [](const im::BuiltinParams& p) {
+        try {
+            im::builtinFunction("sdf", p);
+        } catch (const std::invalid_argument& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    im::BuiltinParams none;
+    EXPECT_EQ(error(none).rfind("centers: sdf needs a primitive", 0), 0u) << error(none);
+    im::BuiltinParams box;
+    box.boxCenters = {{0, 0, 0}};
+    box.boxHalfSizes = {{0.5, 0.2, 0.5}};
+    box.boxRounding = 0.2;
+    EXPECT_EQ(error(box).rfind("box_rounding: must be below", 0), 0u) << error(box);
+    box.boxHalfSizes.clear();
+    EXPECT_EQ(error(box).rfind("box_half_sizes: one per box", 0), 0u) << error(box);
+    im::BuiltinParams capsule;
+    capsule.capsuleStarts = {{0, 0, 0}};
+    capsule.capsuleEnds = {{1, 0, 0}};
+    EXPECT_EQ(error(capsule).rfind("capsule_starts: ", 0), 0u) << error(capsule);
+    capsule.capsuleRadii = {-1};
+    EXPECT_EQ(error(capsule).rfind("capsule_radii: must be positive", 0), 0u) << error(capsule);
+    im::BuiltinParams torus;
+    torus.torusCenters = {{0, 0, 0}};
+    torus.torusMajorRadii = {1};
+    torus.torusMinorRadii = {0};
+    EXPECT_EQ(error(torus).rfind("torus_minor_radii: must be positive", 0), 0u) << error(torus);
+}
+
+TEST(ImplicitTape, SdfSmoothUnionBlendsOnlyWithinTheSmoothness) {
+    // A sphere and a box 1 apart: where their distances differ by more than the smoothness k
+    // the union is the smaller; where they are equal it is that less k / 4.
+    im::BuiltinParams p;
+    p.centers = {{-1, 0, 0}};
+    p.radii = {0.5};
+    p.boxCenters = {{1, 0, 0}};
+    p.boxHalfSizes = {{0.5, 0.5, 0.5}};
+    p.smoothness = 0.2;
+    im::BuiltinFunction bf = im::builtinFunction("sdf", p);
+    im::Tape t = compile(bf.expression, bf.functions);
+    EXPECT_NEAR(im::evaluateTape<double>(t, -1.2, 0, 0), -0.3, 1e-15);        // in the sphere
+    EXPECT_NEAR(im::evaluateTape<double>(t, 1, 0.3, 0), -0.2, 1e-15);         // in the box
+    EXPECT_NEAR(im::evaluateTape<double>(t, 0, 0, 0), 0.5 - 0.2 / 4, 1e-15);  // halfway
 }
 
 // ---- Interval enclosures ----------------------------------------------------------------------
@@ -460,6 +607,35 @@ TEST(ImplicitRoots, MaxGradientWarningFiresExactlyWhenExceeded) {
     m.observe(std::nextafter(2.0, 3.0));
     EXPECT_TRUE(m.exceeded());
     EXPECT_NE(m.warning().find("max_gradient is 2"), std::string::npos);
+}
+
+TEST(ImplicitRoots, AnExactBoundRaisesNoWarningFromRounding) {
+    // A distance function along its gradient (rays through the sphere's centre) has slope 1,
+    // its bound, exactly; the quotients of its rounded values exceed 1 by an ulp on some steps,
+    // which must not count as a gradient above the bound. A bound a little below 1 must.
+    im::Tape t = compile("sqrt(x^2+y^2+z^2) - 0.5");
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (double bound : {1.0, 1 - 1e-9}) {
+        for (im::Method m :
+             {im::Method::Bisection, im::Method::Sphere, im::Method::SphereRelaxed}) {
+            im::GradientMonitor monitor(bound);
+            for (int i = 0; i < 200; ++i) {
+                Vec3d d = glint::normalize(Vec3d{u(rng), u(rng), u(rng)});
+                Vec3d o = d * -(2 + u(rng));
+                im::EvalCounts counts;
+                im::RayFunction g(t, 0, o, d, &counts);
+                im::FinderSettings s;
+                s.method = m;
+                s.lipschitz = bound;
+                s.monitor = &monitor;
+                s.accuracy = 1e-4;
+                im::Crossing x;
+                EXPECT_TRUE(im::findCrossing(g, 0, 4, s, &x));
+            }
+            EXPECT_EQ(monitor.exceeded(), bound < 1) << im::methodName(m) << " " << bound;
+        }
+    }
 }
 
 TEST(ImplicitRoots, IntervalsFindAThinShellTheSamplersMiss) {

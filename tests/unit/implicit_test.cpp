@@ -83,6 +83,122 @@ TEST(Implicit, SphereHitsForEveryMethod) {
     }
 }
 
+// The ray's first crossing of an axis-aligned box [lo, hi], by slabs, in long double.
+Real slabEntry(const glint::Ray& ray, const Vec3d& lo, const Vec3d& hi, int* axis) {
+    Real tin = -std::numeric_limits<Real>::infinity();
+    for (int i = 0; i < 3; ++i) {
+        Real a = (Real(lo[i]) - ray.o[i]) / ray.d[i], b = (Real(hi[i]) - ray.o[i]) / ray.d[i];
+        if (std::min(a, b) > tin) {
+            tin = std::min(a, b);
+            *axis = i;
+        }
+    }
+    return tin;
+}
+
+TEST(Implicit, SdfBoxHitsAtTheSlabsForEveryMethod) {
+    // A sharp box alone is exactly its slabs: the crossing, its error bound and the face's
+    // normal, for oblique rays (whose direction, the fallback normal, is not the face's).
+    const Vec3d lo{-0.4, -0.3, -0.2}, hi{0.6, 0.3, 0.4};
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> u(0.f, 1.f);
+    for (const char* m : kMethods) {
+        if (std::string(m) == "polynomial") continue;  // not a polynomial
+        auto s = makeImplicit(std::string(R"({"builtin": "sdf", "box_centers": [[0.1, 0, 0.1]],
+            "box_half_sizes": [[0.5, 0.3, 0.3]], "method": ")") +
+                              m + R"(", "accuracy": 1e-4})");
+        for (int i = 0; i < 100; ++i) {
+            Vec3f target{float(lo.x + (hi.x - lo.x) * u(rng)), float(lo.y + (hi.y - lo.y) * u(rng)),
+                         float(lo.z + (hi.z - lo.z) * u(rng))};
+            Vec3f o = glint::test::randomUnit(rng) * 3.f;
+            glint::Ray ray{o, target - o};
+            glint::ShapeHit h;
+            ASSERT_TRUE(s->intersect(0, ray, 0, kInf, &h)) << m;
+            int axis = 0;
+            Real t = slabEntry(ray, lo, hi, &axis);
+            for (int k = 0; k < 3; ++k) {
+                Real exact = Real(ray.o[k]) + t * ray.d[k];
+                EXPECT_LE(std::abs(Real(h.p[k]) - exact), Real(h.pError[k])) << m << " axis " << k;
+                float n = k != axis ? 0.f : ray.d[axis] > 0 ? -1.f : 1.f;
+                EXPECT_NEAR(h.ng[k], n, 1e-6) << m << " ray " << i;
+            }
+            EXPECT_LT(glint::maxComponent(h.pError), 1e-5f) << m;
+        }
+    }
+}
+
+TEST(Implicit, SdfCapsuleTorusAndRoundedBoxCrossingsAtKnownT) {
+    struct Case {
+        const char* what;
+        std::string params;
+        Vec3f o, d;
+        std::vector<double> t;  // every crossing, exact
+        Vec3f n;                // the first crossing's normal
+    };
+    const double r3 = std::sqrt(3.0);
+    const Case cases[] = {
+        // Capsule (-0.5, 0, 0)-(0.5, 0, 0), radius 0.2: the side, the end cap off-centre, and
+        // along the axis through both caps.
+        {"capsule side",
+         R"("capsule_starts": [[-0.5, 0, 0]], "capsule_ends": [[0.5, 0, 0]],
+          "capsule_radii": [0.2])",
+         {0.2f, 3, 0},
+         {0, -1, 0},
+         {2.8, 3.2},
+         {0, 1, 0}},
+        {"capsule cap",
+         R"("capsule_starts": [[-0.5, 0, 0]], "capsule_ends": [[0.5, 0, 0]],
+          "capsule_radii": [0.2])",
+         {0.6f, 3, 0},
+         {0, -1, 0},
+         {3 - std::sqrt(0.03), 3 + std::sqrt(0.03)},
+         {0.5f, float(std::sqrt(0.03) / 0.2), 0}},
+        {"capsule axis",
+         R"("capsule_starts": [[-0.5, 0, 0]], "capsule_ends": [[0.5, 0, 0]],
+          "capsule_radii": [0.2])",
+         {3, 0, 0},
+         {-1, 0, 0},
+         {2.3, 3.7},
+         {1, 0, 0}},
+        // Torus about y, ring 0.6, tube 0.2: four crossings along x.
+        {"torus",
+         R"("torus_centers": [[0, 0, 0]], "torus_major_radii": [0.6],
+          "torus_minor_radii": [0.2])",
+         {3, 0, 0},
+         {-1, 0, 0},
+         {2.2, 2.6, 3.4, 3.8},
+         {1, 0, 0}},
+        // Cube of half size 0.5 rounded by 0.1: its corner along the diagonal lies at
+        // 0.4 (1, 1, 1) + 0.1 (1, 1, 1) / sqrt 3.
+        {"rounded box corner",
+         R"("box_centers": [[0, 0, 0]], "box_half_sizes": [[0.5, 0.5, 0.5]],
+          "box_rounding": 0.1)",
+         {2, 2, 2},
+         {-1, -1, -1},
+         {2 - 0.4 - 0.1 / r3, 2 + 0.4 + 0.1 / r3},
+         {float(1 / r3), float(1 / r3), float(1 / r3)}},
+    };
+    for (const char* m : kMethods) {
+        if (std::string(m) == "polynomial") continue;
+        for (const Case& c : cases) {
+            auto s = makeImplicit(R"({"builtin": "sdf", )" + c.params + R"(, "method": ")" + m +
+                                  R"(", "accuracy": 1e-4})");
+            glint::Ray ray{c.o, c.d};
+            std::vector<glint::ShapeHit> hits = crossings(*s, ray);
+            ASSERT_EQ(hits.size(), c.t.size()) << m << " " << c.what;
+            for (size_t i = 0; i < hits.size(); ++i)
+                for (int k = 0; k < 3; ++k) {
+                    Real exact = Real(c.o[k]) + Real(c.t[i]) * c.d[k];
+                    EXPECT_LE(std::abs(Real(hits[i].p[k]) - exact), Real(hits[i].pError[k]))
+                        << m << " " << c.what << " crossing " << i;
+                }
+            Vec3f n = glint::normalize(c.n);
+            for (int k = 0; k < 3; ++k)
+                EXPECT_NEAR(hits[0].ng[k], n[k], 1e-5) << m << " " << c.what;
+        }
+    }
+}
+
 TEST(Implicit, InsideFromTheSignOfF) {
     auto s = makeImplicit(R"({"builtin": "torus", "major_radius": 0.6, "minor_radius": 0.2})");
     EXPECT_TRUE(s->isSolid());

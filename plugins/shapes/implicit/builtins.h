@@ -8,11 +8,14 @@
 
 #include <glint/math.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -25,7 +28,19 @@ struct BuiltinParams {
     double exponentE = 1, exponentN = 1;
     std::vector<Vec3d> centers;
     std::vector<double> radii, strengths;
+    // The sdf built-in's other primitives (its spheres are centers and radii).
+    std::vector<Vec3d> boxCenters, boxHalfSizes;
+    double boxRounding = 0;
+    std::vector<Vec3d> capsuleStarts, capsuleEnds;
+    std::vector<double> capsuleRadii;
+    std::vector<Vec3d> torusCenters;
+    std::vector<double> torusMajorRadii, torusMinorRadii;
 };
+
+/// The sdf built-in's parameters besides centers, radii and smoothness.
+inline const char* const kSdfPrimitiveParams[] = {
+    "box_centers",   "box_half_sizes", "box_rounding",      "capsule_starts",   "capsule_ends",
+    "capsule_radii", "torus_centers",  "torus_major_radii", "torus_minor_radii"};
 
 struct BuiltinFunction {
     std::string expression;
@@ -53,6 +68,8 @@ inline bool builtinUses(const std::string& name, const std::string& param) {
     if (param == "centers" || param == "radii") return name == "blob" || name == "sdf";
     if (param == "strengths") return name == "blob";
     if (param == "smoothness") return name == "sdf";
+    for (const char* sdfParam : kSdfPrimitiveParams)
+        if (param == sdfParam) return name == "sdf";
     return false;
 }
 
@@ -67,26 +84,153 @@ inline std::string squaredDistance(const Vec3d& c) {
     return "((x-" + number(c.x) + ")^2+(y-" + number(c.y) + ")^2+(z-" + number(c.z) + ")^2)";
 }
 
+inline void requirePositive(const char* what, double v) {
+    if (!(v > 0) || !std::isfinite(v))
+        throw std::invalid_argument(std::string(what) + ": must be positive and finite");
+}
+inline void requireFinite(const char* what, const Vec3d& v) {
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+        throw std::invalid_argument(std::string(what) + ": must be finite");
+}
+
+/// The parts joined, in one allocation's worth of appends (the expressions are built in loops).
+inline std::string concat(std::initializer_list<std::string_view> parts) {
+    std::string s;
+    for (std::string_view part : parts) s += part;
+    return s;
+}
+
+/// The signed distance to p relative to c, as the expressions x - c.x, y - c.y, z - c.z.
+struct Offset {
+    std::string x, y, z;
+    explicit Offset(const Vec3d& c)
+        : x("(x-" + number(c.x) + ")"),
+          y("(y-" + number(c.y) + ")"),
+          z("(z-" + number(c.z) + ")") {}
+};
+
+/// The "sdf" built-in: the smooth union of exact distance functions -- spheres, boxes
+/// (rounded by box_rounding), capsules and tori about y -- so a distance bound of 1 holds.
+inline BuiltinFunction sdfFunction(const BuiltinParams& p) {
+    BuiltinFunction f;
+    std::vector<std::string> operands;
+    if (p.radii.size() != p.centers.size())
+        throw std::invalid_argument("radii: one radius per centre");
+    for (size_t i = 0; i < p.centers.size(); ++i) {
+        requireFinite("centers", p.centers[i]);
+        requirePositive("radii", p.radii[i]);
+        operands.push_back(
+            concat({"sqrt(", squaredDistance(p.centers[i]), ")-", number(p.radii[i])}));
+    }
+
+    if (p.boxHalfSizes.size() != p.boxCenters.size())
+        throw std::invalid_argument("box_half_sizes: one per box centre");
+    if (!(p.boxRounding >= 0) || !std::isfinite(p.boxRounding))
+        throw std::invalid_argument("box_rounding: must be 0 or more, and finite");
+    if (p.boxRounding > 0 && p.boxCenters.empty())
+        throw std::invalid_argument("box_rounding: there are no boxes to round");
+    for (size_t i = 0; i < p.boxCenters.size(); ++i) {
+        requireFinite("box_centers", p.boxCenters[i]);
+        const Vec3d& h = p.boxHalfSizes[i];
+        for (int k = 0; k < 3; ++k) requirePositive("box_half_sizes", h[k]);
+        if (!(p.boxRounding < std::min({h.x, h.y, h.z})))
+            throw std::invalid_argument("box_rounding: must be below every box's half sizes");
+        // Quilez's box: q = |p - c| - (h - r); the distance is |max(q, 0)| outside and max(q)
+        // inside, less the rounding r. The exterior part is a square root of 0 over the whole
+        // inside, whose derivative the tape takes as 0 (ops.h). On a face, where max(q) is 0,
+        // min's tie gives its second operand: the interior part, whose gradient is the face's
+        // normal (the first would give 0, the derivative of the constant).
+        Offset o(p.boxCenters[i]);
+        double r = p.boxRounding;
+        std::string qx = concat({"(abs", o.x, "-", number(h.x - r), ")"}),
+                    qy = concat({"(abs", o.y, "-", number(h.y - r), ")"}),
+                    qz = concat({"(abs", o.z, "-", number(h.z - r), ")"});
+        operands.push_back(concat({"sqrt(max(", qx, ",0)^2+max(", qy, ",0)^2+max(", qz,
+                                   ",0)^2)+min(0,max(", qx, ",", qy, ",", qz, "))-", number(r)}));
+    }
+
+    if (p.capsuleEnds.size() != p.capsuleStarts.size() ||
+        p.capsuleRadii.size() != p.capsuleStarts.size())
+        throw std::invalid_argument(
+            "capsule_starts: capsule_starts, capsule_ends and capsule_radii must have one entry "
+            "per capsule");
+    if (!p.capsuleStarts.empty())
+        // The distance from (px, py, pz) = p - a to the segment's point at fraction h of
+        // b - a, h the closest point's, clamped to the segment. A function, so that the
+        // offsets and h are compiled once.
+        f.functions.push_back(
+            "sdf_capsule(px, py, pz, bx, by, bz, h) = sqrt((px - bx*h)^2 + (py - by*h)^2 + "
+            "(pz - bz*h)^2)");
+    for (size_t i = 0; i < p.capsuleStarts.size(); ++i) {
+        const Vec3d &a = p.capsuleStarts[i], &b = p.capsuleEnds[i];
+        requireFinite("capsule_starts", a);
+        requireFinite("capsule_ends", b);
+        requirePositive("capsule_radii", p.capsuleRadii[i]);
+        Vec3d ba = b - a;
+        double len2 = glint::dot(ba, ba);
+        Offset o(a);
+        // A capsule whose ends coincide is a sphere: h is 0.
+        std::string h =
+            len2 > 0 ? concat({"min(max((", o.x, "*", number(ba.x), "+", o.y, "*", number(ba.y),
+                               "+", o.z, "*", number(ba.z), ")/", number(len2), ",0),1)"})
+                     : std::string("0");
+        operands.push_back(
+            concat({"sdf_capsule(", o.x, ",", o.y, ",", o.z, ",", number(ba.x), ",", number(ba.y),
+                    ",", number(ba.z), ",", h, ")-", number(p.capsuleRadii[i])}));
+    }
+
+    if (p.torusMajorRadii.size() != p.torusCenters.size() ||
+        p.torusMinorRadii.size() != p.torusCenters.size())
+        throw std::invalid_argument(
+            "torus_centers: torus_centers, torus_major_radii and torus_minor_radii must have "
+            "one entry per torus");
+    for (size_t i = 0; i < p.torusCenters.size(); ++i) {
+        requireFinite("torus_centers", p.torusCenters[i]);
+        requirePositive("torus_major_radii", p.torusMajorRadii[i]);
+        requirePositive("torus_minor_radii", p.torusMinorRadii[i]);
+        Offset o(p.torusCenters[i]);
+        operands.push_back(
+            concat({"sqrt((sqrt(", o.x, "^2+", o.z, "^2)-", number(p.torusMajorRadii[i]), ")^2+",
+                    o.y, "^2)-", number(p.torusMinorRadii[i])}));
+    }
+
+    if (operands.empty())
+        throw std::invalid_argument(
+            "centers: sdf needs a primitive (centers and radii, box_centers, capsule_starts or "
+            "torus_centers)");
+    requirePositive("smoothness", p.smoothness);
+    // Quilez's polynomial smooth minimum: min(a, b) - h^2 k / 4 with h = max(k - |a - b|, 0) /
+    // k. Its gradient is a convex combination of the operands' (weights (k - |a-b|) / 2k and
+    // the rest), so the union of distance functions keeps Lipschitz bound 1. smin is a
+    // function, so that each operand is compiled once: written out inline, the accumulated
+    // union would appear twice per level and the text double per primitive.
+    std::string k = number(p.smoothness);
+    f.functions.push_back("smin(a, b) = min(a, b) - (max(" + k + " - abs(a - b), 0) / " + k +
+                          ")^2 * " + k + " / 4");
+    std::string acc = operands[0];
+    for (size_t i = 1; i < operands.size(); ++i)
+        acc = concat({"smin(", acc, ", ", operands[i], ")"});
+    f.expression = acc;
+    f.lipschitz = 1;
+    return f;
+}
+
 /// The expression of a built-in; throws std::invalid_argument for a bad parameter (the
 /// message names it first, "name: why").
 inline BuiltinFunction builtinFunction(const std::string& name, const BuiltinParams& p) {
-    auto positive = [](const char* what, double v) {
-        if (!(v > 0) || !std::isfinite(v))
-            throw std::invalid_argument(std::string(what) + ": must be positive and finite");
-    };
     BuiltinFunction f;
     if (name == "sphere") {
-        positive("radius", p.radius);
+        requirePositive("radius", p.radius);
         f.expression = "sqrt(x^2+y^2+z^2)-" + number(p.radius);
         f.lipschitz = 1;
     } else if (name == "torus") {
-        positive("major_radius", p.majorRadius);
-        positive("minor_radius", p.minorRadius);
+        requirePositive("major_radius", p.majorRadius);
+        requirePositive("minor_radius", p.minorRadius);
         f.expression =
             "sqrt((sqrt(x^2+z^2)-" + number(p.majorRadius) + ")^2+y^2)-" + number(p.minorRadius);
         f.lipschitz = 1;
     } else if (name == "gyroid") {
-        positive("period", p.period);
+        requirePositive("period", p.period);
         double k = 2 * kPiD / p.period;
         std::string X = "(" + number(k) + "*x)", Y = "(" + number(k) + "*y)",
                     Z = "(" + number(k) + "*z)";
@@ -96,8 +240,8 @@ inline BuiltinFunction builtinFunction(const std::string& name, const BuiltinPar
         // Cauchy-Schwarz; the three squares sum to at most 3 k^2.
         f.lipschitz = std::sqrt(3.0) * k;
     } else if (name == "superellipsoid") {
-        positive("exponents", p.exponentE);
-        positive("exponents", p.exponentN);
+        requirePositive("exponents", p.exponentE);
+        requirePositive("exponents", p.exponentN);
         std::string e = number(2 / p.exponentE), n = number(2 / p.exponentN);
         f.expression = "(abs(x)^" + e + "+abs(y)^" + e + ")^" + number(p.exponentE / p.exponentN) +
                        "+abs(z)^" + n + "-1";
@@ -109,7 +253,7 @@ inline BuiltinFunction builtinFunction(const std::string& name, const BuiltinPar
         // POV-Ray's blob field: strength (1 - r^2 / R^2)^2 inside radius R, 0 outside.
         std::string sum;
         for (size_t i = 0; i < p.centers.size(); ++i) {
-            positive("radii", p.radii[i]);
+            requirePositive("radii", p.radii[i]);
             if (!std::isfinite(p.strengths[i]))
                 throw std::invalid_argument("strengths: must be finite");
             sum += (i ? "+" : "") + number(p.strengths[i]) + "*max(0,1-" +
@@ -118,38 +262,7 @@ inline BuiltinFunction builtinFunction(const std::string& name, const BuiltinPar
         f.expression = "-(" + sum + ")";
         f.solidAbove = true;
     } else if (name == "sdf") {
-        if (p.centers.empty()) throw std::invalid_argument("centers: sdf needs spheres");
-        if (p.radii.size() != p.centers.size())
-            throw std::invalid_argument("radii: one radius per centre");
-        positive("smoothness", p.smoothness);
-        // Quilez's polynomial smooth minimum: min(a, b) - h^2 k / 4 with h = max(k - |a - b|,
-        // 0) / k. Its gradient is a convex combination of the operands' (weights (k - |a-b|) /
-        // 2k and the rest), so the union of distance functions keeps Lipschitz bound 1.
-        // smin is a function, so that each operand is compiled once: written out inline, the
-        // accumulated union would appear twice per level and the text double per sphere.
-        std::string k = number(p.smoothness);
-        f.functions.push_back("smin(a, b) = min(a, b) - (max(" + k + " - abs(a - b), 0) / " + k +
-                              ")^2 * " + k + " / 4");
-        std::string acc;
-        for (size_t i = 0; i < p.centers.size(); ++i) {
-            positive("radii", p.radii[i]);
-            std::string d = "sqrt(";
-            d += squaredDistance(p.centers[i]);
-            d += ")-";
-            d += number(p.radii[i]);
-            if (i == 0) {
-                acc = d;
-                continue;
-            }
-            std::string next = "smin(";
-            next += acc;
-            next += ", ";
-            next += d;
-            next += ")";
-            acc = std::move(next);
-        }
-        f.expression = acc;
-        f.lipschitz = 1;
+        f = sdfFunction(p);
     } else if (name == "heart") {
         // Taubin's heart surface, z up as usually drawn.
         f.expression = "(x^2+9/4*y^2+z^2-1)^3-x^2*z^3-9/80*y^2*z^3";
@@ -161,8 +274,8 @@ inline BuiltinFunction builtinFunction(const std::string& name, const BuiltinPar
     } else if (name == "noise") {
         // A sphere displaced outward by amplitude f_noise3d(frequency p): the surface lies
         // between radius and radius + amplitude (noise is in [0, 1]).
-        positive("radius", p.radius);
-        positive("frequency", p.frequency);
+        requirePositive("radius", p.radius);
+        requirePositive("frequency", p.frequency);
         if (!std::isfinite(p.amplitude)) throw std::invalid_argument("amplitude: must be finite");
         std::string k = number(p.frequency);
         f.expression = "sqrt(x^2+y^2+z^2)-" + number(p.radius) + "-" + number(p.amplitude) +

@@ -276,10 +276,24 @@ template <typename S, int N>
 Jet<S, N> maxOf(const Jet<S, N>& a, const Jet<S, N>& b) {
     return -minOf(-a, -b);
 }
+/// a * b, with 0 * inf = 0 (interval.h's endProduct, for the point type).
+inline double limitProduct(double a, double b) {
+    return endProduct(a, b);
+}
+inline Interval limitProduct(const Interval& a, const Interval& b) {
+    return a * b;
+}
 template <typename S, int N>
 Jet<S, N> sqrtOf(const Jet<S, N>& a) {
+    // Where a vanishes with its derivatives -- a squared distance that is 0 over a region, as
+    // the box's exterior part is inside the box -- sqrt(a) is 0 there too, with derivative 0,
+    // not inf * 0.
     S v = sqrtOf(a.v);
-    return chain(v, S(S(0.5) / v), a);
+    S scale = S(0.5) / v;
+    Jet<S, N> r;
+    r.v = v;
+    for (int i = 0; i < N; ++i) r.d[i] = limitProduct(scale, a.d[i]);
+    return r;
 }
 template <typename S, int N>
 Jet<S, N> expOf(const Jet<S, N>& a) {

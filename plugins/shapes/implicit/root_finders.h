@@ -147,6 +147,35 @@ inline bool probe(const RayFunction& g, double t, double reach, double t1, bool 
 
 inline constexpr int kMaxSteps = 1 << 16;
 
+// The steepest step bisection and the tracers take on a ray, |g(b) - g(a)| / (b - a) in
+// object-space units, for POV-Ray's warning. A quotient of rounded values can exceed the bound
+// by their rounding alone (a distance function along its gradient gives 1 plus an ulp against
+// its bound 1), and the warning must not fire for an exact bound: so while the monitor has
+// seen nothing above the bound, a steepest step above it counts only as far as the enclosures
+// of its two values, which hold that rounding, prove. One step per ray is proved, and none
+// once the bound is known to be exceeded, so a wrong bound costs no enclosures.
+struct SlopeWatch {
+    double steepest = 0, a = 0, b = 0;
+
+    void see(const RayFunction& g, double ta, double ga, double tb, double gb) {
+        double q = std::abs(gb - ga) / ((tb - ta) * g.speed());
+        if (!(q > steepest)) return;
+        steepest = q;
+        a = ta;
+        b = tb;
+    }
+    void report(const RayFunction& g, GradientMonitor* monitor) const {
+        if (!monitor) return;
+        if (!(steepest > monitor->bound()) || monitor->exceeded()) {
+            monitor->observe(steepest);
+            return;
+        }
+        Interval ea = g.range(a, a).v, eb = g.range(b, b).v;
+        double rise = std::max({0.0, roundDown(eb.lo - ea.hi), roundDown(ea.lo - eb.hi)});
+        monitor->observe(roundDown(rise / roundUp(roundUp(b - a) * g.speed())));
+    }
+};
+
 inline bool bisection(const RayFunction& g, double t0, double t1, const FinderSettings& s,
                       Crossing* out) {
     double tol = tResolution(t0, t1), acc = s.accuracy / g.speed(), L = s.lipschitz * g.speed();
@@ -155,13 +184,13 @@ inline bool bisection(const RayFunction& g, double t0, double t1, const FinderSe
     };
     std::vector<Seg> stack;
     stack.push_back({t0, t1, g.value(t0), g.value(t1)});
-    double seen = 0;
+    SlopeWatch seen;
     int work = 0;
     bool found = false;
     while (!stack.empty() && ++work < kMaxSteps) {
         Seg sg = stack.back();
         stack.pop_back();
-        seen = std::max(seen, std::abs(sg.gb - sg.ga) / ((sg.b - sg.a) * g.speed()));
+        seen.see(g, sg.a, sg.ga, sg.b, sg.gb);
         bool na = sg.ga < 0, nb = sg.gb < 0;
         if (na == nb) {
             // With |g'| <= L, g cannot change sign between a and b.
@@ -176,14 +205,15 @@ inline bool bisection(const RayFunction& g, double t0, double t1, const FinderSe
         stack.push_back({m, sg.b, gm, sg.gb});
         stack.push_back({sg.a, m, sg.ga, gm});
     }
-    if (s.monitor) s.monitor->observe(seen);
+    seen.report(g, s.monitor);
     return found;
 }
 
 inline bool sphereTrace(const RayFunction& g, double t0, double t1, const FinderSettings& s,
                         bool relaxed, Crossing* out) {
     double tol = tResolution(t0, t1), acc = s.accuracy / g.speed(), L = s.lipschitz * g.speed();
-    double t = t0, gt = g.value(t0), seen = 0;
+    double t = t0, gt = g.value(t0);
+    SlopeWatch seen;
     bool neg0 = gt < 0, found = false;
     double omega = relaxed ? 1.6 : 1.0;
     for (int k = 0; k < kMaxSteps; ++k) {
@@ -194,7 +224,7 @@ inline bool sphereTrace(const RayFunction& g, double t0, double t1, const Finder
                 found = true;
                 break;
             }
-            seen = std::max(seen, std::abs(gn - gt) / ((tn - t) * g.speed()));
+            seen.see(g, t, gt, tn, gn);
             if (tn >= t1) break;
             t = tn;
             gt = gn;
@@ -208,7 +238,7 @@ inline bool sphereTrace(const RayFunction& g, double t0, double t1, const Finder
             tn = std::min(t + r, t1);
             gn = g.value(tn);
         }
-        seen = std::max(seen, std::abs(gn - gt) / ((tn - t) * g.speed()));
+        seen.see(g, t, gt, tn, gn);
         if ((gn < 0) != neg0) {
             *out = refineCrossing(g, t, tn, neg0, tol);
             found = true;
@@ -218,7 +248,7 @@ inline bool sphereTrace(const RayFunction& g, double t0, double t1, const Finder
         t = tn;
         gt = gn;
     }
-    if (s.monitor) s.monitor->observe(seen);
+    seen.report(g, s.monitor);
     return found;
 }
 
