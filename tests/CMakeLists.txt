@@ -119,3 +119,18 @@ foreach(case pov ref report error_row metrics)
   set_tests_properties(tools.povcompare.${case} PROPERTIES LABELS tool SKIP_RETURN_CODE 77
                        TIMEOUT 600)
 endforeach()
+
+# tools/glint-farm on a local Dask cluster (tests/tools/test_farm.py says what each case checks).
+# glint_exr_equal compares the farm's image with a single render bit for bit. The cases that
+# start a cluster skip (exit 77) when Dask cannot be installed from PyPI; they share one lock so
+# that two clusters never compete for the cores, nor two cases for the venv's first install.
+add_executable(glint_exr_equal tools/exr_equal.cpp)
+target_link_libraries(glint_exr_equal PRIVATE OpenImageIO::OpenImageIO Glint::warnings)
+foreach(case kill_worker input_error bad_input)
+  add_test(NAME tools.farm_${case}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_farm.py ${case}
+                   $<TARGET_FILE:glint> $<TARGET_FILE:glint_exr_equal>
+                   ${CMAKE_CURRENT_BINARY_DIR}/farm)
+  set_tests_properties(tools.farm_${case} PROPERTIES LABELS tool SKIP_RETURN_CODE 77
+                       TIMEOUT 300 RESOURCE_LOCK glint_farm)
+endforeach()
