@@ -15,6 +15,9 @@
   input_error  a job whose glint refuses its input (adaptive sampling cut into sample ranges:
                exit 2 on the worker, after `glint info` accepted the scene) fails the farm with
                exit 2 and glint's message, no job is run twice, and an existing OUT is untouched
+  ship         --ship: a scene whose mesh sits in its folder is rendered from the copy each
+               worker unpacked (every job's command names it), the parts and logs come back to
+               the work directory, and the image equals a single render bit for bit
   bad_input    the farm's own checks, before any cluster or Python environment: a missing
                scene, --tiles 0x2, more tiles than pixels, more sample chunks than spp, a scene
                with a misspelt key (glint's file:line error), -o not .exr: each one error line
@@ -210,6 +213,47 @@ def case_input_error(glint, exr_equal, work):
     check(out.read_bytes() == b"an earlier image", "the existing OUT is untouched")
 
 
+def case_ship(glint, exr_equal, work):
+    ensure_environment()
+    shot = work / "shot"
+    (shot / "geo").mkdir(parents=True)
+    # A tetrahedron read from the scene's folder: the jobs can only render it from the copy
+    # they were sent.
+    (shot / "geo" / "tet.obj").write_text(
+        "v 0 0 0\nv 1.2 0 0\nv 0 1.2 0\nv 0 0 1.2\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n")
+    scene = json.loads(json.dumps(SCENE))
+    scene["render"]["spp"] = 32
+    scene["shapes"].append({"type": "mesh", "material": "floor", "file": "geo/tet.obj",
+                            "transform": [{"translate": [-1.2, 0, -0.5]}]})
+    path = write_scene(shot, "scene.json", scene)
+    ref = subprocess.run([glint, "render", path, "-q", "-o", work / "ref.exr"],
+                         capture_output=True, text=True)
+    check(ref.returncode == 0, f"single-process reference render (status {ref.returncode})")
+    p = farm("render", path, "-o", work / "out.exr", "--ship", "--tiles", "2x1",
+             "--sample-chunks", "2", "--workers", "2", "--threads-per-job", "1", "--glint",
+             glint, "--work-dir", work / "farm", timeout=240)
+    print(p.stderr, end="", flush=True)
+    check(p.returncode == 0, f"the shipped farm finished (status {p.returncode})")
+    if p.returncode != 0:
+        return
+    check("shipping " + str(shot) in p.stderr, "the scene's folder was shipped")
+    eq = subprocess.run([exr_equal, work / "ref.exr", work / "out.exr"], capture_output=True,
+                        text=True)
+    print(eq.stdout + eq.stderr, end="", flush=True)
+    check(eq.returncode == 0, "the merged image equals the single-process render, bit for bit")
+    logs = sorted((work / "farm" / "logs").glob("*.log"))
+    commands = [ln for f in logs for ln in f.read_text().splitlines() if ln.startswith("$ ")]
+    check(len(logs) == 4 and len(commands) == 4, f"4 job logs came back ({len(logs)})")
+    check(all(f" {path} " not in c and "/glint-farm/" in c and "/scene/scene.json " in c
+              for c in commands), "every job rendered the copy unpacked on its worker")
+    with open(work / "farm" / "jobs.csv") as f:
+        rows = list(csv.DictReader(f))
+    check(len(rows) == 4 and all(r["exit_code"] == "0" and r["attempts"] == "1" for r in rows),
+          "jobs.csv: 4 jobs, each one attempt, exit 0")
+    parts = sorted(q.name for q in (work / "farm" / "parts").iterdir())
+    check(parts == sorted(f"{r['job']}.state" for r in rows), "the parts came back to parts/")
+
+
 def case_bad_input(glint, exr_equal, work):
     scene = write_scene(work, "s.json", SCENE)
     bad = json.loads(json.dumps(SCENE))
@@ -238,7 +282,8 @@ def case_bad_input(glint, exr_equal, work):
 
 
 def main():
-    if len(sys.argv) != 5 or sys.argv[1] not in ("kill_worker", "input_error", "bad_input"):
+    if len(sys.argv) != 5 or sys.argv[1] not in ("kill_worker", "input_error", "ship",
+                                                 "bad_input"):
         sys.exit(__doc__)
     case, glint, exr_equal, work = sys.argv[1], *map(pathlib.Path, sys.argv[2:])
     work = work / case
