@@ -220,7 +220,8 @@ def run_farm(a, jobs, glint_args):
                     errors = [ln for ln in log.splitlines() if "error" in ln]
                     raise FarmError("\n".join(errors[-3:]) or f"job {spec['name']}: bad input")
                 attempts.refresh()
-                r["attempts"] = attempts.count(spec["name"])
+                # At least the one that finished: a shipped job's start event may come after it.
+                r["attempts"] = max(1, attempts.count(spec["name"]))
                 rows.append(r)
                 done_weight += spec["weight"]
                 write_jobs_csv(work / "jobs.csv", rows)
