@@ -160,10 +160,14 @@ TEST_P(ResumeCli, TimeLimitStopsWritesAndResumesBitIdentical) {
     EXPECT_GT(samples, 0.0) << "the render stopped before its first sample";
     EXPECT_LT(samples, double(kSpp) * 56 * 40) << "the partial image has every sample";
 
+    // Each resumed run gets half as long again as the last: on a loaded machine a run may get
+    // little of its 0.1 s, and a fixed limit could then need hundreds of runs; growing, the
+    // runs end in a few dozen at most however slow the machine, and still stop several times.
     int runs = 1;
-    const std::string resume = common + "--resume '" + dir + "/c.state' --time-limit 0.1";
-    for (; runs < 200; ++runs) {
-        auto again = glint::test::runGlint(resume);
+    double limit = 0.1;
+    for (; runs < 60; ++runs, limit *= 1.5) {
+        auto again = glint::test::runGlint(common + "--resume '" + dir + "/c.state' --time-limit " +
+                                           std::to_string(limit));
         if (again.status == 0) break;
         ASSERT_EQ(again.status, 3) << again.output;
     }
