@@ -13,6 +13,7 @@ add_library(glint_core SHARED
   core/data_dir.cpp
   core/param_dict.cpp
   core/atomic_file.cpp
+  core/memory.cpp
 )
 add_library(Glint::core ALIAS glint_core)
 set_target_properties(glint_core PROPERTIES OUTPUT_NAME glint VERSION ${PROJECT_VERSION}
@@ -81,6 +82,7 @@ add_library(glint_engine STATIC
   accel/embree_scene.cpp
   render/renderer.cpp
   render/film_blocks.cpp
+  render/image_memory.cpp
   render/checkpoint.cpp
   render/merge_parts.cpp
   render/progress.cpp

@@ -29,6 +29,8 @@ struct Args {
     std::vector<std::string> pluginPaths;
     SceneOverrides overrides;
     bool quiet = false;
+    /// --max-memory in bytes (glint/memory.h); nullopt: the default budget.
+    std::optional<uint64_t> maxMemory;
     // Interruption, checkpoints and split renders (render_command.cpp, merge.cpp).
     std::optional<double> timeLimit;
     std::string checkpoint, resume;

@@ -6,10 +6,13 @@
 #include "host/plugin_host.h"
 #include "scene/scene.h"
 
+#include <glint/memory.h>
 #include <glint/plugin.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <sstream>
@@ -31,7 +34,8 @@ const char* kUsage = R"(usage:
                      [--include-path DIR]... [--strict] [--plugin-path DIRS] [--quiet]
                      [--time-limit SECONDS] [--checkpoint FILE] [--checkpoint-every SECONDS]
                      [--resume FILE] [--crop X0,Y0,X1,Y1] [--samples A:B]
-  glint merge PARTS... -o OUT.exr [--checkpoint FILE]
+                     [--max-memory SIZE]
+  glint merge PARTS... -o OUT.exr [--checkpoint FILE] [--max-memory SIZE]
   glint info SCENE [--camera NAME|INDEX] [--allow-external-files] [--plugin-path DIRS]
   glint plugins [--plugin-path DIRS]
   glint describe TYPE [--plugin-path DIRS]
@@ -57,6 +61,11 @@ second signal exits at once (status 128 + signal) without touching any output.
 render never stopped. --crop renders pixels [X0,X1) x [Y0,Y1), --samples the
 sample indices [A,B) of every pixel; their finished checkpoints are the PARTS
 'glint merge' joins into the frame one render would have made, bit for bit.
+--max-memory SIZE (4G, 512M, 1.5G; K, M, G, T are powers of 1024; a bare number
+is bytes; default 3/4 of physical memory) bounds the image buffers (film,
+AOVs, checkpoints, output conversion), the texture cache (a quarter of it at
+most) and every mesh, array and refinement a scene declares: what would not
+fit is refused before it is allocated, naming the key and the bytes it needs.
 Exit status: 0 done, 1 internal error, 2 bad usage or input, 3 stopped early.
 )";
 
@@ -84,6 +93,31 @@ std::vector<uint32_t> parseList(const std::string& flag, const std::string& text
     }
     if (values.size() != count || text.back() == sep) throw UsageError{bad};
     return values;
+}
+
+/// "4G", "512M", "1.5G", "64MiB", "1048576": bytes, K/M/G/T being powers of 1024.
+uint64_t parseMemorySize(const std::string& flag, const std::string& text) {
+    const std::string bad =
+        flag + " needs a size such as 4G or 512M (at least 1M), not '" + text + "'";
+    double value = 0;
+    auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || ptr == text.data()) throw UsageError{bad};
+    std::string unit(ptr, text.data() + text.size());
+    for (char& c : unit) c = char(std::toupper(static_cast<unsigned char>(c)));
+    if (unit.ends_with("IB"))
+        unit.resize(unit.size() - 2);
+    else if (unit.size() > 1 && unit.ends_with("B"))
+        unit.pop_back();
+    int power = 0;
+    if (!unit.empty()) {
+        const size_t at = std::string_view("KMGT").find(unit);
+        if (unit.size() != 1 || at == std::string_view::npos) throw UsageError{bad};
+        power = int(at) + 1;
+    }
+    const double bytes = value * std::pow(1024.0, double(power));
+    // At least a mebibyte: less is a typo for a bigger unit; at most 2^60, an exbibyte.
+    if (!(bytes >= double(1 << 20)) || bytes > std::ldexp(1.0, 60)) throw UsageError{bad};
+    return uint64_t(bytes);
 }
 
 template <typename T>
@@ -157,6 +191,8 @@ Args parseArgs(int argc, char** argv) {
         } else if (arg == "--samples") {
             std::vector<uint32_t> v = parseList(arg, value(), ':', 2, "A:B");
             a.samples = std::pair(v[0], v[1]);
+        } else if (arg == "--max-memory") {
+            a.maxMemory = parseMemorySize(arg, value());
         } else if (arg == "--stats") {
             a.stats = value();
         } else if (arg == "--plugin-path") {
@@ -256,6 +292,8 @@ int main(int argc, char** argv) {
                         GLINT_ABI_MINOR);
             return 0;
         }
+        // Before any scene is read: its meshes and arrays are held to the budget as they load.
+        if (a.maxMemory) glint::setMemoryBudget(*a.maxMemory);
         if (a.command == "render") return glint::cli::cmdRender(a);
         if (a.command == "merge") return glint::cli::cmdMerge(a);
         if (a.command == "plugins") return cmdPlugins(a);

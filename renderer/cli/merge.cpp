@@ -4,6 +4,7 @@
 #include "cli/args.h"
 #include "cli/state_image.h"
 #include "render/checkpoint.h"
+#include "render/image_memory.h"
 #include "render/merge_parts.h"
 
 #include <glint/error.h>
@@ -20,6 +21,16 @@ int cmdMerge(const Args& a) {
         throw UsageError{"merge writes an EXR: give -o OUT.exr, not '" + a.output + "'"};
     std::vector<NamedState> parts;
     for (const std::string& path : a.positional) parts.push_back({path, readState(path)});
+    // The merged state, the frame and its image, before any of them is allocated.
+    const RenderState& first = parts.front().state;
+    ImageJob memoryJob;
+    memoryJob.width = first.grid.width;
+    memoryJob.height = first.grid.height;
+    memoryJob.window = PixelWindow{0, 0, first.grid.width, first.grid.height};
+    memoryJob.grid = first.grid;
+    memoryJob.spp = memoryJob.sampleEnd = first.spp;
+    memoryJob.checkpoint = !a.checkpoint.empty();
+    checkImageMemory(memoryJob, 0, FileLoc{parts.front().name});
     const RenderState merged = mergeParts(parts);
     const Image image = assembleImage(merged.grid, merged.blocks, merged.window);
     writeStateImage(image,

@@ -7,6 +7,7 @@
 #include "cli/state_image.h"
 #include "host/plugin_host.h"
 #include "render/checkpoint.h"
+#include "render/image_memory.h"
 #include "render/renderer.h"
 #include "render/stats.h"
 
@@ -125,6 +126,15 @@ int cmdRender(const Args& a) {
     if (!output.empty()) scene.output->checkPath(output);
     scene.render.albedoAov = scene.output->writesAlbedo();
     if (!a.stats.empty()) checkStatisticsPath(a.stats);
+    // The image buffers, before the scene's BVH is built and any of them is allocated (a resumed
+    // job's crop is known once its state is read; renderImage checks it then).
+    if (a.resume.empty()) {
+        ImageJob memoryJob =
+            imageJobFor(scene.render, a.crop, a.samples, workerCount(scene.render));
+        memoryJob.checkpoint = !checkpointPath.empty();
+        checkImageMemory(memoryJob, uint64_t(textureCacheMegabytes(scene.render)) << 20,
+                         FileLoc{scenePath});
+    }
 
     RenderJob job;
     RenderState identity;
@@ -134,6 +144,7 @@ int cmdRender(const Args& a) {
     identity.settings = job.settings = settingsText(scene, a.overrides, identity);
     job.crop = a.crop;
     job.samples = a.samples;
+    job.sceneFile = scenePath;
     std::optional<RenderState> resumed;
     if (!a.resume.empty()) {
         resumed = readState(a.resume);

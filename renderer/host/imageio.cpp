@@ -18,12 +18,14 @@ namespace {
 
 using ProbeFn = decltype(&glint_imageio_probe);
 using BoundCacheFn = decltype(&glint_imageio_bound_cache);
+using CacheBoundFn = decltype(&glint_imageio_cache_bound);
 using EncodeExrFn = decltype(&glint_imageio_encode_exr);
 using FreeFn = decltype(&glint_imageio_free);
 
 struct Module {
     ProbeFn probe = nullptr;
     BoundCacheFn boundCache = nullptr;
+    CacheBoundFn cacheBound = nullptr;
     EncodeExrFn encodeExr = nullptr;
     FreeFn free = nullptr;
 };
@@ -55,11 +57,13 @@ const Module& module() {
     }
     auto probe = reinterpret_cast<ProbeFn>(dlsym(handle, "glint_imageio_probe"));
     auto boundCache = reinterpret_cast<BoundCacheFn>(dlsym(handle, "glint_imageio_bound_cache"));
+    auto cacheBound = reinterpret_cast<CacheBoundFn>(dlsym(handle, "glint_imageio_cache_bound"));
     auto encodeExr = reinterpret_cast<EncodeExrFn>(dlsym(handle, "glint_imageio_encode_exr"));
     auto release = reinterpret_cast<FreeFn>(dlsym(handle, "glint_imageio_free"));
-    if (!probe || !boundCache || !encodeExr || !release)
+    if (!probe || !boundCache || !cacheBound || !encodeExr || !release)
         throwError(FileLoc{path}, "the image module lacks its entry points");
     loaded.boundCache = boundCache;
+    loaded.cacheBound = cacheBound;
     loaded.encodeExr = encodeExr;
     loaded.free = release;
     loaded.probe = probe;
@@ -81,6 +85,10 @@ void boundTextureCache(int megabytes) {
     if (!oiio) return;
     dlclose(oiio);  // drops only the reference RTLD_NOLOAD added
     module().boundCache(float(megabytes));
+}
+
+float textureCacheBound() {
+    return module().cacheBound();
 }
 
 std::vector<unsigned char> encodeExr(

@@ -18,6 +18,8 @@ std::string probe(const std::string& path);
 /// through, to `megabytes`, when this process has loaded OpenImageIO (through a plugin or
 /// probe()); without it nothing reads through that cache and there is nothing to bound.
 void boundTextureCache(int megabytes);
+/// The shared image cache's bound in megabytes, as OpenImageIO reports it. Loads OpenImageIO.
+float textureCacheBound();
 
 /// `channels.size()` float channels of a width x height image, interleaved, as a 32-bit float
 /// OpenEXR file in memory with the string attributes given. Throws glint::Error at `path` (the

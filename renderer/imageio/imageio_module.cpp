@@ -39,6 +39,12 @@ void glint_imageio_bound_cache(float megabytes) {
     OIIO::ImageCache::create(/*shared=*/true)->attribute("max_memory_MB", megabytes);
 }
 
+float glint_imageio_cache_bound() {
+    float megabytes = 0;
+    OIIO::ImageCache::create(/*shared=*/true)->getattribute("max_memory_MB", megabytes);
+    return megabytes;
+}
+
 int glint_imageio_encode_exr(int width, int height, int channels, const char* const* names,
                              const float* pixels, int attributes, const char* const* keys,
                              const char* const* values, unsigned char** bytes, size_t* size,

@@ -24,4 +24,6 @@ __attribute__((visibility("default"))) void glint_imageio_free(unsigned char* by
 
 /// Bounds the shared ImageCache that every image texture reads through.
 __attribute__((visibility("default"))) void glint_imageio_bound_cache(float megabytes);
+/// The shared ImageCache's bound, in megabytes.
+__attribute__((visibility("default"))) float glint_imageio_cache_bound();
 }

@@ -5,6 +5,7 @@
 #include <glint/files.h>
 
 #include <algorithm>
+#include <climits>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -193,7 +194,15 @@ RenderState decodeState(const std::vector<unsigned char>& bytes, const std::stri
         st.grid.height > kMaxSide || st.grid.block < 1 || st.grid.margin < 0 ||
         st.grid.margin > 16 || st.sampleBegin >= st.sampleEnd || st.sampleEnd > st.spp)
         in.fail("its frame is out of range");
+    // In 64 bits: a 65536-pixel side in blocks of one has more blocks than an int counts.
+    const uint64_t blocks = uint64_t(st.grid.blocksX()) * uint64_t(st.grid.blocksY());
+    if (blocks > uint64_t(INT_MAX))
+        in.fail("its frame has " + std::to_string(blocks) + " blocks, more than an int counts");
     const auto count = in.get<uint64_t>("block count");
+    // Each block takes at least its header in the file: a count the file's bytes cannot hold is
+    // refused before the records are allocated.
+    constexpr uint64_t kBlockHeaderBytes = 1 + 4 + 8 + 8 + 8;
+    if (count == uint64_t(st.grid.count())) in.need(size_t(count * kBlockHeaderBytes), "blocks");
     if (count != uint64_t(st.grid.count()))
         in.fail("it holds " + std::to_string(count) + " blocks, its frame has " +
                 std::to_string(st.grid.count()));

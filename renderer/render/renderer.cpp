@@ -3,6 +3,7 @@
 
 #include "accel/embree_scene.h"
 #include "host/imageio.h"
+#include "render/image_memory.h"
 #include "render/pixel_filter.h"
 #include "render/progress.h"
 #include "render/samplers.h"
@@ -91,6 +92,11 @@ void startJob(const RenderSettings& s, const RenderJob& job, RenderState& st) {
         throwError(FileLoc{"--samples"},
                    "a sample range cannot be rendered with adaptive sampling "
                    "(noise_target): where a pixel stops depends on all its samples");
+    // Before the first buffer of the image is allocated (the block records below).
+    ImageJob memoryJob = imageJobFor(s, job.crop, job.samples, workerCount(s));
+    memoryJob.resumed = job.resume != nullptr;
+    memoryJob.checkpoint = job.checkpointSeconds > 0 && job.checkpoint;
+    checkImageMemory(memoryJob, uint64_t(textureCacheMegabytes(s)) << 20, FileLoc{job.sceneFile});
     // Every block that reaches a pixel of the window, so that its pixels get every splat.
     const int m = st.grid.margin;
     const PixelWindow reach{w.x0 - m, w.y0 - m, w.x1 + m, w.y1 + m};
@@ -103,6 +109,10 @@ void startJob(const RenderSettings& s, const RenderJob& job, RenderState& st) {
 }
 
 }  // namespace
+
+int workerCount(const RenderSettings& s) {
+    return s.threads > 0 ? s.threads : tbb::this_task_arena::max_concurrency();
+}
 
 bool RenderState::complete() const {
     return std::all_of(blocks.begin(), blocks.end(),
@@ -138,11 +148,12 @@ void describeFrame(const RenderSettings& s, RenderState& st) {
 
 RenderResult renderImage(const Camera& camera, Integrator& integrator, const SceneView& scene,
                          const RenderSettings& s, bool showProgress, const RenderJob& job) {
-    // Image textures all read through OpenImageIO's shared cache (plugins/textures/image.cpp).
-    imageio::boundTextureCache(s.textureCacheMb);
+    // Image textures all read through OpenImageIO's shared cache (plugins/textures/image.cpp),
+    // which takes its share of the memory budget; the image buffers must fit in the rest.
     RenderResult result;
     RenderState& st = result.state;
     startJob(s, job, st);
+    imageio::boundTextureCache(textureCacheMegabytes(s));
     if (job.resume) {
         const RenderState& r = *job.resume;
         if (r.grid.width != st.grid.width || r.grid.height != st.grid.height ||

@@ -44,6 +44,8 @@ struct RenderJob {
     const RenderState* resume = nullptr;
     /// Identity stamped on the state.
     std::string version, settings;
+    /// Where a refusal of the image buffers (render/image_memory.h) points: the scene file.
+    std::string sceneFile = "render";
     uint64_t sceneHash = 0;
     /// Polled by every worker between two samples of a block: true stops the render, which
     /// returns what it has. Must be thread-safe.
@@ -70,11 +72,15 @@ struct RenderResult {
 /// rendered with `s` has them).
 void describeFrame(const RenderSettings& s, RenderState& state);
 
+/// The workers a render with `s` runs on: its threads, else the calling arena's.
+int workerCount(const RenderSettings& s);
+
 /// Renders `camera` through `integrator` on `scene`. Each pixel's samples are drawn from a
 /// random sequence determined by (seed, pixel, sample) alone and summed in a fixed tree, so the
 /// image is bit-identical for any number of threads, any interruptions and any split of the
-/// frame into crops and sample ranges. Throws glint::Error when the job does not fit the frame
-/// or the state to resume does not fit the job.
+/// frame into crops and sample ranges. Throws glint::Error when the job does not fit the frame,
+/// the state to resume does not fit the job, or the image buffers do not fit the memory budget
+/// (checked before they are allocated).
 RenderResult renderImage(const Camera& camera, Integrator& integrator, const SceneView& scene,
                          const RenderSettings& settings, bool showProgress,
                          const RenderJob& job = {});

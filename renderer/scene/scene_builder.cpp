@@ -43,7 +43,8 @@ constexpr ParamSpec kRenderParams[] = {
     {"render_space", ParamType::String, "\"camera\"",
      "camera: render space is centred on the camera (precision far from the origin); world"},
     {"texture_cache_mb", ParamType::Int, "1024",
-     "memory OpenImageIO's shared texture cache may hold, in MiB (tiles beyond are re-read)"},
+     "memory OpenImageIO's shared texture cache may hold, in MiB, at most a quarter of "
+     "--max-memory (tiles beyond are re-read)"},
 };
 
 // What a section left out of the scene stands for: an object with nothing but a type.
