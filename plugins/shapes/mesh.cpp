@@ -15,6 +15,7 @@
  * recognises as one asset -- it is built once and instanced by Embree.
  */
 #include <glint/glint.h>
+#include <glint/memory.h>
 
 #include <cerrno>
 #include <charconv>
@@ -35,6 +36,10 @@ using glint::Vec3f;
 
 // Reads the OBJ subset meshes need. Faces reference (v, vt, vn) triples; each distinct triple
 // becomes one vertex, since Embree has one index per corner.
+//
+// An OBJ file declares no counts, so what it will take is held to the memory budget as it grows:
+// each line's arrays are priced at twice their size (the most a vector's next growth reaches),
+// and the first line past the budget is the error, before its growth is allocated.
 glint::TriangleMesh readObj(const std::string& path, const FileLoc& paramLoc) {
     std::ifstream in(path);
     if (!in)
@@ -70,8 +75,23 @@ glint::TriangleMesh readObj(const std::string& path, const FileLoc& paramLoc) {
             fail(int(p - line.data()) + 1, "expected " + std::to_string(least) + " numbers");
         return n;
     };
+    const uint64_t budget = glint::memoryBudget();
+    // A map node: the key and value, and the red-black tree's three links and colour.
+    constexpr uint64_t kMapNodeBytes =
+        sizeof(std::pair<const std::tuple<int, int, int>, uint32_t>) + 4 * sizeof(void*);
+    auto heldBytes = [&] {
+        const uint64_t vectors =
+            v.size() * sizeof(Vec3f) + vn.size() * sizeof(Vec3f) +
+            vt.size() * sizeof(glint::Vec2f) +
+            mesh.positions.size() * (2 * sizeof(Vec3f) + sizeof(glint::Vec2f)) +
+            mesh.indices.size() * sizeof(uint32_t);
+        return 2 * vectors + vertexOf.size() * kMapNodeBytes;
+    };
     while (std::getline(in, line)) {
         ++lineNo;
+        if (const uint64_t held = heldBytes(); held > budget)
+            fail(1, glint::memoryBudgetExceeded(
+                        held, "mesh file '" + path + "' up to line " + std::to_string(lineNo)));
         if (!line.empty() && line.back() == '\r') line.pop_back();
         const char* p = line.data();
         const char* end = p + line.size();
@@ -200,6 +220,14 @@ class Mesh final : public glint::Shape {
                                             std::to_string(normals.size()));
             if (!uvs.empty() && uvs.size() != 2 * positions.size())
                 params.error("uvs", "needs one (u, v) pair per vertex");
+            // The mesh's own arrays, which Embree's buffers and BVH then follow.
+            const uint64_t bytes = glint::bytesFor(positions.size(), 2 * sizeof(Vec3f)) +
+                                   glint::bytesFor(uvs.size(), sizeof(float)) +
+                                   glint::bytesFor(indices.size(), sizeof(uint32_t));
+            const std::string refused = glint::memoryBudgetExceeded(
+                bytes, "a mesh of " + std::to_string(positions.size()) + " vertices and " +
+                           std::to_string(indices.size() / 3) + " triangles");
+            if (!refused.empty()) params.error("positions", refused);
             mesh.positions = std::move(positions);
             mesh.indices.assign(indices.begin(), indices.end());
             mesh.normals = std::move(normals);

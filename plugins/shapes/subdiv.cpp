@@ -37,6 +37,7 @@
 #include "subdiv/osd_refiner.h"
 
 #include <glint/glint.h>
+#include <glint/memory.h>
 
 #include <cmath>
 #include <memory>
@@ -55,6 +56,20 @@ constexpr uint32_t kEmbreeMaxFaceSize = 15;
 // Each level multiplies the faces by four: level 8 makes 65536 quads of every cage face, past
 // which a cage would not fit in memory anyway.
 constexpr int kMaxLevel = 8;
+
+// What refining to the limit holds per quad of the last level, in bytes: Glint's arrays (every
+// level's points, 16; the limit points and tangents, 36; the mesh's positions, normals and uvs,
+// 32; the normals' sums, 12; two triangles' indices, 24) and OpenSubdiv's topology tables (its
+// face, edge and vertex relations, some 150 bytes a quad at each level, 200 over all levels).
+constexpr uint64_t kBytesPerRefinedQuad = 16 + 36 + 32 + 12 + 24 + 200;
+
+// Catmull-Clark makes an n-gon n quads at level 1, and every quad four at each level after.
+uint64_t refinedQuads(const SubdivisionCage& cage, int level) {
+    const uint64_t growth = uint64_t(1) << (2 * (level - 1));
+    uint64_t quads = 0;
+    for (uint32_t n : cage.faceSizes) quads = glint::addBytes(quads, glint::bytesFor(n, growth));
+    return quads;
+}
 
 std::vector<uint32_t> indicesFrom(const glint::ParamDict& params, const char* name) {
     std::vector<uint32_t> out;
@@ -165,6 +180,12 @@ class Subdiv final : public glint::Shape {
         where.holes = params.loc("holes");
         subdiv::checkCage(*cage, where, embree ? kEmbreeMaxFaceSize : UINT32_MAX);
         if (embree) return new Subdiv(std::shared_ptr<const SubdivisionCage>(std::move(cage)));
+        const uint64_t quads = refinedQuads(*cage, level);
+        const std::string refused = glint::memoryBudgetExceeded(
+            glint::bytesFor(quads, kBytesPerRefinedQuad),
+            "level " + std::to_string(level) + " of a " + std::to_string(cage->faceSizes.size()) +
+                "-face cage (" + std::to_string(quads) + " quads)");
+        if (!refused.empty()) params.error("level", refused);
         return new Subdiv(std::make_shared<const glint::TriangleMesh>(
             subdiv::refineToLimit(*cage, level, file.empty() ? loc : params.loc("file"))));
     }

@@ -3,6 +3,8 @@
 
 #include "scene/gltf_load.h"
 
+#include <glint/memory.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -153,6 +155,13 @@ AccessorData AccessorReader::read(int index, std::initializer_list<int> types,
     size_t comps = size_t(out.components), elementBytes = comps * size_t(bytes);
     if (a.count > std::vector<double>().max_size() / comps)
         fail("count " + std::to_string(a.count) + " is too large", ptr + "/count");
+    // Decoded to doubles: a byte of the file may become eight, so a count its buffer vouches for
+    // can still be past the budget.
+    const std::string refused =
+        memoryBudgetExceeded(bytesFor(uint64_t(a.count), comps * sizeof(double)),
+                             "accessor " + std::to_string(index) + " (" + std::to_string(a.count) +
+                                 " " + typeName(a.type) + " elements, decoded to doubles)");
+    if (!refused.empty()) fail(refused, ptr + "/count");
     auto readElements = [&](const unsigned char* src, size_t stride, size_t count, double* dst) {
         for (size_t e = 0; e < count; ++e)
             for (size_t c = 0; c < comps; ++c)

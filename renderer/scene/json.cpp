@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "scene/json.h"
 
+#include <glint/memory.h>
+
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -41,7 +43,13 @@ constexpr int kMaxDepth = 256;
 
 class Parser {
   public:
-    Parser(std::string_view text, const std::string& file) : text_(text), file_(file) {}
+    Parser(std::string_view text, const std::string& file)
+        : text_(text),
+          file_(file),
+          // A vector's growth may double what its values hold; each value keeps a copy of the
+          // file name (on the heap past the short-string buffer).
+          valueBytes_(2 * sizeof(Value) + (file.size() > 15 ? file.size() + 1 : 0)),
+          budget_(memoryBudget()) {}
 
     Value parseDocument() {
         skipSpace();
@@ -91,6 +99,12 @@ class Parser {
 
     Value parseValue(int depth) {
         if (depth > kMaxDepth) fail("nesting deeper than " + std::to_string(kMaxDepth));
+        // The values a document holds (numbers of a mesh written inline) cost some hundred
+        // bytes each: a big file is refused at the value past the budget, before it is held.
+        held_ = addBytes(held_, valueBytes_);
+        if (held_ > budget_)
+            fail(memoryBudgetExceeded(held_, "the document's values up to here (" +
+                                                 std::to_string(held_ / valueBytes_) + ")"));
         Value v;
         v.loc = here();
         if (atEnd()) fail("unexpected end of file, expected a value");
@@ -314,6 +328,7 @@ class Parser {
     const std::string& file_;
     size_t pos_ = 0;
     int line_ = 1, column_ = 1;
+    uint64_t valueBytes_, budget_, held_ = 0;
 };
 
 }  // namespace

@@ -3,6 +3,8 @@
 // scene items POV-Ray lets an identifier name (objects, textures, finishes, arrays, functions).
 #include "scene/pov/parser.h"
 
+#include <glint/memory.h>
+
 #include <cmath>
 #include <functional>
 #include <set>
@@ -98,6 +100,10 @@ Value Parser::parseAnyValue(bool* needsSemicolon) {
             count *= size_t(s);
             if (count > 100'000'000) fail(a.loc, "array too large");
         }
+        const std::string refused =
+            memoryBudgetExceeded(bytesFor(count, sizeof(std::optional<Value>)),
+                                 "an array of " + std::to_string(count) + " elements");
+        if (!refused.empty()) fail(a.loc, refused);
         arr->elements.resize(count);
         if (peekRaw().is("{")) {
             next();
