@@ -138,9 +138,9 @@ TEST_F(Limits, CommandLineRefusesAFrameWithoutTouchingTheOutput) {
     writeFile(scene, kSmallScene);
     writeFile(existing, "precious bytes that must survive");
     glint::test::CommandResult r = runGlint("render " + scene + " -o " + existing +
-                                            " --quiet --resolution 2048x2048 --max-memory 64M");
+                                            " --quiet --resolution 1024x1024 --max-memory 64M");
     EXPECT_EQ(r.status, 2) << r.output;
-    EXPECT_EQ(r.output.rfind(scene + ": error: a 2048x2048 render's image buffers", 0), 0u)
+    EXPECT_EQ(r.output.rfind(scene + ": error: a 1024x1024 render's image buffers", 0), 0u)
         << r.output;
     EXPECT_TRUE(contains(r.output, "more than the memory limit of 64 MiB (--max-memory)"))
         << r.output;
@@ -148,7 +148,7 @@ TEST_F(Limits, CommandLineRefusesAFrameWithoutTouchingTheOutput) {
     EXPECT_EQ(readFile(existing), "precious bytes that must survive");
 
     const std::string fresh = dir_ + "/fresh.exr";
-    r = runGlint("render " + scene + " -o " + fresh + " --quiet --resolution 2048x2048 " +
+    r = runGlint("render " + scene + " -o " + fresh + " --quiet --resolution 1024x1024 " +
                  "--max-memory 64M --checkpoint " + dir_ + "/state");
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_FALSE(fs::exists(fresh));
@@ -186,13 +186,13 @@ TEST_F(Limits, CommandLineReadsSizes) {
         EXPECT_EQ(r.status, 2) << bad << ": " << r.output;
         EXPECT_TRUE(contains(r.output, "--max-memory needs a size such as 4G or 512M")) << r.output;
     }
-    // 1.5G, 1536MiB and the bytes all read as the same limit.
-    for (const char* same : {"1.5G", "1536MiB", "1610612736"}) {
+    // Fractions, units and bytes all read as the same limit.
+    for (const char* same : {"0.015625G", "16M", "16MiB", "16384K", "16777216"}) {
         glint::test::CommandResult r =
             runGlint("render " + scene + " -o " + dir_ +
-                     "/a.png --resolution 16384x16384 --max-memory " + same);
+                     "/a.png --resolution 1024x1024 --max-memory " + same);
         EXPECT_EQ(r.status, 2) << r.output;
-        EXPECT_TRUE(contains(r.output, "memory limit of 1.5 GiB (--max-memory)")) << r.output;
+        EXPECT_TRUE(contains(r.output, "memory limit of 16 MiB (--max-memory)")) << r.output;
     }
 }
 
