@@ -5,6 +5,7 @@
 // refused at the line or key that declared them.
 #include "gltf_writer.h"
 #include "host/imageio.h"
+#include "render/checkpoint.h"
 #include "render/image_memory.h"
 #include "scene/json.h"
 #include "test_support.h"
@@ -13,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -287,6 +289,32 @@ TEST(SubdivLimits, ARefinementPastTheBudgetIsRefusedAtItsLevel) {
                                             "{" + cube + R"(, "level": 3})");
               }),
               "no error");
+}
+
+// A state whose block count its file cannot hold: the count is the body's last field when the
+// state has no blocks, patched here and the checksum made to match, as a hostile file would.
+std::vector<unsigned char> stateClaimingBlocks(int side, int block) {
+    glint::RenderState st;
+    st.grid = {side, side, block, 0};
+    st.spp = st.sampleEnd = 1;
+    st.window = {0, 0, side, side};
+    std::vector<unsigned char> bytes = glint::encodeState(st);
+    const size_t body = bytes.size() - 8 - 8;  // the checksum and the end marker follow it
+    const uint64_t count = uint64_t(side / block) * uint64_t(side / block);
+    std::memcpy(&bytes[body - 8], &count, 8);
+    const uint64_t hash =
+        glint::fnv1a(std::string_view(reinterpret_cast<const char*>(bytes.data()), body));
+    std::memcpy(&bytes[body], &hash, 8);
+    return bytes;
+}
+
+TEST(CheckpointLimits, ABlockCountTheFileCannotHoldIsRefusedBeforeAllocation) {
+    // 4 million one-pixel blocks, some 500 MB of records, in a file of a hundred bytes.
+    const std::string e = errorOf([] { glint::decodeState(stateClaimingBlocks(2048, 1), "s"); });
+    EXPECT_TRUE(contains(e, "it ends inside its blocks")) << e;
+    // 2^32 blocks: more than the render loop's int indices count.
+    const std::string big = errorOf([] { glint::decodeState(stateClaimingBlocks(65536, 1), "s"); });
+    EXPECT_TRUE(contains(big, "its frame has 4294967296 blocks, more than an int counts")) << big;
 }
 
 TEST(MemoryBudget, FormatsAndDefaults) {
