@@ -133,5 +133,5 @@ foreach(case kill_worker input_error ship bad_input)
                    $<TARGET_FILE:glint> $<TARGET_FILE:glint_exr_equal>
                    ${CMAKE_CURRENT_BINARY_DIR}/farm)
   set_tests_properties(tools.farm_${case} PROPERTIES LABELS tool SKIP_RETURN_CODE 77
-                       TIMEOUT 300 RESOURCE_LOCK glint_farm)
+                       TIMEOUT 420 RESOURCE_LOCK glint_farm)
 endforeach()

@@ -15,7 +15,6 @@
  * recognises as one asset -- it is built once and instanced by Embree.
  */
 #include <glint/glint.h>
-#include <glint/memory.h>
 
 #include <cerrno>
 #include <charconv>

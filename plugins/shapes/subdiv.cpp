@@ -37,7 +37,6 @@
 #include "subdiv/osd_refiner.h"
 
 #include <glint/glint.h>
-#include <glint/memory.h>
 
 #include <cmath>
 #include <memory>

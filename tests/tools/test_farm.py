@@ -114,13 +114,29 @@ def wait_for_victim(work, deadline):
             except ValueError:
                 continue  # being written
             job = marker["job"]
-            log = (work / "logs" / f"{job}.log").read_text()
+            try:
+                log = (work / "logs" / f"{job}.log").read_text()
+            except OSError:
+                continue  # the marker comes before the log: not started yet
             pids = [int(ln.split()[-1]) for ln in log.splitlines() if ln.startswith("glint pid ")]
             if pids and alive(pids[0]) and not (work / "parts" / f"{job}.state").exists():
                 marker["glint_pid"] = pids[0]
                 return marker
         time.sleep(0.02)
     return None
+
+
+def stop_farm(proc):
+    """A farm the test leaves (a failed check, an exception) is stopped as a user would stop it,
+    then killed: a farm left running would hold the cores through the next case."""
+    if proc.poll() is not None:
+        return
+    proc.send_signal(signal.SIGINT)
+    try:
+        proc.wait(timeout=30)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
 
 
 def case_kill_worker(glint, exr_equal, work):
@@ -135,62 +151,65 @@ def case_kill_worker(glint, exr_equal, work):
         [sys.executable, FARM, "render", scene, "-o", work / "out.exr", "--tiles", "2x2",
          "--sample-chunks", "3", "--workers", "3", "--threads-per-job", "1", "--glint", glint,
          "--work-dir", farm_dir, "--retries", "2"], env=farm_env(), stderr=stderr, text=True)
-    victim = wait_for_victim(farm_dir, time.monotonic() + 120)
-    check(victim is not None, "a job's glint was seen rendering")
-    if victim:
-        # Let it render a little: the kill lands in the middle of the job, not at its start.
-        time.sleep(0.3)
-        mid_job = alive(victim["glint_pid"]) and not (
-            farm_dir / "parts" / f"{victim['job']}.state").exists()
-        os.kill(victim["pid"], signal.SIGKILL)
-        print(f"killed worker {victim['worker']} (pid {victim['pid']}) during job "
-              f"{victim['job']} (glint pid {victim['glint_pid']})", flush=True)
-        check(mid_job, "the worker was killed while its job's glint was still rendering")
-        end = time.monotonic() + 10
-        while alive(victim["glint_pid"]) and time.monotonic() < end:
-            time.sleep(0.05)
-        # A glint left running would finish its render and write its hidden part and image.
-        leftovers = list((farm_dir / "parts").glob(f".{victim['job']}.attempt1.*"))
-        check(not alive(victim["glint_pid"]) and not leftovers,
-              f"the killed worker's glint died with it, unfinished (left {leftovers})")
     try:
-        status = proc.wait(timeout=240)
-    except subprocess.TimeoutExpired:
-        proc.kill()
-        status = proc.wait()
-    stderr.seek(0)
-    log = stderr.read()
-    print(log, end="", flush=True)
-    check(status == 0, f"the farm finished (status {status})")
-    if status != 0 or not victim:
-        return
-    eq = subprocess.run([exr_equal, work / "ref.exr", work / "out.exr"], capture_output=True,
-                        text=True)
-    print(eq.stdout + eq.stderr, end="", flush=True)
-    check(eq.returncode == 0, "the merged image equals the single-process render, bit for bit")
+        victim = wait_for_victim(farm_dir, time.monotonic() + 120)
+        check(victim is not None, "a job's glint was seen rendering")
+        if victim:
+            # Let it render a little: the kill lands in the middle of the job, not at its start.
+            time.sleep(0.3)
+            mid_job = alive(victim["glint_pid"]) and not (
+                farm_dir / "parts" / f"{victim['job']}.state").exists()
+            os.kill(victim["pid"], signal.SIGKILL)
+            print(f"killed worker {victim['worker']} (pid {victim['pid']}) during job "
+                  f"{victim['job']} (glint pid {victim['glint_pid']})", flush=True)
+            check(mid_job, "the worker was killed while its job's glint was still rendering")
+            end = time.monotonic() + 10
+            while alive(victim["glint_pid"]) and time.monotonic() < end:
+                time.sleep(0.05)
+            # A glint left running would finish its render and write its hidden part and image.
+            leftovers = list((farm_dir / "parts").glob(f".{victim['job']}.attempt1.*"))
+            check(not alive(victim["glint_pid"]) and not leftovers,
+                  f"the killed worker's glint died with it, unfinished (left {leftovers})")
+        try:
+            status = proc.wait(timeout=240)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            status = proc.wait()
+        stderr.seek(0)
+        log = stderr.read()
+        print(log, end="", flush=True)
+        check(status == 0, f"the farm finished (status {status})")
+        if status != 0 or not victim:
+            return
+        eq = subprocess.run([exr_equal, work / "ref.exr", work / "out.exr"], capture_output=True,
+                            text=True)
+        print(eq.stdout + eq.stderr, end="", flush=True)
+        check(eq.returncode == 0, "the merged image equals the single-process render, bit for bit")
 
-    with open(farm_dir / "jobs.csv") as f:
-        rows = list(csv.DictReader(f))
-    names = sorted(r["job"] for r in rows)
-    check(len(rows) == 12 and len(set(names)) == 12, f"jobs.csv has 12 jobs ({len(rows)} rows)")
-    check(all(r["exit_code"] == "0" and float(r["seconds"]) > 0 for r in rows),
-          "every job exited 0 and has its time")
-    killed = [r for r in rows if r["job"] == victim["job"]]
-    check(len(killed) == 1 and killed[0]["attempts"] == "2",
-          f"jobs.csv gives the killed job 2 attempts ({killed and killed[0]['attempts']})")
-    check(bool(killed) and killed[0]["worker"] != victim["worker"],
-          "the killed job finished on another worker")
-    check(all(r["attempts"] == "1" for r in rows if r["job"] != victim["job"]),
-          "no other job was run twice")
-    job_log = (farm_dir / "logs" / f"{victim['job']}.log").read_text()
-    first = job_log.split("== attempt 2 ")[0]
-    check("== attempt 1 " in first and "exit status" not in first,
-          "the killed attempt never ended (no exit line in its log)")
-    check("== attempt 2: exit status 0" in job_log, "the second attempt finished")
-    parts = sorted(p.name for p in (farm_dir / "parts").iterdir())
-    check(parts == sorted(f"{n}.state" for n in names),
-          f"parts/ holds exactly the finished parts, no leftovers ({len(parts)} files)")
-    check("100.0% of the frame, 12/12 jobs" in log, "the progress bar reached the whole frame")
+        with open(farm_dir / "jobs.csv") as f:
+            rows = list(csv.DictReader(f))
+        names = sorted(r["job"] for r in rows)
+        check(len(rows) == 12 and len(set(names)) == 12, f"jobs.csv has 12 jobs ({len(rows)} rows)")
+        check(all(r["exit_code"] == "0" and float(r["seconds"]) > 0 for r in rows),
+              "every job exited 0 and has its time")
+        killed = [r for r in rows if r["job"] == victim["job"]]
+        check(len(killed) == 1 and killed[0]["attempts"] == "2",
+              f"jobs.csv gives the killed job 2 attempts ({killed and killed[0]['attempts']})")
+        check(bool(killed) and killed[0]["worker"] != victim["worker"],
+              "the killed job finished on another worker")
+        check(all(r["attempts"] == "1" for r in rows if r["job"] != victim["job"]),
+              "no other job was run twice")
+        job_log = (farm_dir / "logs" / f"{victim['job']}.log").read_text()
+        first = job_log.split("== attempt 2 ")[0]
+        check("== attempt 1 " in first and "exit status" not in first,
+              "the killed attempt never ended (no exit line in its log)")
+        check("== attempt 2: exit status 0" in job_log, "the second attempt finished")
+        parts = sorted(p.name for p in (farm_dir / "parts").iterdir())
+        check(parts == sorted(f"{n}.state" for n in names),
+              f"parts/ holds exactly the finished parts, no leftovers ({len(parts)} files)")
+        check("100.0% of the frame, 12/12 jobs" in log, "the progress bar reached the whole frame")
+    finally:
+        stop_farm(proc)
 
 
 def case_input_error(glint, exr_equal, work):
@@ -279,6 +298,16 @@ def case_bad_input(glint, exr_equal, work):
               f"(status {p.returncode}: {p.stderr.strip()})")
     check(not out.exists() and not (work / "farm").exists(),
           "no output and no work directory were written")
+    # A folder the farm did not make is never used as its work directory: it would clear the
+    # folder's logs/ and parts/.
+    foreign = work / "mine"
+    (foreign / "logs").mkdir(parents=True)
+    (foreign / "logs" / "keep.txt").write_text("the user's")
+    p = farm("render", scene, "-o", out, "--glint", glint, "--work-dir", foreign, timeout=60)
+    check(p.returncode == 2 and "a folder the farm did not make" in p.stderr and
+          (foreign / "logs" / "keep.txt").exists() and not (foreign / ".glint-farm").exists(),
+          f"a foreign --work-dir is refused and left as it was (status {p.returncode}: "
+          f"{p.stderr.strip()})")
 
 
 def main():

@@ -343,12 +343,17 @@ TEST(ImplicitTape, SdfParameterErrorsNameTheirParameter) {
     im::BuiltinParams capsule;
     capsule.capsuleStarts = {{0, 0, 0}};
     capsule.capsuleEnds = {{1, 0, 0}};
-    EXPECT_EQ(error(capsule).rfind("capsule_starts: ", 0), 0u) << error(capsule);
+    EXPECT_EQ(error(capsule).rfind("capsule_radii: one per capsule start", 0), 0u)
+        << error(capsule);
+    capsule.capsuleEnds.clear();
+    EXPECT_EQ(error(capsule).rfind("capsule_ends: one per capsule start", 0), 0u) << error(capsule);
+    capsule.capsuleEnds = {{1, 0, 0}};
     capsule.capsuleRadii = {-1};
     EXPECT_EQ(error(capsule).rfind("capsule_radii: must be positive", 0), 0u) << error(capsule);
     im::BuiltinParams torus;
     torus.torusCenters = {{0, 0, 0}};
     torus.torusMajorRadii = {1};
+    EXPECT_EQ(error(torus).rfind("torus_minor_radii: one per torus centre", 0), 0u) << error(torus);
     torus.torusMinorRadii = {0};
     EXPECT_EQ(error(torus).rfind("torus_minor_radii: must be positive", 0), 0u) << error(torus);
 }

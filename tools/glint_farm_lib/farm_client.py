@@ -14,8 +14,26 @@ from farm_common import FarmError, fail, say
 from farm_worker import GLINT_INPUT_ERROR, claim_attempt, run_job
 
 
+# A work directory the farm made holds this file; the farm clears only such a directory's
+# parts, logs and attempts, never those of a folder it did not make (--work-dir . or ~).
+WORK_MARKER = ".glint-farm"
+
+
+def check_work_dir(path):
+    work = pathlib.Path(path)
+    if work.exists() and not work.is_dir():
+        raise FarmError(f"--work-dir {work}: not a folder")
+    if work.is_dir() and not (work / WORK_MARKER).exists() and any(work.iterdir()):
+        raise FarmError(f"--work-dir {work}: a folder the farm did not make, and not empty; "
+                        "name a new or empty one (the farm clears its parts/, logs/ and "
+                        "attempts/ folders)")
+
+
 def prepare_work_dir(a, jobs):
     work = pathlib.Path(a.work_dir)
+    check_work_dir(work)
+    work.mkdir(parents=True, exist_ok=True)
+    (work / WORK_MARKER).touch()
     for sub in ("parts", "logs", "attempts"):
         d = work / sub
         if sub != "parts" or not a.reuse_parts:
@@ -97,13 +115,23 @@ def pack_scene_folder(a):
     import io
     import tarfile
     folder = pathlib.Path(a.scene).parent
-    size = sum(f.stat().st_size for f in folder.rglob("*") if f.is_file())
+    # The farm's own files are no asset: its work directory (OUT.farm beside OUT by default,
+    # which may well lie in the scene's folder, with earlier runs' parts) and the output.
+    skip = {pathlib.Path(a.work_dir).resolve(), pathlib.Path(a.output).resolve()}
+
+    def kept(path):
+        p = path.resolve()
+        return not any(p == s or s in p.parents for s in skip)
+
+    files = [f for f in folder.rglob("*") if f.is_file() and kept(f)]
+    size = sum(f.stat().st_size for f in files)
     if size > SHIP_LIMIT:
         raise FarmError(f"--ship: {folder} holds {size / 2**20:.0f} MiB, more than the "
                         f"{SHIP_LIMIT >> 20} MiB a job may carry; put it on a shared directory")
     buf = io.BytesIO()
     with tarfile.open(fileobj=buf, mode="w:gz") as tar:
-        tar.add(folder, arcname=".")
+        tar.add(folder, arcname=".",
+                filter=lambda info: info if kept(folder / info.name) else None)
     say(f"shipping {folder} ({size / 2**20:.1f} MiB, {buf.tell() / 2**20:.1f} MiB packed)")
     return buf.getvalue()
 
@@ -151,6 +179,8 @@ class Attempts:
         latest = {}
         for f in os.listdir(self.dir):
             job, _, n = f.rpartition(".")
+            if not job or not n.isdigit():  # not a marker (an NFS .nfsXXXX file, say)
+                continue
             latest[job] = max(latest.get(job, 0), int(n))
         for job, n in latest.items():
             if self.markers.get(job, (0,))[0] != n:
@@ -238,6 +268,10 @@ def run_farm(a, jobs, glint_args):
             if pending:
                 time.sleep(0.2)
     finally:
+        # Interrupted or failed: the jobs not yet run are dropped (on a remote scheduler a job
+        # already running renders on to its end; a local cluster's close stops its glint).
+        if pending:
+            client.cancel(list(pending))
         client.close()
         if cluster:
             cluster.close()

@@ -149,11 +149,10 @@ inline BuiltinFunction sdfFunction(const BuiltinParams& p) {
                                    ",0)^2)+min(0,max(", qx, ",", qy, ",", qz, "))-", number(r)}));
     }
 
-    if (p.capsuleEnds.size() != p.capsuleStarts.size() ||
-        p.capsuleRadii.size() != p.capsuleStarts.size())
-        throw std::invalid_argument(
-            "capsule_starts: capsule_starts, capsule_ends and capsule_radii must have one entry "
-            "per capsule");
+    if (p.capsuleEnds.size() != p.capsuleStarts.size())
+        throw std::invalid_argument("capsule_ends: one per capsule start");
+    if (p.capsuleRadii.size() != p.capsuleStarts.size())
+        throw std::invalid_argument("capsule_radii: one per capsule start");
     if (!p.capsuleStarts.empty())
         // The distance from (px, py, pz) = p - a to the segment's point at fraction h of
         // b - a, h the closest point's, clamped to the segment. A function, so that the
@@ -179,11 +178,10 @@ inline BuiltinFunction sdfFunction(const BuiltinParams& p) {
                     ",", number(ba.z), ",", h, ")-", number(p.capsuleRadii[i])}));
     }
 
-    if (p.torusMajorRadii.size() != p.torusCenters.size() ||
-        p.torusMinorRadii.size() != p.torusCenters.size())
-        throw std::invalid_argument(
-            "torus_centers: torus_centers, torus_major_radii and torus_minor_radii must have "
-            "one entry per torus");
+    if (p.torusMajorRadii.size() != p.torusCenters.size())
+        throw std::invalid_argument("torus_major_radii: one per torus centre");
+    if (p.torusMinorRadii.size() != p.torusCenters.size())
+        throw std::invalid_argument("torus_minor_radii: one per torus centre");
     for (size_t i = 0; i < p.torusCenters.size(); ++i) {
         requireFinite("torus_centers", p.torusCenters[i]);
         requirePositive("torus_major_radii", p.torusMajorRadii[i]);

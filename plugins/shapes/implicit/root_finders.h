@@ -151,29 +151,42 @@ inline constexpr int kMaxSteps = 1 << 16;
 // object-space units, for POV-Ray's warning. A quotient of rounded values can exceed the bound
 // by their rounding alone (a distance function along its gradient gives 1 plus an ulp against
 // its bound 1), and the warning must not fire for an exact bound: so while the monitor has
-// seen nothing above the bound, a steepest step above it counts only as far as the enclosures
-// of its two values, which hold that rounding, prove. One step per ray is proved, and none
-// once the bound is known to be exceeded, so a wrong bound costs no enclosures.
-struct SlopeWatch {
-    double steepest = 0, a = 0, b = 0;
+// seen nothing above the bound, a ray's steps count as above it only if the one that rises
+// furthest above the bound, |g(b) - g(a)| - bound (b - a), does so on the enclosures of its
+// two values, which hold that rounding. (Ranked by excess rise rather than by quotient, a
+// short step lifted by rounding does not hide a long one with a real excess.) One step per
+// ray is proved, and none once the bound is known to be exceeded, so a wrong bound costs no
+// enclosures.
+class SlopeWatch {
+  public:
+    explicit SlopeWatch(double bound) : bound_(bound) {}
 
     void see(const RayFunction& g, double ta, double ga, double tb, double gb) {
-        double q = std::abs(gb - ga) / ((tb - ta) * g.speed());
-        if (!(q > steepest)) return;
-        steepest = q;
-        a = ta;
-        b = tb;
+        double length = (tb - ta) * g.speed();
+        steepest_ = std::max(steepest_, std::abs(gb - ga) / length);
+        double excess = std::abs(gb - ga) - bound_ * length;
+        if (!(excess > excess_)) return;
+        excess_ = excess;
+        a_ = ta;
+        b_ = tb;
     }
     void report(const RayFunction& g, GradientMonitor* monitor) const {
         if (!monitor) return;
-        if (!(steepest > monitor->bound()) || monitor->exceeded()) {
-            monitor->observe(steepest);
+        if (!(steepest_ > bound_) || monitor->exceeded()) {
+            monitor->observe(steepest_);
             return;
         }
-        Interval ea = g.range(a, a).v, eb = g.range(b, b).v;
+        Interval ea = g.range(a_, a_).v, eb = g.range(b_, b_).v;
         double rise = std::max({0.0, roundDown(eb.lo - ea.hi), roundDown(ea.lo - eb.hi)});
-        monitor->observe(roundDown(rise / roundUp(roundUp(b - a) * g.speed())));
+        // |d| bounded above: the speed is rounded to nearest, a few roundings of length(d).
+        double speed = roundUp(g.speed() * (1 + gammaD(4)));
+        double proven = roundDown(rise / roundUp(roundUp(b_ - a_) * speed));
+        // Proved above the bound, the steepest step is reported as seen; else what was proved.
+        monitor->observe(proven > bound_ ? std::max(proven, steepest_) : proven);
     }
+
+  private:
+    double bound_, steepest_ = 0, excess_ = 0, a_ = 0, b_ = 0;
 };
 
 inline bool bisection(const RayFunction& g, double t0, double t1, const FinderSettings& s,
@@ -184,7 +197,7 @@ inline bool bisection(const RayFunction& g, double t0, double t1, const FinderSe
     };
     std::vector<Seg> stack;
     stack.push_back({t0, t1, g.value(t0), g.value(t1)});
-    SlopeWatch seen;
+    SlopeWatch seen(s.lipschitz);
     int work = 0;
     bool found = false;
     while (!stack.empty() && ++work < kMaxSteps) {
@@ -213,7 +226,7 @@ inline bool sphereTrace(const RayFunction& g, double t0, double t1, const Finder
                         bool relaxed, Crossing* out) {
     double tol = tResolution(t0, t1), acc = s.accuracy / g.speed(), L = s.lipschitz * g.speed();
     double t = t0, gt = g.value(t0);
-    SlopeWatch seen;
+    SlopeWatch seen(s.lipschitz);
     bool neg0 = gt < 0, found = false;
     double omega = relaxed ? 1.6 : 1.0;
     for (int k = 0; k < kMaxSteps; ++k) {

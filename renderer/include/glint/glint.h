@@ -11,6 +11,7 @@
 #include <glint/light.h>
 #include <glint/material.h>
 #include <glint/math.h>
+#include <glint/memory.h>
 #include <glint/microfacet.h>
 #include <glint/object.h>
 #include <glint/output.h>
