@@ -106,7 +106,9 @@ set_target_properties(glint_imageio PROPERTIES PREFIX "" OUTPUT_NAME glint_image
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(glint_imageio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glint_imageio PRIVATE OpenImageIO::OpenImageIO Glint::warnings)
-target_link_options(glint_imageio PRIVATE -Wl,--no-undefined)
+if(NOT GLINT_SANITIZE)  # as for glint_core: the program resolves the sanitizers' runtimes
+  target_link_options(glint_imageio PRIVATE -Wl,--no-undefined)
+endif()
 add_dependencies(glint_engine glint_imageio)
 install(TARGETS glint_imageio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/glint)
 
