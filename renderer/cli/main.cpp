@@ -28,7 +28,8 @@ const char* kUsage = R"(usage:
                      [--integrator TYPE] [--render-space camera|world] [--stats FILE.json]
                      [--camera NAME|INDEX] [--allow-external-files]
                      [--one-sided-emission] [--no-default-environment]
-                     [--include-path DIR]... [--strict] [--plugin-path DIRS] [--quiet]
+                     [--include-path DIR]... [--strict] [--pov-limit NAME=N]...
+                     [--plugin-path DIRS] [--quiet]
                      [--time-limit SECONDS] [--checkpoint FILE] [--checkpoint-every SECONDS]
                      [--resume FILE] [--crop X0,Y0,X1,Y1] [--samples A:B]
   glint merge PARTS... -o OUT.exr [--checkpoint FILE]
@@ -46,7 +47,11 @@ emissive materials emit along their normal only (as Mitsuba's emitters do);
 for its emissive materials (else a white environment lights it).
 --include-path adds a folder to a POV-Ray scene's #include search (after the
 scene's folder and POV-Ray's include folder); --strict makes a POV-Ray feature
-Glint does not render an error instead of a warning.
+Glint does not render an error instead of a warning. --pov-limit raises (or
+lowers) a bound on a POV-Ray scene's parsing, NAME one of iterations (#while and
+#for passes, 1000000), tokens (tokens read, 100000000), objects (object nodes
+made, 1000000), string (characters in a string, 1048576) and array (elements in
+an array, 1000000); a scene past one is an error naming it.
 
 SIGINT, SIGTERM or --time-limit (seconds of rendering) stop a render within a
 second: it writes OUT's name with .partial.exr (the samples so far, their count
@@ -143,6 +148,27 @@ Args parseArgs(int argc, char** argv) {
             a.overrides.includePaths.push_back(value());
         } else if (arg == "--strict") {
             a.overrides.strict = true;
+        } else if (arg == "--pov-limit") {
+            std::string v = value();
+            size_t eq = v.find('=');
+            glint::PovLimits& l = a.overrides.povLimits;
+            const std::pair<const char*, uint64_t*> kNames[] = {{"iterations", &l.iterations},
+                                                                {"tokens", &l.tokens},
+                                                                {"objects", &l.objects},
+                                                                {"string", &l.string},
+                                                                {"array", &l.array}};
+            uint64_t* target = nullptr;
+            for (const auto& [name, field] : kNames)
+                if (eq != std::string::npos && v.compare(0, eq, name) == 0 &&
+                    std::strlen(name) == eq)
+                    target = field;
+            if (!target)
+                throw UsageError{
+                    "--pov-limit needs NAME=N with NAME one of iterations, tokens, "
+                    "objects, string, array; not '" +
+                    v + "'"};
+            *target = parseNumber<uint64_t>("--pov-limit " + v.substr(0, eq), v.substr(eq + 1), 1,
+                                            UINT64_MAX / 2);
         } else if (arg == "--time-limit") {
             a.timeLimit = parseSeconds(arg, value());
         } else if (arg == "--checkpoint") {

@@ -4,6 +4,7 @@
 
 #include <glint/plugin.h>
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
@@ -92,6 +93,25 @@ struct SceneDescription {
     std::vector<std::string> warnings;
 };
 
+/// What a POV-Ray scene may ask of the parser: SDL is a programming language, so an endless
+/// #while, a runaway macro or a string doubled in a loop would otherwise hang the import or
+/// exhaust memory. Going past one is an error at the file:line where it happened, naming the
+/// limit and `--pov-limit NAME=N`, which raises it. The defaults are 80 to 900 times what the
+/// busiest of the 396 scenes of Debian's povray-examples needs (README, "POV-Ray scenes").
+struct PovLimits {
+    /// #while and #for bodies run, all loops of the scene together.
+    uint64_t iterations = 1'000'000;
+    /// Tokens read, each time it is read: loop and macro bodies count at every pass, skipped
+    /// #if branches too, and each element of a new or copied array counts as one.
+    uint64_t tokens = 100'000'000;
+    /// Object nodes made (primitives and CSG nodes; `object { A }` counts every node of A).
+    uint64_t objects = 1'000'000;
+    /// Characters in one string.
+    uint64_t string = 1 << 20;
+    /// Elements in one array.
+    uint64_t array = 1'000'000;
+};
+
 /// Command-line settings that replace the scene's.
 struct SceneOverrides {
     std::optional<int> spp, threads;
@@ -116,6 +136,8 @@ struct SceneOverrides {
     std::vector<std::string> includePaths;
     /// POV-Ray scenes: a feature Glint does not render is an error, not a warning.
     bool strict = false;
+    /// POV-Ray scenes: bounds on the parser's work (--pov-limit).
+    PovLimits povLimits;
 };
 
 class PluginHost;

@@ -10,6 +10,7 @@
 namespace glint::pov {
 
 Value Parser::parseAnyValue(bool* needsSemicolon) {
+    Nest nest(*this);
     const Token& k = peek();
     Value value;
     if (isObjectKeyword(k)) {
@@ -85,6 +86,9 @@ Value Parser::parseAnyValue(bool* needsSemicolon) {
         auto arr = std::make_shared<Array>();
         // peekRaw: a directive after the declaration must not run before it is defined.
         while (peekRaw().is("[")) {
+            if (arr->sizes.size() == kMaxArrayDimensions)
+                fail(peekRaw().loc, "an array has at most " + std::to_string(kMaxArrayDimensions) +
+                                        " dimensions (POV-Ray's limit)");
             next();
             double n = parseFloat();
             if (!(n >= 1 && n <= 1e8 && n == std::floor(n)))
@@ -93,11 +97,14 @@ Value Parser::parseAnyValue(bool* needsSemicolon) {
             expect("]");
         }
         if (arr->sizes.empty()) expected("'[' and the array's size");
-        size_t count = 1;
+        uint64_t count = 1;
         for (int s : arr->sizes) {
-            count *= size_t(s);
-            if (count > 100'000'000) fail(a.loc, "array too large");
+            count *= uint64_t(s);
+            if (count > options_.limits.array)
+                overLimit(a.loc, "an array of " + std::to_string(count) + " or more elements",
+                          "array", options_.limits.array);
         }
+        countTokens(count, a.loc);
         arr->elements.resize(count);
         if (peekRaw().is("{")) {
             next();
@@ -141,7 +148,10 @@ Value Parser::parseAnyValue(bool* needsSemicolon) {
     } else {
         value = parseExpression();
         // Arrays are values: the copy is the declared identifier's own.
-        if (value.type == Value::Type::Array) value.array = std::make_shared<Array>(*value.array);
+        if (value.type == Value::Type::Array) {
+            countTokens(value.array->elements.size(), k.loc);
+            value.array = std::make_shared<Array>(*value.array);
+        }
         // POV-Ray 3.5+ wants ';' after floats, vectors and colours (strings are exempt).
         *needsSemicolon = value.isNumeric();
     }
@@ -174,7 +184,7 @@ void Parser::declareDirective(const Token& t, bool local) {
     // An unsupported declaration is still declared: using it names what it was.
     // Read without carrying out directives: a following #ifdef must see this declaration.
     bool semicolon = peekRaw().is(";");
-    if (semicolon) ++frames_.back().pos;
+    if (semicolon) advance();
     if (needsSemicolon && !semicolon && version_ >= 3.5)
         fail(peekRaw().loc, "expected ';' after the declaration of " + name.text +
                                 " (POV-Ray 3.5 and later require it)");

@@ -169,6 +169,7 @@ Value combine(const Value& a, const Value& b, Op op) {
 }  // namespace
 
 Value Parser::parseConditional(bool inVector) {
+    Nest nest(*this);
     Value c = parseOr(inVector);
     if (!peekRaw().is("?")) return c;
     FileLoc loc = next().loc;
@@ -265,6 +266,7 @@ Value Parser::parseProduct(bool inVector) {
 Value Parser::parseUnary(bool inVector) {
     const Token& t = peek();
     if (t.is("-") || t.is("+") || t.is("!")) {
+        Nest nest(*this);
         Token o = next();
         Value v = parseUnary(inVector);
         if (!v.isNumeric()) fail(o.loc, "'" + o.text + "' needs a number");
@@ -315,7 +317,7 @@ std::vector<int> Parser::parseIndices(const Array& array, const Token& name) {
         if (dim >= array.sizes.size())
             fail(open.loc, "'" + name.text + "' has only " + std::to_string(array.sizes.size()) +
                                " dimension(s)");
-        int k = int(std::floor(i));
+        int k = truncateTo<int>(std::floor(i));
         if (!(i >= 0) || k >= array.sizes[dim])
             fail(open.loc, "index " + formatNumber(i, 0, std::floor(i) == i ? 0 : 3) +
                                " is out of range for '" + name.text + "' (size " +

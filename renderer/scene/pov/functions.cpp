@@ -3,6 +3,7 @@
 // expressions.cpp's primaries.
 #include "scene/pov/parser.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -39,8 +40,9 @@ Vec3d axisRotate(const Vec3d& p, Vec3d axis, double degrees) {
 // POV-Ray's str(value, length, precision): a negative length pads with zeros, a negative
 // precision means 6 digits.
 std::string formatNumber(double v, double length, double precision) {
-    int p = precision < 0 ? 6 : int(precision);
-    int l = int(std::abs(length));
+    // snprintf writes at most the buffer: wider or longer requests only need to be defined.
+    int p = precision < 0 ? 6 : truncateTo<int>(std::min(precision, 400.0));
+    int l = truncateTo<int>(std::min(std::abs(length), 400.0));
     char buf[512];
     if (length < 0)
         std::snprintf(buf, sizeof buf, "%0*.*f", l, p, v);
@@ -66,7 +68,7 @@ Value Parser::parseFunction(const Token& name) {
         if (f == "dimension_size") {
             expect(",");
             double d = parseFloat();
-            int k = int(d);
+            int k = truncateTo<int>(d);
             r = k >= 1 && size_t(k) <= a->sizes.size() ? a->sizes[size_t(k - 1)] : 0;
         }
         expect(")");
@@ -158,7 +160,7 @@ Value Parser::parseFunction(const Token& name) {
         Value r;
         r.type = Value::Type::RandomStream;
         // POV-Ray keeps the seed as an unsigned int: negative seeds wrap.
-        r.stream = std::make_shared<uint32_t>(uint32_t(int64_t(num(0))));
+        r.stream = std::make_shared<uint32_t>(uint32_t(truncateTo<int64_t>(num(0))));
         return r;
     }
     if (f == "rand") {
@@ -198,24 +200,25 @@ Value Parser::parseFunction(const Token& name) {
         unsupported(name.loc, "vturbulence()");
         return ofVec({0, 0, 0});
     }
-    if (f == "str") return arity(3, 3), Value::ofString(formatNumber(num(0), num(1), num(2)));
+    if (f == "str") return arity(3, 3), stringValue(formatNumber(num(0), num(1), num(2)), name.loc);
     if (f == "vstr") {
         arity(5, 5);
-        int n = int(num(0));
+        int n = truncateTo<int>(num(0));
         const Value& v = args[1];
         std::string sep = str(2), out;
         for (int i = 0; i < n && i < 5; ++i) {
             double c = v.type == Value::Type::Float ? v.f : v.v[size_t(i)];
             out += (i ? sep : "") + formatNumber(c, num(3), num(4));
         }
-        return Value::ofString(out);
+        return stringValue(std::move(out), name.loc);
     }
     if (f == "concat") {
         std::string out;
         for (size_t i = 0; i < args.size(); ++i) out += str(i);
-        return Value::ofString(out);
+        return stringValue(std::move(out), name.loc);
     }
-    if (f == "chr") return arity(1, 1), Value::ofString(std::string(1, char(int(num(0)))));
+    if (f == "chr")
+        return arity(1, 1), Value::ofString(std::string(1, char(truncateTo<int>(num(0)))));
     if (f == "asc") {
         arity(1, 1);
         std::string s = str(0);

@@ -28,6 +28,7 @@ const std::set<std::string> kWaveTypes = {"ramp_wave",    "triangle_wave", "sine
 }  // namespace
 
 void Parser::parseTextureItems(Texture& tex, const Token& start) {
+    Nest nest(*this);
     if (!start.is("texture")) {
         Token k = next();
         if (k.is("pigment")) {
@@ -75,13 +76,14 @@ void Parser::parseTextureItems(Texture& tex, const Token& start) {
             if (s.is("}") && depth == 0) break;
             if (s.is("{")) ++depth;
             if (s.is("}")) --depth;
-            ++frames_.back().pos;
+            advance();
         }
     }
     expect("}");
 }
 
 Pigment Parser::parsePigment(const Pigment* base) {
+    Nest nest(*this);
     Pigment p = base ? *base : Pigment{};
     p.loc = peek().loc;
     expect("{");

@@ -140,7 +140,9 @@ Transform Parser::parseTransformBlock() {
 // ---- objects -----------------------------------------------------------------------------------
 
 Object Parser::parseObject() {
+    Nest nest(*this);
     Token t = next();
+    countObjects(1, t.loc);
     const std::string& k = t.text;
     Object o;
     o.loc = t.loc;
@@ -184,6 +186,8 @@ Object Parser::parseObject() {
             if (v->type == Value::Type::Light) {
                 o.lights.push_back(*v->light);
             } else if (v->type == Value::Type::Object) {
+                // Copying is as costly as making it again.
+                countObjects(v->object->nodes, name.loc);
                 o = *v->object;
             } else {
                 fail(name.loc, "'" + name.text + "' is a " + typeName(v->type) + ", not an object");
@@ -330,11 +334,12 @@ bool Parser::parseObjectModifier(Object& o) {
         Object clip;
         clip.type = "intersection";
         clip.loc = w.loc;
-        clip.children.push_back(std::move(o));
+        adopt(clip, std::move(o), w.loc);
         while (!peek().is("}")) {
             if (!isObjectKeyword(peek())) expected("an object in clipped_by");
             Object c = parseObject();
-            if (!c.type.empty()) clip.children.push_back(std::move(c));
+            FileLoc at = c.loc;
+            if (!c.type.empty()) adopt(clip, std::move(c), at);
         }
         expect("}");
         if (clip.children.size() == 1) {
@@ -393,7 +398,7 @@ Object Parser::parseCsg(const Token& t, const char* type) {
                 o.lights.push_back(l);
             }
             child.lights.clear();
-            if (!child.type.empty()) o.children.push_back(std::move(child));
+            if (!child.type.empty()) adopt(o, std::move(child), k.loc);
             continue;
         }
         break;

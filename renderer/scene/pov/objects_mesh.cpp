@@ -112,12 +112,12 @@ Object Parser::parseMesh2(const Token& t) {
         expect("{");
         double n = parseFloat();
         if (!(n >= 0 && n == std::floor(n))) fail(loc, std::string(what) + " needs a count");
-        return size_t(n);
+        return truncateTo<size_t>(n);
     };
     auto indexTriple = [&](size_t limit, const char* what) {
         FileLoc l = peek().loc;
         Vec3d v = parseVector3();
-        std::array<int, 3> f{int(v.x), int(v.y), int(v.z)};
+        std::array<int, 3> f{truncateTo<int>(v.x), truncateTo<int>(v.y), truncateTo<int>(v.z)};
         for (int i : f)
             if (i < 0 || size_t(i) >= limit)
                 fail(l, std::string(what) + " index " + std::to_string(i) + " is out of range (" +
@@ -231,7 +231,7 @@ Object Parser::parsePolygon(const Token& t) {
         loops.push_back(double(loop.size()));
         loop.clear();
     };
-    for (int i = 0; i < int(count); ++i) {
+    for (int i = 0; i < truncateTo<int>(count); ++i) {
         expect(",");
         FileLoc l = peek().loc;
         Value v = parseExpression();

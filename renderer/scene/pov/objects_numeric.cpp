@@ -369,7 +369,7 @@ Object Parser::parsePoly(const Token& t) {
                 FileLoc l = peek().loc;
                 double d = parseFloat();
                 if (!(d >= 0 && d == std::floor(d))) fail(l, "xyz's exponents must be whole");
-                v = int(d);
+                v = truncateTo<int>(d);
             }
             expect(")");
             expect(":");

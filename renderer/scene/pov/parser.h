@@ -18,6 +18,7 @@
 #include "scene/pov/value.h"
 #include "scene/scene_builder.h"
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <set>
@@ -35,7 +36,29 @@ struct Options {
     /// POV-Ray's `clock`.
     double clock = 0;
     int imageWidth = 800, imageHeight = 600;
+    /// Bounds on the parser's work; SceneOverrides::povLimits, raised by --pov-limit.
+    PovLimits limits;
+    /// #include reads only files inside the folders it searches (the scene's, POV-Ray's
+    /// include folder, includePaths): an absolute name or one that climbs out with ".." is
+    /// refused, as glTF's external URIs are, unless this is set (--allow-external-files).
+    bool allowExternalFiles = false;
 };
+
+/// Limits that bound the parser's C++ stack: fixed, as a deeper stack is not Glint's to give.
+/// Recursive-descent levels (parentheses, prefix operators, nested objects, textures, macro
+/// arguments), counted together.
+constexpr int kMaxNesting = 200;
+/// Macro calls inside one another.
+constexpr size_t kMaxMacroDepth = 100;
+/// Files being read, the scene and the #includes inside one another.
+constexpr size_t kMaxIncludeDepth = 200;
+/// CSG nodes inside one another, declared objects reused inside others included; the scene's
+/// hand-over to Glint walks them recursively.
+constexpr int kMaxObjectHeight = 200;
+/// Declared functions calling one another, callee inside callee.
+constexpr int kMaxFunctionDepth = 200;
+/// POV-Ray's own limit on an array's dimensions.
+constexpr size_t kMaxArrayDimensions = 5;
 
 /// POV-Ray's str(value, length, precision): a negative length pads with zeros, a negative
 /// precision means 6 digits.
@@ -61,6 +84,44 @@ class Parser {
     void run();
 
   private:
+    /// One level of the parser's recursion, for as long as it lives: past kMaxNesting levels
+    /// it is an error at the next token.
+    class Nest {
+      public:
+        explicit Nest(Parser& p);
+        ~Nest() { --p_.nesting_; }
+        Nest(const Nest&) = delete;
+        Nest& operator=(const Nest&) = delete;
+
+      private:
+        Parser& p_;
+    };
+
+    // ---- limits (token_stream.cpp) ----
+    /// An error at `loc`: `what` went past PovLimits' `name`, which is `limit`.
+    [[noreturn]] void overLimit(const FileLoc& loc, const std::string& what, const char* name,
+                                uint64_t limit) const;
+    /// Counts `n` tokens read (or array elements made) against PovLimits::tokens.
+    void countTokens(uint64_t n, const FileLoc& loc) {
+        tokensRead_ += n;
+        if (tokensRead_ > options_.limits.tokens) tokensOverLimit(loc);
+    }
+    [[noreturn]] void tokensOverLimit(const FileLoc& loc) const;
+    /// Moves past the current token, counting it.
+    void advance() {
+        Frame& f = frames_.back();
+        countTokens(1, (*f.tokens)[f.pos].loc);
+        ++f.pos;
+    }
+    /// Counts `n` object nodes made against PovLimits::objects.
+    void countObjects(uint64_t n, const FileLoc& loc);
+    /// Counts one pass through a #while or #for body against PovLimits::iterations.
+    void countIteration(const FileLoc& loc);
+    /// A string value made at `loc`, checked against PovLimits::string.
+    Value stringValue(std::string s, const FileLoc& loc) const;
+    /// Makes `child` an operand of `parent`, within kMaxObjectHeight.
+    void adopt(Object& parent, Object child, const FileLoc& loc) const;
+
     // ---- token stream (token_stream.cpp) ----
     struct Frame {
         std::shared_ptr<const TokenList> tokens;
@@ -247,6 +308,12 @@ class Parser {
     int materialCount_ = 0;
     std::map<std::string, int> functionNames_;
     std::map<std::string, std::shared_ptr<const Function>> helpers_;
+    /// Each file's tokens, read once however often it is included.
+    std::map<std::string, std::shared_ptr<const TokenList>> fileTokens_;
+
+    // What the scene has asked so far, against options_.limits.
+    int nesting_ = 0;
+    uint64_t tokensRead_ = 0, iterations_ = 0, objectsMade_ = 0;
 };
 
 }  // namespace glint::pov

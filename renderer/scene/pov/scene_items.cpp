@@ -191,11 +191,11 @@ Light Parser::parseLight(const Light* base) {
             expect(",");
             l.axis2 = parseVector3();
             expect(",");
-            l.size1 = std::max(1, int(parseFloat()));
+            l.size1 = std::max(1, truncateTo<int>(parseFloat()));
             expect(",");
-            l.size2 = std::max(1, int(parseFloat()));
+            l.size2 = std::max(1, truncateTo<int>(parseFloat()));
         } else if (w.is("adaptive")) {
-            l.adaptive = int(parseFloat());
+            l.adaptive = truncateTo<int>(parseFloat());
         } else if (w.is("jitter")) {
             l.jitter = true;
         } else if (w.is("circular")) {

@@ -6,6 +6,7 @@
 // position in its file's token list.
 #include "scene/pov/parser.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -28,6 +29,50 @@ constexpr const char* kPovRayIncludeDir = "/usr/share/povray-3.7/include";
 Parser::Parser(const std::string& path, SceneBuilder& builder, Options options)
     : path_(path), builder_(builder), options_(std::move(options)) {
     scopes_.emplace_back();
+}
+
+// ---- limits ------------------------------------------------------------------------------------
+
+Parser::Nest::Nest(Parser& p) : p_(p) {
+    // Counted before the check, so that the destructor's decrement always matches.
+    if (++p_.nesting_ > kMaxNesting)
+        p_.fail(p_.peekRaw().loc, "nested deeper than " + std::to_string(kMaxNesting) +
+                                      " levels (parentheses, operators, objects, textures and "
+                                      "macro arguments together; Glint's fixed limit)");
+}
+
+void Parser::overLimit(const FileLoc& loc, const std::string& what, const char* name,
+                       uint64_t limit) const {
+    fail(loc, what + ": more than the limit of " + std::to_string(limit) + " (--pov-limit " + name +
+                  "=N raises it)");
+}
+
+void Parser::tokensOverLimit(const FileLoc& loc) const {
+    overLimit(loc, "the scene reads tokens (loops and macros counted at every pass)", "tokens",
+              options_.limits.tokens);
+}
+
+void Parser::countObjects(uint64_t n, const FileLoc& loc) {
+    objectsMade_ += n;
+    if (objectsMade_ > options_.limits.objects)
+        overLimit(loc, "the scene makes objects (copies counted node by node)", "objects",
+                  options_.limits.objects);
+}
+
+Value Parser::stringValue(std::string s, const FileLoc& loc) const {
+    if (s.size() > options_.limits.string)
+        overLimit(loc, "a string of " + std::to_string(s.size()) + " characters", "string",
+                  options_.limits.string);
+    return Value::ofString(std::move(s));
+}
+
+void Parser::adopt(Object& parent, Object child, const FileLoc& loc) const {
+    if (child.height + 1 > kMaxObjectHeight)
+        fail(loc, "objects nested deeper than " + std::to_string(kMaxObjectHeight) +
+                      " (CSG inside CSG, declared objects included; Glint's fixed limit)");
+    parent.nodes += child.nodes;
+    parent.height = std::max(parent.height, child.height + 1);
+    parent.children.push_back(std::move(child));
 }
 
 // ---- reading tokens ----------------------------------------------------------------------------
@@ -53,7 +98,7 @@ const Token& Parser::peek() {
         }
         if (t.kind == Token::Kind::Directive) {
             Token d = t;
-            ++frames_.back().pos;
+            advance();
             directive(d);
             continue;
         }
@@ -62,7 +107,7 @@ const Token& Parser::peek() {
             if (v && v->type == Value::Type::Macro && v->macro) {
                 Token name = t;
                 std::shared_ptr<const Macro> macro = v->macro;
-                ++frames_.back().pos;
+                advance();
                 callMacro(name, *macro);
                 continue;
             }
@@ -73,7 +118,7 @@ const Token& Parser::peek() {
 
 Token Parser::next() {
     Token t = peek();
-    if (t.kind != Token::Kind::End) ++frames_.back().pos;
+    if (t.kind != Token::Kind::End) advance();
     return t;
 }
 
@@ -125,9 +170,13 @@ void Parser::pushFile(const std::string& path, const FileLoc& from) {
     for (const Frame& f : frames_)
         if (f.kind == Frame::Kind::File && f.name == path)
             fail(from, "#include loop: '" + path + "' is already being read");
-    if (frames_.size() > 200) fail(from, "#include nested deeper than 200 files");
+    if (frames_.size() >= kMaxIncludeDepth)
+        fail(from, "#include nested deeper than " + std::to_string(kMaxIncludeDepth) +
+                       " files (Glint's fixed limit)");
     Frame f;
-    f.tokens = tokenizeFile(path, from);
+    std::shared_ptr<const TokenList>& tokens = fileTokens_[path];
+    if (!tokens) tokens = tokenizeFile(path, from);
+    f.tokens = tokens;
     f.end = f.tokens->size() - 1;
     f.kind = Frame::Kind::File;
     f.from = from;
@@ -159,13 +208,23 @@ void Parser::includeDirective(const Token& t) {
     dirs.push_back(kPovRayIncludeDir);
     for (const std::string& d : options_.includePaths) dirs.push_back(d);
     std::string found;
-    if (fs::path(name).is_absolute()) {
-        if (fs::exists(name)) found = name;
+    // Only regular files: a device (/dev/zero) or a pipe would never end or never answer.
+    auto regular = [](const fs::path& p) {
+        std::error_code ec;
+        return fs::is_regular_file(p, ec);
+    };
+    fs::path relative = fs::path(name).lexically_normal();
+    bool external = relative.is_absolute() || (!relative.empty() && *relative.begin() == "..");
+    if (external && !options_.allowExternalFiles)
+        fail(t.loc, "#include \"" + name +
+                        "\" names a file outside the folders searched (--allow-external-files "
+                        "reads it)");
+    if (relative.is_absolute()) {
+        if (regular(relative)) found = relative.string();
     } else {
         for (const fs::path& d : dirs) {
-            fs::path p = (d.empty() ? fs::path(".") : d) / name;
-            std::error_code ec;
-            if (fs::is_regular_file(p, ec)) {
+            fs::path p = (d.empty() ? fs::path(".") : d) / relative;
+            if (regular(p)) {
                 found = p.lexically_normal().string();
                 break;
             }
@@ -220,8 +279,9 @@ void Parser::callMacro(const Token& name, const Macro& macro) {
                            macro.loc.toString() + ")");
     size_t depth = 0;
     for (const Frame& f : frames_) depth += f.kind == Frame::Kind::Macro;
-    // Each level costs C++ stack in the recursive-descent parser: stop well before it runs out.
-    if (depth >= 100) fail(name.loc, "macro calls nested deeper than 100 (endless recursion?)");
+    if (depth >= kMaxMacroDepth)
+        fail(name.loc, "macro calls nested deeper than " + std::to_string(kMaxMacroDepth) +
+                           " (endless recursion? Glint's fixed limit)");
     Frame f;
     f.tokens = macro.tokens;
     f.pos = macro.bodyStart;
@@ -261,6 +321,7 @@ Token Parser::skipTo(std::initializer_list<const char*> stops, const FileLoc& fr
     int depth = 0;
     while (f.pos < f.end) {
         const Token& t = (*f.tokens)[f.pos++];
+        countTokens(1, t.loc);
         if (t.kind != Token::Kind::Directive) continue;
         if (opensBlock(t)) {
             ++depth;
@@ -284,7 +345,7 @@ void Parser::skipBlock() {
         if (t.kind == Token::Kind::End) expected("'}'");
         if (t.is("{")) ++depth;
         if (t.is("}")) --depth;
-        ++frames_.back().pos;
+        advance();
     }
 }
 
@@ -295,7 +356,7 @@ void Parser::skipParens() {
         if (t.kind == Token::Kind::End) expected("')'");
         if (t.is("(")) ++depth;
         if (t.is(")")) --depth;
-        ++frames_.back().pos;
+        advance();
     }
 }
 
@@ -423,6 +484,7 @@ void Parser::whileDirective(const Token& t) {
     expect("(");
     bool c = parseFloat() != 0;
     expect(")");
+    if (c) countIteration(t.loc);
     if (c)
         controls_.push_back(
             {Control::Kind::While, frames_.size() - 1, conditionPos, {}, 0, 1, t.loc});
@@ -443,7 +505,9 @@ void Parser::forDirective(const Token& t) {
     if (step == 0) fail(t.loc, "#for step must not be 0");
     bool local = frames_.size() > 1;
     define(var.text, Value::ofFloat(start), local);
-    if (step > 0 ? start <= end : start >= end)
+    bool run = step > 0 ? start <= end : start >= end;
+    if (run) countIteration(t.loc);
+    if (run)
         controls_.push_back({Control::Kind::For, frames_.size() - 1, frames_.back().pos, var.text,
                              end, step, t.loc});
     else
@@ -498,13 +562,21 @@ void Parser::endDirective(const Token& t) {
                 fail(t.loc,
                      "the #for variable " + c.forVariable + " was undefined or changed type");
             v->f += c.forStep;
-            if (c.forStep > 0 ? v->f <= c.forEnd : v->f >= c.forEnd)
+            if (c.forStep > 0 ? v->f <= c.forEnd : v->f >= c.forEnd) {
+                countIteration(c.loc);
                 frames_.back().pos = c.loopPos;
-            else
+            } else {
                 controls_.pop_back();
+            }
             return;
         }
     }
+}
+
+void Parser::countIteration(const FileLoc& loc) {
+    if (++iterations_ > options_.limits.iterations)
+        overLimit(loc, "#while and #for loops run (all of the scene's together; an endless loop?)",
+                  "iterations", options_.limits.iterations);
 }
 
 }  // namespace glint::pov

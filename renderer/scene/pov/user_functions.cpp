@@ -120,13 +120,19 @@ struct Parser::FunctionTranslator {
     const std::map<std::string, std::string>& names;
     Function& out;
 
-    void call(const std::shared_ptr<const Function>& f) {
+    void call(const std::shared_ptr<const Function>& f, const FileLoc& loc) {
+        // The hand-over orders callees before callers by a recursive walk.
+        if (f->depth + 1 > kMaxFunctionDepth)
+            p.fail(loc, "functions calling functions deeper than " +
+                            std::to_string(kMaxFunctionDepth) + " (Glint's fixed limit)");
+        out.depth = std::max(out.depth, f->depth + 1);
         for (const auto& c : out.calls)
             if (c == f) return;
         out.calls.push_back(f);
     }
 
     std::string conditional() {
+        Nest nest(p);
         std::string c = orExpr();
         if (!p.peek().is("?")) return c;
         p.next();
@@ -175,10 +181,13 @@ struct Parser::FunctionTranslator {
         return a;
     }
     std::string unary() {
-        if (p.accept("-")) return "(-" + unary() + ")";
-        if (p.accept("+")) return unary();
-        if (p.accept("!")) return "(" + unary() + " = 0)";
-        return primary();
+        const Token& t = p.peek();
+        if (!t.is("-") && !t.is("+") && !t.is("!")) return primary();
+        Nest nest(p);
+        std::string op = p.next().text;
+        if (op == "-") return "(-" + unary() + ")";
+        if (op == "+") return unary();
+        return "(" + unary() + " = 0)";
     }
 
     std::vector<std::string> arguments(const Token& name) {
@@ -234,7 +243,7 @@ struct Parser::FunctionTranslator {
                 std::vector<std::string> args = arguments(id);
                 arity(id, args, size_t(h.params));
                 std::shared_ptr<const Function> f = p.helperFunction(h.name, h.params, h.body);
-                call(f);
+                call(f, id.loc);
                 return f->name + "(" + joined(args) + ")";
             }
         if (w == "sum" || w == "prod") throw Unsupported{id.loc, "'" + w + "'"};
@@ -264,7 +273,7 @@ struct Parser::FunctionTranslator {
             arity(id, args, f->params.size());
             if (p.peek().is(".")) throw Unsupported{id.loc, "a vector-valued function"};
             if (!f->unsupported.empty()) throw Unsupported{f->unsupportedLoc, f->unsupported};
-            call(f);
+            call(f, id.loc);
             return f->name + "(" + joined(args) + ")";
         }
         if (v->type == Value::Type::Unsupported)
@@ -311,7 +320,7 @@ void Parser::parseFunctionBody(const std::map<std::string, std::string>& names, 
             if (t.kind == Token::Kind::End) expected("'}'");
             if (t.is("{")) ++depth;
             if (t.is("}") && --depth == 0) break;
-            ++frames_.back().pos;
+            advance();
         }
     }
     expect("}");
@@ -345,7 +354,7 @@ std::shared_ptr<Function> Parser::parseFunctionDeclaration() {
         double id = parseFloat();
         expect(")");
         expect("}");
-        f->internal = int(id);
+        f->internal = truncateTo<int>(id);
         for (const InternalFunction& k : kInternals)
             if (k.id == f->internal) {
                 f->params = paramNames(size_t(k.params));
@@ -365,7 +374,7 @@ std::shared_ptr<Function> Parser::parseFunctionDeclaration() {
             if (t.kind == Token::Kind::End) expected("'}'");
             if (t.is("{")) ++depth;
             if (t.is("}") && --depth == 0) break;
-            ++frames_.back().pos;
+            advance();
         }
         expect("}");
         return f;

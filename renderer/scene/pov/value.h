@@ -11,6 +11,7 @@
 #include <glint/math.h>
 
 #include <array>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -18,6 +19,16 @@
 #include <vector>
 
 namespace glint::pov {
+
+/// `v` truncated toward zero as a cast would, but defined for every double: NaN is 0 and a
+/// value past I's range is its nearest bound (a scene's numbers are not to be trusted).
+template <typename I>
+I truncateTo(double v) {
+    if (!(v == v)) return 0;
+    if (v <= double(std::numeric_limits<I>::min())) return std::numeric_limits<I>::min();
+    if (v >= double(std::numeric_limits<I>::max())) return std::numeric_limits<I>::max();
+    return I(v);
+}
 
 /// A colour with POV-Ray's filter and transmit channels.
 struct Colour5 {
@@ -88,8 +99,13 @@ struct Object {
     Transform worldFromObject;
     std::shared_ptr<const Texture> texture;
     std::shared_ptr<const Interior> interior;
-    /// CSG operands (their worldFromObject is relative to this object).
+    /// CSG operands (their worldFromObject is relative to this object), added by
+    /// Parser::adopt, which keeps `nodes` and `height`.
     std::vector<Object> children;
+    /// Nodes in this tree, this one included, and the longest path from here to a leaf, in
+    /// nodes: what copying and emitting it costs (PovLimits::objects, kMaxObjectHeight).
+    size_t nodes = 1;
+    int height = 1;
     /// Light sources inside a CSG object (moved with it) and looks_like's object.
     std::vector<Light> lights;
     bool inverse = false, noShadow = false, hollow = false;
@@ -129,6 +145,8 @@ struct Function {
     FileLoc unsupportedLoc;
     /// functions.inc's internal(N), or -1.
     int internal = -1;
+    /// The longest chain of calls from here, this function included (kMaxFunctionDepth).
+    int depth = 1;
     FileLoc loc;
 
     /// "name(a, b) = body", the implicit shape's form of a user function.
