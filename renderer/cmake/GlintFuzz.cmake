@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
-# GLINT_FUZZ: builds the libFuzzer targets of tests/fuzz (fuzz_json_scene, fuzz_gltf) with
-# -fsanitize=fuzzer,address,undefined; clang only. `tools/fuzz` configures it in build/fuzz.
+# GLINT_FUZZ: builds the libFuzzer targets of tests/fuzz (fuzz_json_scene, fuzz_gltf, fuzz_obj,
+# fuzz_pov) with -fsanitize=fuzzer,address,undefined; clang only. `tools/fuzz` configures it in build/fuzz.
 #
 # Every target of the tree (the core library, the dlopened plugins, the tests) is compiled with
 # libFuzzer's coverage instrumentation (fuzzer-no-link) and with the sanitizers of

@@ -4,7 +4,7 @@
 #                       corpus/TARGET/ (seeds and every crash found, kept as regression tests)
 #   fuzz_TARGET         with libFuzzer, only with GLINT_FUZZ=ON (clang; see GlintFuzz.cmake
 #                       and tools/fuzz)
-set(glint_fuzz_targets json_scene gltf obj)
+set(glint_fuzz_targets json_scene gltf obj pov)
 get_property(glint_fuzz_plugins DIRECTORY ${PROJECT_SOURCE_DIR}/plugins
              PROPERTY BUILDSYSTEM_TARGETS)
 

@@ -1,0 +1,1 @@
+#while (1) #include "colors.inc" #end
