@@ -36,10 +36,10 @@ import subprocess
 import sys
 import time
 
+from tool_check import check, failures, skip  # tests/tools/tool_check.py
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FARM = ROOT / "tools" / "glint-farm"
-SKIP = 77
-failures = []
 
 SCENE = {
     "integrator": {"type": "path", "max_depth": 4},
@@ -55,17 +55,6 @@ SCENE = {
         {"type": "sphere", "material": "glass", "center": [0, 0.6, 0], "radius": 0.6},
         {"type": "plane", "material": "floor"}],
 }
-
-
-def skip(why):
-    print(f"SKIPPED: {why}", flush=True)
-    sys.exit(SKIP)
-
-
-def check(cond, what):
-    print(("ok    " if cond else "FAIL  ") + what, flush=True)
-    if not cond:
-        failures.append(what)
 
 
 def farm_env():

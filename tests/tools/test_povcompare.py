@@ -32,22 +32,11 @@ import subprocess
 import sys
 import tempfile
 
+from tool_check import check, failures, skip  # tests/tools/tool_check.py
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 TOOL = ROOT / "tools" / "povcompare"
 DATA = ROOT / "tests" / "data" / "povcompare"
-SKIP = 77
-failures = []
-
-
-def skip(why):
-    print(f"SKIPPED: {why}", flush=True)
-    sys.exit(SKIP)
-
-
-def check(cond, what):
-    print(("ok    " if cond else "FAIL  ") + what, flush=True)
-    if not cond:
-        failures.append(what)
 
 
 def tool(glint, *args):
