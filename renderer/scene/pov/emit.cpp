@@ -3,6 +3,7 @@
 // into Glint's right-handed one once (setGlintFromWorld), so every value keeps POV-Ray's numbers.
 // Unions are flattened into their operands, each with its own texture, as POV-Ray renders them;
 // the other CSG operations become one Glint CSG shape.
+#include "scene/pov/param_values.h"
 #include "scene/pov/parser.h"
 
 #include <algorithm>
@@ -12,11 +13,6 @@
 namespace glint::pov {
 
 namespace {
-
-ParamValue vec3(const Vec3d& v, const FileLoc& loc) {
-    double a[3] = {v.x, v.y, v.z};
-    return ParamValue::ofNumbers(std::span<const double>(a, 3), loc);
-}
 
 ParamValue rgb(double r, double g, double b, const FileLoc& loc) {
     double a[3] = {r, g, b};

@@ -2,6 +2,7 @@
 // Geometric objects, CSG and transformations. Each object keeps its parameters in its own object
 // space, as Glint's shape plugins take them, and its placement as a Transform in POV-Ray's world
 // (left-handed; emit.cpp mirrors once for all).
+#include "scene/pov/param_values.h"
 #include "scene/pov/parser.h"
 
 #include <algorithm>
@@ -11,15 +12,6 @@
 namespace glint::pov {
 
 namespace {
-
-ParamValue number(double v, const FileLoc& loc) {
-    return ParamValue::ofNumber(v, loc);
-}
-
-ParamValue vec3(const Vec3d& v, const FileLoc& loc) {
-    double a[3] = {v.x, v.y, v.z};
-    return ParamValue::ofNumbers(std::span<const double>(a, 3), loc);
-}
 
 // Objects POV-Ray has that Glint does not render (yet): a warning, and the object is skipped.
 const std::set<std::string> kUnsupportedObjects = {
@@ -138,6 +130,15 @@ Transform Parser::parseTransformBlock() {
 }
 
 // ---- objects -----------------------------------------------------------------------------------
+
+Object Parser::openObject(const Token& t, const char* type, bool solid) {
+    Object o;
+    o.type = type;
+    o.loc = t.loc;
+    o.solid = solid;
+    expect("{");
+    return o;
+}
 
 Object Parser::parseObject() {
     Nest nest(*this);
@@ -378,10 +379,7 @@ bool Parser::parseObjectModifier(Object& o) {
 }
 
 Object Parser::parseCsg(const Token& t, const char* type) {
-    Object o;
-    o.type = type;
-    o.loc = t.loc;
-    expect("{");
+    Object o = openObject(t, type, /*solid=*/true);
     for (;;) {
         const Token& k = peek();
         if (k.is("light_source")) {

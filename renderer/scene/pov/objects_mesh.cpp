@@ -9,11 +9,7 @@
 namespace glint::pov {
 
 Object Parser::parseTriangle(const Token& t, bool smooth) {
-    Object o;
-    o.type = "mesh";
-    o.loc = t.loc;
-    o.solid = false;
-    expect("{");
+    Object o = openObject(t, "mesh", /*solid=*/false);
     FileLoc loc = peek().loc;
     std::vector<double> p, n;
     for (int i = 0; i < 3; ++i) {
@@ -35,11 +31,7 @@ Object Parser::parseTriangle(const Token& t, bool smooth) {
 }
 
 Object Parser::parseMesh(const Token& t) {
-    Object o;
-    o.type = "mesh";
-    o.loc = t.loc;
-    o.solid = false;
-    expect("{");
+    Object o = openObject(t, "mesh", /*solid=*/false);
     FileLoc loc = peek().loc;
     std::vector<double> p, n, idx;
     bool anySmooth = false;
@@ -99,11 +91,7 @@ Object Parser::parseMesh(const Token& t) {
 }
 
 Object Parser::parseMesh2(const Token& t) {
-    Object o;
-    o.type = "mesh";
-    o.loc = t.loc;
-    o.solid = false;
-    expect("{");
+    Object o = openObject(t, "mesh", /*solid=*/false);
     FileLoc loc = peek().loc;
     std::vector<Vec3d> verts, norms;
     std::vector<std::array<double, 2>> uvs;
@@ -214,11 +202,7 @@ Object Parser::parseMesh2(const Token& t) {
 }
 
 Object Parser::parsePolygon(const Token& t) {
-    Object o;
-    o.type = "polygon";
-    o.loc = t.loc;
-    o.solid = false;
-    expect("{");
+    Object o = openObject(t, "polygon", /*solid=*/false);
     FileLoc loc = peek().loc;
     double count = parseFloat();
     if (!(count >= 3 && count == std::floor(count)))

@@ -2,6 +2,7 @@
 // The objects Glint intersects numerically: isosurface, blob and poly/cubic/quartic/polynomial
 // as the implicit shape, bicubic_patch as the bicubic_patch shape. Each keeps POV-Ray's own
 // parameters where the Glint shape has them, so the two renderers look for the same surface.
+#include "scene/pov/param_values.h"
 #include "scene/pov/parser.h"
 
 #include <algorithm>
@@ -11,15 +12,6 @@
 namespace glint::pov {
 
 namespace {
-
-ParamValue number(double v, const FileLoc& loc) {
-    return ParamValue::ofNumber(v, loc);
-}
-
-ParamValue vec3(const Vec3d& v, const FileLoc& loc) {
-    double a[3] = {v.x, v.y, v.z};
-    return ParamValue::ofNumbers(std::span<const double>(a, 3), loc);
-}
 
 // A vector or a number the object's parameters hold (box, sphere: always given).
 Vec3d vecParam(const Object& o, const char* name) {
@@ -63,10 +55,7 @@ bool similarity(const Transform& t, double* scale) {
 // ---- isosurface --------------------------------------------------------------------------------
 
 Object Parser::parseIsosurface(const Token& t) {
-    Object o;
-    o.type = "implicit";
-    o.loc = t.loc;
-    expect("{");
+    Object o = openObject(t, "implicit", /*solid=*/true);
     std::shared_ptr<Function> fn;
     auto num = [&](const char* name) {
         Token w = next();
@@ -157,10 +146,7 @@ Object Parser::parseIsosurface(const Token& t) {
 // ---- blob --------------------------------------------------------------------------------------
 
 Object Parser::parseBlob(const Token& t) {
-    Object o;
-    o.type = "implicit";
-    o.loc = t.loc;
-    expect("{");
+    Object o = openObject(t, "implicit", /*solid=*/true);
     struct Component {
         Vec3d a, b;  // sphere: centre (a); cylinder: its ends
         double radius = 0, strength = 0;
@@ -333,11 +319,8 @@ Object Parser::parseBlob(const Token& t) {
 // ---- poly, cubic, quartic, polynomial ----------------------------------------------------------
 
 Object Parser::parsePoly(const Token& t) {
-    Object o;
-    o.type = "implicit";
-    o.loc = t.loc;
+    Object o = openObject(t, "implicit", /*solid=*/true);
     o.unbounded = true;
-    expect("{");
     int order = t.is("cubic") ? 3 : t.is("quartic") ? 4 : 0;
     FileLoc loc = peek().loc;
     if (order == 0) {
@@ -459,11 +442,7 @@ bool Parser::polyContainer(Object& o, const Object& bound, bool clip) {
 // ---- bicubic_patch -----------------------------------------------------------------------------
 
 Object Parser::parseBicubicPatch(const Token& t) {
-    Object o;
-    o.type = "bicubic_patch";
-    o.loc = t.loc;
-    o.solid = false;
-    expect("{");
+    Object o = openObject(t, "bicubic_patch", /*solid=*/false);
     // The settings' values end before a '<': "v_steps 4 <0, 0, 0>" is a setting and the
     // first point, not a comparison.
     auto setting = [&] {

@@ -216,6 +216,8 @@ class Parser {
     // ---- objects (objects.cpp) ----
     bool isObjectKeyword(const Token& t) const;
     Object parseObject();
+    // An object's start, `type` in its own object space at the token, and its opening brace.
+    Object openObject(const Token& t, const char* type, bool solid);
     /// The object's modifiers through its closing '}'.
     void parseObjectModifiers(Object& o);
     /// One modifier; false (nothing read) at the closing '}'.
