@@ -3,10 +3,10 @@
 // sequence, includes), its errors and warnings, the mapping of POV-Ray's left-handed world and
 // camera into Glint's, and a whole scene against POV-Ray 3.7's own render of it. Expected values
 // of the language were printed by POV-Ray 3.7.0.10 with #debug.
+#include "pov_reference.h"
 #include "scene/scene.h"
 #include "test_support.h"
 
-#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -295,44 +295,11 @@ TEST(PovScene, CsgInverseAndUnionsMapOntoGlintsShapes) {
     EXPECT_EQ(black->classic(hit).pigment.r, 0);
 }
 
-// Mean-square-error PSNR over RGB with peak 1, on values clipped to [0, 1] (what a PNG shows).
-double psnr(const glint::Image& a, const std::vector<float>& ref, int channels) {
-    double sum = 0;
-    size_t n = 0;
-    for (int y = 0; y < a.height; ++y)
-        for (int x = 0; x < a.width; ++x) {
-            glint::Colour c = glint::test::pixel(a, x, y);
-            const float* r = &ref[(size_t(y) * size_t(a.width) + size_t(x)) * size_t(channels)];
-            const float rgb[3] = {c.r, c.g, c.b};
-            for (int k = 0; k < 3; ++k) {
-                double d =
-                    std::clamp(double(rgb[k]), 0.0, 1.0) - std::clamp(double(r[k]), 0.0, 1.0);
-                sum += d * d;
-                ++n;
-            }
-        }
-    return 10 * std::log10(1 / std::max(sum / double(n), 1e-30));
-}
-
 TEST(PovScene, ASceneRendersAsPovRayRendersIt) {
     // tools/pov-reference rendered reference.exr with POV-Ray 3.7 at 96x72, no antialiasing.
-    const std::string dir = std::string(GLINT_SOURCE_DIR) + "/tests/data/pov/";
     if (!fs::exists(kPovInclude))
         GTEST_SKIP() << "povray-includes is not installed: " << kPovInclude;
-    auto in = OIIO::ImageInput::open(dir + "reference.exr");
-    ASSERT_TRUE(in);
-    const OIIO::ImageSpec& spec = in->spec();
-    std::vector<float> ref(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
-    ASSERT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, ref.data()));
-    glint::SceneOverrides o;
-    o.width = spec.width;
-    o.height = spec.height;
-    o.renderSpace = glint::RenderSpace::World;
-    glint::SceneDescription s = glint::loadScene(dir + "reference.pov", glint::test::host(), o);
-    EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
-    glint::RenderResult r = glint::test::render(s, 1);
-    ASSERT_EQ(r.image.width, spec.width);
-    double p = psnr(r.image, ref, spec.nchannels);
+    double p = glint::test::psnrAgainstPovRay("reference");
     // The target for scenes without noise patterns.
     EXPECT_GE(p, 40) << "PSNR " << p << " dB";
     RecordProperty("psnr_db", std::to_string(p));

@@ -4,10 +4,10 @@
 // polynomial and bicubic_patch. Each construct is checked through the shape it becomes (which
 // points it holds inside, its bounds, whether it is a solid), its errors at file:line:col, and
 // small scenes against POV-Ray 3.7's own renders (tests/data/pov, tools/pov-reference).
+#include "pov_reference.h"
 #include "scene/scene.h"
 #include "test_support.h"
 
-#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -394,50 +394,13 @@ TEST(PovBicubicPatch, PointsAndSettingsGoToTheShape) {
               std::string::npos);
 }
 
-// PSNR over RGB with peak 1, on values clipped to [0, 1] (what a PNG shows).
-double psnr(const glint::Image& a, const std::vector<float>& ref, int channels) {
-    double sum = 0;
-    size_t n = 0;
-    for (int y = 0; y < a.height; ++y)
-        for (int x = 0; x < a.width; ++x) {
-            glint::Colour c = glint::test::pixel(a, x, y);
-            const float* r = &ref[(size_t(y) * size_t(a.width) + size_t(x)) * size_t(channels)];
-            const float rgb[3] = {c.r, c.g, c.b};
-            for (int k = 0; k < 3; ++k) {
-                double d =
-                    std::clamp(double(rgb[k]), 0.0, 1.0) - std::clamp(double(r[k]), 0.0, 1.0);
-                sum += d * d;
-                ++n;
-            }
-        }
-    return 10 * std::log10(1 / std::max(sum / double(n), 1e-30));
-}
-
 // Glint and POV-Ray find the same surfaces: blob and poly agree to the references' half-float
 // rounding (about 110 dB measured), the isosurfaces to 65 dB (a few silhouette pixels where
 // POV-Ray's bisection on max_gradient stops elsewhere). The issue asks 40 dB of whole scenes;
 // at 96x72 one pixel half a unit off in one channel alone brings PSNR to 49 dB.
 constexpr double kMinPsnr = 60;
 
-// Renders tests/data/pov/NAME.pov with Glint and returns its PSNR against POV-Ray's NAME.exr.
-double psnrAgainstPovRay(const std::string& name) {
-    const std::string dir = std::string(GLINT_SOURCE_DIR) + "/tests/data/pov/";
-    auto in = OIIO::ImageInput::open(dir + name + ".exr");
-    EXPECT_TRUE(in);
-    if (!in) return 0;
-    const OIIO::ImageSpec& spec = in->spec();
-    std::vector<float> ref(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
-    EXPECT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, ref.data()));
-    glint::SceneOverrides o;
-    o.width = spec.width;
-    o.height = spec.height;
-    o.renderSpace = glint::RenderSpace::World;
-    glint::SceneDescription s = glint::loadScene(dir + name + ".pov", glint::test::host(), o);
-    EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
-    glint::RenderResult r = glint::test::render(s, 1);
-    EXPECT_EQ(r.image.width, spec.width);
-    return psnr(r.image, ref, spec.nchannels);
-}
+using glint::test::psnrAgainstPovRay;
 
 TEST(PovShapesScene, IsosurfacesRenderAsPovRayRendersThem) {
     if (!fs::exists(kPovInclude)) GTEST_SKIP() << "povray-includes is not installed";
