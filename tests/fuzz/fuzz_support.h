@@ -1,14 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
-// What the loader fuzz targets share: the plugin host of the build tree, a private scratch
-// directory, and the rule that a glint::Error is the expected way to refuse an input while any
-// other exception is a finding (printed, then abort(), which libFuzzer and the replay driver
-// both report as a crash).
+// What the loader fuzz targets share: the plugin host of the build tree, a memory budget, a
+// private scratch directory, and the rule that a glint::Error is the expected way to refuse an
+// input while any other exception is a finding (printed, then abort(), which libFuzzer and the
+// replay driver both report as a crash). GLINT_FUZZ_VERBOSE=1 prints each refusal as well.
 #pragma once
 
 #include "fuzz_entry.h"
 #include "host/plugin_host.h"
 
 #include <glint/error.h>
+#include <glint/memory.h>
 
 #include <unistd.h>
 
@@ -21,9 +22,17 @@
 
 namespace glint::fuzz {
 
-/// Every plugin of the build tree, loaded once per process.
+/// The memory budget (--max-memory) every input is loaded under. Work grows with the sizes an
+/// input declares (a subdiv level of 8 refines a cube into 393,216 quads, 16 s under the
+/// sanitizers), and the budget is what bounds them: at 4 MiB the largest input it allows loads in
+/// about a quarter of a second there, well under the 1 s hang threshold, while every seed of the
+/// corpus still fits. The checks are the same code the default budget runs.
+constexpr uint64_t kFuzzMemoryBudget = uint64_t(4) << 20;
+
+/// Every plugin of the build tree, loaded once per process (which also sets the budget).
 inline const PluginHost& host() {
     static PluginHost* instance = [] {
+        setMemoryBudget(kFuzzMemoryBudget);
         auto* h = new PluginHost;
         h->discover({GLINT_FUZZ_PLUGIN_DIR});
         return h;
@@ -54,8 +63,10 @@ template <typename F>
 void expectOnlyGlintErrors(const char* target, F&& load) {
     try {
         load();
-    } catch (const Error&) {
+    } catch (const Error& e) {
         // The loader refused the input with a file:line:col message: what it should do.
+        static const bool verbose = std::getenv("GLINT_FUZZ_VERBOSE") != nullptr;
+        if (verbose) std::fprintf(stderr, "%s: refused: %s\n", target, e.what());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "%s: exception other than glint::Error: %s\n", target, e.what());
         std::abort();
