@@ -283,7 +283,10 @@ class PathTracer final : public glint::Integrator {
         Vec3f wi = frame.toLocal(ls.wi);
         Colour f = m.eval(hit, wo, wi);
         if (f.isBlack()) return {};
-        Colour Li = glint::shadowedRadiance(light, ls, hit, ctx);
+        // A POV-Ray area_light's grid (ls.grid) is sampled POV-Ray's way here too: a biased
+        // soft shadow, but the one its scenes were made for.
+        Colour Li = glint::shadowedRadianceOnGrid(
+            light, ls, hit, ctx, [](const glint::LightSample&, const Colour& c) { return c; });
         if (Li.isBlack()) return {};
         float cos = glint::absCosTheta(wi);
         if (ls.delta) return f * Li * (glint::kPi * cos / selectPdf_[i]);

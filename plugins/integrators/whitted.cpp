@@ -14,8 +14,10 @@
  *    brilliance) are scaled by the opacity 1 - filter - transmit; the Phong and Blinn highlights
  *    are not, and `metallic` tints them towards the pigment by POV-Ray's empirical Fresnel curve.
  *    One shadow ray per delta light (point, spot, directional: area and environment lights are
- *    the path tracer's); it keeps filter * pigment + transmit (+ transmission) of the light at
- *    each surface it crosses, so coloured glass casts coloured shadows and opaque surfaces block.
+ *    the path tracer's), or one per point of a POV-Ray area_light's grid that POV-Ray's adaptive
+ *    walk visits (glint/area_grid.h); it keeps filter * pigment + transmit (+ transmission) of the
+ * light at each surface it crosses, so coloured glass casts coloured shadows and opaque surfaces
+ * block.
  *  - what passes through, P = filter * pigment + transmit + transmission, times 1 - reflection
  *    with conserve_energy, is traced on when POV-Ray's greyscale of P exceeds min_weight, with
  *    weight max(P): refracted by the ratio of indices, straight on where it is 1. A ray leaving
@@ -207,9 +209,14 @@ class Whitted final : public glint::Integrator {
         if (!light.sample(hit.p, {0.5f, 0.5f}, &ls) || !ls.delta) return {};
         float cosL = glint::dot(n, ls.wi);
         if (cosL <= 0) return {};
-        Colour Li = glint::shadowedRadiance(light, ls, hit, ctx);
+        // Each shadow ray (one, or one per point of an area_light's grid) fades through the
+        // interiors it crosses.
+        Colour Li = glint::shadowedRadianceOnGrid(
+            light, ls, hit, ctx, [&](const glint::LightSample& s, const Colour& c) {
+                return shadowsFade_ && light.castsShadows() ? c * shadowFade(s, hit, *ctx.scene)
+                                                            : c;
+            });
         if (Li.isBlack()) return {};
-        if (shadowsFade_ && light.castsShadows()) Li *= shadowFade(ls, hit, *ctx.scene);
         // brilliance 1 (the default) is plain Lambert: skip the pow.
         float diffuseCos = f.brilliance == 1 ? cosL : std::pow(cosL, f.brilliance);
         Colour c = f.pigment * Li * (f.diffuse * diffuseCos * opacity);

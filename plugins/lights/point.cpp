@@ -11,15 +11,32 @@
  * | fade_power    | float  | 2         | attenuation 2 / (1 + (d / fade_distance)^fade_power)    |
  * | inverse_square | bool  | false     | physical falloff: intensity in W/sr, 1/d^2              |
  * | shadowless    | bool   | false     | trace no shadow rays                                    |
+ * | area_axis1    | vec3   | [0, 0, 0] | area_light: the shadow grid's first side (zero: none)   |
+ * | area_axis2    | vec3   | [0, 0, 0] | area_light: its second side                             |
+ * | area_size1    | int    | 1         | area_light: points along area_axis1 (1 to 1024)         |
+ * | area_size2    | int    | 1         | area_light: points along area_axis2 (1 to 1024)         |
+ * | area_adaptive | int    | 0         | area_light: levels subdivided before corners must differ |
+ * | area_circular | bool   | false     | area_light: the grid squeezed into a disc               |
+ * | area_orient   | bool   | false     | area_light: the grid turned square to each lit point    |
  *
  * Like POV-Ray, a light without fade_distance does not fall off with distance, and its colour is
  * the brightness a white matte surface facing it shows. With inverse_square it is a physical
  * point light of radiant intensity colour * intensity (W/sr): the irradiance at distance d is
  * intensity / d^2 (fading then does not apply). Both integrators read it the same way.
+ *
+ * The area_* parameters are POV-Ray's `area_light axis1, axis2, size1, size2` with `adaptive`,
+ * `circular` and `orient`: the shadow is sampled on that grid of points about the position,
+ * POV-Ray's way (glint/area_grid.h: the corners first, quarters subdivided where neighbouring
+ * corners differ by more than 0.1 or while `area_adaptive` levels remain), while the shading
+ * (direction, falloff, highlights) comes from the position, as POV-Ray's does without
+ * `area_illumination`.
  */
 #include <glint/glint.h>
 
+#include "common/area_grid_params.h"
+
 #include <memory>
+#include <optional>
 
 #include <cmath>
 
@@ -34,6 +51,7 @@ class PointLight final : public glint::Light {
         l->fadeDistance_ = params.getFloat("fade_distance");
         l->fadePower_ = params.getFloat("fade_power");
         l->shadowless_ = params.getBool("shadowless");
+        l->grid_ = glint::lights::readAreaGrid(params, l->position_);
         l->inverseSquare_ = params.getBool("inverse_square");
         if (l->inverseSquare_ && l->fadeDistance_ > 0)
             params.error("fade_distance", "does not apply with inverse_square");
@@ -50,6 +68,7 @@ class PointLight final : public glint::Light {
         s->radiance = radiance_;
         s->pdf = 1;
         s->delta = true;
+        s->grid = grid_ ? &*grid_ : nullptr;
         if (inverseSquare_) {
             // LightSample::radiance of a delta light is its irradiance over pi.
             s->radiance *= 1 / (glint::kPi * dist * dist);
@@ -70,6 +89,7 @@ class PointLight final : public glint::Light {
     glint::Colour radiance_;
     float fadeDistance_ = 0, fadePower_ = 2;
     bool shadowless_ = false, inverseSquare_ = false;
+    std::optional<glint::AreaGrid> grid_;
 };
 
 constexpr glint::ParamSpec kParams[] = {
@@ -81,6 +101,7 @@ constexpr glint::ParamSpec kParams[] = {
     {"inverse_square", glint::ParamType::Bool, "false",
      "physical falloff: intensity in W/sr, irradiance intensity / d^2"},
     {"shadowless", glint::ParamType::Bool, "false", "trace no shadow rays"},
+    GLINT_AREA_GRID_PARAMS,
 };
 
 }  // namespace

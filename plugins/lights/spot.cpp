@@ -15,15 +15,25 @@
  * | fade_power | float  | 2          | attenuation 2 / (1 + (d / fade_distance)^fade_power) |
  * | inverse_square | bool | false    | physical falloff: intensity in W/sr, 1/d^2           |
  * | shadowless | bool   | false      | trace no shadow rays                                 |
+ * | area_axis1 | vec3   | [0, 0, 0]  | area_light: the shadow grid's first side (zero: none)|
+ * | area_axis2 | vec3   | [0, 0, 0]  | area_light: its second side                          |
+ * | area_size1 | int    | 1          | area_light: points along area_axis1 (1 to 1024)      |
+ * | area_size2 | int    | 1          | area_light: points along area_axis2 (1 to 1024)      |
+ * | area_adaptive | int | 0          | area_light: levels subdivided before corners must differ |
+ * | area_circular | bool | false     | area_light: the grid squeezed into a disc            |
+ * | area_orient | bool  | false      | area_light: the grid turned square to each lit point |
  *
  * Between radius and falloff the intensity follows a smooth Hermite step, as POV-Ray's does.
  * Like POV-Ray's, a spotlight does not fall off with distance unless fade_distance is given
  * (POV-Ray's fading, as the point light's) or inverse_square makes it a physical one (glTF's spot
- * lights are).
+ * lights are). The area_* parameters give it POV-Ray's area_light, as for the point light.
  */
 #include <glint/glint.h>
 
+#include "common/area_grid_params.h"
+
 #include <memory>
+#include <optional>
 
 #include <cmath>
 
@@ -47,6 +57,7 @@ class SpotLight final : public glint::Light {
         l->tightness_ = params.getFloat("tightness");
         if (l->tightness_ < 0) params.error("tightness", "must not be negative");
         l->shadowless_ = params.getBool("shadowless");
+        l->grid_ = glint::lights::readAreaGrid(params, l->position_);
         l->inverseSquare_ = params.getBool("inverse_square");
         l->fadeDistance_ = params.getFloat("fade_distance");
         l->fadePower_ = params.getFloat("fade_power");
@@ -78,6 +89,7 @@ class SpotLight final : public glint::Light {
             s->radiance *= 2 / (1 + std::pow(dist / fadeDistance_, fadePower_));
         s->pdf = 1;
         s->delta = true;
+        s->grid = grid_ ? &*grid_ : nullptr;
         return true;
     }
     float power(const glint::Bounds3f&) const override {
@@ -95,6 +107,7 @@ class SpotLight final : public glint::Light {
     glint::Colour radiance_;
     float cosRadius_ = 1, cosFalloff_ = 0, tightness_ = 0, fadeDistance_ = 0, fadePower_ = 2;
     bool shadowless_ = false, inverseSquare_ = false;
+    std::optional<glint::AreaGrid> grid_;
 };
 
 constexpr glint::ParamSpec kParams[] = {
@@ -110,6 +123,7 @@ constexpr glint::ParamSpec kParams[] = {
     {"inverse_square", glint::ParamType::Bool, "false",
      "physical falloff: intensity in W/sr, irradiance intensity / d^2"},
     {"shadowless", glint::ParamType::Bool, "false", "trace no shadow rays"},
+    GLINT_AREA_GRID_PARAMS,
 };
 
 }  // namespace

@@ -6,6 +6,7 @@
 // reference pixel by pixel, to the half-float rounding of the reference plus the float
 // arithmetic Glint does where POV-Ray uses double (kAbsolute), except at silhouette pixels
 // whose centre grazes an edge (see kEdgePixels).
+#include "scene/scene.h"
 #include "test_support.h"
 
 #include <OpenImageIO/imageio.h>
@@ -60,10 +61,23 @@ struct Comparison {
     std::string first;
 };
 
-Comparison compareWithPov(const std::string& name) {
+// NAME.json, or with `imported` NAME.pov itself through the SDL importer (at the reference's
+// size, in POV-Ray's world space), against NAME.exr.
+Comparison compareWithPov(const std::string& name, bool imported = false) {
     Comparison cmp;
     Reference ref = readReference(kDir + name + ".exr");
-    glint::RenderResult r = render(loadScene(readFile(kDir + name + ".json"), kDir));
+    glint::RenderResult r;
+    if (imported) {
+        glint::SceneOverrides o;
+        o.width = ref.width;
+        o.height = ref.height;
+        o.renderSpace = glint::RenderSpace::World;
+        glint::SceneDescription s = glint::loadScene(kDir + name + ".pov", glint::test::host(), o);
+        EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
+        r = render(s, 1);
+    } else {
+        r = render(loadScene(readFile(kDir + name + ".json"), kDir));
+    }
     EXPECT_EQ(r.image.width, ref.width);
     EXPECT_EQ(r.image.height, ref.height);
     if (r.image.width != ref.width || r.image.height != ref.height) return cmp;
@@ -96,16 +110,23 @@ TEST_P(PovShading, MatchesPovRaysRender) {
     EXPECT_LE(cmp.mismatched, kEdgePixels) << cmp.first;
 }
 
+// The same scenes read by the importer rather than translated by hand.
+TEST_P(PovShading, ImportedMatchesPovRaysRender) {
+    Comparison cmp = compareWithPov(GetParam(), true);
+    EXPECT_LE(cmp.mismatched, kEdgePixels) << cmp.first;
+}
+
 // transmit: the sphere, rgbt <1, 1, 1, 0.9> with diffuse 0.1 (its ambient and diffuse
 // dimmed by 1 - transmit, its highlight not). glass_shadow: a red filter sphere's coloured
 // shadow beside an opaque sphere's black one. reflect: reflection { fresnel metallic } with
 // metallic highlights, and reflection { falloff exponent }. fade: interior fade, power 2 and
 // exponential. trace1, trace2: max_trace_level 1 and 2 between two mirrors. adc: adc_bailout
 // ending a chain of dim reflections. conserve: conserve_energy with plain and Fresnel
-// reflection. emission: emission, colour ambient and ambient_light.
+// reflection. emission: emission, colour ambient and ambient_light. area: area_light soft
+// shadows, a rectangular grid subdivided adaptively and a circular one turned to each point.
 INSTANTIATE_TEST_SUITE_P(Cases, PovShading,
                          testing::Values("transmit", "glass_shadow", "reflect", "fade", "trace1",
-                                         "trace2", "adc", "conserve", "emission"),
+                                         "trace2", "adc", "conserve", "emission", "area"),
                          [](const testing::TestParamInfo<const char*>& p) {
                              return std::string(p.param);
                          });

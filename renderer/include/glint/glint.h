@@ -2,6 +2,8 @@
 // The Glint plugin SDK: include this one header.
 #pragma once
 
+#include <glint/area_grid.h>
+
 #include <glint/camera.h>
 #include <glint/counters.h>
 #include <glint/error.h>

@@ -7,6 +7,7 @@
 namespace glint {
 
 struct SurfaceHit;
+struct AreaGrid;
 
 /// A direction towards a light from a point it illuminates.
 struct LightSample {
@@ -28,6 +29,10 @@ struct LightSample {
     /// intersector's rounding. kNoPrimitive for other lights.
     uint32_t primitive = kNoPrimitive;
     static constexpr uint32_t kNoPrimitive = 0xffffffffu;
+    /// For a delta light with POV-Ray's `area_light`: the grid of points its
+    /// shadow is sampled at (glint/area_grid.h), since ABI 9.0; wi and distance still lead to its
+    /// centre, which is where the shading takes its direction from. Null for every other light.
+    const AreaGrid* grid = nullptr;
 };
 
 class GLINT_API Light : public Object {

@@ -137,7 +137,6 @@ void Parser::emitLight(const Light& l, const Transform& worldFromLight) {
     d.loc = d.typeLoc = loc;
     Vec3d p = worldFromLight.point(l.location), at = worldFromLight.point(l.pointAt);
     Colour5 c = decodeGamma(l.colour);
-    if (l.area) warnOnce(loc, "area_light is rendered as a point light for now");
     switch (l.type) {
         case Light::Type::Parallel: {
             d.type = "directional";
@@ -162,11 +161,32 @@ void Parser::emitLight(const Light& l, const Transform& worldFromLight) {
     }
     d.params.add("colour", loc, rgb(c.r, c.g, c.b, loc));
     if (l.shadowless) d.params.add("shadowless", loc, ParamValue::ofBool(true, loc));
+    if (l.area) emitAreaGrid(l, worldFromLight, &d);
     if (l.type != Light::Type::Parallel && l.fadeDistance > 0 && l.fadePower > 0) {
         d.params.add("fade_distance", loc, ParamValue::ofNumber(l.fadeDistance, loc));
         d.params.add("fade_power", loc, ParamValue::ofNumber(l.fadePower, loc));
     }
     builder_.addLight(std::move(d));
+}
+
+void Parser::emitAreaGrid(const Light& l, const Transform& worldFromLight, ObjectDesc* d) {
+    const FileLoc& loc = l.loc;
+    if (l.type == Light::Type::Parallel) {
+        unsupported(loc, "area_light on a parallel light (rendered with hard shadows)");
+        return;
+    }
+    if (l.jitter) warnOnce(loc, "area_light jitter is random: the grid is sampled without it");
+    // Glint's light plugins take up to 1024 points a side (glint::lights::kMaxAreaGridSize).
+    constexpr int kMaxSize = 1024;
+    if (l.size1 > kMaxSize || l.size2 > kMaxSize)
+        warnOnce(loc, "area_light grids over 1024 points a side are sampled at 1024");
+    d->params.add("area_axis1", loc, vec3(worldFromLight.vector(l.axis1), loc));
+    d->params.add("area_axis2", loc, vec3(worldFromLight.vector(l.axis2), loc));
+    d->params.add("area_size1", loc, ParamValue::ofNumber(std::min(l.size1, kMaxSize), loc));
+    d->params.add("area_size2", loc, ParamValue::ofNumber(std::min(l.size2, kMaxSize), loc));
+    d->params.add("area_adaptive", loc, ParamValue::ofNumber(std::max(l.adaptive, 0), loc));
+    if (l.circular) d->params.add("area_circular", loc, ParamValue::ofBool(true, loc));
+    if (l.orient) d->params.add("area_orient", loc, ParamValue::ofBool(true, loc));
 }
 
 std::string Parser::materialFor(const Texture* tex, const Interior* interior,

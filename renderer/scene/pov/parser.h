@@ -286,6 +286,8 @@ class Parser {
     bool isSolid(const Object& o) const;
     void emitCamera();
     void emitLight(const Light& l, const Transform& worldFromLight);
+    /// The area_* parameters of a light with an area_light (glint/area_grid.h).
+    void emitAreaGrid(const Light& l, const Transform& worldFromLight, ObjectDesc* d);
 
     std::string path_;
     SceneBuilder& builder_;

@@ -202,8 +202,13 @@ Light Parser::parseLight(const Light* base) {
             l.circular = true;
         } else if (w.is("orient")) {
             l.orient = true;
-        } else if (w.is("area_illumination") || w.is("media_interaction") ||
-                   w.is("media_attenuation")) {
+        } else if (w.is("area_illumination")) {
+            bool on = true;
+            if (peek().kind == Token::Kind::Number || peek().is("on") || peek().is("off") ||
+                peek().is("true") || peek().is("false"))
+                on = parseFloat() != 0;
+            if (on) unsupported(w.loc, "area_illumination (shaded from the light's centre)");
+        } else if (w.is("media_interaction") || w.is("media_attenuation")) {
             if (peek().kind == Token::Kind::Number || peek().is("on") || peek().is("off") ||
                 peek().is("true") || peek().is("false"))
                 parseFloat();
