@@ -30,12 +30,13 @@
  *    larger of max(reflection_min) and max(reflection_max) without Fresnel, max of the blend
  *    with it.
  *    Glint's `fresnel` moves the Fresnel share of `transmission` to the same mirror ray.
- * A ray that leaves the scene returns the background. Levels are POV-Ray's max_trace_level:
- * camera rays are level 1, reflected and refracted rays one level more, a ray passing straight
- * through an index-1 surface stays on its level (POV-Ray continues it), and a ray beyond
- * max_depth returns black. A ray whose weight is below min_weight (adc_bailout) is not traced.
- * Shadow rays are faded inside interiors too, as POV-Ray fades them: when some material of the
- * scene fades (SceneView::materials), every shadow ray that reaches its light is walked again,
+ * A ray that leaves the scene returns what the scene's lights at infinity show along it (an
+ * `environment`: POV-Ray's sky_sphere), or the background when it has none. Levels are POV-Ray's
+ * max_trace_level: camera rays are level 1, reflected and refracted rays one level more, a ray
+ * passing straight through an index-1 surface stays on its level (POV-Ray continues it), and a ray
+ * beyond max_depth returns black. A ray whose weight is below min_weight (adc_bailout) is not
+ * traced. Shadow rays are faded inside interiors too, as POV-Ray fades them: when some material of
+ * the scene fades (SceneView::materials), every shadow ray that reaches its light is walked again,
  * crossing by crossing; scenes without fading interiors skip the walk. Not modelled: POV-Ray's fake
  * caustics and dispersion.
  */
@@ -48,6 +49,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <vector>
 
 namespace {
 
@@ -70,6 +72,9 @@ class Whitted final : public glint::Integrator {
 
     // The shadow-fade walk costs about 40% of a scene's trace: only scenes that fade pay it.
     void prepare(const glint::SceneView& scene) override {
+        infinite_.clear();
+        for (const glint::Light* l : scene.lights())
+            if (l->isInfinite()) infinite_.push_back(l);
         shadowsFade_ = false;
         for (const glint::Material* m : scene.materials()) {
             const glint::ClassicShading* classic = m ? m->classicShading() : nullptr;
@@ -94,8 +99,12 @@ class Whitted final : public glint::Integrator {
         ctx.stats->maxDepth = std::max(ctx.stats->maxDepth, uint32_t(depth));
         const glint::SceneView& scene = *ctx.scene;
         glint::SurfaceHit hit;
-        if (!scene.intersect(ray, std::numeric_limits<float>::infinity(), &hit))
-            return scene.background(ray);
+        if (!scene.intersect(ray, std::numeric_limits<float>::infinity(), &hit)) {
+            if (infinite_.empty()) return scene.background(ray);
+            Colour sky;
+            for (const glint::Light* l : infinite_) sky += l->radiance(ray);
+            return sky;
+        }
         glint::prepareHit(&hit, ray.d, cone);
         cone.width = cone.widthAt(hit.t);
 
@@ -265,6 +274,7 @@ class Whitted final : public glint::Integrator {
     int maxDepth_ = 5;
     float minWeight_ = 1.f / 255;
     bool shadowsFade_ = true;  // until prepare() has looked at the scene's materials
+    std::vector<const glint::Light*> infinite_;  // what rays that leave the scene see
 };
 
 constexpr glint::ParamSpec kParams[] = {

@@ -12,6 +12,9 @@
  * | rotation  | float  | 0            | turns the map about +Y, degrees (right-handed)      |
  * | sampling  | string | "importance" | "importance" (by the map's luminance) or "uniform"  |
  * |           |        |              | (over the sphere): a measurement aid, both converge |
+ * | texture   | texture | null        | radiance by direction: the texture looked up at the |
+ * |           |        |              | unit direction taken as a point (POV-Ray's          |
+ * |           |        |              | sky_sphere); times colour; not with `file`          |
  *
  * The radiance is file × colour × intensity, or colour × intensity without a file. A ray that
  * leaves the scene sees it (the path tracer weights what it sees against sampling it, and the
@@ -27,6 +30,12 @@
  * (90: the image's centre looks along +X), then the world-to-render transform applies (a
  * translation, which leaves directions as they are). Each pixel is a constant radiance over its
  * patch of the sphere (no filtering), so what sampling and lookup see is exactly one function.
+ *
+ * With a `texture` (a solid texture such as `pattern`, evaluated in the world space its own
+ * transform gives), the radiance along a unit world direction d is the texture's colour at the
+ * point d times colour x intensity, as POV-Ray colours its sky_sphere (the pigment at the ray's
+ * direction); it is sampled uniformly over the sphere, and its power() is estimated from 1024
+ * directions.
  *
  * Files are read once, whole, with OpenImageIO as float, and taken as scene-linear radiance
  * without any colour conversion; integer files (8- or 16-bit PNG, JPEG, ...) are refused, since
@@ -109,6 +118,12 @@ class EnvironmentLight final : public glint::Light {
             params.error("intensity", "colour times intensity overflows");
 
         std::string file = params.getPath("file");
+        l->texture_ = params.getTexture("texture");
+        if (l->texture_) {
+            if (!file.empty()) params.error("texture", "give a texture or a file, not both");
+            l->renderFromWorld_ = params.renderFromWorld();
+            l->worldFromRender_ = Linear3::of(l->renderFromWorld_.inverseMatrix());
+        }
         float rotation = params.getFloat("rotation");
         if (!std::isfinite(rotation)) params.error("rotation", "must be finite");
         std::string sampling = params.getString("sampling");
@@ -132,6 +147,12 @@ class EnvironmentLight final : public glint::Light {
     bool sample(const Vec3f& p, glint::Vec2f u, glint::LightSample* s) const override {
         s->distance = std::numeric_limits<float>::infinity();
         s->delta = false;
+        if (texture_) {
+            s->wi = uniformSphere(u);
+            s->radiance = lookupTexture(s->wi);
+            s->pdf = kInvFourPi;
+            return true;
+        }
         if (!hasMap()) {
             s->wi = uniformSphere(u);
             s->radiance = radiance_;
@@ -167,19 +188,46 @@ class EnvironmentLight final : public glint::Light {
 
     bool isInfinite() const override { return true; }
     Colour radiance(const glint::Ray& ray) const override {
+        if (texture_) return lookupTexture(glint::normalize(ray.d));
         return hasMap() ? lookup(glint::normalize(ray.d)) : radiance_;
     }
 
     float power(const glint::Bounds3f& sceneBounds) const override {
         float radius = 0;
         if (!sceneBounds.empty()) radius = glint::length(sceneBounds.upper - sceneBounds.lower) / 2;
-        float sphereIntegral =
-            hasMap() ? float(luminanceIntegral_) : 4 * glint::kPi * glint::luminance(radiance_);
+        float sphereIntegral = hasMap()   ? float(luminanceIntegral_)
+                               : texture_ ? textureLuminanceIntegral()
+                                          : 4 * glint::kPi * glint::luminance(radiance_);
         return glint::kPi * radius * radius * sphereIntegral;
     }
 
   private:
     bool hasMap() const { return width_ > 0; }
+
+    // The texture's radiance along a unit render-space direction: looked up at the world
+    // direction taken as a world point, which the texture maps into its own space.
+    Colour lookupTexture(const Vec3f& wi) const {
+        glint::Vec3d dWorld(worldFromRender_(wi));
+        glint::TextureQuery q;
+        q.p = Vec3f(renderFromWorld_.point(dWorld));
+        Colour c = texture_->eval(q).rgb;
+        c = Colour{std::max(c.r, 0.f), std::max(c.g, 0.f), std::max(c.b, 0.f)} * radiance_;
+        return std::isfinite(c.maxComponent()) ? c : Colour{};
+    }
+
+    // The luminance over the sphere, by a Fibonacci lattice of directions (equal areas): an
+    // estimate, which is all choosing lights by power needs.
+    float textureLuminanceIntegral() const {
+        constexpr int kDirections = 1024;
+        double sum = 0;
+        for (int i = 0; i < kDirections; ++i) {
+            float z = 1 - (2 * float(i) + 1) / float(kDirections);
+            float r = std::sqrt(std::max(0.f, 1 - z * z));
+            float phi = 2.39996323f * float(i);  // the golden angle
+            sum += glint::luminance(lookupTexture({r * std::cos(phi), r * std::sin(phi), z}));
+        }
+        return float(4 * glint::kPiD * sum / kDirections);
+    }
 
     // Map space direction (unit) to the image's (u, v) in [0, 1)^2.
     static glint::Vec2f uvOf(const Vec3f& d) {
@@ -259,6 +307,9 @@ class EnvironmentLight final : public glint::Light {
     glint::lights::Distribution2D distribution_;
     double luminanceIntegral_ = 0;  // of the map's luminance over the sphere, per steradian
     Linear3 renderFromMap_, mapFromRender_;
+    const glint::Texture* texture_ = nullptr;
+    glint::Transform renderFromWorld_;
+    Linear3 worldFromRender_;
 };
 
 constexpr glint::ParamSpec kParams[] = {
@@ -268,6 +319,8 @@ constexpr glint::ParamSpec kParams[] = {
     {"rotation", glint::ParamType::Float, "0", "turns the map about +Y, degrees"},
     {"sampling", glint::ParamType::String, "\"importance\"",
      "importance (by luminance) or uniform (a measurement aid)"},
+    {"texture", glint::ParamType::Texture, "null",
+     "radiance by direction, looked up at the unit direction (POV-Ray's sky_sphere)"},
 };
 
 }  // namespace

@@ -50,8 +50,9 @@ TEST(AreaGrid, PointsSpanTheAxesCentredOnTheLight) {
 TEST(AreaGrid, CircularPushesEachRingOutToItsRadius) {
     AreaGrid g = squareGrid(5, 0);
     g.circular = true;
-    // POV-Ray's mapping: (ju, jv) = index / 4 - 0.5 + 0.001, scaled by max(|ju|, |jv|) / |(ju, jv)|,
-    // so every point of the outer ring lies at radius max(|ju|, |jv|) of the unit axes (x2 here).
+    // POV-Ray's mapping: (ju, jv) = index / 4 - 0.5 + 0.001, scaled by max(|ju|, |jv|) / |(ju,
+    // jv)|, so every point of the outer ring lies at radius max(|ju|, |jv|) of the unit axes (x2
+    // here).
     for (uint32_t u = 0; u < 5; ++u)
         for (uint32_t v = 0; v < 5; ++v) {
             double ju = u / 4.0 - 0.5 + 0.001, jv = v / 4.0 - 0.5 + 0.001;
@@ -114,7 +115,8 @@ TEST(AreaGrid, DisagreeingCornersSubdivide) {
     auto faint = [&](const Vec3f& q) {
         return indexOf(q, 5).second == 4 ? Colour(0.9f + 0.05f, 1, 1) : Colour(1);
     };
-    EXPECT_FLOAT_EQ(glint::sampleAreaGrid(g, Vec3f(0, -1, 0), faint).r, (1 + 1 + 0.95f + 0.95f) / 4);
+    EXPECT_FLOAT_EQ(glint::sampleAreaGrid(g, Vec3f(0, -1, 0), faint).r,
+                    (1 + 1 + 0.95f + 0.95f) / 4);
 }
 
 TEST(AreaGrid, LightsRefuseBadGrids) {
@@ -125,9 +127,8 @@ TEST(AreaGrid, LightsRefuseBadGrids) {
     EXPECT_NE(point(R"({"area_size1": 0})").find("area_size1"), std::string::npos);
     EXPECT_NE(point(R"({"area_size2": 1025})").find("area_size2"), std::string::npos);
     EXPECT_NE(point(R"({"area_adaptive": -1})").find("area_adaptive"), std::string::npos);
-    std::string spot = errorOf([] {
-        glint::test::createObject(glint::Kind::Light, "spot", R"({"area_size1": -3})");
-    });
+    std::string spot = errorOf(
+        [] { glint::test::createObject(glint::Kind::Light, "spot", R"({"area_size1": -3})"); });
     EXPECT_NE(spot.find("area_size1"), std::string::npos) << spot;
 }
 
@@ -151,9 +152,11 @@ TEST(AreaGrid, LightsHandTheirGridToEachSample) {
     EXPECT_EQ(s.wi, Vec3f(0, 1, 0));
     EXPECT_FLOAT_EQ(s.distance, 4);
     // Without area_* parameters a light has no grid.
-    auto plain = glint::test::createObject(glint::Kind::Light, "point", R"({"position": [0, 4, 0]})");
+    auto plain =
+        glint::test::createObject(glint::Kind::Light, "point", R"({"position": [0, 4, 0]})");
     glint::LightSample p;
-    ASSERT_TRUE(dynamic_cast<const glint::Light*>(plain.get())->sample(Vec3f(0, 0, 0), {0.5f, 0.5f}, &p));
+    ASSERT_TRUE(
+        dynamic_cast<const glint::Light*>(plain.get())->sample(Vec3f(0, 0, 0), {0.5f, 0.5f}, &p));
     EXPECT_EQ(p.grid, nullptr);
 }
 

@@ -328,6 +328,41 @@ TEST_F(EnvironmentMap, BlackMapGivesNoLightAndNoNaN) {
     EXPECT_EQ(r.mean, 0.0);
 }
 
+// A texture in place of a map: the radiance along a world direction is the texture at that
+// direction taken as a world point (POV-Ray's sky_sphere), wherever render space is. A solid
+// checker of unit cubes tells the octants (0, 0, 0) and (-1, 0, 0) apart.
+TEST_F(EnvironmentMap, ATextureIsLookedUpAtTheWorldDirection) {
+    for (auto space : {std::optional<glint::RenderSpace>(glint::RenderSpace::World),
+                       std::optional<glint::RenderSpace>()}) {
+        auto scene = glint::test::loadScene(R"({
+          "camera": {"type": "perspective", "position": [10, 3, -7]},
+          "lights": [{"type": "environment", "intensity": 2,
+            "texture": {"type": "checker", "mapping": "solid", "scale": 1,
+                        "colour_a": [1, 0.5, 0], "colour_b": [0, 0.25, 1]}}],
+          "shapes": [{"type": "sphere"}]
+        })",
+                                            ".", space);
+        ASSERT_EQ(scene.lights.size(), 1u);
+        const glint::Light& sky = *scene.lights.front();
+        glint::Ray up, west;
+        up.d = glint::normalize(Vec3f(1, 1, 1));
+        west.d = glint::normalize(Vec3f(-1, 1, 1));
+        EXPECT_EQ(sky.radiance(up), Colour(2, 1, 0));
+        EXPECT_EQ(sky.radiance(west), Colour(0, 0.5f, 2));
+        // Sampled uniformly, with the radiance radiance() gives.
+        glint::LightSample s;
+        ASSERT_TRUE(sky.sample(Vec3f(0, 0, 0), {0.3f, 0.7f}, &s));
+        glint::Ray along;
+        along.d = s.wi;
+        EXPECT_EQ(s.radiance, sky.radiance(along));
+        EXPECT_FLOAT_EQ(s.pdf, 1 / (4 * glint::kPi));
+    }
+    std::string error = glint::test::errorOf([&] {
+        makeLight(R"({"file": ")" + dir_ + R"(/x.exr", "texture": {"type": "constant"}})");
+    });
+    EXPECT_NE(error.find("parameter 'texture'"), std::string::npos) << error;
+}
+
 TEST_F(EnvironmentMap, BadMapsAndParametersNameTheParameter) {
     std::string sky = dir_ + "/sky.exr";
     writeMap(sky, 8, 4, [](int, int) { return Colour{1}; });

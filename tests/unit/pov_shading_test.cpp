@@ -131,4 +131,11 @@ INSTANTIATE_TEST_SUITE_P(Cases, PovShading,
                              return std::string(p.param);
                          });
 
+// Scenes with no hand translation, read by the importer only. sky: a sky_sphere, the gradient
+// of a colour map under the sky's rotation, seen directly and in a mirror.
+TEST(PovShadingImported, SkySphereMatchesPovRaysRender) {
+    Comparison cmp = compareWithPov("sky", true);
+    EXPECT_LE(cmp.mismatched, kEdgePixels) << cmp.first;
+}
+
 }  // namespace

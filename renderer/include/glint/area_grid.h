@@ -55,7 +55,8 @@ struct AreaGrid {
         }
         Vec3f fromLight = -wi;  // POV-Ray's light ray runs from the light to the point
         // Too near the z axis for the cross product with z: take the one with y.
-        Vec3f helper = std::fabs(std::fabs(fromLight.z) - 1) < 0.01f ? Vec3f(0, 1, 0) : Vec3f(0, 0, 1);
+        Vec3f helper =
+            std::fabs(std::fabs(fromLight.z) - 1) < 0.01f ? Vec3f(0, 1, 0) : Vec3f(0, 0, 1);
         float length1 = length(axis1);
         Vec3f u = normalize(cross(fromLight, helper));
         Vec3f v = normalize(cross(fromLight, u));
@@ -75,8 +76,12 @@ template <typename Arrival>
 class AreaGridWalk {
   public:
     AreaGridWalk(const AreaGrid& grid, const Vec3f& a1, const Vec3f& a2, Arrival& arrival)
-        : grid_(grid), a1_(a1), a2_(a2), arrival_(arrival),
-          known_(size_t(grid.size1) * grid.size2, 0), values_(known_.size()) {}
+        : grid_(grid),
+          a1_(a1),
+          a2_(a2),
+          arrival_(arrival),
+          known_(size_t(grid.size1) * grid.size2, 0),
+          values_(known_.size()) {}
 
     Colour region(uint32_t u1, uint32_t v1, uint32_t u2, uint32_t v2, uint32_t level) {
         Colour c[4] = {at(u1, v1), at(u2, v1), at(u1, v2), at(u2, v2)};

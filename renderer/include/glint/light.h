@@ -29,9 +29,9 @@ struct LightSample {
     /// intersector's rounding. kNoPrimitive for other lights.
     uint32_t primitive = kNoPrimitive;
     static constexpr uint32_t kNoPrimitive = 0xffffffffu;
-    /// For a delta light with POV-Ray's `area_light`: the grid of points its
-    /// shadow is sampled at (glint/area_grid.h), since ABI 9.0; wi and distance still lead to its
-    /// centre, which is where the shading takes its direction from. Null for every other light.
+    /// For a delta light with POV-Ray's `area_light` (since ABI 9.0): the grid of points its
+    /// shadow is sampled at (glint/area_grid.h). wi and distance still lead to its centre, which
+    /// is where the shading takes its direction from. Null for every other light.
     const AreaGrid* grid = nullptr;
 };
 

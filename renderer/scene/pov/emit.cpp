@@ -84,6 +84,7 @@ void Parser::emitScene() {
 
     emitCamera();
     for (const Light& l : lights_) emitLight(l, Transform{});
+    emitSkySphere();
     if (objects_.empty()) fail(sceneLoc, "the scene has no objects");
     for (const Object& o : objects_) emitObject(o, Transform{}, nullptr, nullptr, Transform{});
 }
@@ -129,6 +130,27 @@ void Parser::emitCamera() {
                    ParamValue::ofString(
                        c.type == Camera::Type::Orthographic ? "orthographic" : "perspective", loc));
     builder_.setCamera(std::move(cam));
+}
+
+void Parser::emitSkySphere() {
+    if (!sky_) return;
+    const Pigment& p = *sky_;
+    ObjectDesc d;
+    d.type = "environment";
+    d.loc = d.typeLoc = p.loc;
+    if (p.pattern) {
+        ObjectDesc pattern = *p.pattern;
+        pattern.params.add("transform", pattern.loc,
+                           ParamValue::ofTransform(p.worldFromPigment, pattern.loc));
+        d.params.add("texture", p.loc, ParamValue::ofObject(std::move(pattern), p.loc));
+    } else {
+        Colour5 c = decodeGamma(p.colour);
+        d.params.add("colour", p.loc, rgb(c.r, c.g, c.b, p.loc));
+    }
+    // POV-Ray's sky is what rays that leave see; the Whitted integrator lights with delta lights
+    // only, so it lights nothing else, as in POV-Ray without radiosity.
+    d.params.add("sampling", p.loc, ParamValue::ofString("uniform", p.loc));
+    builder_.addLight(std::move(d));
 }
 
 void Parser::emitLight(const Light& l, const Transform& worldFromLight) {

@@ -271,6 +271,9 @@ class Parser {
     Light parseLight(const Light* base);
     void parseGlobalSettings();
     void parseBackground();
+    /// sky_sphere { pigment { } transformations }: the environment rays that leave see.
+    void parseSkySphere();
+    void emitSkySphere();
 
     // ---- emit (emit.cpp) ----
     void emitScene();
@@ -302,6 +305,8 @@ class Parser {
     std::vector<Light> lights_;
     std::vector<Object> objects_;
     std::optional<Colour5> background_;
+    /// The sky_sphere's pigment, with the sky's transformations folded into its placement.
+    std::optional<Pigment> sky_;
     Texture defaultTexture_;
     double assumedGamma_ = 1, version_ = 3.7;
     bool assumedGammaGiven_ = false;

@@ -45,8 +45,11 @@ void Parser::parseTopLevel() {
         } else if (k.is("background")) {
             next();
             parseBackground();
-        } else if (k.is("sky_sphere") || k.is("fog") || k.is("media") || k.is("atmosphere") ||
-                   k.is("rainbow") || k.is("photons") || k.is("radiosity")) {
+        } else if (k.is("sky_sphere")) {
+            next();
+            parseSkySphere();
+        } else if (k.is("fog") || k.is("media") || k.is("atmosphere") || k.is("rainbow") ||
+                   k.is("photons") || k.is("radiosity")) {
             Token w = next();
             unsupported(w.loc, "'" + w.text + "'");
             skipBlock();
@@ -280,6 +283,43 @@ void Parser::parseBackground() {
     expect("{");
     background_ = parseColour();
     expect("}");
+}
+
+void Parser::parseSkySphere() {
+    Nest nest(*this);
+    expect("{");
+    std::optional<Pigment> pigment;
+    Transform worldFromSky;
+    for (;;) {
+        const Token& k = peek();
+        if (k.is("}")) break;
+        Transform t;
+        if (parseTransformation(&t)) {
+            worldFromSky = t * worldFromSky;
+            continue;
+        }
+        if (k.kind == Token::Kind::End) expected("'}'");
+        Token w = next();
+        if (w.is("pigment")) {
+            Pigment layer = parsePigment(nullptr);
+            // POV-Ray lays later pigments over earlier ones through their transparency.
+            if (pigment)
+                unsupported(w.loc, "sky_sphere pigments after the first (layered skies)");
+            else
+                pigment = std::move(layer);
+        } else if (w.is("emission")) {
+            unsupported(w.loc, "sky_sphere emission (the pigment is the sky's colour)");
+            parseColour();
+        } else {
+            fail(w.loc, "expected a sky_sphere item (pigment, a transformation) or '}', found " +
+                            describe(w));
+        }
+    }
+    expect("}");
+    if (!pigment) return;
+    pigment->worldFromPigment = worldFromSky * pigment->worldFromPigment;
+    // A later sky_sphere replaces an earlier one, as in POV-Ray.
+    sky_ = std::move(pigment);
 }
 
 }  // namespace glint::pov
