@@ -138,4 +138,11 @@ TEST(PovShadingImported, SkySphereMatchesPovRaysRender) {
     EXPECT_LE(cmp.mismatched, kEdgePixels) << cmp.first;
 }
 
+// looks_like: objects drawn at two lights (one declared and moved where it is used), casting no
+// shadows.
+TEST(PovShadingImported, LooksLikeMatchesPovRaysRender) {
+    Comparison cmp = compareWithPov("looks_like", true);
+    EXPECT_LE(cmp.mismatched, kEdgePixels) << cmp.first;
+}
+
 }  // namespace

@@ -27,6 +27,18 @@ const std::set<std::string> kObjectKeywords = {
 
 }  // namespace
 
+void Light::transform(const Transform& t) {
+    location = t.point(location);
+    pointAt = t.point(pointAt);
+    axis1 = t.vector(axis1);
+    axis2 = t.vector(axis2);
+    if (looksLike) {
+        auto moved = std::make_shared<Object>(*looksLike);
+        moved->transform(t);
+        looksLike = std::move(moved);
+    }
+}
+
 void Object::transform(const Transform& t) {
     worldFromObject = t * worldFromObject;
     if (texture) {
@@ -391,8 +403,7 @@ Object Parser::parseCsg(const Token& t, const char* type) {
             Object child = parseObject();
             for (Light& l : child.lights) {
                 // A light inside an operand moves with it.
-                l.location = child.worldFromObject.point(l.location);
-                l.pointAt = child.worldFromObject.point(l.pointAt);
+                l.transform(child.worldFromObject);
                 o.lights.push_back(l);
             }
             child.lights.clear();

@@ -273,6 +273,10 @@ class Parser {
     void parseBackground();
     /// sky_sphere { pigment { } transformations }: the environment rays that leave see.
     void parseSkySphere();
+    /// looks_like { OBJECT modifiers }: the object at `at`, the light's place, casting no shadows.
+    Object parseLooksLike(const Vec3d& at);
+    /// Moves a top-level light's looks_like object into the scene's objects.
+    void takeLooksLike(Light& l);
     void emitSkySphere();
 
     // ---- emit (emit.cpp) ----

@@ -28,14 +28,13 @@ void Parser::parseTopLevel() {
             Token l = next();
             lights_.push_back(parseLight(nullptr));
             lights_.back().loc = l.loc;
+            takeLooksLike(lights_.back());
         } else if (isObjectKeyword(k)) {
             Object o = parseObject();
             for (Light& l : o.lights) {
-                l.location = o.worldFromObject.point(l.location);
-                l.pointAt = o.worldFromObject.point(l.pointAt);
-                l.axis1 = o.worldFromObject.vector(l.axis1);
-                l.axis2 = o.worldFromObject.vector(l.axis2);
+                l.transform(o.worldFromObject);
                 lights_.push_back(l);
+                takeLooksLike(lights_.back());
             }
             o.lights.clear();
             if (!o.type.empty()) objects_.push_back(std::move(o));
@@ -155,10 +154,7 @@ Light Parser::parseLight(const Light* base) {
         if (k.is("}")) break;
         Transform t;
         if (parseTransformation(&t)) {
-            l.location = t.point(l.location);
-            l.pointAt = t.point(l.pointAt);
-            l.axis1 = t.vector(l.axis1);
-            l.axis2 = t.vector(l.axis2);
+            l.transform(t);
             continue;
         }
         if (k.kind == Token::Kind::End) expected("'}'");
@@ -215,7 +211,10 @@ Light Parser::parseLight(const Light* base) {
             if (peek().kind == Token::Kind::Number || peek().is("on") || peek().is("off") ||
                 peek().is("true") || peek().is("false"))
                 parseFloat();
-        } else if (w.is("looks_like") || w.is("projected_through") || w.is("photons")) {
+        } else if (w.is("looks_like")) {
+            if (l.looksLike) fail(w.loc, "only one looks_like per light_source");
+            l.looksLike = std::make_shared<Object>(parseLooksLike(l.location));
+        } else if (w.is("projected_through") || w.is("photons")) {
             unsupported(w.loc, "'" + w.text + "'");
             skipBlock();
         } else {
@@ -227,6 +226,30 @@ Light Parser::parseLight(const Light* base) {
     }
     expect("}");
     return l;
+}
+
+Object Parser::parseLooksLike(const Vec3d& at) {
+    Nest nest(*this);
+    expect("{");
+    if (!isObjectKeyword(peek())) expected("an object");
+    Object o = parseObject();
+    // POV-Ray moves the object to where the light is when looks_like is read; what follows in
+    // the light moves both.
+    o.transform(Transform::translate(at));
+    while (!peek().is("}")) {
+        if (peek().kind == Token::Kind::End) expected("'}'");
+        if (!parseObjectModifier(o)) expected("an object modifier or '}'");
+    }
+    expect("}");
+    o.noShadow = true;
+    return o;
+}
+
+void Parser::takeLooksLike(Light& l) {
+    if (!l.looksLike) return;
+    Object o = *l.looksLike;
+    l.looksLike.reset();
+    if (!o.type.empty()) objects_.push_back(std::move(o));
 }
 
 void Parser::parseGlobalSettings() {

@@ -75,6 +75,8 @@ struct Texture {
     bool hasNormal = false;
 };
 
+struct Object;
+
 /// A light_source, in the world of the object that holds it.
 struct Light {
     Vec3d location, pointAt{0, 0, 0};
@@ -88,7 +90,12 @@ struct Light {
     Vec3d axis1, axis2;
     int size1 = 1, size2 = 1, adaptive = 0;
     bool jitter = false, circular = false, orient = false;
+    /// looks_like's object, placed at the light (it casts no shadows); null without one.
+    std::shared_ptr<const Object> looksLike;
     FileLoc loc;
+
+    /// Applies a transformation after the ones already given, to the light and its looks_like.
+    void transform(const Transform& t);
 };
 
 /// A geometric object or CSG node: a Glint shape type with its parameters in object space.
