@@ -44,7 +44,8 @@ glint_add_header_test(glint_bezier_tests bezier_test.cpp ${PROJECT_SOURCE_DIR}/p
                       ${CMAKE_CURRENT_SOURCE_DIR}/stability)  # the cases the maps share
 # The subdiv shape against OpenSubdiv's limit surface: the one test that links OpenSubdiv.
 list(FILTER unit_sources EXCLUDE REGEX "/subdiv(_[a-z]+)?_test.cpp$")
-glint_add_test_executable(glint_subdiv_tests unit/subdiv_test.cpp unit/subdiv_shadow_test.cpp)
+glint_add_test_executable(glint_subdiv_tests unit/subdiv_test.cpp unit/subdiv_shadow_test.cpp
+                          unit/subdiv_uv_test.cpp)
 target_link_libraries(glint_subdiv_tests PRIVATE Glint::OpenSubdiv)
 add_dependencies(glint_subdiv_tests glint_subdiv)
 gtest_discover_tests(glint_subdiv_tests DISCOVERY_TIMEOUT 60)

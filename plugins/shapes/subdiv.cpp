@@ -14,6 +14,11 @@
  * | corner_sharpness   | float[] | []                | per corner or one for all; >= 10: infinite |
  * | holes              | int[]   | []                | faces left out of the surface              |
  * | boundary           | string  | "edge_and_corner" | "none", "edge_only", "edge_and_corner"     |
+ * | uvs                | float[] | []                | face-varying texture coordinates, (u, v)   |
+ * | uv_indices         | int[]   | []                | per face corner, as indices; empty: uvs    |
+ * |                    |         |                   | per cage vertex                            |
+ * | uv_interpolation   | string  | "all"             | "none", "corners_only", "corners_plus1",   |
+ * |                    |         |                   | "corners_plus2", "boundaries", "all"       |
  * | method             | string  | "embree"          | "embree" (native) or "osd" (OpenSubdiv)    |
  * | rate               | float   | 8                 | embree: segments per edge (1 to 4096)      |
  * | pixels_per_segment | float   | 0                 | embree: > 0: rate from size on screen      |
@@ -29,8 +34,17 @@
  * corners.
  * "osd" refines the cage with OpenSubdiv Far uniformly to `level`, moves every vertex to its limit
  * position with its limit normal, and renders the triangles as a `mesh` would (area lights
- * included). A cage is an asset as meshes are: placed more than once it is built once and
- * instanced by Embree.
+ * included).
+ * `uvs` are face-varying: `uv_indices` gives each face corner its uv (as `indices` gives its
+ * vertex), so faces meeting at a seam can give a vertex different uvs; without them the uvs are
+ * one per cage vertex. `uv_interpolation` is OpenSubdiv's face-varying linear interpolation,
+ * from "none" (smooth everywhere, seams included) to "all" (linear: bilinear on each quad, the
+ * default, OpenSubdiv's too). "embree" interpolates them with Embree's matching subdivision
+ * mode on a second, face-varying topology (rtcInterpolate at the hit): "corners_only",
+ * "boundaries" and "all" (Embree has nothing that matches the other three); "osd" refines them with
+ * the surface (PrimvarRefiner::InterpolateFaceVarying, then LimitFaceVarying) onto the triangles,
+ * split at seams. Without uvs a hit's uv is its cage face's (u, v). A cage is an asset as meshes
+ * are: placed more than once it is built once and instanced by Embree.
  */
 #include "subdiv/cage_check.h"
 #include "subdiv/obj_cage.h"
@@ -41,6 +55,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -56,6 +71,10 @@ constexpr uint32_t kEmbreeMaxFaceSize = 15;
 // which a cage would not fit in memory anyway.
 constexpr int kMaxLevel = 8;
 
+// Face-varying uvs add, per quad of the last level, their values at every level (8 bytes a
+// level, 11 over all levels as each has a quarter of the next's), their limit (8), and at
+// worst (a seam along every edge) three more mesh vertices split off at its corners (32 each).
+constexpr uint64_t kUvBytesPerRefinedQuad = 11 + 8 + 3 * 32;
 // What refining to the limit holds per quad of the last level, in bytes: Glint's arrays (every
 // level's points, 16; the limit points and tangents, 36; the mesh's positions, normals and uvs,
 // 32; the normals' sums, 12; two triangles' indices, 24) and OpenSubdiv's topology tables (its
@@ -84,6 +103,51 @@ std::vector<float> sharpnessFrom(const glint::ParamDict& params, const char* nam
     std::vector<float> s = params.getFloats(name);
     if (s.size() == 1 && count > 1) s.assign(count, s[0]);
     return s;
+}
+
+SubdivisionCage::UvInterpolation uvInterpolationFrom(const glint::ParamDict& params, bool embree) {
+    using Uv = SubdivisionCage::UvInterpolation;
+    const std::string m = params.getString("uv_interpolation");
+    const std::pair<const char*, Uv> modes[] = {{"none", Uv::None},
+                                                {"corners_only", Uv::CornersOnly},
+                                                {"corners_plus1", Uv::CornersPlus1},
+                                                {"corners_plus2", Uv::CornersPlus2},
+                                                {"boundaries", Uv::Boundaries},
+                                                {"all", Uv::All}};
+    for (const auto& [name, mode] : modes) {
+        if (m != name) continue;
+        // Embree's modes match OpenSubdiv's in these three only (SMOOTH_BOUNDARY, the nearest
+        // to "none", differs from it near seams).
+        if (embree && mode != Uv::CornersOnly && mode != Uv::Boundaries && mode != Uv::All)
+            params.error("uv_interpolation",
+                         "\"" + m +
+                             "\" has no match in Embree's subdivision modes: use \"method\": "
+                             "\"osd\", or \"corners_only\", \"boundaries\" or \"all\"");
+        return mode;
+    }
+    params.error("uv_interpolation",
+                 "must be \"none\", \"corners_only\", \"corners_plus1\", \"corners_plus2\", "
+                 "\"boundaries\" or \"all\", not \"" +
+                     m + "\"");
+}
+
+// Face-varying uvs: (u, v) pairs, indexed per face corner by `uv_indices`, or without them
+// one per cage vertex (the cage's own indices pick them).
+void readUvs(const glint::ParamDict& params, SubdivisionCage* cage) {
+    std::vector<float> flat = params.getFloats("uvs");
+    if (flat.size() % 2 != 0)
+        params.error("uvs", "needs (u, v) pairs, got " + std::to_string(flat.size()) + " numbers");
+    for (size_t i = 0; i + 1 < flat.size(); i += 2) cage->uvs.push_back({flat[i], flat[i + 1]});
+    cage->uvIndices = indicesFrom(params, "uv_indices");
+    if (!cage->uvs.empty() && !params.given("uv_indices")) {
+        if (cage->uvs.size() != cage->positions.size())
+            params.error("uvs", "without \"uv_indices\" needs one (u, v) pair per cage vertex (" +
+                                    std::to_string(cage->positions.size()) + "), got " +
+                                    std::to_string(cage->uvs.size()));
+        cage->uvIndices = cage->indices;
+    }
+    if (cage->uvs.empty() && params.given("uv_interpolation"))
+        params.error("uv_interpolation", "applies to \"uvs\", and none are given");
 }
 
 SubdivisionCage::Boundary boundaryFrom(const glint::ParamDict& params) {
@@ -170,6 +234,10 @@ class Subdiv final : public glint::Shape {
             sharpnessFrom(params, "corner_sharpness", cage->cornerVertices.size());
         cage->holes = indicesFrom(params, "holes");
         cage->boundary = boundaryFrom(params);
+        cage->uvInterpolation = uvInterpolationFrom(params, embree);
+        readUvs(params, cage.get());
+        where.uvs = params.loc("uvs");
+        where.uvIndices = params.loc("uv_indices");
         cage->segmentsPerEdge = rate;
         cage->pixelsPerSegment = params.given("pixels_per_segment") ? pixelsPerSegment : 0;
         where.creases = params.loc("creases");
@@ -181,7 +249,8 @@ class Subdiv final : public glint::Shape {
         if (embree) return new Subdiv(std::shared_ptr<const SubdivisionCage>(std::move(cage)));
         const uint64_t quads = refinedQuads(*cage, level);
         const std::string refused = glint::memoryBudgetExceeded(
-            glint::bytesFor(quads, kBytesPerRefinedQuad),
+            glint::bytesFor(
+                quads, kBytesPerRefinedQuad + (cage->uvs.empty() ? 0 : kUvBytesPerRefinedQuad)),
             "level " + std::to_string(level) + " of a " + std::to_string(cage->faceSizes.size()) +
                 "-face cage (" + std::to_string(quads) + " quads)");
         if (!refused.empty()) params.error("level", refused);
@@ -215,6 +284,10 @@ constexpr glint::ParamSpec kParams[] = {
     {"holes", glint::ParamType::IntArray, "[]", "faces left out"},
     {"boundary", glint::ParamType::String, "\"edge_and_corner\"",
      "\"none\", \"edge_only\" or \"edge_and_corner\""},
+    {"uvs", glint::ParamType::FloatArray, "[]", "(u, v) pairs"},
+    {"uv_indices", glint::ParamType::IntArray, "[]", "per face corner (empty: per vertex)"},
+    {"uv_interpolation", glint::ParamType::String, "\"all\"",
+     "OpenSubdiv's face-varying linear interpolation"},
     {"method", glint::ParamType::String, "\"embree\"", "\"embree\" or \"osd\""},
     {"rate", glint::ParamType::Float, "8", "embree: segments per edge"},
     {"pixels_per_segment", glint::ParamType::Float, "0", "embree: rate from size on screen"},

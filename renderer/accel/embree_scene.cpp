@@ -156,6 +156,35 @@ void resolveSpherePointHit(const GeometryRecord& rec, const Ray& ray, float t, S
     hit->light = rec.light;
 }
 
+// The face-varying uv of a subdivision hit at Embree's (u, v), and dp/du, dp/dv turned from
+// the patch's parameters (s, t) to the uv's: dp/ds = dp/du du/ds + dp/dv dv/ds, and so for t,
+// solved for dp/du and dp/dv. Where the uv map folds or is degenerate there are none (as for
+// triangles: texture lookups there are unfiltered).
+void subdivisionUv(const GeometryRecord& rec, const RTCHit& rtcHit, Vec2f* uv, Vec3f* dpdu,
+                   Vec3f* dpdv) {
+    alignas(16) float U[4], dUds[4], dUdt[4];
+    RTCInterpolateArguments args{};
+    args.geometry = rec.subdivision;
+    args.primID = rtcHit.primID;
+    args.u = rtcHit.u;
+    args.v = rtcHit.v;
+    args.bufferType = RTC_BUFFER_TYPE_VERTEX_ATTRIBUTE;
+    args.bufferSlot = 0;
+    args.P = U;
+    args.dPdu = dUds;
+    args.dPdv = dUdt;
+    args.valueCount = 2;
+    rtcInterpolate(&args);
+    *uv = {U[0], U[1]};
+    const Vec3f dpds = *dpdu, dpdt = *dpdv;
+    float det = dUds[0] * dUdt[1] - dUds[1] * dUdt[0];
+    float inv = 1 / det;
+    *dpdu = (dpds * dUdt[1] - dpdt * dUds[1]) * inv;
+    *dpdv = (dpdt * dUds[0] - dpds * dUdt[0]) * inv;
+    if (!std::isfinite(dpdu->x + dpdu->y + dpdu->z + dpdv->x + dpdv->y + dpdv->z))
+        *dpdu = *dpdv = {0, 0, 0};
+}
+
 // A subdivision surface Embree tessellated itself: the point is where the ray met Embree's
 // triangles, o + t d, with the bound of that (hit_error.h), so that a spawned ray clears the
 // surface Embree actually intersects, and the image shows that surface's position error. The
@@ -192,6 +221,7 @@ void resolveSubdivisionHit(const GeometryRecord& rec, const Ray& ray, const RTCR
     if (!std::isfinite(ng.x + ng.y + ng.z)) ng = ns;
     ng = faceForward(ng, ns);
     hit->uv = {rh.hit.u, rh.hit.v};
+    if (rec.subdivisionUvs) subdivisionUv(rec, rh.hit, &hit->uv, &dpdu, &dpdv);
     placeHit(rec, p, pError, ng, ns, dpdu, dpdv, hit);
 }
 

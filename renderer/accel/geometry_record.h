@@ -50,6 +50,8 @@ struct GeometryRecord {
     // Subdivision: the Embree geometry, for rtcInterpolate (its vertices are in the space of
     // renderFromObject, as triangles' are). The scene holds the reference.
     RTCGeometry subdivision = nullptr;
+    // Its uvs are vertex attribute 0 (face-varying); without, a hit's uv is the face's (u, v).
+    bool subdivisionUvs = false;
 
     // SpherePoints: centre and radius in render space.
     Vec3f sphereCenter;

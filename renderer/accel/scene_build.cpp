@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <span>
 #include <string>
 #include <unordered_map>
@@ -80,6 +81,28 @@ void checkMesh(const TriangleMesh* mesh, std::span<const Transform> placements,
     for (const Transform& t : placements) checkBounds(t.bounds(objectBounds), s);
 }
 
+// The Embree subdivision mode that interpolates a face-varying channel as OpenSubdiv's
+// face-varying linear interpolation does. None for CornersPlus1 and CornersPlus2, which also
+// sharpen where three or more uv regions meet and which Embree does not have, and for None:
+// Embree's SMOOTH_BOUNDARY, its nearest, puts face centres next to a seam some 1e-3 away from
+// OpenSubdiv's limit uv (tests/unit/subdiv_uv_test.cpp measured it).
+std::optional<RTCSubdivisionMode> embreeUvMode(SubdivisionCage::UvInterpolation mode) {
+    using Uv = SubdivisionCage::UvInterpolation;
+    switch (mode) {
+        case Uv::CornersOnly:
+            return RTC_SUBDIVISION_MODE_PIN_CORNERS;
+        case Uv::None:
+        case Uv::CornersPlus1:
+        case Uv::CornersPlus2:
+            return std::nullopt;
+        case Uv::Boundaries:
+            return RTC_SUBDIVISION_MODE_PIN_BOUNDARY;
+        case Uv::All:
+            return RTC_SUBDIVISION_MODE_PIN_ALL;
+    }
+    return std::nullopt;
+}
+
 // As for meshes: the cage is data from outside, and Embree reads its buffers unchecked.
 void checkCage(const SubdivisionCage* cage, std::span<const Transform> placements,
                const ShapeOrigin& s) {
@@ -108,6 +131,21 @@ void checkCage(const SubdivisionCage* cage, std::span<const Transform> placement
         if (i >= nv) fail("a corner names vertex " + std::to_string(i));
     for (uint32_t f : cage->holes)
         if (f >= cage->faceSizes.size()) fail("a hole names face " + std::to_string(f));
+    if (!cage->uvs.empty() || !cage->uvIndices.empty()) {
+        if (cage->uvIndices.size() != cage->indices.size())
+            fail("it has " + std::to_string(cage->uvIndices.size()) + " uv indices for " +
+                 std::to_string(cage->indices.size()) + " face corners");
+        for (uint32_t i : cage->uvIndices)
+            if (i >= cage->uvs.size())
+                fail("uv index " + std::to_string(i) + " exceeds the " +
+                     std::to_string(cage->uvs.size()) + " uvs");
+        for (const Vec2f& uv : cage->uvs)
+            if (!std::isfinite(uv.x + uv.y)) fail("a uv is not finite");
+        if (!embreeUvMode(cage->uvInterpolation))
+            fail(
+                "Embree has no face-varying mode for OpenSubdiv's corners_plus1 and "
+                "corners_plus2 uv interpolation");
+    }
     if (!(cage->segmentsPerEdge >= 1 && cage->segmentsPerEdge <= 4096))
         fail("the tessellation rate is not 1 to 4096 segments per edge");
     if (!(cage->pixelsPerSegment >= 0 && std::isfinite(cage->pixelsPerSegment)))
@@ -174,6 +212,7 @@ class GeometryBuilder {
                                  const ShapeOrigin& origin, GeometryRecord* rec);
     // The level of every face edge of `cage` (indices as Embree has them), one per undirected
     // edge: the finest any placement in viewedFrom_ needs on screen.
+    static bool setFaceVaryingUvs(RTCGeometry geom, const SubdivisionCage& cage, bool mirrored);
     void setEdgeLevels(RTCGeometry geom, const SubdivisionCage& cage, const uint32_t* indices,
                        const ShapeOrigin& origin);
     RTCGeometry buildSpherePoint(const NativeGeometry& sphere, const Transform& renderFromObject,
@@ -437,12 +476,46 @@ RTCGeometry GeometryBuilder::buildSubdivision(const SubdivisionCage& cage,
         std::copy(cage.holes.begin(), cage.holes.end(), holes);
     }
     rtcSetGeometrySubdivisionMode(geom, 0, embreeBoundary(cage.boundary));
+    if (!cage.uvs.empty() && !setFaceVaryingUvs(geom, cage, bake && bake->determinant() < 0))
+        return geom;
     if (cage.pixelsPerSegment > 0)
         setEdgeLevels(geom, cage, idx, origin);
     else
         rtcSetGeometryTessellationRate(geom, cage.segmentsPerEdge);
     rec->subdivision = geom;
+    rec->subdivisionUvs = !cage.uvs.empty();
     return geom;
+}
+
+// The uvs as Embree's vertex attribute 0 over a second index topology, the face-varying one,
+// which rtcInterpolate then reads at hits. Topology 0 is the cage's vertices.
+bool GeometryBuilder::setFaceVaryingUvs(RTCGeometry geom, const SubdivisionCage& cage,
+                                        bool mirrored) {
+    rtcSetGeometryTopologyCount(geom, 2);
+    auto* idx = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(
+        geom, RTC_BUFFER_TYPE_INDEX, 1, RTC_FORMAT_UINT, sizeof(uint32_t), cage.uvIndices.size()));
+    rtcSetGeometryVertexAttributeCount(geom, 1);
+    // Four floats a vertex with the last two zero, as for positions: Embree's kernels load
+    // attributes four floats at a time.
+    auto* uv = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX_ATTRIBUTE,
+                                                           0, RTC_FORMAT_FLOAT2, 4 * sizeof(float),
+                                                           cage.uvs.size()));
+    if (!idx || !uv) return false;
+    std::copy(cage.uvIndices.begin(), cage.uvIndices.end(), idx);
+    // Reversed with the vertex indices, so that each corner keeps its uv.
+    if (mirrored) {
+        uint32_t* face = idx;
+        for (uint32_t n : cage.faceSizes) {
+            std::reverse(face + 1, face + n);
+            face += n;
+        }
+    }
+    for (size_t i = 0; i < cage.uvs.size(); ++i)
+        uv[4 * i] = cage.uvs[i].x, uv[4 * i + 1] = cage.uvs[i].y, uv[4 * i + 2] = 0,
+               uv[4 * i + 3] = 0;
+    rtcSetGeometryVertexAttributeTopology(geom, 0, 1);
+    rtcSetGeometrySubdivisionMode(geom, 1, *embreeUvMode(cage.uvInterpolation));
+    return true;
 }
 
 void GeometryBuilder::setEdgeLevels(RTCGeometry geom, const SubdivisionCage& cage,

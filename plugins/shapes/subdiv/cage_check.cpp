@@ -133,6 +133,37 @@ void checkCage(const SubdivisionCage& cage, const CageLocations& where, uint32_t
         if (h >= cage.faceSizes.size())
             throwError(where.holes, "hole " + std::to_string(h) + " is not a face (the cage has " +
                                         std::to_string(cage.faceSizes.size()) + ")");
+    checkUvs(cage, where);
+}
+
+void checkUvs(const SubdivisionCage& cage, const CageLocations& where) {
+    // As ParamDict::error names a parameter: the arrays are the shape's, not the cage file's.
+    const std::string kUvsKey = "parameter 'uvs' of 'subdiv': ";
+    const std::string kUvIndicesKey = "parameter 'uv_indices' of 'subdiv': ";
+    for (size_t i = 0; i < cage.uvs.size(); ++i)
+        if (!std::isfinite(cage.uvs[i].x + cage.uvs[i].y))
+            throwError(where.uvs, kUvsKey + ("uv " + std::to_string(i) + " is not finite"));
+    if (cage.uvs.empty()) {
+        if (!cage.uvIndices.empty())
+            throwError(where.uvIndices, kUvIndicesKey + "indexes uvs, but no \"uvs\" are given");
+        return;
+    }
+    if (cage.uvIndices.size() != cage.indices.size())
+        throwError(where.uvIndices, kUvIndicesKey + "needs one uv index per face corner (" +
+                                        std::to_string(cage.indices.size()) + "), got " +
+                                        std::to_string(cage.uvIndices.size()));
+    size_t first = 0;
+    for (size_t f = 0; f < cage.faceSizes.size(); ++f) {
+        for (uint32_t k = 0; k < cage.faceSizes[f]; ++k) {
+            uint32_t i = cage.uvIndices[first + k];
+            if (i >= cage.uvs.size())
+                throwError(where.uvIndices, kUvIndicesKey + "face " + std::to_string(f) +
+                                                " uses uv " + std::to_string(i) +
+                                                ", out of range (" +
+                                                std::to_string(cage.uvs.size()) + " uvs)");
+        }
+        first += cage.faceSizes[f];
+    }
 }
 
 }  // namespace glint::shapes::subdiv

@@ -14,7 +14,7 @@ namespace glint::shapes::subdiv {
 /// Where each part of a cage was written, for messages.
 struct CageLocations {
     FileLoc positions, faceSizes, indices, creases, creaseSharpness, corners, cornerSharpness,
-        holes;
+        holes, uvs, uvIndices;
     /// Per face (a cage read from an OBJ file: the line of its "f" statement); empty for
     /// inline arrays, whose faces are reported at `indices`.
     std::vector<FileLoc> faceLines;
@@ -23,5 +23,9 @@ struct CageLocations {
 /// Throws glint::Error when the cage cannot be subdivided. `maxFaceSize` is the largest face
 /// the chosen renderer takes (Embree: 15).
 void checkCage(const SubdivisionCage& cage, const CageLocations& where, uint32_t maxFaceSize);
+
+/// The face-varying uvs of a cage whose faces checkCage() has accepted: finite, one index per
+/// face corner, each naming a uv.
+void checkUvs(const SubdivisionCage& cage, const CageLocations& where);
 
 }  // namespace glint::shapes::subdiv

@@ -74,6 +74,16 @@ struct SubdivisionCage {
     std::vector<float> cornerSharpness;    // one per vertex
     std::vector<uint32_t> holes;           // faces left out of the surface
     Boundary boundary = Boundary::EdgeAndCorner;
+    /// How face-varying uvs meet their own boundaries (seams) and corners: OpenSubdiv's
+    /// face-varying linear interpolation (Sdc::Options::FVarLinearInterpolation), from smooth
+    /// everywhere (None) to linear everywhere (All, bilinear on each quad).
+    enum class UvInterpolation { None, CornersOnly, CornersPlus1, CornersPlus2, Boundaries, All };
+    /// Face-varying texture coordinates (since ABI 9.0): `uvIndices` has one entry per entry of
+    /// `indices`, the uv of that face corner in `uvs`, so that faces meeting at a seam can give
+    /// a vertex different uvs. Both empty: a hit's uv is its face's own parametrisation.
+    std::vector<Vec2f> uvs;
+    std::vector<uint32_t> uvIndices;
+    UvInterpolation uvInterpolation = UvInterpolation::All;
     /// Embree's tessellation: segments along every edge (one rate, so shared edges agree)...
     float segmentsPerEdge = 8;
     /// ...or, when positive, as many along each edge as make each segment this many pixels of
