@@ -25,26 +25,31 @@
  * | level              | int     | 3                 | osd: uniform refinement level (1 to 8)     |
  *
  * Give either `file` or `positions` + `indices`; the sharpness, corner and hole arrays index the
- * cage either way. `boundary` is OpenSubdiv's vertex boundary interpolation (Embree's
- * NO_BOUNDARY, SMOOTH_BOUNDARY and PIN_CORNERS). "embree" hands the cage to Embree's native
- * subdivision geometry, tessellated at `rate` segments along every edge (one rate for the whole
- * cage, so a shared edge is diced alike on both sides: no cracks), or with `pixels_per_segment`
- * at as many segments along each cage edge as make each that many pixels of the image where
- * the edge comes nearest the camera (one rate per edge, crack-free as well); faces take 3 to 15
- * corners.
- * "osd" refines the cage with OpenSubdiv Far uniformly to `level`, moves every vertex to its limit
- * position with its limit normal, and renders the triangles as a `mesh` would (area lights
- * included).
+ * cage either way. A glTF primitive whose extras hold "glint_subdiv" is imported as this shape
+ * (renderer/scene/gltf_subdiv.h: its triangles, or the polygons `face_sizes` says they fan).
+ * `boundary` is OpenSubdiv's vertex boundary interpolation (Embree's NO_BOUNDARY,
+ * SMOOTH_BOUNDARY and PIN_CORNERS).
+ *
+ * "embree" hands the cage to Embree's native subdivision geometry, tessellated at `rate`
+ * segments along every edge (one rate for the whole cage, so a shared edge is diced alike on
+ * both sides: no cracks), or with `pixels_per_segment` at as many segments along each cage edge
+ * as make each that many pixels of the image where the edge comes nearest the camera (one rate
+ * per edge, crack-free as well); faces take 3 to 15 corners.
+ * "osd" refines the cage with OpenSubdiv Far uniformly to `level`, moves every vertex to its
+ * limit position with its limit normal, and renders the triangles as a `mesh` would (area
+ * lights included). A cage is an asset as meshes are: placed more than once it is built once
+ * and instanced by Embree.
+ *
  * `uvs` are face-varying: `uv_indices` gives each face corner its uv (as `indices` gives its
- * vertex), so faces meeting at a seam can give a vertex different uvs; without them the uvs are
- * one per cage vertex. `uv_interpolation` is OpenSubdiv's face-varying linear interpolation,
- * from "none" (smooth everywhere, seams included) to "all" (linear: bilinear on each quad, the
- * default, OpenSubdiv's too). "embree" interpolates them with Embree's matching subdivision
- * mode on a second, face-varying topology (rtcInterpolate at the hit): "corners_only",
- * "boundaries" and "all" (Embree has nothing that matches the other three); "osd" refines them with
- * the surface (PrimvarRefiner::InterpolateFaceVarying, then LimitFaceVarying) onto the triangles,
- * split at seams. Without uvs a hit's uv is its cage face's (u, v). A cage is an asset as meshes
- * are: placed more than once it is built once and instanced by Embree.
+ * vertex), so faces meeting at a seam can give a vertex different uvs; without them the uvs
+ * are one per cage vertex. `uv_interpolation` is OpenSubdiv's face-varying linear
+ * interpolation, from "none" (smooth everywhere, seams included) to "all" (linear: bilinear on
+ * each quad, the default, OpenSubdiv's too). "embree" interpolates them with Embree's matching
+ * subdivision mode on a second, face-varying topology (rtcInterpolate at the hit):
+ * "corners_only", "boundaries" and "all" (Embree has nothing that matches the other three).
+ * "osd" refines them with the surface (PrimvarRefiner::InterpolateFaceVarying, then
+ * LimitFaceVarying) onto the triangles, split at seams. Without uvs a hit's uv is its cage
+ * face's (u, v).
  */
 #include "subdiv/cage_check.h"
 #include "subdiv/obj_cage.h"

@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
 // The glTF 2.0 front end (.gltf, .glb): tinygltf reads the file (scene/gltf_load.cpp), this file
 // walks the node hierarchy of the chosen scene and describes to the SceneBuilder what it finds.
-// Each triangle primitive of a glTF mesh is one mesh asset, placed once per node (and per
-// EXT_mesh_gpu_instancing instance) that uses the mesh, so Embree instances it. glTF's world is
+// Each triangle primitive of a glTF mesh is one mesh asset (or a subdiv cage, when its extras
+// ask: scene/gltf_subdiv.h), placed once per node (and per EXT_mesh_gpu_instancing instance)
+// that uses the mesh, so Embree instances it. glTF's world is
 // Glint's (right-handed, +Y up, metres): no conversion.
 #include "scene/gltf_accessor.h"
 #include "scene/gltf_load.h"
 #include "scene/gltf_objects.h"
+#include "scene/gltf_subdiv.h"
 #include "scene/importer.h"
 
 #include <algorithm>
@@ -408,7 +410,8 @@ std::optional<GltfImporter::Primitive> GltfImporter::primitive(size_t meshIndex,
              prim.indices >= 0 ? pointer("accessors", size_t(prim.indices))
                                : pointer("accessors", size_t(attribute("POSITION"))));
     ObjectDesc desc;
-    desc.type = "mesh";
+    const bool subdivision = gltf::wantsSubdivision(prim, file_, ptr);
+    desc.type = subdivision ? "subdiv" : "mesh";
     desc.loc = desc.typeLoc = loc_;
     Primitive out;
     for (size_t i = 0; i < positions.values.size(); i += 3)
@@ -423,17 +426,25 @@ std::optional<GltfImporter::Primitive> GltfImporter::primitive(size_t meshIndex,
                  at + name);
         return d;
     };
-    std::optional<gltf::AccessorData> normals = perVertex("NORMAL", TINYGLTF_TYPE_VEC3);
     std::optional<gltf::AccessorData> uvs = perVertex("TEXCOORD_0", TINYGLTF_TYPE_VEC2);
-    desc.params.add("positions", loc_, ParamValue::ofNumbers(std::move(positions.values), loc_));
-    desc.params.add("indices", loc_, ParamValue::ofNumbers(std::move(indices), loc_));
-    if (normals)
-        desc.params.add("normals", loc_, ParamValue::ofNumbers(std::move(normals->values), loc_));
-    if (uvs) {
-        // glTF's texture coordinates start at the image's top left, OBJ's (and Glint's) at its
-        // bottom left.
+    // glTF's texture coordinates start at the image's top left, OBJ's (and Glint's) at its
+    // bottom left.
+    if (uvs)
         for (size_t i = 1; i < uvs->values.size(); i += 2) uvs->values[i] = 1 - uvs->values[i];
-        desc.params.add("uvs", loc_, ParamValue::ofNumbers(std::move(uvs->values), loc_));
+    if (subdivision) {
+        // The surface has its own normals: NORMAL is not read.
+        gltf::describeSubdivision(prim, positions.values, indices,
+                                  uvs ? std::move(uvs->values) : std::vector<double>{}, file_, ptr,
+                                  loc_, &desc.params);
+    } else {
+        std::optional<gltf::AccessorData> normals = perVertex("NORMAL", TINYGLTF_TYPE_VEC3);
+        desc.params.add("positions", loc_,
+                        ParamValue::ofNumbers(std::move(positions.values), loc_));
+        desc.params.add("indices", loc_, ParamValue::ofNumbers(std::move(indices), loc_));
+        if (normals)
+            desc.params.add("normals", loc_,
+                            ParamValue::ofNumbers(std::move(normals->values), loc_));
+        if (uvs) desc.params.add("uvs", loc_, ParamValue::ofNumbers(std::move(uvs->values), loc_));
     }
     out.asset = builder_.addShape(std::move(desc));
     out.material = material(prim.material, ptr + "/material");
