@@ -4,7 +4,7 @@
  *
  * | parameter          | type    | default           | meaning                                    |
  * |--------------------|---------|-------------------|--------------------------------------------|
- * | file               | path    | ""                | Wavefront OBJ cage (v and f statements)    |
+ * | file               | path    | ""                | Wavefront OBJ cage (v, vt and f)           |
  * | positions          | vec3[]  | []                | inline cage vertices                       |
  * | face_sizes         | int[]   | []                | corners per face; empty: all quads         |
  * | indices            | int[]   | []                | faces' vertex indices, counter-clockwise   |
@@ -42,7 +42,8 @@
  *
  * `uvs` are face-varying: `uv_indices` gives each face corner its uv (as `indices` gives its
  * vertex), so faces meeting at a seam can give a vertex different uvs; without them the uvs
- * are one per cage vertex. `uv_interpolation` is OpenSubdiv's face-varying linear
+ * are one per cage vertex. An OBJ cage's are its vt, where its faces' corners name them.
+ * `uv_interpolation` is OpenSubdiv's face-varying linear
  * interpolation, from "none" (smooth everywhere, seams included) to "all" (linear: bilinear on
  * each quad, the default, OpenSubdiv's too). "embree" interpolates them with Embree's matching
  * subdivision mode on a second, face-varying topology (rtcInterpolate at the hit):
@@ -140,6 +141,12 @@ SubdivisionCage::UvInterpolation uvInterpolationFrom(const glint::ParamDict& par
 // one per cage vertex (the cage's own indices pick them).
 void readUvs(const glint::ParamDict& params, SubdivisionCage* cage) {
     std::vector<float> flat = params.getFloats("uvs");
+    if (!cage->uvs.empty()) {
+        // From the cage file's vt statements.
+        for (const char* key : {"uvs", "uv_indices"})
+            if (params.given(key)) params.error(key, "the cage file gives its uvs already");
+        return;
+    }
     if (flat.size() % 2 != 0)
         params.error("uvs", "needs (u, v) pairs, got " + std::to_string(flat.size()) + " numbers");
     for (size_t i = 0; i + 1 < flat.size(); i += 2) cage->uvs.push_back({flat[i], flat[i + 1]});
@@ -240,9 +247,10 @@ class Subdiv final : public glint::Shape {
         cage->holes = indicesFrom(params, "holes");
         cage->boundary = boundaryFrom(params);
         cage->uvInterpolation = uvInterpolationFrom(params, embree);
+        const bool uvsFromFile = !cage->uvs.empty();
         readUvs(params, cage.get());
-        where.uvs = params.loc("uvs");
-        where.uvIndices = params.loc("uv_indices");
+        where.uvs = uvsFromFile ? params.loc("file") : params.loc("uvs");
+        where.uvIndices = uvsFromFile ? params.loc("file") : params.loc("uv_indices");
         cage->segmentsPerEdge = rate;
         cage->pixelsPerSegment = params.given("pixels_per_segment") ? pixelsPerSegment : 0;
         where.creases = params.loc("creases");

@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <random>
 #include <string>
@@ -459,6 +460,61 @@ TEST(SubdivUv, BadUvArraysAreErrorsNamingTheKey) {
     EXPECT_EQ(cubeError(R"("method": "osd", "uvs": [0,0, 1,0, 1,1, 0,1], )" + quads +
                         R"(3], "uv_interpolation": "corners_plus2")"),
               "no error");
+}
+
+// An OBJ cage's vt statements, named by its faces' corners, are its face-varying uvs: the same
+// surface and uvs as the inline arrays, and bad references errors at the file's line.
+TEST(SubdivUv, ObjCageUvsAreItsTextureCoordinates) {
+    const Layout charts = faceCharts();
+    std::string obj;
+    for (const auto& p : kCubeVertices)
+        obj += "v " + std::to_string(p[0]) + " " + std::to_string(p[1]) + " " +
+               std::to_string(p[2]) + "\n";
+    char line[64];
+    for (const UvD& uv : charts.uvs) {
+        std::snprintf(line, sizeof line, "vt %.17g %.17g\n", uv.u, uv.v);
+        obj += line;
+    }
+    for (size_t c = 0; c < kCubeIndices.size(); ++c) {
+        std::snprintf(line, sizeof line, "%s %d/%d/1%s", c % 4 == 0 ? "f" : "", kCubeIndices[c] + 1,
+                      charts.indices[c] + 1, c % 4 == 3 ? "\n" : "");
+        obj += line;
+    }
+    std::string dir = glint::test::makeTempDir();
+    glint::test::writeFile(dir + "/cube.obj", obj + "vn 0 0 1\n");
+    glint::SceneDescription fromObj = glint::test::loadScene(
+        R"({"camera": {"type": "perspective"}, "shapes": [{"type": "subdiv", "file": "cube.obj"}]})",
+        dir);
+    glint::SceneDescription inlineDesc = cube(uvJson(charts, "all"));
+    glint::EmbreeScene a(fromObj), b(inlineDesc);
+    for (const glint::Ray& ray : raysAtTheCube(500)) {
+        glint::SurfaceHit ha, hb;
+        ASSERT_TRUE(a.intersect(ray, 1e30f, &ha));
+        ASSERT_TRUE(b.intersect(ray, 1e30f, &hb));
+        EXPECT_EQ(ha.p, hb.p);
+        EXPECT_EQ(ha.uv.x, hb.uv.x);
+        EXPECT_EQ(ha.uv.y, hb.uv.y);
+    }
+    auto objError = [&](const std::string& text) {
+        glint::test::writeFile(dir + "/bad.obj", text);
+        return glint::test::errorOf([&] {
+            glint::test::loadScene(
+                R"({"camera": {"type": "perspective"}, "shapes": [{"type": "subdiv", "file": "bad.obj"}]})",
+                dir);
+        });
+    };
+    const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\n";
+    std::string e = objError(triangle + "f 1/1 2/2 3/3\n");
+    EXPECT_NE(e.find("bad.obj:6:13"), std::string::npos) << e;
+    EXPECT_NE(e.find("texture coordinate index 3 is out of range (2 defined)"), std::string::npos)
+        << e;
+    e = objError(triangle + "f 1/1 2/2 3\n");
+    EXPECT_NE(e.find("bad.obj:6:"), std::string::npos) << e;
+    EXPECT_NE(e.find("some corners of the face give a texture coordinate"), std::string::npos) << e;
+    e = objError(triangle + "v 1 1 0\nf 1/1 2/2 3/1\nf 2 4 3\n");
+    EXPECT_NE(e.find("bad.obj:8:"), std::string::npos) << e;
+    EXPECT_NE(e.find("an earlier face's do"), std::string::npos) << e;
+    std::filesystem::remove_all(dir);
 }
 
 }  // namespace
