@@ -76,6 +76,7 @@ add_library(glint_engine STATIC
   host/imageio.cpp
   accel/device.cpp
   accel/hit_error.cpp
+  accel/subdivision_modes.cpp
   accel/tessellation_rate.cpp
   accel/user_geometry.cpp
   accel/transmission_filter.cpp
