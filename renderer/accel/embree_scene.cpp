@@ -156,6 +156,24 @@ void resolveSpherePointHit(const GeometryRecord& rec, const Ray& ray, float t, S
     hit->light = rec.light;
 }
 
+// `count` floats of a subdivision hit's buffer (slot 0) at Embree's (u, v), with their
+// derivatives along the patch's parameters; each array holds at least 4 floats, 16-byte aligned.
+void interpolateSubdivision(const GeometryRecord& rec, const RTCHit& rtcHit, RTCBufferType buffer,
+                            unsigned count, float* value, float* dds, float* ddt) {
+    RTCInterpolateArguments args{};
+    args.geometry = rec.subdivision;
+    args.primID = rtcHit.primID;
+    args.u = rtcHit.u;
+    args.v = rtcHit.v;
+    args.bufferType = buffer;
+    args.bufferSlot = 0;
+    args.P = value;
+    args.dPdu = dds;
+    args.dPdv = ddt;
+    args.valueCount = count;
+    rtcInterpolate(&args);
+}
+
 // The face-varying uv of a subdivision hit at Embree's (u, v), and dp/du, dp/dv turned from
 // the patch's parameters (s, t) to the uv's: dp/ds = dp/du du/ds + dp/dv dv/ds, and so for t,
 // solved for dp/du and dp/dv. Where the uv map folds or is degenerate there are none (as for
@@ -163,18 +181,7 @@ void resolveSpherePointHit(const GeometryRecord& rec, const Ray& ray, float t, S
 void subdivisionUv(const GeometryRecord& rec, const RTCHit& rtcHit, Vec2f* uv, Vec3f* dpdu,
                    Vec3f* dpdv) {
     alignas(16) float U[4], dUds[4], dUdt[4];
-    RTCInterpolateArguments args{};
-    args.geometry = rec.subdivision;
-    args.primID = rtcHit.primID;
-    args.u = rtcHit.u;
-    args.v = rtcHit.v;
-    args.bufferType = RTC_BUFFER_TYPE_VERTEX_ATTRIBUTE;
-    args.bufferSlot = 0;
-    args.P = U;
-    args.dPdu = dUds;
-    args.dPdv = dUdt;
-    args.valueCount = 2;
-    rtcInterpolate(&args);
+    interpolateSubdivision(rec, rtcHit, RTC_BUFFER_TYPE_VERTEX_ATTRIBUTE, 2, U, dUds, dUdt);
     *uv = {U[0], U[1]};
     const Vec3f dpds = *dpdu, dpdt = *dpdv;
     float det = dUds[0] * dUdt[1] - dUds[1] * dUdt[0];
@@ -198,18 +205,7 @@ void resolveSubdivisionHit(const GeometryRecord& rec, const Ray& ray, const RTCR
     auto [p, pError] =
         accel::rayPoint(local.o, local.d, rh.ray.tfar, rec.instance ? kInstanceRoundings : 0);
     alignas(16) float P[4], dPdu[4], dPdv[4];
-    RTCInterpolateArguments args{};
-    args.geometry = rec.subdivision;
-    args.primID = rh.hit.primID;
-    args.u = rh.hit.u;
-    args.v = rh.hit.v;
-    args.bufferType = RTC_BUFFER_TYPE_VERTEX;
-    args.bufferSlot = 0;
-    args.P = P;
-    args.dPdu = dPdu;
-    args.dPdv = dPdv;
-    args.valueCount = 3;
-    rtcInterpolate(&args);
+    interpolateSubdivision(rec, rh.hit, RTC_BUFFER_TYPE_VERTEX, 3, P, dPdu, dPdv);
     Vec3f dpdu{dPdu[0], dPdu[1], dPdu[2]}, dpdv{dPdv[0], dPdv[1], dPdv[2]};
     // Embree's Ng is that of the triangle it hit (object space for instances): the plane a
     // spawned ray's offset has to clear.
