@@ -47,8 +47,13 @@ Value Parser::parseAnyValue(bool* needsSemicolon) {
         value.type = Value::Type::Material;
         value.texture = holder.texture;
         value.interior = holder.interior;
-    } else if (k.is("sky_sphere") || k.is("fog") || k.is("media") || k.is("rainbow") ||
-               k.is("density") || k.is("photons") || k.is("radiosity")) {
+    } else if (k.is("sky_sphere")) {
+        next();
+        value.type = Value::Type::SkySphere;
+        if (std::optional<Pigment> sky = parseSkySphere())
+            value.pigment = std::make_shared<Pigment>(std::move(*sky));
+    } else if (k.is("fog") || k.is("media") || k.is("rainbow") || k.is("density") ||
+               k.is("photons") || k.is("radiosity")) {
         Token w = next();
         unsupported(w.loc, "'" + w.text + "'");
         skipBlock();

@@ -68,6 +68,8 @@ const char* typeName(Value::Type type) {
             return "material";
         case Value::Type::Function:
             return "function";
+        case Value::Type::SkySphere:
+            return "sky_sphere";
         case Value::Type::Unsupported:
             return "unsupported item";
     }

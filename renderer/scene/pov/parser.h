@@ -271,8 +271,9 @@ class Parser {
     Light parseLight(const Light* base);
     void parseGlobalSettings();
     void parseBackground();
-    /// sky_sphere { pigment { } transformations }: the environment rays that leave see.
-    void parseSkySphere();
+    /// sky_sphere { [IDENTIFIER] pigment { } transformations }: the pigment rays that leave see,
+    /// the sky's transformations folded into its placement; none without a pigment.
+    std::optional<Pigment> parseSkySphere();
     /// looks_like { OBJECT modifiers }: the object at `at`, the light's place, casting no shadows.
     Object parseLooksLike(const Vec3d& at);
     /// Moves a top-level light's looks_like object into the scene's objects.

@@ -46,7 +46,8 @@ void Parser::parseTopLevel() {
             parseBackground();
         } else if (k.is("sky_sphere")) {
             next();
-            parseSkySphere();
+            // A later sky_sphere replaces an earlier one, as in POV-Ray.
+            if (std::optional<Pigment> sky = parseSkySphere()) sky_ = std::move(sky);
         } else if (k.is("fog") || k.is("media") || k.is("atmosphere") || k.is("rainbow") ||
                    k.is("photons") || k.is("radiosity")) {
             Token w = next();
@@ -308,11 +309,18 @@ void Parser::parseBackground() {
     expect("}");
 }
 
-void Parser::parseSkySphere() {
+std::optional<Pigment> Parser::parseSkySphere() {
     Nest nest(*this);
     expect("{");
     std::optional<Pigment> pigment;
     Transform worldFromSky;
+    if (peek().kind == Token::Kind::Identifier) {
+        const Value* v = lookup(peek().text);
+        if (v && v->type == Value::Type::SkySphere) {
+            next();
+            if (v->pigment) pigment = *v->pigment;
+        }
+    }
     for (;;) {
         const Token& k = peek();
         if (k.is("}")) break;
@@ -339,10 +347,8 @@ void Parser::parseSkySphere() {
         }
     }
     expect("}");
-    if (!pigment) return;
-    pigment->worldFromPigment = worldFromSky * pigment->worldFromPigment;
-    // A later sky_sphere replaces an earlier one, as in POV-Ray.
-    sky_ = std::move(pigment);
+    if (pigment) pigment->worldFromPigment = worldFromSky * pigment->worldFromPigment;
+    return pigment;
 }
 
 }  // namespace glint::pov

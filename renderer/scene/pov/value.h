@@ -185,7 +185,9 @@ struct Value {
         RandomStream,
         Material,
         Function,
-        /// What an unsupported declaration (function, spline, sky_sphere, ...) leaves behind.
+        /// A sky_sphere: its pigment (in `pigment`) with the sky's transformations folded in.
+        SkySphere,
+        /// What an unsupported declaration (function, spline, fog, ...) leaves behind.
         Unsupported
     };
     Type type = Type::Float;
