@@ -128,7 +128,7 @@ endforeach()
 # that two clusters never compete for the cores, nor two cases for the venv's first install.
 add_executable(glint_exr_equal tools/exr_equal.cpp)
 target_link_libraries(glint_exr_equal PRIVATE OpenImageIO::OpenImageIO Glint::warnings)
-foreach(case kill_worker input_error ship bad_input)
+foreach(case kill_worker give_up input_error ship bad_input)
   add_test(NAME tools.farm_${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_farm.py ${case}
                    $<TARGET_FILE:glint> $<TARGET_FILE:glint_exr_equal>

@@ -12,6 +12,9 @@
                second on another worker), the killed worker's glint died with it before it
                wrote anything, every job has one jobs.csv line with exit 0, parts/ holds
                exactly the 12 finished parts, and the progress bar reached 100% of the frame
+  give_up      with --retries 0 a job whose worker is SIGKILLed mid-render is given up: the
+               farm exits 1 within a minute, naming the job and its logs, the other jobs are
+               cancelled, and an existing OUT is untouched
   input_error  a job whose glint refuses its input (adaptive sampling cut into sample ranges:
                exit 2 on the worker, after `glint info` accepted the scene) fails the farm with
                exit 2 and glint's message, no job is run twice, and an existing OUT is untouched
@@ -201,6 +204,50 @@ def case_kill_worker(glint, exr_equal, work):
         stop_farm(proc)
 
 
+def case_give_up(glint, exr_equal, work):
+    ensure_environment()
+    scene = write_scene(work, "s.json", SCENE)
+    out = work / "out.exr"
+    out.write_bytes(b"an earlier image")
+    farm_dir = work / "farm"
+    stderr = open(work / "farm.stderr", "w+")
+    proc = subprocess.Popen(
+        [sys.executable, FARM, "render", scene, "-o", out, "--tiles", "2x2", "--sample-chunks",
+         "3", "--workers", "2", "--threads-per-job", "1", "--glint", glint, "--work-dir",
+         farm_dir, "--retries", "0"], env=farm_env(), stderr=stderr, text=True)
+    try:
+        victim = wait_for_victim(farm_dir, time.monotonic() + 120)
+        check(victim is not None, "a job's glint was seen rendering")
+        if not victim:
+            return
+        os.kill(victim["pid"], signal.SIGKILL)
+        print(f"killed worker {victim['worker']} (pid {victim['pid']}) during job "
+              f"{victim['job']}", flush=True)
+        killed_at = time.monotonic()
+        try:
+            status = proc.wait(timeout=120)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            status = proc.wait()
+        waited = time.monotonic() - killed_at
+        stderr.seek(0)
+        log = stderr.read()
+        print(log, end="", flush=True)
+        check(status == 1, f"the farm gives up with exit 1 (status {status})")
+        check(waited < 60, f"it gave up within a minute of the kill ({waited:.1f} s)")
+        check(f"job {victim['job']}: its worker died 1 times" in log,
+              "the error names the job that was given up")
+        check(str(farm_dir / "logs") in log, "the error points at the jobs' logs")
+        rows = []
+        if (farm_dir / "jobs.csv").exists():
+            with open(farm_dir / "jobs.csv") as f:
+                rows = list(csv.DictReader(f))
+        check(len(rows) < 12, f"the jobs left were not all run ({len(rows)} of 12 finished)")
+        check(out.read_bytes() == b"an earlier image", "the existing OUT is untouched")
+    finally:
+        stop_farm(proc)
+
+
 def case_input_error(glint, exr_equal, work):
     ensure_environment()
     adaptive = json.loads(json.dumps(SCENE))
@@ -300,8 +347,8 @@ def case_bad_input(glint, exr_equal, work):
 
 
 def main():
-    if len(sys.argv) != 5 or sys.argv[1] not in ("kill_worker", "input_error", "ship",
-                                                 "bad_input"):
+    if len(sys.argv) != 5 or sys.argv[1] not in ("kill_worker", "give_up", "input_error",
+                                                 "ship", "bad_input"):
         sys.exit(__doc__)
     case, glint, exr_equal, work = sys.argv[1], *map(pathlib.Path, sys.argv[2:])
     work = work / case
