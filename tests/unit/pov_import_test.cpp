@@ -295,6 +295,35 @@ TEST(PovScene, CsgInverseAndUnionsMapOntoGlintsShapes) {
     EXPECT_EQ(black->classic(hit).pigment.r, 0);
 }
 
+TEST(PovScene, ArrayElementsNameTexturesPigmentsFinishesInteriorsAndMaterials) {
+    glint::SceneDescription s = loadPov(
+        "#declare T = array[2] { texture { pigment { rgb <1, 0, 0> } },\n"
+        "                        texture { pigment { rgb <0, 0, 1> } } }\n"
+        "#declare P = array[1] { pigment { rgb <0, 1, 0> } }\n"
+        "#declare F = array[1] { finish { diffuse 0.25 } }\n"
+        "#declare M = array[1] { material { texture { pigment { rgb 0.5 } } } }\n"
+        "sphere { 0, 1 texture { T[1] } }\n"
+        "sphere { 0, 1 pigment { P[0] } finish { F[0] } translate 3*x }\n"
+        "sphere { 0, 1 material { M[0] } translate 6*x }\n");
+    ASSERT_EQ(s.shapes.size(), 3u);
+    glint::SurfaceHit hit;
+    glint::ClassicFinish f[3];
+    for (int i = 0; i < 3; ++i) {
+        const glint::ClassicShading* c = s.shapes[i].placements[0].material->classicShading();
+        ASSERT_TRUE(c);
+        f[i] = c->classic(hit);
+    }
+    EXPECT_EQ(f[0].pigment, glint::Colour(0, 0, 1));
+    EXPECT_EQ(f[1].pigment, glint::Colour(0, 1, 0));
+    EXPECT_EQ(f[1].diffuse, 0.25f);
+    EXPECT_EQ(f[2].pigment, glint::Colour(0.5f));
+    std::string e = errorOf([] {
+        loadPov("#declare P = array[1] { pigment { rgb 1 } }\nsphere { 0, 1 texture { P[0] } }");
+    });
+    EXPECT_NE(e.find("scene.pov:2:"), std::string::npos) << e;
+    EXPECT_NE(e.find("is a pigment, not a texture"), std::string::npos) << e;
+}
+
 TEST(PovScene, ASceneRendersAsPovRayRendersIt) {
     // tools/pov-reference rendered reference.exr with POV-Ray 3.7 at 96x72, no antialiasing.
     if (!fs::exists(kPovInclude))

@@ -42,13 +42,7 @@ void Parser::parseTextureItems(Texture& tex, const Token& start) {
         return;
     }
     // texture { [IDENT] items }
-    if (peek().kind == Token::Kind::Identifier) {
-        const Value* v = lookup(peek().text);
-        if (v && v->type == Value::Type::Texture) {
-            next();
-            tex = *v->texture;
-        }
-    }
+    if (std::optional<Value> v = acceptDeclared(Value::Type::Texture)) tex = *v->texture;
     for (;;) {
         const Token& k = peek();
         if (k.is("}")) break;
@@ -87,13 +81,7 @@ Pigment Parser::parsePigment(const Pigment* base) {
     Pigment p = base ? *base : Pigment{};
     p.loc = peek().loc;
     expect("{");
-    if (peek().kind == Token::Kind::Identifier) {
-        const Value* v = lookup(peek().text);
-        if (v && v->type == Value::Type::Pigment) {
-            next();
-            p = *v->pigment;
-        }
-    }
+    if (std::optional<Value> v = acceptDeclared(Value::Type::Pigment)) p = *v->pigment;
     ObjectDesc pattern;
     std::string patternName;
     bool patterned = false;
@@ -297,13 +285,7 @@ std::vector<MapEntry> Parser::parseColourMap() {
 Finish Parser::parseFinish(const Finish* base) {
     Finish f = base ? *base : Finish{};
     expect("{");
-    if (peek().kind == Token::Kind::Identifier) {
-        const Value* v = lookup(peek().text);
-        if (v && v->type == Value::Type::Finish) {
-            next();
-            f = *v->finish;
-        }
-    }
+    if (std::optional<Value> v = acceptDeclared(Value::Type::Finish)) f = *v->finish;
     auto rgb = [&](std::array<double, 3>* out) {
         Colour5 c = parseColour();
         *out = {c.r, c.g, c.b};
@@ -395,13 +377,7 @@ Finish Parser::parseFinish(const Finish* base) {
 Interior Parser::parseInterior(const Interior* base) {
     Interior in = base ? *base : Interior{};
     expect("{");
-    if (peek().kind == Token::Kind::Identifier) {
-        const Value* v = lookup(peek().text);
-        if (v && v->type == Value::Type::Interior) {
-            next();
-            in = *v->interior;
-        }
-    }
+    if (std::optional<Value> v = acceptDeclared(Value::Type::Interior)) in = *v->interior;
     for (;;) {
         const Token& k = peek();
         if (k.is("}")) break;
@@ -439,15 +415,31 @@ void Parser::parseNormal() {
     skipBlock();
 }
 
+std::optional<Value> Parser::acceptDeclared(Value::Type type) {
+    if (peek().kind != Token::Kind::Identifier) return std::nullopt;
+    const Value* v = lookup(peek().text);
+    if (!v) return std::nullopt;
+    if (v->type == type) {
+        next();
+        return *v;
+    }
+    if (v->type != Value::Type::Array) return std::nullopt;
+    // An array's name can only start an element here: texture { Textures[i] }.
+    Token name = next();
+    std::shared_ptr<Array> array = v->array;
+    const std::optional<Value>& element = array->at(parseIndices(*array, name));
+    if (!element) fail(name.loc, "this element of '" + name.text + "' was never assigned");
+    if (element->type != type)
+        fail(name.loc, "this element of '" + name.text + "' is a " + typeName(element->type) +
+                           ", not a " + typeName(type));
+    return *element;
+}
+
 void Parser::parseMaterial(Object& o) {
     expect("{");
-    if (peek().kind == Token::Kind::Identifier) {
-        const Value* v = lookup(peek().text);
-        if (v && v->type == Value::Type::Material) {
-            next();
-            if (v->texture) o.texture = v->texture;
-            if (v->interior) o.interior = v->interior;
-        }
+    if (std::optional<Value> v = acceptDeclared(Value::Type::Material)) {
+        if (v->texture) o.texture = v->texture;
+        if (v->interior) o.interior = v->interior;
     }
     for (;;) {
         const Token& k = peek();

@@ -210,6 +210,9 @@ class Parser {
     Value parseVectorLiteral();
     /// The indices of an element access `name[i][j]`, checked against the array's sizes.
     std::vector<int> parseIndices(const Array& array, const Token& name);
+    /// The declared value of `type` that the next tokens name, an identifier or an array
+    /// element (NAME[i]...), consumed; nothing, with nothing consumed, when they name none.
+    std::optional<Value> acceptDeclared(Value::Type type);
     /// Skips a parenthesised list: "( ... )".
     void skipParens();
 
