@@ -421,6 +421,12 @@ TEST(PovShapesScene, PolynomialSurfacesRenderAsPovRayRendersThem) {
     RecordProperty("psnr_db", std::to_string(p));
 }
 
+TEST(PovShapesScene, SuperellipsoidsRenderAsPovRayRendersThem) {
+    double p = psnrAgainstPovRay("superellipsoid");
+    EXPECT_GE(p, kMinPsnr) << "PSNR " << p << " dB";
+    RecordProperty("psnr_db", std::to_string(p));
+}
+
 TEST(PovShapesScene, ABicubicPatchRendersAsPovRayRendersIt) {
     double p = psnrAgainstPovRay("bicubic");
     // POV-Ray renders a patch as flat triangles (2^u_steps x 2^v_steps pairs at most), Glint

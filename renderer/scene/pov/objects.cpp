@@ -15,15 +15,15 @@ namespace {
 
 // Objects POV-Ray has that Glint does not render (yet): a warning, and the object is skipped.
 const std::set<std::string> kUnsupportedObjects = {
-    "lathe",         "sor",        "prism",        "superellipsoid", "height_field", "text",
-    "julia_fractal", "parametric", "sphere_sweep", "ovus",           "lemon",        "fractal"};
+    "lathe",      "sor",          "prism", "height_field", "text",   "julia_fractal",
+    "parametric", "sphere_sweep", "ovus",  "lemon",        "fractal"};
 
 const std::set<std::string> kObjectKeywords = {
-    "sphere",       "box",          "cylinder",     "cone",       "plane",           "disc",
-    "torus",        "quadric",      "polygon",      "triangle",   "smooth_triangle", "mesh",
-    "mesh2",        "union",        "intersection", "difference", "merge",           "object",
-    "light_source", "isosurface",   "blob",         "poly",       "cubic",           "quartic",
-    "polynomial",   "bicubic_patch"};
+    "sphere",       "box",           "cylinder",      "cone",       "plane",           "disc",
+    "torus",        "quadric",       "polygon",       "triangle",   "smooth_triangle", "mesh",
+    "mesh2",        "union",         "intersection",  "difference", "merge",           "object",
+    "light_source", "isosurface",    "blob",          "poly",       "cubic",           "quartic",
+    "polynomial",   "bicubic_patch", "superellipsoid"};
 
 }  // namespace
 
@@ -173,6 +173,7 @@ Object Parser::parseObject() {
     if (k == "blob") return parseBlob(t);
     if (k == "poly" || k == "cubic" || k == "quartic" || k == "polynomial") return parsePoly(t);
     if (k == "bicubic_patch") return parseBicubicPatch(t);
+    if (k == "superellipsoid") return parseSuperellipsoid(t);
     if (k == "triangle" || k == "smooth_triangle") return parseTriangle(t, k == "smooth_triangle");
     if (k == "light_source") {
         o.lights.push_back(parseLight(nullptr));

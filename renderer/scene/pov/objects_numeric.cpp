@@ -441,6 +441,20 @@ bool Parser::polyContainer(Object& o, const Object& bound, bool clip) {
 
 // ---- bicubic_patch -----------------------------------------------------------------------------
 
+Object Parser::parseSuperellipsoid(const Token& t) {
+    // (|x|^(2/e) + |y|^(2/e))^(e/n) + |z|^(2/n) = 1, POV-Ray's superellipsoid, as the implicit's
+    // built-in of that formula: inside the unit cube, which it touches only where it is flat.
+    Object o = openObject(t, "implicit", /*solid=*/true);
+    FileLoc l = peek().loc;
+    std::array<double, 5> en = parseVectorN(2);
+    if (!(en[0] > 0 && en[1] > 0)) fail(l, "a superellipsoid's exponents must be positive");
+    const double exponents[2] = {en[0], en[1]};
+    o.params.add("builtin", t.loc, ParamValue::ofString("superellipsoid", t.loc));
+    o.params.add("exponents", l, ParamValue::ofNumbers(std::span<const double>(exponents, 2), l));
+    parseObjectModifiers(o);
+    return o;
+}
+
 Object Parser::parseBicubicPatch(const Token& t) {
     Object o = openObject(t, "bicubic_patch", /*solid=*/false);
     // The settings' values end before a '<': "v_steps 4 <0, 0, 0>" is a setting and the

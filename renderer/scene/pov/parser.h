@@ -235,6 +235,7 @@ class Parser {
 
     Object parseIsosurface(const Token& t);
     Object parseBlob(const Token& t);
+    Object parseSuperellipsoid(const Token& t);
     Object parsePoly(const Token& t);
     Object parseBicubicPatch(const Token& t);
     /// A poly's container from its bounded_by or clipped_by (`clip`), when that is a box or
