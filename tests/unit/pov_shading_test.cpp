@@ -138,6 +138,12 @@ TEST(PovShadingImported, SkySphereMatchesPovRaysRender) {
     EXPECT_LE(cmp.mismatched, kEdgePixels) << cmp.first;
 }
 
+// csg_union: unions as operands of a difference and an intersection.
+TEST(PovShadingImported, UnionsCutByCsgMatchPovRaysRender) {
+    Comparison cmp = compareWithPov("csg_union", true);
+    EXPECT_LE(cmp.mismatched, kEdgePixels) << cmp.first;
+}
+
 // looks_like: objects drawn at two lights (one declared and moved where it is used), casting no
 // shadows.
 TEST(PovShadingImported, LooksLikeMatchesPovRaysRender) {

@@ -317,6 +317,10 @@ ObjectDesc Parser::shapeDesc(const Object& o, const FileLoc& loc, bool isOperand
             positive.push_back(std::move(v));
     }
     std::string type = o.type == "difference" ? "intersection" : o.type;
+    // Glint's union keeps its operands' inner surfaces and so is no solid that CSG can cut
+    // with; as an operand it is the merge of them, the same solid. (POV-Ray would also show the
+    // inner surfaces where a cut lays them open.)
+    if (isOperand && type == "union") type = "merge";
     if (positive.empty()) fail(o.loc, "every operand of this " + o.type + " is inverted");
     if (negative.empty()) {
         if (positive.size() == 1) {
