@@ -8,8 +8,8 @@
  * | point_at   | vec3   | [0, -1, 0] | point the cone's axis passes through                 |
  * | colour     | colour | [1, 1, 1]  | emitted colour                                       |
  * | intensity  | float  | 1          | multiplier of colour                                 |
- * | radius     | float  | 30         | half-angle (degrees) of the fully lit cone           |
- * | falloff    | float  | 45         | half-angle (degrees) where the light reaches zero    |
+ * | radius     | float  | 30         | half-angle (degrees) of the fully lit cone, <= 180   |
+ * | falloff    | float  | 45         | half-angle where the light reaches zero (radius-180) |
  * | tightness  | float  | 0          | extra cos(angle)^tightness attenuation               |
  * | fade_distance | float | 0        | 0: no falloff (POV-Ray default); else see fade_power |
  * | fade_power | float  | 2          | attenuation 2 / (1 + (d / fade_distance)^fade_power) |
@@ -23,7 +23,9 @@
  * | area_circular | bool | false     | area_light: the grid squeezed into a disc            |
  * | area_orient | bool  | false      | area_light: the grid turned square to each lit point |
  *
- * Between radius and falloff the intensity follows a smooth Hermite step, as POV-Ray's does.
+ * Between radius and falloff the intensity follows a smooth Hermite step in the cosine, as
+ * POV-Ray's does; as POV-Ray's, a spotlight lights nothing more than 90 degrees off its axis,
+ * even with a falloff past 90.
  * Like POV-Ray's, a spotlight does not fall off with distance unless fade_distance is given
  * (POV-Ray's fading, as the point light's) or inverse_square makes it a physical one (glTF's spot
  * lights are). The area_* parameters give it POV-Ray's area_light, as for the point light.
@@ -32,6 +34,7 @@
 
 #include "common/area_grid_params.h"
 
+#include <algorithm>
 #include <memory>
 #include <optional>
 
@@ -49,9 +52,11 @@ class SpotLight final : public glint::Light {
         l->axis_ = glint::normalize(axis);
         l->radiance_ = params.getColour("colour") * params.getFloat("intensity");
         float radius = params.getFloat("radius"), falloff = params.getFloat("falloff");
-        if (!(radius >= 0 && radius <= 90)) params.error("radius", "must be from 0 to 90 degrees");
-        if (!(falloff >= radius && falloff <= 90))
-            params.error("falloff", "must be from radius to 90 degrees");
+        // Cones wider than a hemisphere are POV-Ray's too: the step is in the cosine.
+        if (!(radius >= 0 && radius <= 180))
+            params.error("radius", "must be from 0 to 180 degrees");
+        if (!(falloff >= radius && falloff <= 180))
+            params.error("falloff", "must be from radius to 180 degrees");
         l->cosRadius_ = std::cos(glint::radians(radius));
         l->cosFalloff_ = std::cos(glint::radians(falloff));
         l->tightness_ = params.getFloat("tightness");
@@ -73,7 +78,8 @@ class SpotLight final : public glint::Light {
         if (!(dist > 0)) return false;
         s->wi = d / dist;
         float cosAngle = glint::dot(-s->wi, axis_);
-        if (cosAngle <= cosFalloff_) return false;
+        // POV-Ray's spotlights light nothing behind them, whatever their falloff.
+        if (cosAngle <= std::max(cosFalloff_, 0.f)) return false;
         float k = 1;
         if (cosAngle < cosRadius_) {
             float t = (cosAngle - cosFalloff_) / (cosRadius_ - cosFalloff_);

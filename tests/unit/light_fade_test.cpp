@@ -118,6 +118,22 @@ TEST(LightFade, SpotLightConeIsASmoothStepInTheCosine) {
     EXPECT_FLOAT_EQ(sampleLight("spot", tight, {1, -1, 0}).radiance.r, 0.5f);
 }
 
+// POV-Ray's cones past 90 degrees: radius 50, falloff 100 steps in the cosine between
+// cos 100 = -0.173648 and cos 50 = 0.642788, and nothing lights behind the spot.
+TEST(LightFade, ASpotWiderThanAHemisphereStepsInTheCosineAndLightsNothingBehind) {
+    const std::string spot = R"({"point_at": [0, -1, 0], "radius": 50, "falloff": 100})";
+    // At 70 degrees: t = (0.342020 + 0.173648) / (0.642788 + 0.173648) = 0.631609,
+    // k = t^2 (3 - 2 t) = 0.692855 (by hand).
+    float x = std::tan(glint::radians(70.f));
+    EXPECT_NEAR(sampleLight("spot", spot, {x, -1, 0}).radiance.r, 0.692855f, 2e-6f);
+    // 95 degrees off the axis, inside the falloff but behind the light: not reached.
+    auto object = glint::test::createObject(glint::Kind::Light, "spot", spot);
+    glint::LightSample behind;
+    EXPECT_FALSE(dynamic_cast<const glint::Light&>(*object).sample(
+        {std::sin(glint::radians(95.f)), -std::cos(glint::radians(95.f)), 0}, {0.5f, 0.5f},
+        &behind));
+}
+
 // inverse_square makes a spot physical, as it does a point light: radiant intensity in W/sr,
 // irradiance intensity / d^2 (a delta light's sample radiance is that over pi), the cone's
 // smooth step still applied.

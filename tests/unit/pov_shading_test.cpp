@@ -144,6 +144,12 @@ TEST(PovShadingImported, UnionsCutByCsgMatchPovRaysRender) {
     EXPECT_LE(cmp.mismatched, kEdgePixels) << cmp.first;
 }
 
+// spot_angles: spotlight radius and falloff as POV-Ray reads them, by their cosines.
+TEST(PovShadingImported, SpotlightAnglesMatchPovRaysRender) {
+    Comparison cmp = compareWithPov("spot_angles", true);
+    EXPECT_LE(cmp.mismatched, kEdgePixels) << cmp.first;
+}
+
 // looks_like: objects drawn at two lights (one declared and moved where it is used), casting no
 // shadows.
 TEST(PovShadingImported, LooksLikeMatchesPovRaysRender) {

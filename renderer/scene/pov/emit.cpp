@@ -172,8 +172,23 @@ void Parser::emitLight(const Light& l, const Transform& worldFromLight) {
             d.type = "spot";
             d.params.add("position", loc, vec3(p, loc));
             d.params.add("point_at", loc, vec3(at, loc));
-            d.params.add("radius", loc, ParamValue::ofNumber(l.radius, loc));
-            d.params.add("falloff", loc, ParamValue::ofNumber(std::max(l.falloff, l.radius), loc));
+            {
+                // POV-Ray keeps only the angles' cosines: -90 is 90, 250 is 110. A radius of 90 or
+                // more has no soft edge (POV-Ray smooths only where cos radius > 0): the whole
+                // hemisphere is lit. With a falloff inside the radius the radius's cone is lit, its
+                // edge hard, as a falloff equal to it gives.
+                auto angle = [](double a) {
+                    a = std::fmod(std::fabs(a), 360.0);
+                    return a > 180 ? 360 - a : a;
+                };
+                double radius = angle(l.radius), falloff = angle(l.falloff);
+                if (radius >= 90)
+                    radius = falloff = 90;
+                else
+                    falloff = std::max(radius, falloff);
+                d.params.add("radius", loc, ParamValue::ofNumber(radius, loc));
+                d.params.add("falloff", loc, ParamValue::ofNumber(falloff, loc));
+            }
             d.params.add("tightness", loc, ParamValue::ofNumber(l.tightness, loc));
             break;
         case Light::Type::Point:
