@@ -33,6 +33,10 @@
  * |                   |        |                 | "blend"                                      |
  * | alpha_cutoff      | float  | 0.5             | alphaCutoff of "mask", 0..1                  |
  *
+ * A mesh's vertex colours (glTF's COLOR_0, SurfaceHit::vertexColour) multiply base_colour and
+ * its texture, and its vertex alphas the coverage, as glTF's base colour is
+ * baseColorFactor x baseColorTexture x COLOR_0; Whitted's pigment follows.
+ *
  * Textures are looked up at the hit's uv over its footprint (glint/texture.h). Products are
  * clamped to [0, 1] where the parameter is a reflectance or fraction. The normal map's frame is
  * glTF's reference one: the tangent is dp/du made orthogonal to the shading normal, the
@@ -151,14 +155,14 @@ class Pbr final : public glint::Material, public glint::ClassicShading {
         return f;
     }
     Colour eval(const SurfaceHit& hit, const Vec3f& wo, const Vec3f& wi) const override {
-        return textured() ? lobeAt(hit).eval(wo, wi) : lobe_.eval(wo, wi);
+        return variesAt(hit) ? lobeAt(hit).eval(wo, wi) : lobe_.eval(wo, wi);
     }
     bool sample(const SurfaceHit& hit, const Vec3f& wo, float uLobe, glint::Vec2f u,
                 glint::BsdfSample* s) const override {
-        return textured() ? lobeAt(hit).sample(wo, uLobe, u, s) : lobe_.sample(wo, uLobe, u, s);
+        return variesAt(hit) ? lobeAt(hit).sample(wo, uLobe, u, s) : lobe_.sample(wo, uLobe, u, s);
     }
     float pdf(const SurfaceHit& hit, const Vec3f& wo, const Vec3f& wi) const override {
-        return textured() ? lobeAt(hit).pdf(wo, wi) : lobe_.pdf(wo, wi);
+        return variesAt(hit) ? lobeAt(hit).pdf(wo, wi) : lobe_.pdf(wo, wi);
     }
 
     Colour emitted(const SurfaceHit& hit, const Vec3f& wo) const override {
@@ -172,16 +176,15 @@ class Pbr final : public glint::Material, public glint::ClassicShading {
     Colour shadowTransmission(const SurfaceHit&) const override { return {}; }
     bool mayTransmit() const override { return false; }
 
-    bool hasCutouts() const override {
-        if (alphaMode_ == AlphaMode::Opaque) return false;
-        if (baseColourTexture_) return true;
-        return alphaMode_ == AlphaMode::Mask ? alpha_ < alphaCutoff_ : alpha_ < 1;
-    }
+    // Any point may be cut out where the mesh has vertex alphas, which the material cannot see
+    // beforehand.
+    bool hasCutouts() const override { return alphaMode_ != AlphaMode::Opaque; }
     bool cutsOut(const SurfaceHit& hit, float u) const override {
-        float a = alpha_;
+        float a = alpha_ * hit.vertexAlpha;
         if (baseColourTexture_) {
             glint::TextureQuery q;
             q.uv = hit.uv;
+            q.uv1 = hit.hasUv1 ? hit.uv1 : hit.uv;
             a *= baseColourTexture_->eval(q).a;
         }
         // MASK: glTF's cutoff; BLEND: absent as often as transparent (stochastic transparency).
@@ -209,7 +212,7 @@ class Pbr final : public glint::Material, public glint::ClassicShading {
 
     const glint::ClassicShading* classicShading() const override { return this; }
     glint::ClassicFinish classic(const SurfaceHit& hit) const override {
-        if (!textured()) return finish_;
+        if (!variesAt(hit)) return finish_;
         gm::PbrParameters p = parametersAt(hit);
         return classicOf(p, gm::Pbr(p));
     }
@@ -218,12 +221,20 @@ class Pbr final : public glint::Material, public glint::ClassicShading {
     enum class AlphaMode { Opaque, Mask, Blend };
 
     bool textured() const { return baseColourTexture_ || metallicRoughnessTexture_; }
+    bool variesAt(const SurfaceHit& hit) const {
+        return textured() || hit.vertexColour != Colour(1);
+    }
 
     gm::PbrParameters parametersAt(const SurfaceHit& hit) const {
-        // Several calls at one hit look up the same texels: once per thread and query.
-        thread_local gm::LookupCache<gm::PbrParameters> cache;
-        return cache.get(lookupKey_, hit.textureQuery(),
-                         [this](const glint::TextureQuery& q) { return lookUp(q); });
+        gm::PbrParameters p = base_;
+        if (textured()) {
+            // Several calls at one hit look up the same texels: once per thread and query.
+            thread_local gm::LookupCache<gm::PbrParameters> cache;
+            p = cache.get(lookupKey_, hit.textureQuery(),
+                          [this](const glint::TextureQuery& q) { return lookUp(q); });
+        }
+        p.baseColour = gm::clampUnit(p.baseColour * hit.vertexColour);
+        return p;
     }
     gm::PbrParameters lookUp(const glint::TextureQuery& q) const {
         gm::PbrParameters p = base_;

@@ -9,6 +9,12 @@
  * | indices   | int[]   | []      | three vertex indices per triangle, counter-clockwise     |
  * | normals   | vec3[]  | []      | optional per-vertex shading normals                      |
  * | uvs       | float[] | []      | optional per-vertex texture coordinates (u, v pairs)     |
+ * | uvs1      | float[] | []      | optional second set of texture coordinates (pairs)      |
+ * | colours   | vec3[]  | []      | optional per-vertex colours, multiplied into base colours |
+ * | alphas    | float[] | []      | optional per-vertex coverage (needs colours)             |
+ *
+ * Vertex colours (glTF's COLOR_0) are interpolated barycentrically at each hit; the pbr material
+ * multiplies them into its base colour and the alphas into its coverage, as glTF does.
  *
  * Give either `file` or `positions` + `indices`. A mesh is an asset: placed more than once --
  * "instances" in the scene, or several shapes naming the same file, which the scene builder
@@ -196,9 +202,13 @@ class Mesh final : public glint::Shape {
         std::vector<int> indices = params.getInts("indices");
         std::vector<Vec3f> normals = params.getVec3s("normals");
         std::vector<float> uvs = params.getFloats("uvs");
+        std::vector<float> uvs1 = params.getFloats("uvs1");
+        std::vector<Vec3f> colours = params.getVec3s("colours");
+        std::vector<float> alphas = params.getFloats("alphas");
         glint::TriangleMesh mesh;
         if (!file.empty()) {
-            for (const char* inline_ : {"positions", "indices", "normals", "uvs"})
+            for (const char* inline_ :
+                 {"positions", "indices", "normals", "uvs", "uvs1", "colours", "alphas"})
                 if (params.given(inline_))
                     params.error(inline_, "give either \"file\" or inline arrays, not both");
             return new Mesh(loadObj(file, params.loc("file")));
@@ -219,9 +229,29 @@ class Mesh final : public glint::Shape {
                                             std::to_string(normals.size()));
             if (!uvs.empty() && uvs.size() != 2 * positions.size())
                 params.error("uvs", "needs one (u, v) pair per vertex");
+            if (!uvs1.empty() && uvs1.size() != 2 * positions.size())
+                params.error("uvs1", "needs one (u, v) pair per vertex");
+            if (!colours.empty() && colours.size() != positions.size())
+                params.error("colours", "needs one colour per vertex (" +
+                                            std::to_string(positions.size()) + "), got " +
+                                            std::to_string(colours.size()));
+            if (!alphas.empty() && alphas.size() != positions.size())
+                params.error("alphas", "needs one alpha per vertex (" +
+                                           std::to_string(positions.size()) + "), got " +
+                                           std::to_string(alphas.size()));
+            if (!alphas.empty() && colours.empty())
+                params.error("alphas", "needs \"colours\" as well");
+            // A vertex colour outside 0..1 would make a base colour reflect more than it receives.
+            for (const Vec3f& c : colours)
+                if (!(c.x >= 0 && c.x <= 1 && c.y >= 0 && c.y <= 1 && c.z >= 0 && c.z <= 1))
+                    params.error("colours", "each component must be in 0..1");
+            for (float a : alphas)
+                if (!(a >= 0 && a <= 1)) params.error("alphas", "each must be in 0..1");
             // The mesh's own arrays, which Embree's buffers and BVH then follow.
             const uint64_t bytes = glint::bytesFor(positions.size(), 2 * sizeof(Vec3f)) +
-                                   glint::bytesFor(uvs.size(), sizeof(float)) +
+                                   glint::bytesFor(uvs.size() + uvs1.size(), sizeof(float)) +
+                                   glint::bytesFor(colours.size(), sizeof(glint::Colour)) +
+                                   glint::bytesFor(alphas.size(), sizeof(float)) +
                                    glint::bytesFor(indices.size(), sizeof(uint32_t));
             const std::string refused = glint::memoryBudgetExceeded(
                 bytes, "a mesh of " + std::to_string(positions.size()) + " vertices and " +
@@ -231,6 +261,10 @@ class Mesh final : public glint::Shape {
             mesh.indices.assign(indices.begin(), indices.end());
             mesh.normals = std::move(normals);
             for (size_t i = 0; i + 1 < uvs.size(); i += 2) mesh.uvs.push_back({uvs[i], uvs[i + 1]});
+            for (size_t i = 0; i + 1 < uvs1.size(); i += 2)
+                mesh.uvs1.push_back({uvs1[i], uvs1[i + 1]});
+            for (const Vec3f& c : colours) mesh.colours.emplace_back(c.x, c.y, c.z);
+            mesh.alphas = std::move(alphas);
         }
         normaliseNormals(mesh);
         return new Mesh(std::make_shared<glint::TriangleMesh>(std::move(mesh)));
@@ -250,6 +284,9 @@ constexpr glint::ParamSpec kParams[] = {
     {"indices", glint::ParamType::IntArray, "[]", "three vertex indices per triangle"},
     {"normals", glint::ParamType::Vec3Array, "[]", "per-vertex shading normals"},
     {"uvs", glint::ParamType::FloatArray, "[]", "per-vertex (u, v) pairs"},
+    {"uvs1", glint::ParamType::FloatArray, "[]", "per-vertex second set of (u, v) pairs"},
+    {"colours", glint::ParamType::Vec3Array, "[]", "per-vertex colours, each component 0..1"},
+    {"alphas", glint::ParamType::FloatArray, "[]", "per-vertex coverage 0..1 (with colours)"},
 };
 
 }  // namespace

@@ -20,6 +20,8 @@
  * | uv_scale     | float[] | [1, 1]   | its scale                                          |
  * | uv_rotation  | float   | 0        | its rotation, degrees, counter-clockwise           |
  * | scale        | colour  | [1,1,1]  | multiplies the colour (after conversion)           |
+ * | uv_set       | int     | 0        | texture coordinates: 0 the hit's uv, 1 its second  |
+ * |              |         |          | set (glTF's texCoord 1, a mesh's uvs1)             |
  *
  * Glint's texture coordinates are OBJ's: (0, 0) is the image's bottom-left corner and v grows
  * upwards (the glTF importer flips glTF's v into them). The transform acts in the image's own
@@ -213,13 +215,19 @@ class Image final : public glint::Texture {
         t->m_[1][1] = c * scale.y;
         t->offset_ = offset;
         t->scale_ = params.getColour("scale");
+        t->secondSet_ = params.getInt("uv_set") == 1;
+        if (int set = params.getInt("uv_set"); set != 0 && set != 1)
+            params.error("uv_set", "must be 0 or 1, not " + std::to_string(set));
         return t.release();
     }
 
     glint::Rgba eval(const glint::TextureQuery& q) const override {
         // Into the image's coordinates (t down), then through the transform.
-        Vec2f uv = apply({q.uv.x, 1 - q.uv.y}) + offset_;
-        Vec2f dx = apply({q.duvdx.x, -q.duvdx.y}), dy = apply({q.duvdy.x, -q.duvdy.y});
+        const Vec2f& at = secondSet_ ? q.uv1 : q.uv;
+        const Vec2f& duvdx = secondSet_ ? q.duv1dx : q.duvdx;
+        const Vec2f& duvdy = secondSet_ ? q.duv1dy : q.duvdy;
+        Vec2f uv = apply({at.x, 1 - at.y}) + offset_;
+        Vec2f dx = apply({duvdx.x, -duvdx.y}), dy = apply({duvdy.x, -duvdy.y});
         float out[4] = {0, 0, 0, 1};
         OIIO::TextureSystem& ts = textureSystem();
         // A copy per lookup: TextureSystem writes into the options it is handed.
@@ -247,6 +255,7 @@ class Image final : public glint::Texture {
     float m_[2][2] = {{1, 0}, {0, 1}};
     Vec2f offset_;
     Colour scale_{1, 1, 1};
+    bool secondSet_ = false;
 };
 
 constexpr glint::ParamSpec kParams[] = {
@@ -262,6 +271,7 @@ constexpr glint::ParamSpec kParams[] = {
     {"uv_scale", glint::ParamType::FloatArray, "[1, 1]", "KHR_texture_transform scale"},
     {"uv_rotation", glint::ParamType::Float, "0", "KHR_texture_transform rotation, degrees"},
     {"scale", glint::ParamType::Colour, "[1, 1, 1]", "multiplies the colour"},
+    {"uv_set", glint::ParamType::Int, "0", "0: uv, 1: the second set (uv1)"},
 };
 
 }  // namespace

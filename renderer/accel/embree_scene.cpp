@@ -85,6 +85,22 @@ void placeHit(const GeometryRecord& rec, const Vec3f& p, const Vec3f& pError, co
     hit->light = rec.light;
 }
 
+// dp/du and dp/dv of the triangle (p0, p1, p2) under the uvs (a, b, c) at its corners:
+// p - p2 = (u - u2) dpdu + (v - v2) dpdv over the triangle, solved for dpdu and dpdv (pbrt-v4
+// Triangle::InteractionFromIntersection). Texture-space-degenerate triangles get none: their
+// lookups are unfiltered.
+void uvTangents(const Vec3f& p0, const Vec3f& p1, const Vec3f& p2, const Vec2f& a, const Vec2f& b,
+                const Vec2f& c, Vec3f* dpdu, Vec3f* dpdv) {
+    Vec2f d02 = a - c, d12 = b - c;
+    Vec3f p02 = p0 - p2, p12 = p1 - p2;
+    float det = d02.x * d12.y - d02.y * d12.x;
+    float inv = 1 / det;
+    *dpdu = (p02 * d12.y - p12 * d02.y) * inv;
+    *dpdv = (p12 * d02.x - p02 * d12.x) * inv;
+    if (!std::isfinite(dpdu->x + dpdu->y + dpdu->z + dpdv->x + dpdv->y + dpdv->z))
+        *dpdu = *dpdv = {0, 0, 0};
+}
+
 // Triangles: the point is rebuilt from the barycentrics (hit_error.h), its bound grown by the
 // tilt of the plane Embree tested; normals and uvs are interpolated where the mesh has them.
 void resolveTriangleHit(const GeometryRecord& rec, const RTCHit& rtcHit, SurfaceHit* hit) {
@@ -108,22 +124,22 @@ void resolveTriangleHit(const GeometryRecord& rec, const RTCHit& rtcHit, Surface
     // Without uvs the parametrisation is the barycentric one: uv0 = (0, 0), uv1 = (1, 0),
     // uv2 = (0, 1).
     Vec3f dpdu = p1 - p0, dpdv = p2 - p0;
-    if (rec.uvs) {
-        const Vec2f &a = rec.uvs[tri[0]], &b = rec.uvs[tri[1]], &c = rec.uvs[tri[2]];
-        // p - p2 = (u - u2) dpdu + (v - v2) dpdv over the triangle, solved for dpdu and dpdv
-        // (pbrt-v4 Triangle::InteractionFromIntersection). Texture-space-degenerate triangles
-        // get none: their lookups are unfiltered.
-        Vec2f d02 = a - c, d12 = b - c;
-        Vec3f p02 = p0 - p2, p12 = p1 - p2;
-        float det = d02.x * d12.y - d02.y * d12.x;
-        float inv = 1 / det;
-        dpdu = (p02 * d12.y - p12 * d02.y) * inv;
-        dpdv = (p12 * d02.x - p02 * d12.x) * inv;
-        if (!std::isfinite(dpdu.x + dpdu.y + dpdu.z + dpdv.x + dpdv.y + dpdv.z))
-            dpdu = dpdv = {0, 0, 0};
-    }
+    if (rec.uvs)
+        uvTangents(p0, p1, p2, rec.uvs[tri[0]], rec.uvs[tri[1]], rec.uvs[tri[2]], &dpdu, &dpdv);
     hit->uv = triangleUv(rec, rtcHit.primID, b1, b2);
+    triangleColour(rec, rtcHit.primID, b1, b2, &hit->vertexColour, &hit->vertexAlpha);
     placeHit(rec, p, pError, ng, ns, dpdu, dpdv, hit);
+    if (rec.uvs1) {
+        const Vec2f &a = rec.uvs1[tri[0]], &b = rec.uvs1[tri[1]], &c = rec.uvs1[tri[2]];
+        hit->hasUv1 = true;
+        hit->uv1 = {a.x * b0 + b.x * b1 + c.x * b2, a.y * b0 + b.y * b1 + c.y * b2};
+        uvTangents(p0, p1, p2, a, b, c, &hit->dpdu1, &hit->dpdv1);
+        if (rec.instance) {
+            const Transform& renderFromObject = rec.placement.parentFromChild();
+            hit->dpdu1 = renderFromObject.vector(hit->dpdu1);
+            hit->dpdv1 = renderFromObject.vector(hit->dpdv1);
+        }
+    }
 }
 
 // A sphere Embree intersected natively: Embree gives t and an unnormalised normal; the point is
@@ -229,6 +245,11 @@ void resolveSubdivisionHit(const GeometryRecord& rec, const Ray& ray, const RTCR
 // resolved by its intersect callback already.
 void resolveHit(const GeometryRecord& rec, const Ray& ray, const RTCRayHit& rh,
                 const QueryContext& ctx, SurfaceHit* hit) {
+    // The caller's hit may hold a previous hit's: only triangles have vertex colours and a
+    // second uv set.
+    hit->vertexColour = Colour(1);
+    hit->vertexAlpha = 1;
+    hit->hasUv1 = false;
     switch (rec.type) {
         case NativeGeometry::Type::None:
             *hit = ctx.userHit;

@@ -46,6 +46,9 @@ struct GeometryRecord {
     const uint32_t* indices = nullptr;
     const Vec3f* normals = nullptr;
     const Vec2f* uvs = nullptr;
+    const Vec2f* uvs1 = nullptr;      // optional second set
+    const Colour* colours = nullptr;  // optional per-vertex colours
+    const float* alphas = nullptr;    // optional per-vertex coverage (only with colours)
 
     // Subdivision: the Embree geometry, for rtcInterpolate (its vertices are in the space of
     // renderFromObject, as triangles' are). The scene holds the reference.
@@ -66,6 +69,20 @@ inline Vec2f triangleUv(const GeometryRecord& rec, uint32_t prim, float b1, floa
     const Vec2f &a = rec.uvs[tri[0]], &b = rec.uvs[tri[1]], &c = rec.uvs[tri[2]];
     float b0 = 1 - b1 - b2;
     return {a.x * b0 + b.x * b1 + c.x * b2, a.y * b0 + b.y * b1 + c.y * b2};
+}
+
+/// The vertex colour and coverage of triangle `prim` at barycentrics (b1, b2): interpolated
+/// where the mesh has them, white and opaque otherwise.
+inline void triangleColour(const GeometryRecord& rec, uint32_t prim, float b1, float b2,
+                           Colour* colour, float* alpha) {
+    *colour = Colour(1);
+    *alpha = 1;
+    if (!rec.colours) return;
+    const uint32_t* tri = rec.indices + 3 * size_t(prim);
+    float b0 = 1 - b1 - b2;
+    *colour = rec.colours[tri[0]] * b0 + rec.colours[tri[1]] * b1 + rec.colours[tri[2]] * b2;
+    if (rec.alphas)
+        *alpha = rec.alphas[tri[0]] * b0 + rec.alphas[tri[1]] * b1 + rec.alphas[tri[2]] * b2;
 }
 
 /// Records by top-level geometry ID (those of the shapes outside the BVH follow Embree's).

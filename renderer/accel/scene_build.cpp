@@ -73,6 +73,15 @@ void checkMesh(const TriangleMesh* mesh, std::span<const Transform> placements,
     if (!mesh->uvs.empty() && mesh->uvs.size() != mesh->positions.size())
         fail("it has " + std::to_string(mesh->uvs.size()) + " uvs for " +
              std::to_string(mesh->positions.size()) + " vertices");
+    if (!mesh->uvs1.empty() && mesh->uvs1.size() != mesh->positions.size())
+        fail("it has " + std::to_string(mesh->uvs1.size()) + " second-set uvs for " +
+             std::to_string(mesh->positions.size()) + " vertices");
+    if (!mesh->colours.empty() && mesh->colours.size() != mesh->positions.size())
+        fail("it has " + std::to_string(mesh->colours.size()) + " colours for " +
+             std::to_string(mesh->positions.size()) + " vertices");
+    if (!mesh->alphas.empty() && mesh->alphas.size() != mesh->colours.size())
+        fail("it has " + std::to_string(mesh->alphas.size()) + " alphas for " +
+             std::to_string(mesh->colours.size()) + " colours");
     for (const Vec3f& p : mesh->positions)
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
             fail("a vertex position is not finite");
@@ -368,6 +377,9 @@ RTCGeometry GeometryBuilder::buildTriangles(const TriangleMesh& mesh,
         rec->normals = normals;
     }
     if (!mesh.uvs.empty()) rec->uvs = mesh.uvs.data();
+    if (!mesh.uvs1.empty()) rec->uvs1 = mesh.uvs1.data();
+    if (!mesh.colours.empty()) rec->colours = mesh.colours.data();
+    if (!mesh.alphas.empty()) rec->alphas = mesh.alphas.data();
     return geom;
 }
 

@@ -72,7 +72,16 @@ bool isCutOut(const RTCFilterFunctionNArguments* args, const GeometryRecord& rec
     if (!rec.cutout || !rec.material->hasCutouts() || !rec.indices) return false;
     SurfaceHit h;
     h.primitiveId = RTCHitN_primID(args->hit, 1, 0);
-    h.uv = triangleUv(rec, h.primitiveId, RTCHitN_u(args->hit, 1, 0), RTCHitN_v(args->hit, 1, 0));
+    const float b1 = RTCHitN_u(args->hit, 1, 0), b2 = RTCHitN_v(args->hit, 1, 0);
+    h.uv = triangleUv(rec, h.primitiveId, b1, b2);
+    triangleColour(rec, h.primitiveId, b1, b2, &h.vertexColour, &h.vertexAlpha);
+    if (rec.uvs1) {
+        const uint32_t* tri = rec.indices + 3 * size_t(h.primitiveId);
+        const Vec2f &a = rec.uvs1[tri[0]], &b = rec.uvs1[tri[1]], &c = rec.uvs1[tri[2]];
+        const float b0 = 1 - b1 - b2;
+        h.hasUv1 = true;
+        h.uv1 = {a.x * b0 + b.x * b1 + c.x * b2, a.y * b0 + b.y * b1 + c.y * b2};
+    }
     h.ng = normalize(Vec3f(RTCHitN_Ng_x(args->hit, 1, 0), RTCHitN_Ng_y(args->hit, 1, 0),
                            RTCHitN_Ng_z(args->hit, 1, 0)));
     h.material = rec.material;

@@ -170,7 +170,7 @@ class GltfImporter {
     size_t lights_ = 0;
     Box bounds_;
     // What is skipped or not applied, reported once each after the walk.
-    std::set<std::string> skippedModes_, morphed_, coloured_, ranged_;
+    std::set<std::string> skippedModes_, morphed_, subdivisionsDropping_, ranged_;
     size_t singularPlacements_ = 0, primitivesWithoutPositions_ = 0;
 };
 
@@ -384,7 +384,6 @@ std::optional<GltfImporter::Primitive> GltfImporter::primitive(size_t meshIndex,
         return std::nullopt;
     }
     if (!prim.targets.empty()) morphed_.insert(meshName);
-    if (prim.attributes.count("COLOR_0")) coloured_.insert(meshName);
     auto attribute = [&](const char* name) {
         auto it = prim.attributes.find(name);
         return it == prim.attributes.end() ? -1 : it->second;
@@ -416,9 +415,10 @@ std::optional<GltfImporter::Primitive> GltfImporter::primitive(size_t meshIndex,
     Primitive out;
     for (size_t i = 0; i < positions.values.size(); i += 3)
         out.bounds.extend({positions.values[i], positions.values[i + 1], positions.values[i + 2]});
-    auto perVertex = [&](const char* name, int type) -> std::optional<gltf::AccessorData> {
+    auto perVertex = [&](const char* name,
+                         std::initializer_list<int> types) -> std::optional<gltf::AccessorData> {
         if (attribute(name) < 0) return std::nullopt;
-        gltf::AccessorData d = reader_->read(attribute(name), {type}, at + name);
+        gltf::AccessorData d = reader_->read(attribute(name), types, at + name);
         if (d.count != vertices)
             fail(file_,
                  "has " + std::to_string(d.count) + " elements, POSITION has " +
@@ -426,18 +426,25 @@ std::optional<GltfImporter::Primitive> GltfImporter::primitive(size_t meshIndex,
                  at + name);
         return d;
     };
-    std::optional<gltf::AccessorData> uvs = perVertex("TEXCOORD_0", TINYGLTF_TYPE_VEC2);
     // glTF's texture coordinates start at the image's top left, OBJ's (and Glint's) at its
     // bottom left.
-    if (uvs)
-        for (size_t i = 1; i < uvs->values.size(); i += 2) uvs->values[i] = 1 - uvs->values[i];
+    auto uvSet = [&](const char* name) {
+        std::optional<gltf::AccessorData> uvs = perVertex(name, {TINYGLTF_TYPE_VEC2});
+        if (uvs)
+            for (size_t i = 1; i < uvs->values.size(); i += 2) uvs->values[i] = 1 - uvs->values[i];
+        return uvs;
+    };
+    std::optional<gltf::AccessorData> uvs = uvSet("TEXCOORD_0");
+    const bool secondSet = attribute("TEXCOORD_1") >= 0;
     if (subdivision) {
+        if (attribute("COLOR_0") >= 0) subdivisionsDropping_.insert(meshName + " (COLOR_0)");
+        if (secondSet) subdivisionsDropping_.insert(meshName + " (TEXCOORD_1)");
         // The surface has its own normals: NORMAL is not read.
         gltf::describeSubdivision(prim, positions.values, indices,
                                   uvs ? std::move(uvs->values) : std::vector<double>{}, file_, ptr,
                                   loc_, &desc.params);
     } else {
-        std::optional<gltf::AccessorData> normals = perVertex("NORMAL", TINYGLTF_TYPE_VEC3);
+        std::optional<gltf::AccessorData> normals = perVertex("NORMAL", {TINYGLTF_TYPE_VEC3});
         desc.params.add("positions", loc_,
                         ParamValue::ofNumbers(std::move(positions.values), loc_));
         desc.params.add("indices", loc_, ParamValue::ofNumbers(std::move(indices), loc_));
@@ -445,9 +452,19 @@ std::optional<GltfImporter::Primitive> GltfImporter::primitive(size_t meshIndex,
             desc.params.add("normals", loc_,
                             ParamValue::ofNumbers(std::move(normals->values), loc_));
         if (uvs) desc.params.add("uvs", loc_, ParamValue::ofNumbers(std::move(uvs->values), loc_));
+        if (std::optional<gltf::AccessorData> uvs1 = uvSet("TEXCOORD_1"))
+            desc.params.add("uvs1", loc_, ParamValue::ofNumbers(std::move(uvs1->values), loc_));
+        if (std::optional<gltf::AccessorData> colours =
+                perVertex("COLOR_0", {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}))
+            gltf::addVertexColours(*colours, file_, at + "COLOR_0", loc_, &desc.params);
     }
     out.asset = builder_.addShape(std::move(desc));
     out.material = material(prim.material, ptr + "/material");
+    if (!secondSet && !subdivision && prim.material >= 0)
+        if (std::optional<std::string> slot =
+                textures_->secondSetUse(pointer("materials", size_t(prim.material))))
+            fail(file_, "the primitive has no TEXCOORD_1, which its material's " + *slot + " uses",
+                 ptr + "/attributes");
     return out;
 }
 
@@ -534,7 +551,7 @@ void GltfImporter::run() {
     options.warn = [this](const std::string& w) { warn(w); };
     model_ = gltf::load(file_, options);
     reader_.emplace(model_, file_);
-    textures_.emplace(model_, file_, [this](const std::string& m) { warn(m); });
+    textures_.emplace(model_, file_);
     warnUnsupported();
 
     for (const auto& [node, ptr] : roots()) visit(node, ptr);
@@ -557,7 +574,11 @@ void GltfImporter::run() {
              " primitive(s) without POSITION skipped");
     if (!morphed_.empty())
         warn("morph targets not applied, rendering the base shape: " + joined(morphed_));
-    if (!coloured_.empty()) warn("vertex colours (COLOR_0) not applied: " + joined(coloured_));
+    if (!subdivisionsDropping_.empty())
+        warn(
+            "subdivision surfaces carry neither vertex colours nor a second uv set (textures on "
+            "TEXCOORD_1 use TEXCOORD_0): not applied on " +
+            joined(subdivisionsDropping_));
     if (!ranged_.empty())
         warn("light range not applied, the lights fall off as 1/d^2 without a cutoff: " +
              joined(ranged_));

@@ -171,6 +171,25 @@ ObjectDesc materialDesc(const tinygltf::Model& model, size_t index, const std::s
     return d;
 }
 
+void addVertexColours(const AccessorData& colours, const std::string& file, const std::string& ptr,
+                      const FileLoc& loc, ParamSet* params) {
+    const size_t n = size_t(colours.components);
+    std::vector<double> rgb, alpha;
+    rgb.reserve(3 * colours.count);
+    if (n == 4) alpha.reserve(colours.count);
+    for (size_t i = 0; i < colours.values.size(); ++i) {
+        double c = colours.values[i];
+        if (!(c >= 0 && c <= 1))
+            fail(file,
+                 "vertex colour " + std::to_string(i / n) + " has component " + std::to_string(c) +
+                     " outside 0..1 (COLOR_0 is float, or a normalised unsigned byte or short)",
+                 ptr);
+        (i % n == 3 ? alpha : rgb).push_back(c);
+    }
+    params->add("colours", loc, ParamValue::ofNumbers(std::move(rgb), loc));
+    if (n == 4) params->add("alphas", loc, ParamValue::ofNumbers(std::move(alpha), loc));
+}
+
 ObjectDesc defaultMaterialDesc(const std::string& file) {
     return pbrMaterial(Factors{}, file);
 }

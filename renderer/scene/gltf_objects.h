@@ -5,6 +5,7 @@
 // and up (right = forward x up). So nothing is converted but units and angle conventions.
 #pragma once
 
+#include "scene/gltf_accessor.h"
 #include "scene/gltf_textures.h"
 #include "scene/param_set.h"
 
@@ -25,6 +26,12 @@ ObjectDesc defaultMaterialDesc(const std::string& file);
 /// The texture slots a material fills that Glint does not apply (occlusionTexture, the
 /// textures of material extensions), for the warning that says so.
 std::vector<std::string> unappliedTextureSlots(const tinygltf::Material& material);
+
+/// COLOR_0, read as VEC3 or VEC4, as the mesh shape's `colours` (and `alphas` from VEC4); `ptr`
+/// is the attribute's JSON pointer. A component outside 0..1 (an integer accessor that is not
+/// normalised, which the spec does not allow) is an error there.
+void addVertexColours(const AccessorData& colours, const std::string& file, const std::string& ptr,
+                      const FileLoc& loc, ParamSet* params);
 
 struct CameraDesc {
     ObjectDesc desc;

@@ -67,9 +67,14 @@ ParamValue pairIn(const tinygltf::Value& v, const std::string& file, const std::
 
 }  // namespace
 
-TextureImporter::TextureImporter(const tinygltf::Model& model, std::string file,
-                                 std::function<void(const std::string&)> warn)
-    : model_(model), file_(std::move(file)), warn_(std::move(warn)) {}
+TextureImporter::TextureImporter(const tinygltf::Model& model, std::string file)
+    : model_(model), file_(std::move(file)) {}
+
+std::optional<std::string> TextureImporter::secondSetUse(const std::string& materialPtr) const {
+    for (const std::string& slot : secondSetSlots_)
+        if (slot.starts_with(materialPtr + "/")) return slot;
+    return std::nullopt;
+}
 
 const std::string& TextureImporter::imageFile(size_t index) {
     if (auto it = imageFiles_.find(index); it != imageFiles_.end()) return it->second;
@@ -141,13 +146,25 @@ std::optional<ObjectDesc> TextureImporter::texture(int index, int texCoord,
             add(d, "uv_rotation",
                 ParamValue::ofNumber(
                     numberIn(t.Get("rotation"), file_, tPtr + "/rotation") * 180 / kPiD, d.loc));
-        if (t.Has("texCoord"))
-            texCoord = int(numberIn(t.Get("texCoord"), file_, tPtr + "/texCoord"));
+        if (t.Has("texCoord")) {
+            double set = numberIn(t.Get("texCoord"), file_, tPtr + "/texCoord");
+            if (set != 0 && set != 1) {
+                char text[32];
+                std::snprintf(text, sizeof text, "%g", set);
+                fail(file_,
+                     std::string("texCoord ") + text + ": only TEXCOORD_0 and TEXCOORD_1 are read",
+                     tPtr + "/texCoord");
+            }
+            texCoord = int(set);
+        }
     }
-    if (texCoord != 0 && !warnedTexCoord_) {
-        warnedTexCoord_ = true;
-        warn_("textures on TEXCOORD_" + std::to_string(texCoord) +
-              " are looked up with TEXCOORD_0 (only the first set is imported), first at " + ptr);
+    if (texCoord != 0 && texCoord != 1)
+        fail(file_,
+             "texCoord " + std::to_string(texCoord) + ": only TEXCOORD_0 and TEXCOORD_1 are read",
+             ptr + "/texCoord");
+    if (texCoord == 1) {
+        add(d, "uv_set", ParamValue::ofNumber(1, d.loc));
+        secondSetSlots_.push_back(ptr);
     }
     return d;
 }

@@ -10,34 +10,37 @@
 
 #include <tiny_gltf.h>
 
-#include <functional>
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace glint::gltf {
 
 class TextureImporter {
   public:
-    /// `warn` receives what is not applied (a texture set other than TEXCOORD_0), once each.
-    TextureImporter(const tinygltf::Model& model, std::string file,
-                    std::function<void(const std::string&)> warn);
+    TextureImporter(const tinygltf::Model& model, std::string file);
 
     /// The image texture of a material's texture slot (`index` into textures, `texCoord`, the
     /// slot's extensions), whose values are in `colourSpace` ("sRGB" or "raw"); nullopt for an
-    /// empty slot (index -1). `ptr` is the slot's JSON pointer, for messages.
+    /// empty slot (index -1). `ptr` is the slot's JSON pointer, for messages. texCoord 1 (or
+    /// KHR_texture_transform's) looks the image up with the mesh's TEXCOORD_1 (`uv_set` 1);
+    /// another set is an error there.
     std::optional<ObjectDesc> texture(int index, int texCoord,
                                       const tinygltf::ExtensionMap& extensions,
                                       const char* colourSpace, const std::string& ptr);
+
+    /// The pointer of the first texture slot under `materialPtr` (/materials/N) that
+    /// texture() gave TEXCOORD_1, if any: a primitive of that material needs the set.
+    std::optional<std::string> secondSetUse(const std::string& materialPtr) const;
 
   private:
     const std::string& imageFile(size_t index);
 
     const tinygltf::Model& model_;
     std::string file_;
-    std::function<void(const std::string&)> warn_;
     std::map<size_t, std::string> imageFiles_;
-    bool warnedTexCoord_ = false;
+    std::vector<std::string> secondSetSlots_;
 };
 
 }  // namespace glint::gltf

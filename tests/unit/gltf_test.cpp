@@ -440,7 +440,7 @@ TEST_F(Gltf, MaterialsArePbrWithTheirFactors) {
     std::string path = write(w);
 
     tinygltf::Model model = glint::gltf::load(path, {});
-    glint::gltf::TextureImporter textures(model, path, [](const std::string&) {});
+    glint::gltf::TextureImporter textures(model, path);
     glint::ObjectDesc m = glint::gltf::materialDesc(model, 0, path, textures);
     EXPECT_EQ(m.type, "pbr");
     EXPECT_EQ(numbers(m, "base_colour"), (std::vector<double>{0.25, 0.5, 0.75}));

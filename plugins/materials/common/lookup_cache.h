@@ -40,7 +40,8 @@ class LookupCache {
     static bool same(const TextureQuery& a, const TextureQuery& b) {
         return a.uv.x == b.uv.x && a.uv.y == b.uv.y && a.duvdx.x == b.duvdx.x &&
                a.duvdx.y == b.duvdx.y && a.duvdy.x == b.duvdy.x && a.duvdy.y == b.duvdy.y &&
-               a.p == b.p;
+               a.p == b.p && a.uv1.x == b.uv1.x && a.uv1.y == b.uv1.y && a.duv1dx.x == b.duv1dx.x &&
+               a.duv1dx.y == b.duv1dx.y && a.duv1dy.x == b.duv1dy.x && a.duv1dy.y == b.duv1dy.y;
     }
 
     uint64_t owner_ = 0;

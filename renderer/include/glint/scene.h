@@ -25,8 +25,17 @@ struct SurfaceHit {
     /// Unit shading normal on the same side as ng.
     Vec3f ns;
     Vec2f uv;
+    /// The mesh's per-vertex colour and coverage at the hit (since ABI 9.0; glTF's COLOR_0),
+    /// which materials multiply into their base colour and alpha; white and opaque elsewhere.
+    Colour vertexColour{1, 1, 1};
+    float vertexAlpha = 1;
     /// Render-space derivatives of p with respect to u and v (zero when the shape has none).
     Vec3f dpdu, dpdv;
+    /// The second texture-coordinate set at the hit and dp/du, dp/dv for it (since ABI 9.0;
+    /// glTF's TEXCOORD_1), set where hasUv1 (meshes with `uvs1`).
+    Vec2f uv1;
+    Vec3f dpdu1, dpdv1;
+    bool hasUv1 = false;
     /// The cone of the ray that found the hit (one pixel of the image wide): its unit direction
     /// and its width at the hit, set by the integrator (setFootprint); zero width for a point
     /// lookup. The uv derivatives are derived from it only when a texture is looked up
@@ -62,9 +71,18 @@ struct SurfaceHit {
     }
     /// Where textures are looked up at this hit, with the footprint's uv derivatives.
     TextureQuery textureQuery() const {
-        TextureQuery q{uv, {}, {}, p};
+        TextureQuery q{uv, {}, {}, p, {}, {}, {}};
         footprintDerivatives(footprintDirection, ng, dpdu, dpdv, footprintWidth, &q.duvdx,
                              &q.duvdy);
+        if (hasUv1) {
+            q.uv1 = uv1;
+            footprintDerivatives(footprintDirection, ng, dpdu1, dpdv1, footprintWidth, &q.duv1dx,
+                                 &q.duv1dy);
+        } else {
+            q.uv1 = q.uv;
+            q.duv1dx = q.duvdx;
+            q.duv1dy = q.duvdy;
+        }
         return q;
     }
 

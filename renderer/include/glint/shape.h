@@ -53,6 +53,13 @@ struct TriangleMesh {
     std::vector<uint32_t> indices;  // three per triangle, counter-clockwise seen from outside
     std::vector<Vec3f> normals;     // optional, one per vertex
     std::vector<Vec2f> uvs;         // optional, one per vertex
+    /// An optional second texture-coordinate set (since ABI 9.0; glTF's TEXCOORD_1), one per
+    /// vertex, giving SurfaceHit::uv1.
+    std::vector<Vec2f> uvs1;
+    /// Optional per-vertex colours and coverage (since ABI 9.0; glTF's COLOR_0), interpolated
+    /// into SurfaceHit::vertexColour and vertexAlpha. `alphas` needs `colours`.
+    std::vector<Colour> colours;
+    std::vector<float> alphas;
     uint32_t triangleCount() const { return uint32_t(indices.size() / 3); }
 };
 

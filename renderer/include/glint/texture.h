@@ -43,6 +43,10 @@ struct TextureQuery {
     Vec2f uv;
     Vec2f duvdx, duvdy;
     Vec3f p;
+    /// The second texture-coordinate set and its derivatives (since ABI 9.0; glTF's
+    /// TEXCOORD_1), for textures that ask for it: the first set's where the surface has no
+    /// second (SurfaceHit::textureQuery()).
+    Vec2f uv1, duv1dx, duv1dy;
 };
 
 class GLINT_API Texture : public Object {
