@@ -131,30 +131,22 @@ INSTANTIATE_TEST_SUITE_P(Cases, PovShading,
                              return std::string(p.param);
                          });
 
-// Scenes with no hand translation, read by the importer only. sky: a sky_sphere, the gradient
-// of a colour map under the sky's rotation, seen directly and in a mirror.
-TEST(PovShadingImported, SkySphereMatchesPovRaysRender) {
-    Comparison cmp = compareWithPov("sky", true);
+// Scenes with no hand translation, read by the importer only. sky: a declared sky_sphere (a
+// gradient with a colour map under the sky's rotations), seen directly and in a mirror.
+// csg_union: unions as operands of a difference and an intersection. spot_angles: spotlight
+// radius and falloff as POV-Ray reads them, by their cosines. looks_like: objects drawn at two
+// lights (one declared and moved where it is used), casting no shadows.
+class PovShadingImported : public testing::TestWithParam<const char*> {};
+
+TEST_P(PovShadingImported, MatchesPovRaysRender) {
+    Comparison cmp = compareWithPov(GetParam(), true);
     EXPECT_LE(cmp.mismatched, kEdgePixels) << cmp.first;
 }
 
-// csg_union: unions as operands of a difference and an intersection.
-TEST(PovShadingImported, UnionsCutByCsgMatchPovRaysRender) {
-    Comparison cmp = compareWithPov("csg_union", true);
-    EXPECT_LE(cmp.mismatched, kEdgePixels) << cmp.first;
-}
-
-// spot_angles: spotlight radius and falloff as POV-Ray reads them, by their cosines.
-TEST(PovShadingImported, SpotlightAnglesMatchPovRaysRender) {
-    Comparison cmp = compareWithPov("spot_angles", true);
-    EXPECT_LE(cmp.mismatched, kEdgePixels) << cmp.first;
-}
-
-// looks_like: objects drawn at two lights (one declared and moved where it is used), casting no
-// shadows.
-TEST(PovShadingImported, LooksLikeMatchesPovRaysRender) {
-    Comparison cmp = compareWithPov("looks_like", true);
-    EXPECT_LE(cmp.mismatched, kEdgePixels) << cmp.first;
-}
+INSTANTIATE_TEST_SUITE_P(Cases, PovShadingImported,
+                         testing::Values("sky", "csg_union", "spot_angles", "looks_like"),
+                         [](const testing::TestParamInfo<const char*>& p) {
+                             return std::string(p.param);
+                         });
 
 }  // namespace
