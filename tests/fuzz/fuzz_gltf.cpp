@@ -8,9 +8,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <string>
 
 // Called once before the first input (by libFuzzer, and by replay_main.cpp): loads the plugins
@@ -23,15 +20,7 @@ extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const bool json = size > 0 && data[0] == '{';
     const std::string path =
-        (glint::fuzz::scratchDir() / (json ? "fuzz.gltf" : "fuzz.glb")).string();
-    {
-        std::ofstream out(path, std::ios::binary | std::ios::trunc);
-        out.write(reinterpret_cast<const char*>(data), std::streamsize(size));
-        if (!out) {
-            std::fprintf(stderr, "fuzz_gltf: cannot write %s\n", path.c_str());
-            std::abort();
-        }
-    }
+        glint::fuzz::writeScratchFile("fuzz_gltf", json ? "fuzz.gltf" : "fuzz.glb", data, size);
     glint::fuzz::expectOnlyGlintErrors("fuzz_gltf", [&] {
         glint::SceneDescription scene = glint::loadScene(path, glint::fuzz::host());
         (void)scene;

@@ -8,9 +8,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <string>
 
 extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
@@ -19,15 +16,7 @@ extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-    const std::string obj = (glint::fuzz::scratchDir() / "fuzz.obj").string();
-    {
-        std::ofstream out(obj, std::ios::binary | std::ios::trunc);
-        out.write(reinterpret_cast<const char*>(data), std::streamsize(size));
-        if (!out) {
-            std::fprintf(stderr, "fuzz_obj: cannot write %s\n", obj.c_str());
-            std::abort();
-        }
-    }
+    glint::fuzz::writeScratchFile("fuzz_obj", "fuzz.obj", data, size);
     // One scene per reader: the first reader's refusal must not hide the second's behaviour.
     for (const char* shape :
          {R"({"type": "mesh", "file": "fuzz.obj"})", R"({"type": "subdiv", "file": "fuzz.obj"})"}) {

@@ -12,9 +12,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <string>
 
 extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
@@ -23,15 +20,7 @@ extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-    const std::string pov = (glint::fuzz::scratchDir() / "fuzz.pov").string();
-    {
-        std::ofstream out(pov, std::ios::binary | std::ios::trunc);
-        out.write(reinterpret_cast<const char*>(data), std::streamsize(size));
-        if (!out) {
-            std::fprintf(stderr, "fuzz_pov: cannot write %s\n", pov.c_str());
-            std::abort();
-        }
-    }
+    const std::string pov = glint::fuzz::writeScratchFile("fuzz_pov", "fuzz.pov", data, size);
     glint::fuzz::expectOnlyGlintErrors("fuzz_pov", [&] {
         glint::SceneOverrides overrides;
         overrides.renderSpace = glint::RenderSpace::World;

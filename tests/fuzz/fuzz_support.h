@@ -13,10 +13,13 @@
 
 #include <unistd.h>
 
+#include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <system_error>
 
@@ -56,6 +59,20 @@ inline const std::filesystem::path& scratchDir() {
     };
     static const Scratch scratch;
     return scratch.dir;
+}
+
+/// Writes the input to `name` in the scratch folder, for a loader that reads files, and
+/// returns its path. A failed write aborts: a fault of the harness, not of the loader.
+inline std::string writeScratchFile(const char* target, const char* name, const uint8_t* data,
+                                    size_t size) {
+    std::string path = (scratchDir() / name).string();
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(data), std::streamsize(size));
+    if (!out) {
+        std::fprintf(stderr, "%s: cannot write %s\n", target, path.c_str());
+        std::abort();
+    }
+    return path;
 }
 
 /// Runs `load`; a glint::Error is an expected outcome, anything else aborts.
