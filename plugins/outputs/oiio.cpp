@@ -85,9 +85,12 @@
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iterator>
 #include <limits>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -113,6 +116,45 @@ std::optional<Format> formatForPath(const std::string& path) {
     if (ext == ".jpg" || ext == ".jpeg") return Format::Jpeg;
     if (ext == ".tif" || ext == ".tiff") return Format::Tiff;
     return std::nullopt;
+}
+
+/// A display view transform built from a config: what the output keeps of it.
+struct ViewTransform {
+    // A CPU processor is immutable once built and safe to apply from several threads.
+    OCIO::ConstCPUProcessorRcPtr processor;
+    std::string sceneLinearSpace, displaySpace;
+};
+
+/// A parsed config and the view transforms built from it so far.
+struct LoadedConfig {
+    OCIO::ConstConfigRcPtr config;
+    std::mutex mutex;
+    std::map<std::pair<std::string, std::string>, ViewTransform> transforms;  // (display, view)
+};
+
+/// The config at `path`, parsed once per process while the file holds the same text. Parsing
+/// one (YAML, then OCIO's checks) and building a processor cost far more than anything else in
+/// creating this output, and a process that loads many scenes (the test suite, a farm worker, a
+/// fuzzer) paid it for each. The file is read each time and compared with the text that was
+/// parsed, so an edited config is parsed again (a timestamp would miss an edit within its
+/// tick). A config that fails to load is not cached: the error is thrown every time.
+std::shared_ptr<LoadedConfig> loadConfig(const std::string& path) {
+    struct Entry {
+        std::string text;
+        std::shared_ptr<LoadedConfig> loaded;
+    };
+    static std::mutex mutex;
+    static std::map<std::string, Entry> cache;
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    if (in) text << in.rdbuf();
+    std::lock_guard<std::mutex> lock(mutex);
+    auto it = cache.find(path);
+    if (in && it != cache.end() && it->second.text == text.view()) return it->second.loaded;
+    auto loaded = std::make_shared<LoadedConfig>();
+    loaded->config = OCIO::Config::CreateFromFile(path.c_str());
+    if (in) cache[path] = Entry{std::move(text).str(), loaded};
+    return loaded;
 }
 
 // Largest finite value of the EXR channel types; anything larger converts to infinity.
@@ -247,14 +289,22 @@ glint::Object* OiioOutput::create(const glint::ParamDict& params, const glint::F
         origin = "Glint's default";
     }
 
-    OCIO::ConstConfigRcPtr config;
+    std::shared_ptr<LoadedConfig> loaded;
     try {
-        config = OCIO::Config::CreateFromFile(s.configPath.c_str());
+        loaded = loadConfig(s.configPath);
     } catch (const OCIO::Exception& e) {
         params.error("ocio_config", "cannot load OpenColorIO config '" + s.configPath + "' (" +
                                         origin + "): " + e.what());
     }
-
+    std::lock_guard<std::mutex> lock(loaded->mutex);
+    const std::pair<std::string, std::string> key{s.display, s.view};
+    auto known = loaded->transforms.find(key);
+    if (known != loaded->transforms.end()) {
+        s.sceneLinearSpace = known->second.sceneLinearSpace;
+        s.displaySpace = known->second.displaySpace;
+        return new OiioOutput(std::move(s), known->second.processor);
+    }
+    const OCIO::ConstConfigRcPtr& config = loaded->config;
     auto joinNames = [](int count, auto nameAt) {
         std::string list;
         for (int i = 0; i < count; ++i) list += (i ? ", " : "") + std::string(nameAt(i));
@@ -296,6 +346,7 @@ glint::Object* OiioOutput::create(const glint::ParamDict& params, const glint::F
                                  "', view '" + s.view + "' from config '" + s.configPath +
                                  "': " + e.what());
     }
+    loaded->transforms.emplace(key, ViewTransform{processor, s.sceneLinearSpace, s.displaySpace});
     return new OiioOutput(std::move(s), std::move(processor));
 }
 

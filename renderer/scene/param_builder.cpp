@@ -11,6 +11,9 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <mutex>
+#include <string>
+#include <unordered_map>
 
 namespace glint {
 
@@ -298,6 +301,25 @@ ParamEntry convert(const ParamValue& v, const ParamSpec& spec, const ParamBuildO
     return e;
 }
 
+/// A plugin's default for one parameter, parsed from its JSON the first time any object of
+/// that type is created: a scene makes many objects of few types, and parsing each default
+/// again for each of them cost more than the rest of building their parameters. The key holds
+/// the type, the name and the text, so a parse error or a value names the plugin whose default
+/// it is, and a plugin loaded later with other defaults under the same names gets its own.
+const ParamValue& parsedDefault(std::string_view typeName, const ParamSpec& spec) {
+    static std::mutex mutex;
+    static std::unordered_map<std::string, ParamValue> cache;
+    std::string key = std::string(typeName) + '.' + spec.name + '\0' + spec.defaultJson;
+    std::lock_guard<std::mutex> lock(mutex);
+    auto it = cache.find(key);
+    if (it != cache.end()) return it->second;
+    // Defaults come from the plugin: a malformed one is the plugin's fault, so name it.
+    ParamValue value = fromJson(json::parse(
+        spec.defaultJson, "<default of " + std::string(typeName) + "." + spec.name + ">"));
+    // References into an unordered_map survive later insertions.
+    return cache.emplace(std::move(key), std::move(value)).first->second;
+}
+
 }  // namespace
 
 Transform transformFromValue(const ParamValue& value) {
@@ -324,6 +346,7 @@ ParamDict buildParams(const ParamSet& params, const FileLoc& objectLoc, std::str
     impl.typeName = std::string(typeName);
     impl.objectLoc = objectLoc;
     impl.renderFromWorld = options.renderFromWorld;
+    impl.entries.reserve(schema.size());
 
     for (const Param& m : params.items()) {
         bool known = std::any_of(schema.begin(), schema.end(),
@@ -345,9 +368,7 @@ ParamDict buildParams(const ParamSet& params, const FileLoc& objectLoc, std::str
             e.given = true;
             impl.entries.push_back(std::move(e));
         } else if (spec.defaultJson) {
-            // Defaults come from the plugin: a malformed one is the plugin's fault, so name it.
-            ParamValue def = fromJson(json::parse(
-                spec.defaultJson, "<default of " + std::string(typeName) + "." + spec.name + ">"));
+            const ParamValue& def = parsedDefault(typeName, spec);
             bool nullable = spec.type == ParamType::Reference || spec.type == ParamType::Texture;
             ParamEntry e = nullable && def.type == VT::Null
                                ? ParamEntry{spec.name, spec.type, objectLoc}

@@ -43,12 +43,23 @@ inline const PluginHost& host() {
     return *instance;
 }
 
-/// An empty directory of this process's own under the system temp directory, removed at exit:
-/// the scene's relative paths resolve there, so a fuzzed scene finds no files of the build tree.
+/// Where scratch folders go: /dev/shm when it is there, else the system temp directory. Every
+/// input is written to a file for the loaders that read files, and on a disk-backed /tmp
+/// creating and truncating that file took longer than loading a small scene (3x the time per
+/// input of a one-line POV-Ray scene); in memory it costs next to nothing.
+inline std::filesystem::path scratchParent() {
+    std::error_code ec;
+    const std::filesystem::path shm = "/dev/shm";
+    if (std::filesystem::is_directory(shm, ec) && ::access(shm.c_str(), W_OK | X_OK) == 0)
+        return shm;
+    return std::filesystem::temp_directory_path();
+}
+
+/// An empty directory of this process's own under scratchParent(), removed at exit: the scene's
+/// relative paths resolve there, so a fuzzed scene finds no files of the build tree.
 inline const std::filesystem::path& scratchDir() {
     struct Scratch {
-        std::filesystem::path dir =
-            std::filesystem::temp_directory_path() / ("glint-fuzz-" + std::to_string(::getpid()));
+        std::filesystem::path dir = scratchParent() / ("glint-fuzz-" + std::to_string(::getpid()));
         Scratch() { std::filesystem::create_directories(dir); }
         Scratch(const Scratch&) = delete;
         Scratch& operator=(const Scratch&) = delete;

@@ -478,6 +478,23 @@ TEST_F(OiioOutputTest, OcioConfigParameterAndEnvironmentChooseTheConfig) {
     EXPECT_THROW(makeOutput(), glint::Error) << "the default display sRGB is not in $OCIO's config";
 }
 
+TEST_F(OiioOutputTest, AnEditedConfigIsReadAgain) {
+    // Configs are parsed once per process and kept; an edit to the file must still be seen, even
+    // one that keeps its size (the display renamed "Mine" -> "Ours") within a timestamp's tick.
+    const fs::path config = dir_ / "edited.ocio";
+    std::ofstream(config) << kOtherConfig;
+    const std::string where = R"(", "ocio_config": ")" + config.string() + R"("})";
+    EXPECT_NO_THROW(makeOutput(R"({"view": "Linear", "display": "Mine)" + where));
+    std::string renamed = kOtherConfig;
+    renamed.replace(renamed.find("Mine"), 4, "Ours");
+    std::ofstream(config, std::ios::trunc) << renamed;
+    EXPECT_THROW(makeOutput(R"({"view": "Linear", "display": "Mine)" + where), glint::Error);
+    EXPECT_NO_THROW(makeOutput(R"({"view": "Linear", "display": "Ours)" + where));
+    // A config that cannot be read is an error each time, not a stale success.
+    fs::remove(config);
+    EXPECT_THROW(makeOutput(R"({"view": "Linear", "display": "Ours)" + where), glint::Error);
+}
+
 }  // namespace
 
 namespace {

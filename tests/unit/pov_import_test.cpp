@@ -177,6 +177,19 @@ TEST(PovLanguage, IncludesSearchTheSceneFolderThenPovRaysAndDetectLoops) {
               "1.50");
 }
 
+TEST(PovLanguage, AnIncludeFileEditedBetweenImportsIsReadAgain) {
+    // Include files' tokens are kept for the process; an edit that keeps the file's size (within
+    // a timestamp's tick, as here) must still be seen by the next import.
+    std::string dir = glint::test::makeTempDir();
+    writeFile(dir + "/scene.pov", "#include \"value.inc\"\n#debug str(V, 0, 0)\nsphere { 0, 1 }\n");
+    for (const char* value : {"41", "42", "43"}) {
+        writeFile(dir + "/value.inc", std::string("#declare V = ") + value + ";\n");
+        testing::internal::CaptureStderr();
+        glint::loadScene(dir + "/scene.pov", glint::test::host());
+        EXPECT_EQ(testing::internal::GetCapturedStderr(), value);
+    }
+}
+
 TEST(PovErrors, AParseErrorNamesFileLineColumnWhatWasExpectedAndTheIncludeChain) {
     std::string dir = glint::test::makeTempDir();
     writeFile(dir + "/bad.inc", "// a comment\nsphere { <0, 0, 0> 1 pigment { colour Nope } }\n");

@@ -5,7 +5,11 @@
 #include <charconv>
 #include <cstdlib>
 #include <fstream>
+#include <mutex>
 #include <sstream>
+#include <string>
+#include <unordered_map>
+#include <utility>
 
 namespace glint::pov {
 
@@ -212,7 +216,32 @@ std::shared_ptr<const TokenList> tokenizeFile(const std::string& path, const Fil
     if (!in) throwError(from, "cannot read '" + path + "'");
     std::ostringstream ss;
     ss << in.rdbuf();
-    return tokenize(ss.str(), path);
+    std::string text = std::move(ss).str();
+
+    // The include files most scenes read (colors.inc, textures.inc: thousands of tokens) are
+    // the same from one scene to the next, and a process that imports many scenes (the tests,
+    // a fuzzer, a farm worker) tokenised them again for each. Tokens are kept per path with
+    // the text they came from, and reused only while the file still holds that text: reading a
+    // file is cheap next to tokenising it, and a timestamp can miss a rewrite within its tick.
+    struct Cached {
+        std::string text;
+        std::shared_ptr<const TokenList> tokens;
+    };
+    // Enough for every include file of POV-Ray's own scenes; past it the cache starts over
+    // rather than grow with every path a long-running process reads.
+    constexpr size_t kMaxCachedFiles = 256;
+    static std::mutex mutex;
+    static std::unordered_map<std::string, Cached> cache;
+    {
+        std::lock_guard<std::mutex> lock(mutex);
+        auto it = cache.find(path);
+        if (it != cache.end() && it->second.text == text) return it->second.tokens;
+    }
+    std::shared_ptr<const TokenList> tokens = tokenize(text, path);
+    std::lock_guard<std::mutex> lock(mutex);
+    if (cache.size() >= kMaxCachedFiles) cache.clear();
+    cache[path] = Cached{std::move(text), tokens};
+    return tokens;
 }
 
 std::string describe(const Token& t) {
