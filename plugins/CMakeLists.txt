@@ -48,7 +48,21 @@ glint_add_plugin(dielectric materials/dielectric.cpp)
 glint_add_plugin(pbr materials/pbr.cpp)
 glint_add_plugin(whitted integrators/whitted.cpp)
 glint_add_plugin(path integrators/path.cpp)
-glint_add_plugin(oiio outputs/oiio.cpp LIBS OpenImageIO::OpenImageIO PkgConfig::OpenColorIO)
+# EXR and PNG through OpenEXR and libpng; JPEG and TIFF through OpenImageIO in a module of their
+# own, oiio/glint_oiio_encoder.so, opened on first use (outputs/oiio/image_files.h says why).
+find_package(OpenEXR CONFIG REQUIRED)
+find_package(PNG REQUIRED)
+glint_add_plugin(oiio outputs/oiio.cpp outputs/oiio/exr_file.cpp outputs/oiio/png_file.cpp outputs/oiio/encoder_loader.cpp LIBS OpenEXR::OpenEXR PNG::PNG PkgConfig::OpenColorIO ${CMAKE_DL_LIBS})
+add_library(glint_oiio_encoder MODULE outputs/oiio/encoder_module.cpp)
+set_target_properties(glint_oiio_encoder PROPERTIES PREFIX "" OUTPUT_NAME glint_oiio_encoder
+                      LIBRARY_OUTPUT_DIRECTORY ${GLINT_PLUGIN_OUTPUT_DIR}/oiio
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_link_libraries(glint_oiio_encoder PRIVATE OpenImageIO::OpenImageIO Glint::warnings)
+if(NOT GLINT_SANITIZE)
+  target_link_options(glint_oiio_encoder PRIVATE -Wl,--no-undefined)
+endif()
+add_dependencies(glint_oiio glint_oiio_encoder)
+install(TARGETS glint_oiio_encoder LIBRARY DESTINATION ${GLINT_PLUGIN_INSTALL_DIR}/oiio)
 glint_add_plugin(constant textures/constant.cpp)
 glint_add_plugin(checker textures/checker.cpp)
 glint_add_plugin(image textures/image.cpp LIBS OpenImageIO::OpenImageIO)

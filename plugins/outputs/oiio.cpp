@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 /**
- * oiio -- image output through OpenImageIO, display encoding through OpenColorIO
- * ===============================================================================
+ * oiio -- image output (OpenEXR, libpng, OpenImageIO), display encoding through OpenColorIO
+ * =========================================================================================
  *
  * The file format follows the extension of the output path (case-insensitive):
  *
@@ -63,9 +63,15 @@
  * A file is encoded in memory and written with the core's glint::writeFileAtomically (a hidden
  * temporary in the destination directory, flushed to disk and renamed onto the target), so a
  * failed or interrupted write never leaves a truncated file and never touches an existing one.
- * Writing the bytes through the core rather than in OpenImageIO is what makes a full disk an
+ * Writing the bytes through the core rather than in a library is what makes a full disk an
  * error: OpenImageIO 2.4's PNG writer reports success when its writes fail, and libjpeg calls
  * exit().
+ *
+ * EXR and PNG are encoded with OpenEXR and libpng, the libraries OpenImageIO writes them with,
+ * called directly (the same channels, types, compression and attributes OpenImageIO wrote);
+ * JPEG and TIFF with OpenImageIO, from a module of the plugin's own (oiio/glint_oiio_encoder.so)
+ * opened on the first such write. Debian's OpenImageIO takes some 0.4 s to load (about 260
+ * libraries, bound at load time), longer than a small render; OpenEXR and libpng about 1.5 ms.
  */
 #include <glint/error.h>
 #include <glint/files.h>
@@ -73,9 +79,9 @@
 #include <glint/params.h>
 #include <glint/plugin.h>
 
+#include "oiio/image_files.h"
+
 #include <OpenColorIO/OpenColorIO.h>
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 
 #include <unistd.h>
 
@@ -183,27 +189,6 @@ struct AovNames {
     static constexpr std::string_view kSpp = "spp";
 };
 
-/// Encodes an image in memory. Writing the bytes ourselves is what makes I/O errors visible:
-/// OpenImageIO 2.4's PNG writer reports success when the disk fills up, and libjpeg calls exit().
-/// `name` only picks the format by its extension; nothing is written under it.
-std::vector<unsigned char> encode(const std::string& name, const OIIO::ImageSpec& spec,
-                                  const OIIO::TypeDesc& type, const void* pixels,
-                                  const std::string& target) {
-    auto fail = [&](const std::string& message) {
-        throw glint::Error(glint::FileLoc{target}, "OpenImageIO: " + message);
-    };
-    std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(name);
-    if (!out) fail(OIIO::geterror());
-    if (!out->supports("ioproxy"))
-        fail("the " + std::string(out->format_name()) + " writer cannot write to memory");
-    std::vector<unsigned char> bytes;
-    OIIO::Filesystem::IOVecOutput memory(bytes);
-    if (!out->set_ioproxy(&memory)) fail(out->geterror());
-    if (!out->open(name, spec) || !out->write_image(type, pixels) || !out->close())
-        fail(out->geterror());
-    return bytes;
-}
-
 class OiioOutput : public glint::Output {
   public:
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc& loc);
@@ -224,7 +209,8 @@ class OiioOutput : public glint::Output {
         : s_(std::move(settings)), processor_(std::move(processor)) {}
 
     void validate(const glint::Image& image, const std::string& path) const;
-    void addMetadata(OIIO::ImageSpec& spec, const glint::RenderMetadata& meta) const;
+    static std::vector<glint::outputs::Attribute> metadata(const glint::RenderMetadata& meta,
+                                                           const char* descriptionName);
     std::vector<unsigned char> encodeExr(const glint::Image& image,
                                          const glint::RenderMetadata& meta,
                                          const std::string& path) const;
@@ -403,18 +389,26 @@ void OiioOutput::validate(const glint::Image& image, const std::string& path) co
     if (s_.spp) checkSize(image.spp, 1, "spp AOV");
 }
 
-void OiioOutput::addMetadata(OIIO::ImageSpec& spec, const glint::RenderMetadata& meta) const {
-    spec.attribute("Software", meta.software);
-    spec.attribute("glint:scene", meta.sceneFile);
-    spec.attribute("glint:integrator", meta.integrator);
-    spec.attribute("glint:spp", meta.spp);
-    spec.attribute("glint:seed", std::to_string(meta.seed));
-    spec.attribute("glint:renderSeconds", float(meta.renderSeconds));
+std::vector<glint::outputs::Attribute> OiioOutput::metadata(const glint::RenderMetadata& meta,
+                                                            const char* descriptionName) {
+    using glint::outputs::Attribute;
+    auto text = [](std::string name, std::string value) {
+        return Attribute{std::move(name), Attribute::Type::String, std::move(value)};
+    };
     std::ostringstream description;
     description << meta.software << "; scene " << meta.sceneFile << "; integrator "
                 << meta.integrator << "; " << meta.spp << " spp; seed " << meta.seed << "; "
                 << meta.renderSeconds << " s";
-    spec.attribute("ImageDescription", description.str());
+    std::vector<Attribute> attributes = {
+        text("Software", meta.software),
+        text("glint:scene", meta.sceneFile),
+        text("glint:integrator", meta.integrator),
+        Attribute{"glint:spp", Attribute::Type::Int, {}, meta.spp},
+        text("glint:seed", std::to_string(meta.seed)),
+        Attribute{"glint:renderSeconds", Attribute::Type::Float, {}, 0, float(meta.renderSeconds)},
+        text(descriptionName, description.str()),
+    };
+    return attributes;
 }
 
 std::vector<unsigned char> OiioOutput::encodeExr(const glint::Image& image,
@@ -426,23 +420,9 @@ std::vector<unsigned char> OiioOutput::encodeExr(const glint::Image& image,
     if (s_.depth) names.push_back("Z");
     if (s_.spp) names.push_back("spp");
     const int channels = int(names.size());
-
-    const OIIO::TypeDesc colourType = s_.half ? OIIO::TypeHalf : OIIO::TypeFloat;
     const float limit = s_.half ? kHalfMax : kFloatMax;
-    OIIO::ImageSpec spec(image.width, image.height, channels, colourType);
-    spec.channelnames = names;
-    spec.alpha_channel = 3;
     // Z and spp, last, stay float.
     const int floatChannels = int(s_.depth) + int(s_.spp);
-    if (s_.depth) spec.z_channel = channels - floatChannels;
-    if (s_.half && floatChannels > 0) {
-        spec.channelformats.assign(channels, OIIO::TypeHalf);
-        for (int c = channels - floatChannels; c < channels; ++c)
-            spec.channelformats[c] = OIIO::TypeFloat;
-    }
-    spec.attribute("compression", "zip");  // lossless; the EXR default, stated for clarity
-    spec.attribute("oiio:ColorSpace", s_.sceneLinearSpace);
-    addMetadata(spec, meta);
 
     const size_t pixels = size_t(image.width) * size_t(image.height);
     std::vector<float> data(pixels * size_t(channels));
@@ -457,8 +437,11 @@ std::vector<unsigned char> OiioOutput::encodeExr(const glint::Image& image,
         if (s_.depth) *out++ = std::isfinite(image.depth[p]) ? image.depth[p] : 0.0f;
         if (s_.spp) *out++ = image.spp[p];
     }
-
-    return encode(path, spec, OIIO::TypeFloat, data.data(), path);
+    // OpenEXR's name for the description is "comments" (OpenImageIO reads it as
+    // ImageDescription); the colour space is implied by the scene-linear role, as OpenImageIO
+    // wrote it (nothing).
+    return glint::outputs::encodeExr(image.width, image.height, names, data, s_.half, floatChannels,
+                                     metadata(meta, "comments"), path);
 }
 
 std::vector<unsigned char> OiioOutput::encodeDisplay(const glint::Image& image,
@@ -486,22 +469,7 @@ std::vector<unsigned char> OiioOutput::encodeDisplay(const glint::Image& image,
     }
 
     const int channels = alpha ? 4 : 3;
-    const bool wide = format == Format::Tiff;
-    OIIO::ImageSpec spec(image.width, image.height, channels,
-                         wide ? OIIO::TypeUInt16 : OIIO::TypeUInt8);
-    if (alpha) {
-        spec.alpha_channel = 3;
-        // The colour is display-encoded, so alpha must not be divided out again by the writer.
-        spec.attribute("oiio:UnassociatedAlpha", 1);
-    }
-    if (format == Format::Jpeg) spec.attribute("Compression", "jpeg:" + std::to_string(s_.quality));
-    if (format == Format::Tiff) spec.attribute("compression", "zip");
-    // Not for TIFF: OpenImageIO 2.4 turns it into an EXIF directory, and EXIF written through an
-    // I/O proxy yields a TIFF without its ImageLength tag (fixed in OpenImageIO PR #4300).
-    if (format != Format::Tiff) spec.attribute("oiio:ColorSpace", s_.displaySpace);
-    addMetadata(spec, meta);
-
-    // Quantised here rather than by OpenImageIO so that the rounding is known (and tested).
+    // Quantised here rather than by the writer so that the rounding is known (and tested).
     auto quantised = [&](auto zero) {
         using T = decltype(zero);
         std::vector<T> codes(pixels * size_t(channels));
@@ -511,8 +479,34 @@ std::vector<unsigned char> OiioOutput::encodeDisplay(const glint::Image& image,
         }
         return codes;
     };
-    if (wide) return encode(path, spec, OIIO::TypeUInt16, quantised(uint16_t{}).data(), path);
-    return encode(path, spec, OIIO::TypeUInt8, quantised(uint8_t{}).data(), path);
+    if (format == Format::Png) {
+        // The text chunks OpenImageIO wrote: the strings, the description as "Description",
+        // and the display colour space; the sRGB chunk when that space is sRGB.
+        std::vector<glint::outputs::Attribute> attributes = metadata(meta, "Description");
+        glint::outputs::Attribute space;
+        space.name = "oiio:ColorSpace";
+        space.text = s_.displaySpace;
+        attributes.push_back(std::move(space));
+        const bool srgb = s_.displaySpace == "sRGB";
+        return glint::outputs::encodePng(image.width, image.height, channels, quantised(uint8_t{}),
+                                         srgb, attributes, path);
+    }
+    glint::outputs::DisplayImage display;
+    display.width = image.width;
+    display.height = image.height;
+    display.channels = channels;
+    display.tiff = format == Format::Tiff;
+    display.quality = s_.quality;
+    display.colourSpace = s_.displaySpace;
+    const std::vector<glint::outputs::Attribute> attributes = metadata(meta, "ImageDescription");
+    if (display.tiff) {
+        const std::vector<uint16_t> codes = quantised(uint16_t{});
+        display.codes = codes.data();
+        return glint::outputs::encodeWithOpenImageIO(display, attributes, path);
+    }
+    const std::vector<uint8_t> codes = quantised(uint8_t{});
+    display.codes = codes.data();
+    return glint::outputs::encodeWithOpenImageIO(display, attributes, path);
 }
 
 void OiioOutput::write(const glint::Image& image, const glint::RenderMetadata& meta,
@@ -528,5 +522,6 @@ void OiioOutput::write(const glint::Image& image, const glint::RenderMetadata& m
 
 }  // namespace
 
-GLINT_PLUGIN(glint::Kind::Output, "oiio", "EXR, PNG, JPEG, TIFF via OpenImageIO and OpenColorIO",
+GLINT_PLUGIN(glint::Kind::Output, "oiio",
+             "EXR (OpenEXR), PNG (libpng), JPEG and TIFF (OpenImageIO), display via OpenColorIO",
              kParams, OiioOutput::create)
