@@ -44,8 +44,15 @@ glint_add_header_test(glint_bezier_tests bezier_test.cpp ${PROJECT_SOURCE_DIR}/p
                       ${CMAKE_CURRENT_SOURCE_DIR}/stability)  # the cases the maps share
 # The subdiv shape against OpenSubdiv's limit surface: the one test that links OpenSubdiv.
 list(FILTER unit_sources EXCLUDE REGEX "/subdiv(_[a-z]+)?_test.cpp$")
+# It also builds the plugin's limit surface, adaptive dicing and Newton intersector, which it
+# tests directly and evaluates as the reference.
+set(subdiv_plugin_dir ${PROJECT_SOURCE_DIR}/plugins/shapes/subdiv)
 glint_add_test_executable(glint_subdiv_tests unit/subdiv_test.cpp unit/subdiv_shadow_test.cpp
-                          unit/subdiv_uv_test.cpp)
+                          unit/subdiv_uv_test.cpp unit/subdiv_limit_test.cpp
+                          ${subdiv_plugin_dir}/limit_surface.cpp
+                          ${subdiv_plugin_dir}/limit_intersector.cpp
+                          ${subdiv_plugin_dir}/adaptive_mesh.cpp ${subdiv_plugin_dir}/osd_refiner.cpp)
+target_include_directories(glint_subdiv_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/shapes)
 target_link_libraries(glint_subdiv_tests PRIVATE Glint::OpenSubdiv)
 add_dependencies(glint_subdiv_tests glint_subdiv)
 gtest_discover_tests(glint_subdiv_tests DISCOVERY_TIMEOUT 60)

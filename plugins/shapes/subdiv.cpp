@@ -19,10 +19,13 @@
  * |                    |         |                   | per cage vertex                            |
  * | uv_interpolation   | string  | "all"             | "none", "corners_only", "corners_plus1",   |
  * |                    |         |                   | "corners_plus2", "boundaries", "all"       |
- * | method             | string  | "embree"          | "embree" (native) or "osd" (OpenSubdiv)    |
+ * | method             | string  | "embree"          | "embree" (native), "osd" (OpenSubdiv's     |
+ * |                    |         |                   | triangles) or "limit" (exact, by Newton)   |
  * | rate               | float   | 8                 | embree: segments per edge (1 to 4096)      |
  * | pixels_per_segment | float   | 0                 | embree: > 0: rate from size on screen      |
- * | level              | int     | 3                 | osd: uniform refinement level (1 to 8)     |
+ * | level              | int     | 3                 | osd: refinement level (1 to 8)             |
+ * | refinement         | string  | "uniform"         | osd: "uniform" or "adaptive"               |
+ * | patch_segments     | int     | 1                 | osd adaptive: segments per patch side      |
  *
  * Give either `file` or `positions` + `indices`; the sharpness, corner and hole arrays index the
  * cage either way. A glTF primitive whose extras hold "glint_subdiv" is imported as this shape
@@ -37,8 +40,27 @@
  * per edge, crack-free as well); faces take 3 to 15 corners.
  * "osd" refines the cage with OpenSubdiv Far uniformly to `level`, moves every vertex to its
  * limit position with its limit normal, and renders the triangles as a `mesh` would (area
- * lights included). A cage is an asset as meshes are: placed more than once it is built once
+ * lights included). With `"refinement": "adaptive"` it refines feature-adaptively instead
+ * (Far::TopologyRefiner::RefineAdaptive to `level`: only the faces about extraordinary
+ * vertices and semi-sharp creases are refined, to `level`; infinitely sharp creases are exact
+ * patches), and dices every patch of the resulting Far::PatchTable into `patch_segments`
+ * segments a side at limit positions and normals. Patches shrink by half a level towards a
+ * feature, so the triangles do; a side shared with two patches of the next level takes twice
+ * the segments, so the mesh is crack-free. Near a feature, level L with one segment per patch
+ * has uniform level L's vertices; away from one a regular face stays one patch, so it takes far
+ * fewer triangles. A cage is an asset as meshes are: placed more than once it is built once
  * and instanced by Embree.
+ *
+ * "limit" is for measuring the others against: the limit surface itself, as user geometry of
+ * one primitive per patch of OpenSubdiv's feature-adaptive table (isolated to level 10,
+ * OpenSubdiv's deepest: the Gregory patches closing extraordinary vertices there span 2^-10 of
+ * a face), each bounded by its control hull and intersected by Newton's method on
+ * o + t d = S(u, v) in double from the crossings of an 8 x 8 dicing of the patch (or, where
+ * none converges, from the dicing's point nearest the ray). Newton stops once the residual is
+ * down to the evaluation's own rounding bound; a start that diverges, stalls past 24 steps or
+ * converges outside the patch gives way to the next, and the nearest converged root is the
+ * hit. Its point is S(u, v) rounded to float, its error bound that rounding and the
+ * evaluation's. It is slow (a Newton solve per crossed cell) and takes no uvs.
  *
  * `uvs` are face-varying: `uv_indices` gives each face corner its uv (as `indices` gives its
  * vertex), so faces meeting at a seam can give a vertex different uvs; without them the uvs
@@ -49,10 +71,13 @@
  * subdivision mode on a second, face-varying topology (rtcInterpolate at the hit):
  * "corners_only", "boundaries" and "all" (Embree has nothing that matches the other three).
  * "osd" refines them with the surface (PrimvarRefiner::InterpolateFaceVarying, then
- * LimitFaceVarying) onto the triangles, split at seams. Without uvs a hit's uv is its cage
- * face's (u, v).
+ * LimitFaceVarying) onto the triangles, split at seams ("uniform" only). Without uvs a
+ * hit's uv is its cage face's (u, v).
  */
+#include "subdiv/adaptive_mesh.h"
 #include "subdiv/cage_check.h"
+#include "subdiv/limit_intersector.h"
+#include "subdiv/limit_surface.h"
 #include "subdiv/obj_cage.h"
 #include "subdiv/osd_refiner.h"
 
@@ -76,6 +101,14 @@ constexpr uint32_t kEmbreeMaxFaceSize = 15;
 // Each level multiplies the faces by four: level 8 makes 65536 quads of every cage face, past
 // which a cage would not fit in memory anyway.
 constexpr int kMaxLevel = 8;
+// OpenSubdiv isolates features at most this deep.
+constexpr int kLimitIsolation = 10;
+// Held per patch: the patch record (some 80 bytes), its start dicing (81 points in double,
+// 1944) and OpenSubdiv's table entry (its 16 to 20 control point indices and parameters, 100).
+constexpr uint64_t kBytesPerLimitPatch = 80 + 1944 + 100;
+// A mesh vertex (position and normal, 24 bytes, plus the welder's 40) per patch grid point, two
+// triangles (24) per cell.
+constexpr uint64_t kBytesPerPatchCell = 24 + 40 + 24;
 
 // Face-varying uvs add, per quad of the last level, their values at every level (8 bytes a
 // level, 11 over all levels as each has a quarter of the next's), their limit (8), and at
@@ -182,24 +215,40 @@ class Subdiv final : public glint::Shape {
     explicit Subdiv(std::shared_ptr<const glint::TriangleMesh> mesh) : mesh_(std::move(mesh)) {
         for (const Vec3f& p : mesh_->positions) bounds_.extend(p);
     }
+    // The limit surface, intersected by the shape itself.
+    explicit Subdiv(std::unique_ptr<const subdiv::LimitIntersector> limit)
+        : limit_(std::move(limit)) {
+        for (uint32_t i = 0; i < limit_->primitiveCount(); ++i) bounds_.extend(limit_->bounds(i));
+    }
 
     static glint::Object* create(const glint::ParamDict& params, const FileLoc& loc) {
         std::string file = params.getPath("file");
         std::string method = params.getString("method");
-        if (method != "embree" && method != "osd")
-            params.error("method", "must be \"embree\" or \"osd\", not \"" + method + "\"");
+        if (method != "embree" && method != "osd" && method != "limit")
+            params.error("method",
+                         "must be \"embree\", \"osd\" or \"limit\", not \"" + method + "\"");
         bool embree = method == "embree";
-        // Each method's own parameter is an error with the other, rather than silently unused.
+        // Each method's own parameter is an error with the others, rather than silently unused.
         float rate = params.getFloat("rate");
         float pixelsPerSegment = params.getFloat("pixels_per_segment");
         int level = params.getInt("level");
-        if (embree && params.given("level"))
-            params.error("level", "applies to \"method\": \"osd\"; Embree's is \"rate\"");
-        if (!embree && params.given("rate"))
-            params.error("rate", "applies to \"method\": \"embree\"; OpenSubdiv's is \"level\"");
-        if (!embree && params.given("pixels_per_segment"))
-            params.error("pixels_per_segment",
-                         "applies to \"method\": \"embree\"; OpenSubdiv's is \"level\"");
+        const std::string refinement = params.getString("refinement");
+        const int patchSegments = params.getInt("patch_segments");
+        if (method != "osd")
+            for (const char* osdOnly : {"level", "refinement", "patch_segments"})
+                if (params.given(osdOnly)) params.error(osdOnly, "applies to \"method\": \"osd\"");
+        if (!embree)
+            for (const char* embreeOnly : {"rate", "pixels_per_segment"})
+                if (params.given(embreeOnly))
+                    params.error(embreeOnly, "applies to \"method\": \"embree\"");
+        if (refinement != "uniform" && refinement != "adaptive")
+            params.error("refinement",
+                         "must be \"uniform\" or \"adaptive\", not \"" + refinement + "\"");
+        const bool adaptive = refinement == "adaptive";
+        if (!adaptive && params.given("patch_segments"))
+            params.error("patch_segments", "applies to \"refinement\": \"adaptive\"");
+        if (patchSegments < 1 || patchSegments > 64)
+            params.error("patch_segments", "must be 1 to 64 segments per patch side");
         if (params.given("rate") && params.given("pixels_per_segment"))
             params.error("pixels_per_segment", "give either \"rate\" or \"pixels_per_segment\"");
         if (params.given("pixels_per_segment") &&
@@ -249,6 +298,9 @@ class Subdiv final : public glint::Shape {
         cage->uvInterpolation = uvInterpolationFrom(params, embree);
         const bool uvsFromFile = !cage->uvs.empty();
         readUvs(params, cage.get());
+        if (!cage->uvs.empty() && (method == "limit" || adaptive))
+            params.error(uvsFromFile ? "file" : "uvs",
+                         "uvs need \"method\": \"embree\" or \"osd\" with uniform refinement");
         where.uvs = uvsFromFile ? params.loc("file") : params.loc("uvs");
         where.uvIndices = uvsFromFile ? params.loc("file") : params.loc("uv_indices");
         cage->segmentsPerEdge = rate;
@@ -260,28 +312,62 @@ class Subdiv final : public glint::Shape {
         where.holes = params.loc("holes");
         subdiv::checkCage(*cage, where, embree ? kEmbreeMaxFaceSize : UINT32_MAX);
         if (embree) return new Subdiv(std::shared_ptr<const SubdivisionCage>(std::move(cage)));
-        const uint64_t quads = refinedQuads(*cage, level);
-        const std::string refused = glint::memoryBudgetExceeded(
-            glint::bytesFor(
-                quads, kBytesPerRefinedQuad + (cage->uvs.empty() ? 0 : kUvBytesPerRefinedQuad)),
-            "level " + std::to_string(level) + " of a " + std::to_string(cage->faceSizes.size()) +
-                "-face cage (" + std::to_string(quads) + " quads)");
-        if (!refused.empty()) params.error("level", refused);
+        const FileLoc& where_ = file.empty() ? loc : params.loc("file");
+        if (method == "limit" || adaptive) {
+            // Refining adaptively holds less than uniformly at the same level.
+            const int isolation = adaptive ? level : kLimitIsolation;
+            if (adaptive) checkRefinementBudget(params, *cage, level, 0);
+            auto surface = std::make_unique<const subdiv::LimitSurface>(*cage, isolation, where_);
+            const uint64_t patches = surface->patchCount();
+            const uint64_t perPatch =
+                adaptive ? glint::bytesFor(uint64_t(patchSegments) * uint64_t(patchSegments),
+                                           kBytesPerPatchCell)
+                         : kBytesPerLimitPatch;
+            const std::string refused = glint::memoryBudgetExceeded(
+                glint::bytesFor(patches, perPatch),
+                std::to_string(patches) + " limit-surface patches of a " +
+                    std::to_string(cage->faceSizes.size()) + "-face cage");
+            if (!refused.empty()) params.error(adaptive ? "level" : "method", refused);
+            if (adaptive)
+                return new Subdiv(std::make_shared<const glint::TriangleMesh>(
+                    subdiv::tessellatePatches(*surface, patchSegments)));
+            return new Subdiv(std::make_unique<const subdiv::LimitIntersector>(std::move(surface)));
+        }
+        checkRefinementBudget(params, *cage, level, cage->uvs.empty() ? 0 : kUvBytesPerRefinedQuad);
         return new Subdiv(std::make_shared<const glint::TriangleMesh>(
-            subdiv::refineToLimit(*cage, level, file.empty() ? loc : params.loc("file"))));
+            subdiv::refineToLimit(*cage, level, where_)));
     }
 
+    static void checkRefinementBudget(const glint::ParamDict& params, const SubdivisionCage& cage,
+                                      int level, uint64_t extraPerQuad) {
+        const uint64_t quads = refinedQuads(cage, level);
+        const std::string refused = glint::memoryBudgetExceeded(
+            glint::bytesFor(quads, kBytesPerRefinedQuad + extraPerQuad),
+            "level " + std::to_string(level) + " of a " + std::to_string(cage.faceSizes.size()) +
+                "-face cage (" + std::to_string(quads) + " quads)");
+        if (!refused.empty()) params.error("level", refused);
+    }
     glint::NativeGeometry nativeGeometry() const override {
         if (mesh_) return glint::NativeGeometry::triangles(mesh_.get());
+        if (limit_) return {};
         return glint::NativeGeometry::subdivision(cage_.get());
     }
+    uint32_t primitiveCount() const override { return limit_ ? limit_->primitiveCount() : 1; }
     // Catmull-Clark's weights are positive and sum to one (creases and corners included), so
-    // the limit surface lies in the cage's convex hull, and inside its box.
-    glint::Bounds3f bounds(uint32_t) const override { return bounds_; }
+    // the limit surface lies in the cage's convex hull, and inside its box; a limit patch lies
+    // in its control hull.
+    glint::Bounds3f bounds(uint32_t prim) const override {
+        return limit_ ? limit_->bounds(prim) : bounds_;
+    }
+    bool intersect(uint32_t prim, const glint::Ray& ray, float tMin, float tMax,
+                   glint::ShapeHit* hit) const override {
+        return limit_->intersect(prim, ray, tMin, tMax, hit);
+    }
 
   private:
     std::shared_ptr<const SubdivisionCage> cage_;
     std::shared_ptr<const glint::TriangleMesh> mesh_;
+    std::unique_ptr<const subdiv::LimitIntersector> limit_;
     glint::Bounds3f bounds_;
 };
 
@@ -301,10 +387,12 @@ constexpr glint::ParamSpec kParams[] = {
     {"uv_indices", glint::ParamType::IntArray, "[]", "per face corner (empty: per vertex)"},
     {"uv_interpolation", glint::ParamType::String, "\"all\"",
      "OpenSubdiv's face-varying linear interpolation"},
-    {"method", glint::ParamType::String, "\"embree\"", "\"embree\" or \"osd\""},
+    {"method", glint::ParamType::String, "\"embree\"", "\"embree\", \"osd\" or \"limit\""},
     {"rate", glint::ParamType::Float, "8", "embree: segments per edge"},
     {"pixels_per_segment", glint::ParamType::Float, "0", "embree: rate from size on screen"},
     {"level", glint::ParamType::Int, "3", "osd: refinement level"},
+    {"refinement", glint::ParamType::String, "\"uniform\"", "osd: \"uniform\" or \"adaptive\""},
+    {"patch_segments", glint::ParamType::Int, "1", "osd adaptive: segments per patch side"},
 };
 
 }  // namespace

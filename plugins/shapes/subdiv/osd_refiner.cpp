@@ -68,6 +68,8 @@ Sdc::Options::FVarLinearInterpolation osdUvInterpolation(SubdivisionCage::UvInte
     return Sdc::Options::FVAR_LINEAR_ALL;
 }
 
+}  // namespace
+
 std::unique_ptr<Far::TopologyRefiner> makeRefiner(const SubdivisionCage& cage) {
     // OpenSubdiv takes signed indices.
     std::vector<int> faceSizes(cage.faceSizes.begin(), cage.faceSizes.end());
@@ -103,6 +105,8 @@ std::unique_ptr<Far::TopologyRefiner> makeRefiner(const SubdivisionCage& cage) {
     return std::unique_ptr<Far::TopologyRefiner>(
         Factory::Create(desc, Factory::Options(Sdc::SCHEME_CATMARK, options)));
 }
+
+namespace {
 
 // Whether the cage face a last-level face descends from touches the boundary: with
 // Boundary::None those faces only shape their neighbours (as Embree's NO_BOUNDARY mode).

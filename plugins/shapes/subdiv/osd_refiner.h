@@ -6,7 +6,15 @@
 
 #include <glint/shape.h>
 
+#include <opensubdiv/far/topologyRefiner.h>
+
+#include <memory>
+
 namespace glint::shapes::subdiv {
+
+/// OpenSubdiv's topology of `cage` (its creases, corners, holes, boundary and uv modes), not yet
+/// refined; null where OpenSubdiv refuses it.
+std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> makeRefiner(const SubdivisionCage& cage);
 
 /// Each face of the cage becomes 4^level quads (a non-quad face n 4^(level-1)), each split
 /// into two triangles. Holes, and with Boundary::None the faces on the boundary, are left out.
