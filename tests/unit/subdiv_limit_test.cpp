@@ -187,8 +187,8 @@ TEST(SubdivAdaptive, FarFewerTrianglesThanUniformAndAsCloseNearTheFeature) {
         const Vec3d n(h.ng), p(h.p);
         // The meshes' float vertices add their rounding, a float ulp of the coordinates.
         const double rounding = 2 * glint::kMachineEpsilon * 2;
-        for (auto [mesh, worst] : {std::pair{&adaptive, &worstAdaptive},
-                                   std::pair{&uniform, &worstUniform}}) {
+        for (auto [mesh, worst] :
+             {std::pair{&adaptive, &worstAdaptive}, std::pair{&uniform, &worstUniform}}) {
             const double t = meshHit(*mesh, o, d);
             ASSERT_GT(t, 0);
             const double dist = std::abs(dot(o + d * t - p, n));
@@ -199,9 +199,10 @@ TEST(SubdivAdaptive, FarFewerTrianglesThanUniformAndAsCloseNearTheFeature) {
             }
         }
     }
-    std::printf("[subdiv] near the feature (%d rays): adaptive within %.3g of the limit (%.3g "
-                "of level %d's bound), uniform %.3g\n",
-                near, worstAdaptive, worstAdaptiveOfBound, kLevel, worstUniform);
+    std::printf(
+        "[subdiv] near the feature (%d rays): adaptive within %.3g of the limit (%.3g "
+        "of level %d's bound), uniform %.3g\n",
+        near, worstAdaptive, worstAdaptiveOfBound, kLevel, worstUniform);
     EXPECT_GT(near, 50);
     // The same vertices as uniform level 4's there (the cells' diagonals may differ).
     EXPECT_LE(worstAdaptive, 2 * worstUniform);
@@ -215,7 +216,8 @@ void expectClosedAndManifold(const glint::TriangleMesh& mesh, const std::string&
     std::map<std::tuple<float, float, float>, uint32_t> pointOf;
     std::vector<uint32_t> point;
     for (const Vec3f& p : mesh.positions)
-        point.push_back(pointOf.try_emplace({p.x, p.y, p.z}, uint32_t(pointOf.size())).first->second);
+        point.push_back(
+            pointOf.try_emplace({p.x, p.y, p.z}, uint32_t(pointOf.size())).first->second);
     std::map<std::pair<uint32_t, uint32_t>, int> directed;
     for (size_t i = 0; i < mesh.indices.size(); i += 3)
         for (int k = 0; k < 3; ++k) {
@@ -252,9 +254,9 @@ TEST(SubdivAdaptive, MeshIsCrackFree) {
             for (size_t i = 0; i < surface.patchCount(); ++i)
                 transitions += surface.patch(i).transition != 0;
             EXPECT_GT(transitions, 0);
-            expectClosedAndManifold(subdiv::tessellatePatches(surface, segments),
-                                    "level " + std::to_string(level) + ", " +
-                                        std::to_string(segments) + " segments");
+            expectClosedAndManifold(
+                subdiv::tessellatePatches(surface, segments),
+                "level " + std::to_string(level) + ", " + std::to_string(segments) + " segments");
         }
 }
 
@@ -299,7 +301,8 @@ TEST(SubdivLimit, HitsLieOnTheLimitSurfaceAndOnTheRay) {
         SubdivisionCage cage = cubeCage();
         std::string creases;
         if (creased) {
-            cage.creaseEdges = {0, 1, 1, 2, 2, 3, 3, 0, 4, 5, 5, 6, 6, 7, 7, 4, 0, 4, 1, 5, 2, 6, 3, 7};
+            cage.creaseEdges = {0, 1, 1, 2, 2, 3, 3, 0, 4, 5, 5, 6,
+                                6, 7, 7, 4, 0, 4, 1, 5, 2, 6, 3, 7};
             cage.creaseSharpness.assign(12, 10);
             creases = R"(, "creases": [0,1, 1,2, 2,3, 3,0, 4,5, 5,6, 6,7, 7,4, 0,4, 1,5, 2,6, 3,7],
                           "crease_sharpness": [10])";

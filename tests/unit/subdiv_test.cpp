@@ -6,13 +6,7 @@
 #include "test_support.h"
 
 #include "accel/tessellation_rate.h"
-
-#include <opensubdiv/far/patchMap.h>
-#include <opensubdiv/far/patchTable.h>
-#include <opensubdiv/far/patchTableFactory.h>
-#include <opensubdiv/far/primvarRefiner.h>
-#include <opensubdiv/far/topologyDescriptor.h>
-#include <opensubdiv/far/topologyRefinerFactory.h>
+#include "subdiv/limit_surface.h"
 
 #include <gtest/gtest.h>
 
@@ -27,7 +21,6 @@
 
 namespace {
 
-using namespace OpenSubdiv;
 using glint::Vec3d;
 using glint::Vec3f;
 
@@ -47,74 +40,18 @@ const char* kAllEdgesCreased =
     R"(, "creases": [0,1, 1,2, 2,3, 3,0, 4,5, 5,6, 6,7, 7,4, 0,4, 1,5, 2,6, 3,7],
        "crease_sharpness": [10])";
 
-struct PointD {
-    double x = 0, y = 0, z = 0;
-    void Clear(void* = nullptr) { x = y = z = 0; }
-    void AddWithWeight(const PointD& s, double w) {
-        x += w * s.x;
-        y += w * s.y;
-        z += w * s.z;
-    }
-};
-
-// OpenSubdiv's limit surface of the cube cage, from its feature-adaptive patch table.
+// OpenSubdiv's limit surface of the cube cage, from its feature-adaptive patch table (the
+// plugin's own, subdiv/limit_surface.h, isolated as deep as OpenSubdiv goes).
 class CubeLimit {
   public:
-    struct Eval {
-        Vec3d p, du, dv, duu, duv, dvv;
-    };
+    using Eval = glint::shapes::subdiv::LimitSurface::Eval;
 
-    explicit CubeLimit(bool creased) {
-        std::vector<int> sizes(6, 4);
-        std::vector<float> sharpness(12, 10.f);
-        Far::TopologyDescriptor desc;
-        desc.numVertices = 8;
-        desc.numFaces = 6;
-        desc.numVertsPerFace = sizes.data();
-        desc.vertIndicesPerFace = kCubeIndices.data();
-        if (creased) {
-            desc.numCreases = 12;
-            desc.creaseVertexIndexPairs = kCubeEdges.data();
-            desc.creaseWeights = sharpness.data();
-        }
-        Sdc::Options options;
-        options.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER);
-        using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-        refiner_.reset(Factory::Create(desc, Factory::Options(Sdc::SCHEME_CATMARK, options)));
-        Far::PatchTableFactory::Options patchOptions;
-        // Infinitely sharp features as exact patches, not approximated by isolating them.
-        patchOptions.useInfSharpPatch = true;
-        refiner_->RefineAdaptive(patchOptions.GetRefineAdaptiveOptions());
-        patches_.reset(Far::PatchTableFactory::Create(*refiner_, patchOptions));
-        int refined = refiner_->GetNumVerticesTotal();
-        vertices_.resize(size_t(refined) + size_t(patches_->GetNumLocalPoints()));
-        for (size_t i = 0; i < 8; ++i)
-            vertices_[i] = {kCubeVertices[i].x, kCubeVertices[i].y, kCubeVertices[i].z};
-        Far::PrimvarRefinerReal<double> primvar(*refiner_);
-        PointD* src = vertices_.data();
-        for (int l = 1; l < refiner_->GetNumLevels(); ++l) {
-            PointD* dst = src + refiner_->GetLevel(l - 1).GetNumVertices();
-            primvar.Interpolate(l, src, dst);
-            src = dst;
-        }
-        if (patches_->GetNumLocalPoints() > 0)
-            patches_->ComputeLocalPointValues(vertices_.data(), vertices_.data() + refined);
-        map_ = std::make_unique<Far::PatchMap>(*patches_);
-    }
+    explicit CubeLimit(bool creased) : surface_(cage(creased), 10, {"cube", 1, 1}) {}
 
     Eval at(int face, double u, double v) const {
-        const Far::PatchTable::PatchHandle* h = map_->FindPatch(face, u, v);
-        EXPECT_NE(h, nullptr);
-        double w[6][20];
-        patches_->EvaluateBasis(*h, u, v, w[0], w[1], w[2], w[3], w[4], w[5]);
-        Far::ConstIndexArray cvs = patches_->GetPatchVertices(*h);
-        Vec3d out[6];
-        for (int k = 0; k < 6; ++k)
-            for (int i = 0; i < cvs.size(); ++i) {
-                const PointD& c = vertices_[size_t(cvs[i])];
-                out[k] = out[k] + Vec3d{c.x, c.y, c.z} * w[k][i];
-            }
-        return {out[0], out[1], out[2], out[3], out[4], out[5]};
+        Eval e;
+        EXPECT_TRUE(surface_.at(face, u, v, &e));
+        return e;
     }
 
     // The largest |P_uu| + |P_uv| + |P_vv| over the cell [u0, u0 + h] x [v0, v0 + h] of
@@ -133,10 +70,18 @@ class CubeLimit {
     }
 
   private:
-    std::unique_ptr<Far::TopologyRefiner> refiner_;
-    std::unique_ptr<Far::PatchTable> patches_;
-    std::vector<PointD> vertices_;
-    std::unique_ptr<Far::PatchMap> map_;
+    static glint::SubdivisionCage cage(bool creased) {
+        glint::SubdivisionCage c;
+        for (const Vec3d& p : kCubeVertices) c.positions.push_back(Vec3f(p));
+        c.indices.assign(kCubeIndices.begin(), kCubeIndices.end());
+        c.faceSizes.assign(6, 4);
+        if (creased) {
+            c.creaseEdges.assign(kCubeEdges.begin(), kCubeEdges.end());
+            c.creaseSharpness.assign(12, glint::SubdivisionCage::kInfiniteSharpness);
+        }
+        return c;
+    }
+    glint::shapes::subdiv::LimitSurface surface_;
 };
 
 glint::SceneDescription cubeScene(const std::string& extra) {
