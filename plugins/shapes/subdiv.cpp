@@ -20,12 +20,14 @@
  * | uv_interpolation   | string  | "all"             | "none", "corners_only", "corners_plus1",   |
  * |                    |         |                   | "corners_plus2", "boundaries", "all"       |
  * | method             | string  | "embree"          | "embree" (native), "osd" (OpenSubdiv's     |
- * |                    |         |                   | triangles) or "limit" (exact, by Newton)   |
+ * |                    |         |                   | triangles), "auto" (Embree's, at rates     |
+ * |                    |         |                   | from max_pixel_error) or "limit" (exact)   |
  * | rate               | float   | 8                 | embree: segments per edge (1 to 4096)      |
  * | pixels_per_segment | float   | 0                 | embree: > 0: rate from size on screen      |
  * | level              | int     | 3                 | osd: refinement level (1 to 8)             |
  * | refinement         | string  | "uniform"         | osd: "uniform" or "adaptive"               |
  * | patch_segments     | int     | 1                 | osd adaptive: segments per patch side      |
+ * | max_pixel_error    | float   | 0.5               | auto: largest distance from the limit, px  |
  *
  * Give either `file` or `positions` + `indices`; the sharpness, corner and hole arrays index the
  * cage either way. A glTF primitive whose extras hold "glint_subdiv" is imported as this shape
@@ -50,6 +52,16 @@
  * has uniform level L's vertices; away from one a regular face stays one patch, so it takes far
  * fewer triangles. A cage is an asset as meshes are: placed more than once it is built once
  * and instanced by Embree.
+ *
+ * "auto" is "embree" at the cheapest rate per edge that keeps the dicing within
+ * `max_pixel_error` pixels of the limit surface by an a-priori model: a cell of side s on a
+ * surface whose largest principal curvature is k lies within k s^2 / 4 of it (the sagitta of
+ * its diagonal), so an edge of length L where a pixel is w wide (where the edge comes nearest
+ * the camera) takes L / sqrt(4 e w / k) segments. k is measured on OpenSubdiv's limit surface
+ * (its patch table isolated to level 3, 16 points inside each patch, the larger of an edge's
+ * two faces'). Of the ways to render, Embree's is the one whose rate the scene's camera can
+ * set per edge (the others are built before the camera is known), and the cheapest for
+ * equal error (README, tools/chart-subdiv).
  *
  * "limit" is for measuring the others against: the limit surface itself, as user geometry of
  * one primitive per patch of OpenSubdiv's feature-adaptive table (isolated to level 10,
@@ -103,6 +115,9 @@ constexpr uint32_t kEmbreeMaxFaceSize = 15;
 constexpr int kMaxLevel = 8;
 // OpenSubdiv isolates features at most this deep.
 constexpr int kLimitIsolation = 10;
+// "auto" measures curvature on patches isolated this deep: the patches about an extraordinary
+// vertex then span an eighth of its faces, whose curvature there is what the dicing meets.
+constexpr int kCurvatureIsolation = 3;
 // Held per patch: the patch record (some 80 bytes), its start dicing (81 points in double,
 // 1944) and OpenSubdiv's table entry (its 16 to 20 control point indices and parameters, 100).
 constexpr uint64_t kBytesPerLimitPatch = 80 + 1944 + 100;
@@ -224,10 +239,16 @@ class Subdiv final : public glint::Shape {
     static glint::Object* create(const glint::ParamDict& params, const FileLoc& loc) {
         std::string file = params.getPath("file");
         std::string method = params.getString("method");
-        if (method != "embree" && method != "osd" && method != "limit")
-            params.error("method",
-                         "must be \"embree\", \"osd\" or \"limit\", not \"" + method + "\"");
-        bool embree = method == "embree";
+        if (method != "embree" && method != "osd" && method != "limit" && method != "auto")
+            params.error("method", "must be \"embree\", \"osd\", \"auto\" or \"limit\", not \"" +
+                                       method + "\"");
+        // "auto" is Embree's subdivision at rates it chooses.
+        bool embree = method == "embree" || method == "auto";
+        const float maxPixelError = params.getFloat("max_pixel_error");
+        if (method != "auto" && params.given("max_pixel_error"))
+            params.error("max_pixel_error", "applies to \"method\": \"auto\"");
+        if (!(maxPixelError > 0 && std::isfinite(maxPixelError)))
+            params.error("max_pixel_error", "must be a positive number of pixels");
         // Each method's own parameter is an error with the others, rather than silently unused.
         float rate = params.getFloat("rate");
         float pixelsPerSegment = params.getFloat("pixels_per_segment");
@@ -237,7 +258,7 @@ class Subdiv final : public glint::Shape {
         if (method != "osd")
             for (const char* osdOnly : {"level", "refinement", "patch_segments"})
                 if (params.given(osdOnly)) params.error(osdOnly, "applies to \"method\": \"osd\"");
-        if (!embree)
+        if (method != "embree")
             for (const char* embreeOnly : {"rate", "pixels_per_segment"})
                 if (params.given(embreeOnly))
                     params.error(embreeOnly, "applies to \"method\": \"embree\"");
@@ -311,8 +332,13 @@ class Subdiv final : public glint::Shape {
         where.cornerSharpness = params.loc("corner_sharpness");
         where.holes = params.loc("holes");
         subdiv::checkCage(*cage, where, embree ? kEmbreeMaxFaceSize : UINT32_MAX);
-        if (embree) return new Subdiv(std::shared_ptr<const SubdivisionCage>(std::move(cage)));
         const FileLoc& where_ = file.empty() ? loc : params.loc("file");
+        if (method == "auto") {
+            cage->maxPixelError = maxPixelError;
+            cage->edgeCurvature = subdiv::edgeCurvatures(
+                *cage, subdiv::LimitSurface(*cage, kCurvatureIsolation, where_));
+        }
+        if (embree) return new Subdiv(std::shared_ptr<const SubdivisionCage>(std::move(cage)));
         if (method == "limit" || adaptive) {
             // Refining adaptively holds less than uniformly at the same level.
             const int isolation = adaptive ? level : kLimitIsolation;
@@ -387,12 +413,14 @@ constexpr glint::ParamSpec kParams[] = {
     {"uv_indices", glint::ParamType::IntArray, "[]", "per face corner (empty: per vertex)"},
     {"uv_interpolation", glint::ParamType::String, "\"all\"",
      "OpenSubdiv's face-varying linear interpolation"},
-    {"method", glint::ParamType::String, "\"embree\"", "\"embree\", \"osd\" or \"limit\""},
+    {"method", glint::ParamType::String, "\"embree\"",
+     "\"embree\", \"osd\", \"auto\" or \"limit\""},
     {"rate", glint::ParamType::Float, "8", "embree: segments per edge"},
     {"pixels_per_segment", glint::ParamType::Float, "0", "embree: rate from size on screen"},
     {"level", glint::ParamType::Int, "3", "osd: refinement level"},
     {"refinement", glint::ParamType::String, "\"uniform\"", "osd: \"uniform\" or \"adaptive\""},
     {"patch_segments", glint::ParamType::Int, "1", "osd adaptive: segments per patch side"},
+    {"max_pixel_error", glint::ParamType::Float, "0.5", "auto: largest pixel error"},
 };
 
 }  // namespace

@@ -137,6 +137,14 @@ void checkCage(const SubdivisionCage* cage, std::span<const Transform> placement
         fail("the tessellation rate is not 1 to 4096 segments per edge");
     if (!(cage->pixelsPerSegment >= 0 && std::isfinite(cage->pixelsPerSegment)))
         fail("the pixels per segment are not a finite number >= 0");
+    if (!(cage->maxPixelError >= 0 && std::isfinite(cage->maxPixelError)))
+        fail("the largest pixel error is not a finite number >= 0");
+    if (cage->maxPixelError > 0) {
+        if (cage->edgeCurvature.size() != cage->indices.size())
+            fail("the edge curvatures are not one per face corner");
+        for (float k : cage->edgeCurvature)
+            if (!(k >= 0 && std::isfinite(k))) fail("an edge curvature is not finite and >= 0");
+    }
     Bounds3f objectBounds;
     for (const Vec3f& p : cage->positions) {
         if (!std::isfinite(p.x + p.y + p.z)) fail("a vertex position is not finite");
@@ -450,7 +458,7 @@ RTCGeometry GeometryBuilder::buildSubdivision(const SubdivisionCage& cage,
     rtcSetGeometrySubdivisionMode(geom, 0, embreeBoundary(cage.boundary));
     if (!cage.uvs.empty() && !setFaceVaryingUvs(geom, cage, bake && bake->determinant() < 0))
         return geom;
-    if (cage.pixelsPerSegment > 0)
+    if (cage.pixelsPerSegment > 0 || cage.maxPixelError > 0)
         setEdgeLevels(geom, cage, idx, origin);
     else
         rtcSetGeometryTessellationRate(geom, cage.segmentsPerEdge);
@@ -509,11 +517,24 @@ void GeometryBuilder::setEdgeLevels(RTCGeometry geom, const SubdivisionCage& cag
             uint64_t key = a < b ? (uint64_t(a) << 32 | b) : (uint64_t(b) << 32 | a);
             auto [it, inserted] = edgeLevel.try_emplace(key, 1.f);
             if (inserted)
-                for (const Transform& t : viewedFrom_)
-                    it->second =
-                        std::max(it->second, edgeSegments(t.point(cage.positions[a]),
-                                                          t.point(cage.positions[b]), footprint_,
-                                                          cage.pixelsPerSegment));
+                for (const Transform& t : viewedFrom_) {
+                    const Vec3f pa = t.point(cage.positions[a]), pb = t.point(cage.positions[b]);
+                    float segments = 0;
+                    if (cage.maxPixelError > 0) {
+                        // The curvature in render space: scaled as the edge is (exact for a
+                        // similarity, the edge's own stretch otherwise).
+                        const double object = length(Vec3d(cage.positions[b] - cage.positions[a]));
+                        const double render = length(Vec3d(pb - pa));
+                        const double curvature =
+                            render > 0 ? double(cage.edgeCurvature[first + k]) * object / render
+                                       : 0;
+                        segments = autoEdgeSegments(pa, pb, float(curvature), footprint_,
+                                                    cage.maxPixelError);
+                    } else {
+                        segments = edgeSegments(pa, pb, footprint_, cage.pixelsPerSegment);
+                    }
+                    it->second = std::max(it->second, segments);
+                }
             levels[first + k] = it->second;
         }
         first += n;

@@ -27,4 +27,12 @@ PixelFootprint pixelFootprint(const Camera& camera, int width, int height);
 float edgeSegments(const Vec3f& a, const Vec3f& b, const PixelFootprint& footprint,
                    float pixelsPerSegment);
 
+/// Segments along the edge from `a` to `b` (render space) so that a dicing of cells that size
+/// keeps within `maxPixelError` pixels of a surface of largest principal curvature `curvature`
+/// (render space) where the edge comes nearest the eye: a cell of side s lies within k s^2 / 4
+/// of the surface (the sagitta of its diagonal, sqrt(2) s), so s = sqrt(4 e w / k) at pixel
+/// width w. Rounded up, clamped to 1 to 4096, symmetric in a and b.
+float autoEdgeSegments(const Vec3f& a, const Vec3f& b, float curvature,
+                       const PixelFootprint& footprint, float maxPixelError);
+
 }  // namespace glint::accel

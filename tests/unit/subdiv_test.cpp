@@ -278,6 +278,60 @@ TEST(Subdiv, PositionErrorInPixelsFollowsPixelsPerSegment) {
     EXPECT_LT(4 * rows[5].maxPixels, rows[3].maxPixels);
 }
 
+// "method": "auto" keeps every pixel's hit within max_pixel_error pixels of the limit surface
+// (its distance along the limit normal at the hit's (u, v), over the pixel's width there), near
+// the camera and far from it, and takes fewer segments (less of Embree's memory) far away.
+TEST(Subdiv, AutoRateKeepsThePixelErrorBelowItsTargetNearAndFar) {
+    CubeLimit limit(false);
+    constexpr int kWidth = 160, kHeight = 120;
+    struct Row {
+        float distance;
+        double maxPixels = 0;
+        int64_t bytes = 0;
+    };
+    std::vector<Row> rows;
+    for (const char* target : {"0.5", "0.1"})
+        for (float distance : {3.5f, 24.f}) {
+            const std::string camera = R"({"type": "perspective", "position": [0.6, 1.1, )" +
+                                       std::to_string(distance) + R"(], "look_at": [0, 0, 0]})";
+            glint::SceneDescription desc = glint::test::loadScene(
+                R"({"render": {"resolution": [160, 120]}, "camera": )" + camera +
+                R"(, "shapes": [{"type": "subdiv", "method": "auto", "max_pixel_error": )" +
+                target + ", " + kCubeJson + "}]}");
+            glint::EmbreeScene accel(desc);
+            const glint::Camera& cam = *desc.camera;
+            const glint::RayCone cone = cam.pixelCone(kWidth, kHeight);
+            Row row{distance, 0, accel.acceleratorBytes()};
+            int hits = 0;
+            for (int y = 0; y < kHeight; ++y)
+                for (int x = 0; x < kWidth; ++x) {
+                    glint::Ray ray =
+                        cam.generateRay({float(x) + 0.5f, float(y) + 0.5f}, kWidth, kHeight);
+                    glint::SurfaceHit hit;
+                    if (!accel.intersect(ray, 1e30f, &hit)) continue;
+                    const CubeLimit::Eval e =
+                        limit.at(int(hit.primitiveId), double(hit.uv.x), double(hit.uv.y));
+                    const Vec3d n = normalize(cross(e.du, e.dv));
+                    const double pixels =
+                        std::abs(dot(Vec3d(hit.p) - e.p, n)) / double(cone.widthAt(hit.t));
+                    row.maxPixels = std::max(row.maxPixels, pixels);
+                    ++hits;
+                }
+            ASSERT_GT(hits, 100);
+            std::printf(
+                "[subdiv] auto, max_pixel_error %s, at %4.1f: at most %.3f px from the "
+                "limit, %lld bytes of Embree's\n",
+                target, double(distance), row.maxPixels, (long long)row.bytes);
+            EXPECT_LT(row.maxPixels, std::stod(target)) << distance;
+            // The model is not wasteful: the error is of the target's order.
+            EXPECT_GT(row.maxPixels, std::stod(target) / 20) << distance;
+            rows.push_back(row);
+        }
+    EXPECT_LT(rows[1].bytes, rows[0].bytes);  // far: cheaper
+    EXPECT_LT(rows[3].bytes, rows[2].bytes);
+    EXPECT_LT(rows[0].bytes, rows[2].bytes);  // a tighter target: dearer
+}
+
 // A cage with "instances" is built once and placed by Embree instances, each hit resolved in
 // its placement: both methods, the Embree one against the limit surface through the inverse
 // placement (a scale by 0.5 and a translation, so object-space distances halve).

@@ -41,8 +41,7 @@ class Welder {
     }
     // Collisions only put two cells' vertices in one list: each is still compared by position.
     static uint64_t hash(const std::array<int64_t, 3>& k) {
-        return uint64_t(k[0]) * 73856093u ^ uint64_t(k[1]) * 19349663u ^
-               uint64_t(k[2]) * 83492791u;
+        return uint64_t(k[0]) * 73856093u ^ uint64_t(k[1]) * 19349663u ^ uint64_t(k[2]) * 83492791u;
     }
     double cell_;
     std::unordered_map<uint64_t, std::vector<uint32_t>> cells_;
@@ -73,8 +72,8 @@ TriangleMesh tessellatePatches(const LimitSurface& surface, int segments) {
         const uint32_t point = welder.find(e.p, uint32_t(points.size())).first;
         if (point == points.size()) points.push_back(Vec3f(e.p));
         const uint32_t side = sharp ? uint32_t(surface.patch(patch).ptexFace) + 1 : 0;
-        auto [it, fresh] = vertexOf.try_emplace(uint64_t(point) << 32 | side,
-                                                uint32_t(mesh.positions.size()));
+        auto [it, fresh] =
+            vertexOf.try_emplace(uint64_t(point) << 32 | side, uint32_t(mesh.positions.size()));
         if (fresh) {
             mesh.positions.push_back(points[point]);
             Vec3d n = cross(e.du, e.dv);

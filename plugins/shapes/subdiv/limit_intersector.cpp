@@ -25,8 +25,8 @@ constexpr double kMaxWeightSum = 9;
 
 // Where the ray crosses triangle (a, b, c), as t and barycentrics of b and c (Moller-Trumbore in
 // double); false when it misses or runs parallel.
-bool crossTriangle(const Vec3d& o, const Vec3d& d, const Vec3d& a, const Vec3d& b,
-                   const Vec3d& c, double* t, double* b1, double* b2) {
+bool crossTriangle(const Vec3d& o, const Vec3d& d, const Vec3d& a, const Vec3d& b, const Vec3d& c,
+                   double* t, double* b1, double* b2) {
     const Vec3d e1 = b - a, e2 = c - a;
     const Vec3d pv = cross(d, e2);
     const double det = dot(e1, pv);
@@ -180,15 +180,8 @@ bool LimitIntersector::intersect(uint32_t patch, const Ray& ray, float tMin, flo
     hit->uv = {float(best.u), float(best.v)};
     hit->dpdu = Vec3f(e.du);
     hit->dpdv = Vec3f(e.dv);
-    // The larger principal curvature, from the fundamental forms.
-    const double E = dot(e.du, e.du), F = dot(e.du, e.dv), G = dot(e.dv, e.dv);
-    const double L = dot(e.duu, n), M = dot(e.duv, n), N = dot(e.dvv, n);
-    const double area = E * G - F * F;
-    if (area > 0) {
-        const double K = (L * N - M * M) / area, H = (E * N - 2 * F * M + G * L) / (2 * area);
-        const double k = std::abs(H) + std::sqrt(std::max(0.0, H * H - K));
-        if (k > 0) hit->curvatureRadius = float(1 / k);
-    }
+    const double k = largestCurvature(e);
+    if (k > 0) hit->curvatureRadius = float(1 / k);
     return true;
 }
 

@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <unordered_map>
 
 namespace glint::shapes::subdiv {
 
@@ -139,6 +141,60 @@ bool LimitSurface::at(int ptexFace, double u, double v, Eval* out) const {
     if (!h) return false;
     *out = evaluate(size_t(h->patchIndex), u, v);
     return true;
+}
+
+double largestCurvature(const LimitSurface::Eval& e) {
+    Vec3d n = cross(e.du, e.dv);
+    const double len = length(n);
+    const double E = dot(e.du, e.du), F = dot(e.du, e.dv), G = dot(e.dv, e.dv);
+    const double area = E * G - F * F;
+    if (!(len > 0) || !(area > 0)) return 0;
+    n = n / len;
+    const double L = dot(e.duu, n), M = dot(e.duv, n), N = dot(e.dvv, n);
+    const double K = (L * N - M * M) / area, H = (E * N - 2 * F * M + G * L) / (2 * area);
+    return std::abs(H) + std::sqrt(std::max(0.0, H * H - K));
+}
+
+std::vector<float> edgeCurvatures(const SubdivisionCage& cage, const LimitSurface& surface) {
+    // Ptex faces in face order: one for a quad, one per corner of any other face.
+    std::vector<uint32_t> faceOfPtex;
+    for (uint32_t f = 0; f < cage.faceSizes.size(); ++f)
+        faceOfPtex.insert(faceOfPtex.end(), cage.faceSizes[f] == 4 ? 1 : cage.faceSizes[f], f);
+    std::vector<double> face(cage.faceSizes.size());
+    constexpr int kSamples = 4;
+    for (size_t i = 0; i < surface.patchCount(); ++i) {
+        const LimitSurface::Patch& p = surface.patch(i);
+        double& k = face[faceOfPtex[size_t(p.ptexFace)]];
+        for (int a = 0; a < kSamples; ++a)
+            for (int b = 0; b < kSamples; ++b)
+                k = std::max(
+                    k, largestCurvature(surface.evaluate(i, p.u0 + p.size * (a + 0.5) / kSamples,
+                                                         p.v0 + p.size * (b + 0.5) / kSamples)));
+    }
+    // Each undirected edge takes the larger of its faces'.
+    std::unordered_map<uint64_t, double> edge;
+    auto key = [](uint32_t a, uint32_t b) {
+        return a < b ? (uint64_t(a) << 32 | b) : (uint64_t(b) << 32 | a);
+    };
+    auto corners = [&](auto&& visit) {
+        size_t first = 0;
+        for (uint32_t f = 0; f < cage.faceSizes.size(); ++f) {
+            const uint32_t n = cage.faceSizes[f];
+            for (uint32_t c = 0; c < n; ++c)
+                visit(f, first + c,
+                      key(cage.indices[first + c], cage.indices[first + (c + 1) % n]));
+            first += n;
+        }
+    };
+    corners([&](uint32_t f, size_t, uint64_t e) { edge[e] = std::max(edge[e], face[f]); });
+    std::vector<float> out(cage.indices.size());
+    corners([&](uint32_t, size_t corner, uint64_t e) {
+        out[corner] = float(edge[e]);
+        // Rounded up, so that the float is no smaller than what was measured.
+        if (double(out[corner]) < edge[e])
+            out[corner] = std::nextafter(out[corner], std::numeric_limits<float>::infinity());
+    });
+    return out;
 }
 
 }  // namespace glint::shapes::subdiv

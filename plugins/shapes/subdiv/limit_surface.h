@@ -70,4 +70,14 @@ class LimitSurface {
     int roundingSteps_ = 0;
 };
 
+/// The larger of the principal curvatures' magnitudes at an evaluation (from the first and
+/// second fundamental forms); 0 where the tangents are degenerate.
+double largestCurvature(const LimitSurface::Eval& e);
+
+/// Per entry of `cage.indices`, the largest principal curvature sampled inside the patches of
+/// the faces on either side of the edge from that corner to the next (4 x 4 points a patch,
+/// away from its corners, where an extraordinary vertex's curvature is unbounded): the same
+/// for both faces of an edge.
+std::vector<float> edgeCurvatures(const SubdivisionCage& cage, const LimitSurface& surface);
+
 }  // namespace glint::shapes::subdiv

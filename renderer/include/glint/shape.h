@@ -97,6 +97,15 @@ struct SubdivisionCage {
     /// the image where the edge comes nearest the camera (one rate per edge, so shared edges
     /// agree; the finest of the placements of an instanced cage).
     float pixelsPerSegment = 0;
+    /// ...or, when positive (since ABI 10.0), as many along each edge as keep the dicing within
+    /// this many pixels of the limit surface by the a-priori model: a cell of side s on a
+    /// surface of curvature k lies within k s^2 / 4 of it (the sagitta of its diagonal), so an
+    /// edge of length L at pixel width w takes L / sqrt(4 e w / k) segments (at least one).
+    float maxPixelError = 0;
+    /// With maxPixelError: per entry of `indices`, the limit surface's largest principal
+    /// curvature (object space) about the edge from that corner to the next of its face, the
+    /// same on both faces of an edge.
+    std::vector<float> edgeCurvature;
     /// OpenSubdiv's convention: a sharpness of 10 or more is infinitely sharp.
     static constexpr float kInfiniteSharpness = 10;
 };
