@@ -296,6 +296,48 @@ TEST(SubdivLimit, PatchBoundsHoldTheirPatches) {
     }
 }
 
+// A pentagonal prism, pinched: its caps are faces of five corners, whose ptex faces are
+// quarters of the face.
+SubdivisionCage pentagonCage() {
+    SubdivisionCage cage;
+    cage.positions = {{1, 0, -1},           {0.31f, 0.95f, -1},  {-0.81f, 0.59f, -1},
+                      {-0.81f, -0.59f, -1}, {0.31f, -0.95f, -1}, {0.5f, 0.2f, 1.2f},
+                      {0.1f, 0.6f, 1},      {-0.5f, 0.3f, 1},    {-0.4f, -0.3f, 1.1f},
+                      {0.2f, -0.5f, 1}};
+    cage.faceSizes = {5, 5, 4, 4, 4, 4, 4};
+    cage.indices = {4, 3, 2, 1, 0, 5, 6, 7, 8, 9, 0, 1, 6, 5, 1,
+                    2, 7, 6, 2, 3, 8, 7, 3, 4, 9, 8, 4, 0, 5, 9};
+    return cage;
+}
+
+// Newton's steps and the curvature take the derivatives at their word: on every B-spline
+// patch, of quads and of n-gons alike, they are the position's (central differences, whose
+// error is of the order of h^2 over the patch). OpenSubdiv's Gregory patches' are not: up to
+// 2% off (it leaves out the derivative of their rational blend), which Newton's method
+// survives (it converges on the residual, more slowly) and the hit's normal inherits.
+TEST(SubdivLimit, DerivativesAreThePositionsDerivatives) {
+    for (const SubdivisionCage& cage : {pentagonCage(), cubeCage()}) {
+        const subdiv::LimitSurface surface(cage, 6, kLoc);
+        double worst = 0, worstGregory = 0;
+        for (size_t i = 0; i < surface.patchCount(); ++i) {
+            const subdiv::LimitSurface::Patch& p = surface.patch(i);
+            const double u = p.u0 + 0.3 * p.size, v = p.v0 + 0.6 * p.size, h = 1e-4 * p.size;
+            const auto e = surface.evaluate(i, u, v);
+            const Vec3d du = (surface.evaluate(i, u + h, v).p - surface.evaluate(i, u - h, v).p) /
+                             (2 * h),
+                        dv = (surface.evaluate(i, u, v + h).p - surface.evaluate(i, u, v - h).p) /
+                             (2 * h);
+            double& w = p.regular ? worst : worstGregory;
+            w = std::max({w, length(du - e.du) / length(e.du), length(dv - e.dv) / length(e.dv)});
+        }
+        std::printf(
+            "[subdiv] derivatives against central differences: B-spline patches %.2g, "
+            "Gregory patches %.2g\n",
+            worst, worstGregory);
+        EXPECT_LT(worst, 1e-6);
+    }
+}
+
 TEST(SubdivLimit, HitsLieOnTheLimitSurfaceAndOnTheRay) {
     for (bool creased : {false, true}) {
         SubdivisionCage cage = cubeCage();

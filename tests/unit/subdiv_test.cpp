@@ -399,6 +399,22 @@ TEST(Subdiv, BadCagesAreErrorsAtFileAndLine) {
            "test-scene.json:4:", "crease 0 (0, 6) is not an edge");
     expect(shapeError(R"({"type": "subdiv", )" + std::string(kCubeJson) + R"(, "level": 2})"),
            "test-scene.json:4:", "applies to \"method\": \"osd\"");
+    // The adaptive, auto and limit methods' parameters, each named where it is wrong.
+    const std::pair<const char*, const char*> methodErrors[] = {
+        {R"("method": "osd", "refinement": "sparse")", "must be \"uniform\" or \"adaptive\""},
+        {R"("method": "osd", "patch_segments": 2)", "applies to \"refinement\": \"adaptive\""},
+        {R"("method": "osd", "refinement": "adaptive", "patch_segments": 0)", "1 to 64"},
+        {R"("max_pixel_error": 1)", "applies to \"method\": \"auto\""},
+        {R"("method": "auto", "max_pixel_error": -1)", "a positive number of pixels"},
+        {R"("method": "auto", "rate": 4)", "applies to \"method\": \"embree\""},
+        {R"("method": "limit", "level": 4)", "applies to \"method\": \"osd\""},
+        {R"("method": "limit", "uvs": [0,0, 1,0, 1,1, 0,1, 0,0, 1,0, 1,1, 0,1])",
+         "uvs need \"method\": \"embree\" or \"osd\" with uniform refinement"},
+        {R"("method": "nurbs")", "must be \"embree\", \"osd\", \"auto\" or \"limit\""},
+    };
+    for (const auto& [params, what] : methodErrors)
+        expect(shapeError(R"({"type": "subdiv", )" + std::string(kCubeJson) + ", " + params + "}"),
+               "test-scene.json:4:", what);
 
     // From an OBJ file: the error is at the file's line.
     std::string dir = glint::test::makeTempDir();

@@ -89,6 +89,8 @@ LimitSurface::LimitSurface(const SubdivisionCage& cage, int isolation, const Fil
             patch.depth = param.GetDepth();
             patch.transition = param.GetTransition();
             patch.boundary = regular ? param.GetBoundary() : 0;
+            patch.nonQuad = param.NonQuadRoot();
+            patch.regular = regular;
             Far::ConstIndexArray idx = table_->GetPatchVertices(patch.handle);
             constexpr double kInf = std::numeric_limits<double>::infinity();
             patch.lower = {kInf, kInf, kInf};
@@ -132,6 +134,13 @@ LimitSurface::Eval LimitSurface::evaluate(size_t i, double u, double v) const {
         const Vec3d& c = points_[size_t(idx[k])];
         for (int d = 0; d < 6; ++d) out[d] += c * w[d][k];
         magnitude += std::abs(w[0][k]) * maxComponent(abs(c));
+    }
+    // OpenSubdiv scales the derivatives of a non-quad face's patches by 2^depth, as if the
+    // ptex face were the whole face; it is a quarter, one level less (finite differences of
+    // the position say so): halve them, and quarter the second ones.
+    if (patch.nonQuad) {
+        out[1] = out[1] * 0.5, out[2] = out[2] * 0.5;
+        out[3] = out[3] * 0.25, out[4] = out[4] * 0.25, out[5] = out[5] * 0.25;
     }
     return {out[0], out[1], out[2], out[3], out[4], out[5], magnitude};
 }

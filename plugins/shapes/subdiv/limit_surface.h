@@ -30,6 +30,11 @@ class LimitSurface {
         /// The edges (bits as `transition`) on the surface's boundary or an infinitely sharp
         /// crease, where the patch on the other side (if any) has a normal of its own.
         unsigned boundary = 0;
+        /// A patch of a face that is not a quad (whose ptex faces are its quarters).
+        bool nonQuad = false;
+        /// A bicubic B-spline patch; else a Gregory patch closing an extraordinary vertex, whose
+        /// derivatives OpenSubdiv gives to about 1% (SubdivLimit.DerivativesAre...).
+        bool regular = true;
         /// A box holding the patch: its control hull's (B-spline and Gregory patches lie in
         /// the convex hull of their control points; boundary patches' implied phantom points
         /// included).
