@@ -135,3 +135,39 @@ add_test(NAME tools.bench_implicit_smoke
     } END { if (rows != 56) { print rows " maps"; bad = 1 } exit bad }' "$dir/maps.csv"
   ]] bench_implicit_smoke $<TARGET_FILE:glint_bench_implicit>)
 set_tests_properties(tools.bench_implicit_smoke PROPERTIES TIMEOUT 120 LABELS tool)
+
+# glint_bench_subdiv: the subdiv shape's methods and rates against its exact limit surface (the
+# data of tools/chart-subdiv). The smoke run must give every row, the limit method must agree
+# with itself exactly, "auto" must take less of Embree's memory far from the camera than near it
+# on every cage, and keep every pixel within its 0.5 px target on the two closed cages (on the
+# open prism Embree's own surface is some 0.05 of its size off OpenSubdiv's, README).
+add_executable(glint_bench_subdiv subdiv_bench.cpp)
+target_include_directories(glint_bench_subdiv PRIVATE ${PROJECT_SOURCE_DIR}/renderer)
+target_link_libraries(glint_bench_subdiv PRIVATE glint_engine embree TBB::tbb Glint::warnings)
+target_compile_definitions(glint_bench_subdiv PRIVATE
+  GLINT_BENCH_PLUGIN_DIR="${CMAKE_BINARY_DIR}/${GLINT_PLUGIN_SUBDIR}")
+add_dependencies(glint_bench_subdiv ${glint_bench_plugins})
+add_test(NAME tools.bench_subdiv_smoke
+  COMMAND bash -c [[
+    dir=$(mktemp -d) && trap 'rm -rf "$dir"' EXIT
+    "$1" --smoke --csv "$dir/chart.csv" || exit 1
+    header='cage,distance,method,setting,rays,render_seconds,build_seconds,accelerator_bytes,mean_pixel_error,max_pixel_error,mean_normal_degrees,max_normal_degrees,silhouette_mismatch'
+    [ "$(head -1 "$dir/chart.csv")" = "$header" ] || { echo "bad chart header"; exit 1; }
+    awk -F, 'NR > 1 {
+      rows++
+      if (NF != 13) { print "row " NR ": " NF " fields"; bad = 1 }
+      if ($3 == "limit" && ($10 != 0 || $13 != 0)) { print "limit row " NR " differs from itself"; bad = 1 }
+      if ($3 == "auto") {
+        if ($1 != "open prism" && $10 >= 0.5) { print $1 " at " $2 ": auto is " $10 " px off"; bad = 1 }
+        bytes[$1 "," $2] = $8
+      }
+    } END {
+      if (rows != 48) { print rows " rows"; bad = 1 }
+      for (k in bytes) {
+        split(k, p, ",")
+        if (p[2] == 24 && bytes[k] >= bytes[p[1] ",4"]) { print p[1] ": far auto not cheaper"; bad = 1 }
+      }
+      exit bad
+    }' "$dir/chart.csv"
+  ]] bench_subdiv_smoke $<TARGET_FILE:glint_bench_subdiv>)
+set_tests_properties(tools.bench_subdiv_smoke PROPERTIES TIMEOUT 120 LABELS tool)
