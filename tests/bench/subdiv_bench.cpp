@@ -109,16 +109,19 @@ int main(int argc, char** argv) {
                  "max_normal_degrees,silhouette_mismatch\n");
 
     std::vector<std::pair<std::string, std::string>> methods = {{"limit", R"("method": "limit")"}};
-    const std::vector<int> rates = smoke ? std::vector<int>{2, 8} : std::vector<int>{2, 4, 8, 16, 32};
-    const std::vector<int> levels = smoke ? std::vector<int>{1, 3} : std::vector<int>{1, 2, 3, 4, 5};
+    const std::vector<int> rates =
+        smoke ? std::vector<int>{2, 8} : std::vector<int>{2, 4, 8, 16, 32};
+    const std::vector<int> levels =
+        smoke ? std::vector<int>{1, 3} : std::vector<int>{1, 2, 3, 4, 5};
     for (int r : rates)
         methods.push_back({"embree", "\"method\": \"embree\", \"rate\": " + std::to_string(r)});
     for (int l : levels)
         methods.push_back({"osd", "\"method\": \"osd\", \"level\": " + std::to_string(l)});
     for (int l : levels)
-        methods.push_back({"osd adaptive", "\"method\": \"osd\", \"refinement\": \"adaptive\", "
-                                           "\"patch_segments\": 4, \"level\": " +
-                                               std::to_string(l)});
+        methods.push_back({"osd adaptive",
+                           "\"method\": \"osd\", \"refinement\": \"adaptive\", "
+                           "\"patch_segments\": 4, \"level\": " +
+                               std::to_string(l)});
     methods.push_back({"auto", R"("method": "auto")"});
 
     glint::PluginHost host;
@@ -182,9 +185,9 @@ int main(int argc, char** argv) {
                         continue;
                     }
                     ++both;
-                    const double px = std::abs(dot(glint::Vec3d(a.p) - glint::Vec3d(b.p),
-                                                   glint::Vec3d(b.ng))) /
-                                      double(cone.widthAt(b.t));
+                    const double px =
+                        std::abs(dot(glint::Vec3d(a.p) - glint::Vec3d(b.p), glint::Vec3d(b.ng))) /
+                        double(cone.widthAt(b.t));
                     const double cosine = std::clamp(double(dot(a.ns, b.ns)), -1.0, 1.0);
                     const double deg = std::acos(cosine) * 180 / 3.14159265358979323846;
                     sumPx += px, sumDeg += deg;
