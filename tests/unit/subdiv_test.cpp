@@ -6,13 +6,7 @@
 #include "test_support.h"
 
 #include "accel/tessellation_rate.h"
-
-#include <opensubdiv/far/patchMap.h>
-#include <opensubdiv/far/patchTable.h>
-#include <opensubdiv/far/patchTableFactory.h>
-#include <opensubdiv/far/primvarRefiner.h>
-#include <opensubdiv/far/topologyDescriptor.h>
-#include <opensubdiv/far/topologyRefinerFactory.h>
+#include "subdiv/limit_surface.h"
 
 #include <gtest/gtest.h>
 
@@ -27,7 +21,6 @@
 
 namespace {
 
-using namespace OpenSubdiv;
 using glint::Vec3d;
 using glint::Vec3f;
 
@@ -47,74 +40,18 @@ const char* kAllEdgesCreased =
     R"(, "creases": [0,1, 1,2, 2,3, 3,0, 4,5, 5,6, 6,7, 7,4, 0,4, 1,5, 2,6, 3,7],
        "crease_sharpness": [10])";
 
-struct PointD {
-    double x = 0, y = 0, z = 0;
-    void Clear(void* = nullptr) { x = y = z = 0; }
-    void AddWithWeight(const PointD& s, double w) {
-        x += w * s.x;
-        y += w * s.y;
-        z += w * s.z;
-    }
-};
-
-// OpenSubdiv's limit surface of the cube cage, from its feature-adaptive patch table.
+// OpenSubdiv's limit surface of the cube cage, from its feature-adaptive patch table (the
+// plugin's own, subdiv/limit_surface.h, isolated as deep as OpenSubdiv goes).
 class CubeLimit {
   public:
-    struct Eval {
-        Vec3d p, du, dv, duu, duv, dvv;
-    };
+    using Eval = glint::shapes::subdiv::LimitSurface::Eval;
 
-    explicit CubeLimit(bool creased) {
-        std::vector<int> sizes(6, 4);
-        std::vector<float> sharpness(12, 10.f);
-        Far::TopologyDescriptor desc;
-        desc.numVertices = 8;
-        desc.numFaces = 6;
-        desc.numVertsPerFace = sizes.data();
-        desc.vertIndicesPerFace = kCubeIndices.data();
-        if (creased) {
-            desc.numCreases = 12;
-            desc.creaseVertexIndexPairs = kCubeEdges.data();
-            desc.creaseWeights = sharpness.data();
-        }
-        Sdc::Options options;
-        options.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER);
-        using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-        refiner_.reset(Factory::Create(desc, Factory::Options(Sdc::SCHEME_CATMARK, options)));
-        Far::PatchTableFactory::Options patchOptions;
-        // Infinitely sharp features as exact patches, not approximated by isolating them.
-        patchOptions.useInfSharpPatch = true;
-        refiner_->RefineAdaptive(patchOptions.GetRefineAdaptiveOptions());
-        patches_.reset(Far::PatchTableFactory::Create(*refiner_, patchOptions));
-        int refined = refiner_->GetNumVerticesTotal();
-        vertices_.resize(size_t(refined) + size_t(patches_->GetNumLocalPoints()));
-        for (size_t i = 0; i < 8; ++i)
-            vertices_[i] = {kCubeVertices[i].x, kCubeVertices[i].y, kCubeVertices[i].z};
-        Far::PrimvarRefinerReal<double> primvar(*refiner_);
-        PointD* src = vertices_.data();
-        for (int l = 1; l < refiner_->GetNumLevels(); ++l) {
-            PointD* dst = src + refiner_->GetLevel(l - 1).GetNumVertices();
-            primvar.Interpolate(l, src, dst);
-            src = dst;
-        }
-        if (patches_->GetNumLocalPoints() > 0)
-            patches_->ComputeLocalPointValues(vertices_.data(), vertices_.data() + refined);
-        map_ = std::make_unique<Far::PatchMap>(*patches_);
-    }
+    explicit CubeLimit(bool creased) : surface_(cage(creased), 10, {"cube", 1, 1}) {}
 
     Eval at(int face, double u, double v) const {
-        const Far::PatchTable::PatchHandle* h = map_->FindPatch(face, u, v);
-        EXPECT_NE(h, nullptr);
-        double w[6][20];
-        patches_->EvaluateBasis(*h, u, v, w[0], w[1], w[2], w[3], w[4], w[5]);
-        Far::ConstIndexArray cvs = patches_->GetPatchVertices(*h);
-        Vec3d out[6];
-        for (int k = 0; k < 6; ++k)
-            for (int i = 0; i < cvs.size(); ++i) {
-                const PointD& c = vertices_[size_t(cvs[i])];
-                out[k] = out[k] + Vec3d{c.x, c.y, c.z} * w[k][i];
-            }
-        return {out[0], out[1], out[2], out[3], out[4], out[5]};
+        Eval e;
+        EXPECT_TRUE(surface_.at(face, u, v, &e));
+        return e;
     }
 
     // The largest |P_uu| + |P_uv| + |P_vv| over the cell [u0, u0 + h] x [v0, v0 + h] of
@@ -133,10 +70,18 @@ class CubeLimit {
     }
 
   private:
-    std::unique_ptr<Far::TopologyRefiner> refiner_;
-    std::unique_ptr<Far::PatchTable> patches_;
-    std::vector<PointD> vertices_;
-    std::unique_ptr<Far::PatchMap> map_;
+    static glint::SubdivisionCage cage(bool creased) {
+        glint::SubdivisionCage c;
+        for (const Vec3d& p : kCubeVertices) c.positions.push_back(Vec3f(p));
+        c.indices.assign(kCubeIndices.begin(), kCubeIndices.end());
+        c.faceSizes.assign(6, 4);
+        if (creased) {
+            c.creaseEdges.assign(kCubeEdges.begin(), kCubeEdges.end());
+            c.creaseSharpness.assign(12, glint::SubdivisionCage::kInfiniteSharpness);
+        }
+        return c;
+    }
+    glint::shapes::subdiv::LimitSurface surface_;
 };
 
 glint::SceneDescription cubeScene(const std::string& extra) {
@@ -333,6 +278,60 @@ TEST(Subdiv, PositionErrorInPixelsFollowsPixelsPerSegment) {
     EXPECT_LT(4 * rows[5].maxPixels, rows[3].maxPixels);
 }
 
+// "method": "auto" keeps every pixel's hit within max_pixel_error pixels of the limit surface
+// (its distance along the limit normal at the hit's (u, v), over the pixel's width there), near
+// the camera and far from it, and takes fewer segments (less of Embree's memory) far away.
+TEST(Subdiv, AutoRateKeepsThePixelErrorBelowItsTargetNearAndFar) {
+    CubeLimit limit(false);
+    constexpr int kWidth = 160, kHeight = 120;
+    struct Row {
+        float distance;
+        double maxPixels = 0;
+        int64_t bytes = 0;
+    };
+    std::vector<Row> rows;
+    for (const char* target : {"0.5", "0.1"})
+        for (float distance : {3.5f, 24.f}) {
+            const std::string camera = R"({"type": "perspective", "position": [0.6, 1.1, )" +
+                                       std::to_string(distance) + R"(], "look_at": [0, 0, 0]})";
+            glint::SceneDescription desc = glint::test::loadScene(
+                R"({"render": {"resolution": [160, 120]}, "camera": )" + camera +
+                R"(, "shapes": [{"type": "subdiv", "method": "auto", "max_pixel_error": )" +
+                target + ", " + kCubeJson + "}]}");
+            glint::EmbreeScene accel(desc);
+            const glint::Camera& cam = *desc.camera;
+            const glint::RayCone cone = cam.pixelCone(kWidth, kHeight);
+            Row row{distance, 0, accel.acceleratorBytes()};
+            int hits = 0;
+            for (int y = 0; y < kHeight; ++y)
+                for (int x = 0; x < kWidth; ++x) {
+                    glint::Ray ray =
+                        cam.generateRay({float(x) + 0.5f, float(y) + 0.5f}, kWidth, kHeight);
+                    glint::SurfaceHit hit;
+                    if (!accel.intersect(ray, 1e30f, &hit)) continue;
+                    const CubeLimit::Eval e =
+                        limit.at(int(hit.primitiveId), double(hit.uv.x), double(hit.uv.y));
+                    const Vec3d n = normalize(cross(e.du, e.dv));
+                    const double pixels =
+                        std::abs(dot(Vec3d(hit.p) - e.p, n)) / double(cone.widthAt(hit.t));
+                    row.maxPixels = std::max(row.maxPixels, pixels);
+                    ++hits;
+                }
+            ASSERT_GT(hits, 100);
+            std::printf(
+                "[subdiv] auto, max_pixel_error %s, at %4.1f: at most %.3f px from the "
+                "limit, %lld bytes of Embree's\n",
+                target, double(distance), row.maxPixels, (long long)row.bytes);
+            EXPECT_LT(row.maxPixels, std::stod(target)) << distance;
+            // The model is not wasteful: the error is of the target's order.
+            EXPECT_GT(row.maxPixels, std::stod(target) / 20) << distance;
+            rows.push_back(row);
+        }
+    EXPECT_LT(rows[1].bytes, rows[0].bytes);  // far: cheaper
+    EXPECT_LT(rows[3].bytes, rows[2].bytes);
+    EXPECT_LT(rows[0].bytes, rows[2].bytes);  // a tighter target: dearer
+}
+
 // A cage with "instances" is built once and placed by Embree instances, each hit resolved in
 // its placement: both methods, the Embree one against the limit surface through the inverse
 // placement (a scale by 0.5 and a translation, so object-space distances halve).
@@ -400,6 +399,22 @@ TEST(Subdiv, BadCagesAreErrorsAtFileAndLine) {
            "test-scene.json:4:", "crease 0 (0, 6) is not an edge");
     expect(shapeError(R"({"type": "subdiv", )" + std::string(kCubeJson) + R"(, "level": 2})"),
            "test-scene.json:4:", "applies to \"method\": \"osd\"");
+    // The adaptive, auto and limit methods' parameters, each named where it is wrong.
+    const std::pair<const char*, const char*> methodErrors[] = {
+        {R"("method": "osd", "refinement": "sparse")", "must be \"uniform\" or \"adaptive\""},
+        {R"("method": "osd", "patch_segments": 2)", "applies to \"refinement\": \"adaptive\""},
+        {R"("method": "osd", "refinement": "adaptive", "patch_segments": 0)", "1 to 64"},
+        {R"("max_pixel_error": 1)", "applies to \"method\": \"auto\""},
+        {R"("method": "auto", "max_pixel_error": -1)", "a positive number of pixels"},
+        {R"("method": "auto", "rate": 4)", "applies to \"method\": \"embree\""},
+        {R"("method": "limit", "level": 4)", "applies to \"method\": \"osd\""},
+        {R"("method": "limit", "uvs": [0,0, 1,0, 1,1, 0,1, 0,0, 1,0, 1,1, 0,1])",
+         "uvs need \"method\": \"embree\" or \"osd\" with uniform refinement"},
+        {R"("method": "nurbs")", "must be \"embree\", \"osd\", \"auto\" or \"limit\""},
+    };
+    for (const auto& [params, what] : methodErrors)
+        expect(shapeError(R"({"type": "subdiv", )" + std::string(kCubeJson) + ", " + params + "}"),
+               "test-scene.json:4:", what);
 
     // From an OBJ file: the error is at the file's line.
     std::string dir = glint::test::makeTempDir();
