@@ -105,6 +105,11 @@ class Whitted final : public glint::Integrator {
             for (const glint::Light* l : infinite_) sky += l->radiance(ray);
             return sky;
         }
+        // POV-Ray turns the surface's normal towards the ray before a normal pattern bends it,
+        // and shades with the bent normal as it comes out, even where the bending turned it away
+        // from the viewer: the side is taken from the normal before the material bends it.
+        float side = glint::dot(hit.ns, ray.d) > 0 ? -1.f : 1.f;
+        Vec3f raw = hit.ns * side;
         glint::prepareHit(&hit, ray.d, cone);
         cone.width = cone.widthAt(hit.t);
 
@@ -117,7 +122,7 @@ class Whitted final : public glint::Integrator {
         }
         bool entering = glint::dot(wo, hit.ng) > 0;
         // Shade with the normal on the viewer's side: surfaces are two-sided for lighting.
-        Vec3f n = glint::faceForward(hit.ns, wo);
+        Vec3f n = hit.ns * side;
         float cosI = glint::dot(wo, n);
 
         // POV-Ray lets filter + transmit exceed 1; a negative opacity would subtract light.
@@ -153,7 +158,7 @@ class Whitted final : public glint::Integrator {
             float passWeight = weight * pass.maxComponent();
             Colour through;
             if (canRecurse && passWeight >= minWeight_) {
-                glint::Ray r = hit.spawnRay(refracts ? wt : glint::reflect(wo, n));
+                glint::Ray r = hit.spawnRay(refracts ? wt : mirror(wo, n, raw));
                 if (refracts) {
                     ++ctx.stats->refraction;
                 } else {
@@ -175,7 +180,7 @@ class Whitted final : public glint::Integrator {
             float reflectedWeight = weight * std::max(refl.weight, kr.maxComponent());
             if (reflectedWeight >= minWeight_ && reflectedWeight > 0) {
                 ++ctx.stats->reflection;
-                glint::Ray r = hit.spawnRay(glint::reflect(wo, n));
+                glint::Ray r = hit.spawnRay(mirror(wo, n, raw));
                 Colour c = trace(r, cone, depth + 1, reflectedWeight, ctx);
                 // POV-Ray's `exponent e` raises the reflected colour to 1 / e.
                 float power = 1 / f.reflectionExponent;
@@ -187,6 +192,18 @@ class Whitted final : public glint::Integrator {
             }
         }
         return L;
+    }
+
+    // The mirror direction about the shading normal n, kept above the surface as POV-Ray keeps
+    // it (its "reflection bugfix"): where a bent normal would send it below the unbent one,
+    // `raw` (both turned to the viewer), it is mirrored about raw instead when it also lies
+    // below n, and mirrored back up through raw's plane otherwise.
+    static Vec3f mirror(const Vec3f& wo, const Vec3f& n, const Vec3f& raw) {
+        Vec3f r = glint::reflect(wo, n);
+        float below = glint::dot(r, raw);
+        if (below >= 0) return r;
+        if (glint::dot(r, n) < 0) return glint::reflect(wo, raw);
+        return glint::normalize(r - raw * (2 * below));
     }
 
     // Every material of Glint's has a classic finish; one that does not (an out-of-tree plugin)

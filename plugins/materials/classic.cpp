@@ -9,6 +9,9 @@
  * |                     |        |                 | at every hit                             |
  * | filter              | float  | 0               | pigment filter channel, 0..1             |
  * | transmit            | float  | 0               | pigment transmit channel, 0..1           |
+ * | normal              | texture | null           | bends the shading normal at every hit    |
+ * |                     |        |                 | (POV-Ray's normal { }: a `pattern` with  |
+ * |                     |        |                 | `normal` true)                           |
  * | ambient             | colour | 0.1             | ambient term, times ambient_light and    |
  * |                     |        |                 | pigment (a number is grey)               |
  * | emission            | colour | 0               | emitted light, times pigment             |
@@ -53,6 +56,11 @@
  * A texture pigment (a POV-Ray pattern, an image) is looked up at every hit; its filter and
  * transmit channels replace the filter and transmit parameters there.
  *
+ * A `normal` texture perturbs the shading normal once per hit (Texture::perturbNormal), before
+ * anything is shaded, so that diffuse, highlights, reflection and refraction all see the bent
+ * normal, as in POV-Ray. POV-Ray first turns the surface normal towards the ray and then bends
+ * it; so does this material, handing the integrator the bent normal on the side it was bent on.
+ *
  * The Whitted integrator shades all of it as POV-Ray 3.7 does (plugins/integrators/whitted.cpp
  * says how). The path tracer reads it as an energy-conserving BSDF: Lambert of albedo pigment *
  * diffuse * (1 - filter - transmit), phong and specular as normalised Phong lobes,
@@ -80,6 +88,7 @@ class Classic final : public glint::Material, public glint::ClassicShading {
         auto m = std::make_unique<Classic>();
         glint::ClassicFinish& f = m->finish_;
         m->pigment_ = params.getTexture("pigment");
+        m->normal_ = params.getTexture("normal");
         if (!m->pigment_) f.pigment = params.getColour("pigment");
         f.filter = params.getFloat("filter");
         f.transmit = params.getFloat("transmit");
@@ -174,6 +183,14 @@ class Classic final : public glint::Material, public glint::ClassicShading {
     // A texture may have filter or transmit anywhere: shadow rays ask at every crossing.
     bool mayTransmit() const override { return pigment_ || !passThrough_.isBlack(); }
 
+    void perturbShading(glint::SurfaceHit* hit) const override {
+        if (!normal_) return;
+        // POV-Ray bends the normal turned towards the ray; the side is undone afterwards so
+        // that the integrator's own turn towards the viewer gives the bent normal back.
+        float side = glint::dot(hit->ns, hit->footprintDirection) > 0 ? -1.f : 1.f;
+        hit->ns = normal_->perturbNormal(hit->textureQuery(), hit->ns * side) * side;
+    }
+
   private:
     // The finish with the pigment texture's value at the hit.
     glint::ClassicFinish finishAt(const glint::SurfaceHit& hit) const {
@@ -193,6 +210,7 @@ class Classic final : public glint::Material, public glint::ClassicShading {
     glint::Colour passThrough_;
     std::optional<ClassicBsdf> bsdf_;          // built from finish_ once it is read
     const glint::Texture* pigment_ = nullptr;  // owned by the scene
+    const glint::Texture* normal_ = nullptr;   // owned by the scene
     uint64_t lookupKey_ = glint::materials::newLookupKey();
 };
 
@@ -201,6 +219,7 @@ constexpr glint::ParamSpec kParams[] = {
      "surface colour, or a texture object looked up per hit"},
     {"filter", glint::ParamType::Float, "0", "pigment filter channel, 0..1"},
     {"transmit", glint::ParamType::Float, "0", "pigment transmit channel, 0..1"},
+    {"normal", glint::ParamType::Texture, "null", "bends the shading normal (POV-Ray's normal)"},
     {"ambient", glint::ParamType::Colour, "0.1", "ambient term (a number is grey)"},
     {"emission", glint::ParamType::Colour, "0", "emitted light, times pigment"},
     {"diffuse", glint::ParamType::Float, "0.6", "Lambert term"},

@@ -12,7 +12,10 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -59,6 +62,13 @@ struct Comparison {
     int mismatched = 0;
     float worst = 0;  // the largest difference over the pixels that match
     std::string first;
+    double squaredError = 0;  // summed over every channel of every pixel
+    size_t values = 0;
+    /// PSNR in dB for a peak of 1 (linear values, as the references hold them).
+    double psnr() const {
+        double mse = squaredError / double(std::max<size_t>(values, 1));
+        return mse > 0 ? -10 * std::log10(mse) : std::numeric_limits<double>::infinity();
+    }
 };
 
 // NAME.json, or with `imported` NAME.pov itself through the SDL importer (at the reference's
@@ -89,6 +99,8 @@ Comparison compareWithPov(const std::string& name, bool imported = false) {
             bool ok = true;
             for (int c = 0; c < 3; ++c) {
                 float d = std::abs(gv[c] - p[c]);
+                cmp.squaredError += double(d) * d;
+                ++cmp.values;
                 if (d > std::abs(p[c]) * kHalfRounding + kAbsolute)
                     ok = false;
                 else
@@ -135,7 +147,8 @@ INSTANTIATE_TEST_SUITE_P(Cases, PovShading,
 // gradient with a colour map under the sky's rotations), seen directly and in a mirror.
 // csg_union: unions as operands of a difference and an intersection. spot_angles: spotlight
 // radius and falloff as POV-Ray reads them, by their cosines. looks_like: objects drawn at two
-// lights (one declared and moved where it is used), casting no shadows.
+// lights (one declared and moved where it is used), casting no shadows. pigment_map: entries
+// that are plain colours (one a #declared pigment), under gradient and marble.
 class PovShadingImported : public testing::TestWithParam<const char*> {};
 
 TEST_P(PovShadingImported, MatchesPovRaysRender) {
@@ -144,7 +157,31 @@ TEST_P(PovShadingImported, MatchesPovRaysRender) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, PovShadingImported,
-                         testing::Values("sky", "csg_union", "spot_angles", "looks_like"),
+                         testing::Values("sky", "csg_union", "spot_angles", "looks_like",
+                                         "pigment_map"),
+                         [](const testing::TestParamInfo<const char*>& p) {
+                             return std::string(p.param);
+                         });
+
+// Normal perturbations (normal { }), read by the importer: a reflective sphere whose texture
+// has the normal and whose object is moved and scaled after it, over a plane with a #declared
+// normal placed where it is used. Each needs every pixel but the edge pixels to match as the
+// other cases do (kEdgePixels), and reports its PSNR against POV-Ray's image.
+class PovShadingNormals : public testing::TestWithParam<const char*> {};
+
+TEST_P(PovShadingNormals, MatchesPovRaysRender) {
+    Comparison cmp = compareWithPov(std::string("normal_") + GetParam(), true);
+    EXPECT_LE(cmp.mismatched, kEdgePixels) << cmp.first << " (PSNR " << cmp.psnr() << " dB)";
+    std::cout << "normal_" << GetParam() << ": " << cmp.mismatched << " pixels off, PSNR "
+              << cmp.psnr() << " dB\n";
+}
+
+// bumps: DNoise, scaled. dents: its amount after a comma, the noise cubed. ripples: frequency,
+// phase and bump_size. waves: the sources' own frequencies. wrinkles: ten octaves of DNoise,
+// turbulence on the point. hexagon: a slope pattern's gradient, with accuracy.
+INSTANTIATE_TEST_SUITE_P(Cases, PovShadingNormals,
+                         testing::Values("bumps", "dents", "ripples", "waves", "wrinkles",
+                                         "hexagon"),
                          [](const testing::TestParamInfo<const char*>& p) {
                              return std::string(p.param);
                          });

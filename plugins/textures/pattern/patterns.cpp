@@ -318,7 +318,7 @@ double Pattern::raw(const Vec3d& p) const {
     return 0.0;
 }
 
-double Pattern::value(const Vec3d& point) const {
+Vec3d Pattern::warp(const Vec3d& point) const {
     // POV-Ray's coordinate limit: beyond it the lattice arithmetic would overflow 64 bits.
     constexpr double kLimit = 1.0e17;
     Vec3d p{std::clamp(point.x, -kLimit, kLimit), std::clamp(point.y, -kLimit, kLimit),
@@ -332,7 +332,11 @@ double Pattern::value(const Vec3d& point) const {
         p.y += d.y * turbulence.amount.y;
         p.z += d.z * turbulence.amount.z;
     }
-    double v = raw(p);
+    return p;
+}
+
+double Pattern::valueAt(const Vec3d& warped) const {
+    double v = raw(warped);
     // POV-Ray wraps by 1.00001 rather than 1, so that a value of exactly 1 keeps the map's
     // top colour instead of wrapping to its bottom one.
     if (frequency != 0.0) v = std::fmod(v * frequency + phase, 1.00001);

@@ -72,8 +72,15 @@ struct Pattern {
     Wave wave = Wave::Ramp;
     double exponent = 1;
 
-    /// The pattern's value at p (pattern space), after turbulence, frequency, phase and wave.
-    double value(const Vec3d& p) const;
+    /// The pattern's value at p (pattern space), after turbulence, frequency, phase and wave:
+    /// valueAt(warp(p)).
+    double value(const Vec3d& p) const { return valueAt(warp(p)); }
+    /// POV-Ray's Warp_EPoint: p clamped to its coordinate limit, then displaced by the classic
+    /// turbulence warp (except for the patterns that read turbulence themselves).
+    Vec3d warp(const Vec3d& p) const;
+    /// The value at a point warp() already gave: the formula, frequency, phase and wave
+    /// (Evaluate_TPat). Slope normals evaluate it around one warped point, as POV-Ray does.
+    double valueAt(const Vec3d& warped) const;
 
   private:
     double raw(const Vec3d& p) const;

@@ -54,6 +54,11 @@ class GLINT_API Texture : public Object {
     /// The texture's value at `q`, filtered over q's footprint. Colours are scene-linear
     /// (Rec. 709 primaries, as the rest of Glint): image textures are converted on load.
     virtual Rgba eval(const TextureQuery& q) const = 0;
+    /// The shading normal `n` (unit, render space, on the side the ray came from) as this
+    /// texture perturbs it at `q` (since ABI 10.0): what a bump texture, POV-Ray's `normal { }`,
+    /// gives the classic material's `normal` parameter. The result is unit; the default, for
+    /// textures that only colour, returns n.
+    virtual Vec3f perturbNormal(const TextureQuery& /*q*/, const Vec3f& n) const { return n; }
 };
 
 /// The longest a footprint may be stretched relative to its width at grazing incidence. The

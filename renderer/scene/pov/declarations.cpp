@@ -74,8 +74,8 @@ Value Parser::parseAnyValue(bool* needsSemicolon) {
         value.interior = std::make_shared<Interior>(parseInterior(nullptr));
     } else if (k.is("normal")) {
         next();
-        parseNormal();
         value.type = Value::Type::Normal;
+        value.normal = std::make_shared<Normal>(parseNormal(nullptr));
     } else if (k.is("color_map") || k.is("colour_map")) {
         next();
         value.type = Value::Type::ColourMap;

@@ -229,7 +229,8 @@ void Parser::emitAreaGrid(const Light& l, const Transform& worldFromLight, Objec
 std::string Parser::materialFor(const Texture* tex, const Interior* interior,
                                 const Transform& worldFromPigment, const FileLoc& loc) {
     const Texture& t = tex ? *tex : defaultTexture_;
-    std::string key = t.pigment.pattern ? transformKey(worldFromPigment) : std::string();
+    std::string key =
+        t.pigment.pattern || t.normal ? transformKey(worldFromPigment) : std::string();
     auto k = std::make_tuple(tex, interior, key);
     if (auto it = materials_.find(k); it != materials_.end()) return it->second;
     std::string name = "pov#" + std::to_string(++materialCount_);
@@ -254,6 +255,18 @@ std::string Parser::materialFor(const Texture* tex, const Interior* interior,
         m.params.add("pigment", l, rgb(c.r, c.g, c.b, l));
         num("filter", std::clamp(c.filter, 0.0, 1.0));
         num("transmit", std::clamp(c.transmit, 0.0, 1.0));
+    }
+    if (t.normal) {
+        // worldFromPigment is the pigment's placement after what the texture was applied to;
+        // the normal sits under the same transformations, after its own.
+        Transform worldFromNormal =
+            worldFromPigment * t.pigment.worldFromPigment.inverse() * t.normal->worldFromNormal;
+        ObjectDesc pattern = *t.normal->pattern;
+        const FileLoc& nl = pattern.loc;
+        pattern.params.add("bump_size", nl, ParamValue::ofNumber(t.normal->bumpSize, nl));
+        pattern.params.add("accuracy", nl, ParamValue::ofNumber(t.normal->accuracy, nl));
+        pattern.params.add("transform", nl, ParamValue::ofTransform(worldFromNormal, nl));
+        m.params.add("normal", l, ParamValue::ofObject(std::move(pattern), l));
     }
     col("ambient", f.ambient);
     col("emission", f.emission);

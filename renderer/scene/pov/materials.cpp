@@ -36,8 +36,8 @@ void Parser::parseTextureItems(Texture& tex, const Token& start) {
         } else if (k.is("finish")) {
             tex.finish = parseFinish(&tex.finish);
         } else {
-            parseNormal();
-            tex.hasNormal = true;
+            tex.normal = parseNormal(tex.normal ? &*tex.normal : nullptr);
+            if (!tex.normal->pattern) tex.normal.reset();
         }
         return;
     }
@@ -48,7 +48,7 @@ void Parser::parseTextureItems(Texture& tex, const Token& start) {
         if (k.is("}")) break;
         Transform t;
         if (parseTransformation(&t)) {
-            tex.pigment.worldFromPigment = t * tex.pigment.worldFromPigment;
+            tex.transform(t);
             continue;
         }
         if (k.is("pigment") || k.is("finish") || k.is("normal")) {
@@ -76,30 +76,113 @@ void Parser::parseTextureItems(Texture& tex, const Token& start) {
     expect("}");
 }
 
+void Parser::parsePatternArguments(const Token& keyword, ObjectDesc& pattern) {
+    if (keyword.is("gradient")) {
+        FileLoc l = peek().loc;
+        Vec3d g = parseVector3();
+        double a[3] = {g.x, g.y, g.z};
+        pattern.params.add("gradient", keyword.loc,
+                           ParamValue::ofNumbers(std::span<const double>(a, 3), l));
+    }
+    if (keyword.is("spiral1") || keyword.is("spiral2")) {
+        FileLoc l = peek().loc;
+        pattern.params.add("arms", l, ParamValue::ofNumber(parseFloat(), l));
+    }
+}
+
+bool Parser::parsePatternModifier(const Token& w, ObjectDesc& pattern) {
+    auto add = [&](const char* name, const FileLoc& loc, ParamValue v) {
+        if (pattern.params.find(name)) fail(loc, std::string("'") + name + "' given twice");
+        pattern.params.add(name, loc, std::move(v));
+    };
+    if (w.is("turbulence")) {
+        FileLoc l = peek().loc;
+        Vec3d tv = parseVector3();
+        double a[3] = {tv.x, tv.y, tv.z};
+        add("turbulence", l, ParamValue::ofNumbers(std::span<const double>(a, 3), l));
+    } else if (w.is("octaves") || w.is("omega") || w.is("lambda") || w.is("frequency") ||
+               w.is("phase") || w.is("mortar") || w.is("agate_turb") || w.is("noise_generator")) {
+        FileLoc l = peek().loc;
+        double v = parseFloat();
+        // POV-Ray clamps octaves silently.
+        if (w.is("octaves")) v = std::clamp(std::floor(v), 1.0, 10.0);
+        add(w.text.c_str(), l, ParamValue::ofNumber(v, l));
+    } else if (w.is("metric") || w.is("offset")) {
+        FileLoc l = peek().loc;
+        add(w.text.c_str(), l, ParamValue::ofNumber(parseFloat(), l));
+    } else if (w.is("form")) {
+        FileLoc l = peek().loc;
+        Vec3d b = parseVector3();
+        double a[3] = {b.x, b.y, b.z};
+        add("form", l, ParamValue::ofNumbers(std::span<const double>(a, 3), l));
+    } else if (w.is("solid")) {
+        add("solid", w.loc, ParamValue::ofBool(true, w.loc));
+    } else if (w.is("brick_size")) {
+        FileLoc l = peek().loc;
+        Vec3d b = parseVector3();
+        double a[3] = {b.x, b.y, b.z};
+        add("brick_size", l, ParamValue::ofNumbers(std::span<const double>(a, 3), l));
+    } else if (kWaveTypes.count(w.text)) {
+        add("wave", w.loc, ParamValue::ofString(w.text.substr(0, w.text.size() - 5), w.loc));
+        if (w.is("poly_wave") && (peek().kind == Token::Kind::Number || peek().is("("))) {
+            FileLoc l = peek().loc;
+            add("exponent", l, ParamValue::ofNumber(parseFloat(), l));
+        }
+    } else {
+        return false;
+    }
+    return true;
+}
+
 Pigment Parser::parsePigment(const Pigment* base) {
-    Nest nest(*this);
     Pigment p = base ? *base : Pigment{};
     p.loc = peek().loc;
     expect("{");
+    parsePigmentBody(p, "}");
+    expect("}");
+    return p;
+}
+
+std::vector<MapEntry> Parser::parsePigmentMap() {
+    FileLoc loc = peek().loc;
+    expect("{");
+    std::vector<MapEntry> map;
+    bool patterned = false;
+    while (accept("[")) {
+        FileLoc at = peek().loc;
+        double value = parseFloat();
+        accept(",");
+        Pigment entry;
+        entry.loc = peek().loc;
+        parsePigmentBody(entry, "]");
+        expect("]");
+        patterned = patterned || entry.pattern;
+        map.push_back({value, entry.colour});
+        if (map.size() > 256) fail(at, "a pigment_map has at most 256 entries");
+    }
+    expect("}");
+    if (!patterned) return map;
+    unsupported(loc, "pigment_map entries that are patterns (the pattern's default colours)");
+    return {};
+}
+
+void Parser::parsePigmentBody(Pigment& p, const char* close) {
+    Nest nest(*this);
     if (std::optional<Value> v = acceptDeclared(Value::Type::Pigment)) p = *v->pigment;
     ObjectDesc pattern;
     std::string patternName;
     bool patterned = false;
     std::vector<MapEntry> colourMap;
     std::vector<Colour5> blockColours;
-    auto addParam = [&](const char* name, const FileLoc& loc, ParamValue v) {
-        if (pattern.params.find(name)) fail(loc, std::string("'") + name + "' given twice");
-        pattern.params.add(name, loc, std::move(v));
-    };
     for (;;) {
         const Token& k = peek();
-        if (k.is("}")) break;
+        if (k.is(close)) break;
         Transform t;
         if (parseTransformation(&t)) {
             p.worldFromPigment = t * p.worldFromPigment;
             continue;
         }
-        if (k.kind == Token::Kind::End) expected("'}'");
+        if (k.kind == Token::Kind::End) expected(std::string("'") + close + "'");
         if (k.is("color") || k.is("colour") || k.is("rgb") || k.is("rgbf") || k.is("rgbt") ||
             k.is("rgbft") || k.is("srgb") || k.is("srgbf") || k.is("srgbt") || k.is("srgbft") ||
             k.is("<") || k.is("red") || k.is("green") || k.is("blue") || k.is("gray") ||
@@ -138,17 +221,7 @@ Pigment Parser::parsePigment(const Pigment* base) {
             pattern.loc = pattern.typeLoc = w.loc;
             patternName = w.text;
             pattern.params.add("pattern", w.loc, ParamValue::ofString(w.text, w.loc));
-            if (w.is("gradient"))
-                addParam("gradient", w.loc, [&] {
-                    FileLoc l = peek().loc;
-                    Vec3d g = parseVector3();
-                    double a[3] = {g.x, g.y, g.z};
-                    return ParamValue::ofNumbers(std::span<const double>(a, 3), l);
-                }());
-            if (w.is("spiral1") || w.is("spiral2")) {
-                FileLoc l = peek().loc;
-                addParam("arms", l, ParamValue::ofNumber(parseFloat(), l));
-            }
+            parsePatternArguments(w, pattern);
             // Block patterns take their colours right after the keyword.
             if (w.is("checker") || w.is("hexagon") || w.is("brick")) {
                 for (int i = 0; i < 3; ++i) {
@@ -165,58 +238,26 @@ Pigment Parser::parsePigment(const Pigment* base) {
             }
         } else if (w.is("color_map") || w.is("colour_map")) {
             colourMap = parseColourMap();
-        } else if (w.is("turbulence")) {
-            FileLoc l = peek().loc;
-            Vec3d tv = parseVector3();
-            double a[3] = {tv.x, tv.y, tv.z};
-            addParam("turbulence", l, ParamValue::ofNumbers(std::span<const double>(a, 3), l));
-        } else if (w.is("octaves") || w.is("omega") || w.is("lambda") || w.is("frequency") ||
-                   w.is("phase") || w.is("mortar") || w.is("agate_turb") ||
-                   w.is("noise_generator")) {
-            FileLoc l = peek().loc;
-            double v = parseFloat();
-            // POV-Ray clamps octaves silently.
-            if (w.is("octaves")) v = std::clamp(std::floor(v), 1.0, 10.0);
-            addParam(w.text.c_str(), l, ParamValue::ofNumber(v, l));
-        } else if (w.is("metric") || w.is("offset")) {
-            FileLoc l = peek().loc;
-            addParam(w.text.c_str(), l, ParamValue::ofNumber(parseFloat(), l));
-        } else if (w.is("form")) {
-            FileLoc l = peek().loc;
-            Vec3d b = parseVector3();
-            double a[3] = {b.x, b.y, b.z};
-            addParam("form", l, ParamValue::ofNumbers(std::span<const double>(a, 3), l));
-        } else if (w.is("solid")) {
-            addParam("solid", w.loc, ParamValue::ofBool(true, w.loc));
+        } else if (parsePatternModifier(w, pattern)) {
         } else if (kOtherPatterns.count(w.text)) {
             unsupported(w.loc, "the '" + w.text + "' pattern");
             // Its arguments (mandel's iteration count, ...) and modifiers are skipped with it.
             while (peek().kind == Token::Kind::Number) next();
-        } else if (w.is("brick_size")) {
-            FileLoc l = peek().loc;
-            Vec3d b = parseVector3();
-            double a[3] = {b.x, b.y, b.z};
-            addParam("brick_size", l, ParamValue::ofNumbers(std::span<const double>(a, 3), l));
-        } else if (kWaveTypes.count(w.text)) {
-            addParam("wave", w.loc,
-                     ParamValue::ofString(w.text.substr(0, w.text.size() - 5), w.loc));
-            if (w.is("poly_wave") && (peek().kind == Token::Kind::Number || peek().is("("))) {
-                FileLoc l = peek().loc;
-                addParam("exponent", l, ParamValue::ofNumber(parseFloat(), l));
-            }
         } else if (w.is("quick_color") || w.is("quick_colour")) {
             parseColour();
-        } else if (w.is("pigment_map") || w.is("image_map") || w.is("warp") ||
-                   w.is("density_map") || w.is("slope") || w.is("function") ||
-                   w.is("pigment_pattern") || w.is("object") || w.is("average") ||
-                   w.is("uv_mapping") || w.is("image_pattern")) {
+        } else if (w.is("pigment_map")) {
+            // Entries that are plain colours are a colour map, blended the same way.
+            std::vector<MapEntry> map = parsePigmentMap();
+            if (!map.empty()) colourMap = std::move(map);
+        } else if (w.is("image_map") || w.is("warp") || w.is("density_map") || w.is("slope") ||
+                   w.is("function") || w.is("pigment_pattern") || w.is("object") ||
+                   w.is("average") || w.is("uv_mapping") || w.is("image_pattern")) {
             unsupported(w.loc, "'" + w.text + "' in a pigment");
             if (peek().is("{")) skipBlock();
         } else {
             fail(w.loc, "expected a colour, a pattern or a pigment modifier, found " + describe(w));
         }
     }
-    expect("}");
     if (patterned) {
         if (patternName == "checker" || patternName == "hexagon" || patternName == "brick") {
             std::vector<double> flat;
@@ -246,7 +287,6 @@ Pigment Parser::parsePigment(const Pigment* base) {
             p.pattern = std::move(merged);
         }
     }
-    return p;
 }
 
 std::vector<MapEntry> Parser::parseColourMap() {
@@ -409,10 +449,76 @@ Interior Parser::parseInterior(const Interior* base) {
     return in;
 }
 
-void Parser::parseNormal() {
-    FileLoc loc = peek().loc;
-    unsupported(loc, "normal perturbation");
-    skipBlock();
+Normal Parser::parseNormal(const Normal* base) {
+    Nest nest(*this);
+    Normal n = base ? *base : Normal{};
+    n.loc = peek().loc;
+    expect("{");
+    if (std::optional<Value> v = acceptDeclared(Value::Type::Normal)) n = *v->normal;
+    ObjectDesc pattern;
+    bool patterned = false;
+    for (;;) {
+        const Token& k = peek();
+        if (k.is("}")) break;
+        Transform t;
+        if (parseTransformation(&t)) {
+            n.worldFromNormal = t * n.worldFromNormal;
+            continue;
+        }
+        if (k.kind == Token::Kind::End) expected("'}'");
+        Token w = next();
+        if (kPatterns.count(w.text)) {
+            patterned = true;
+            pattern = ObjectDesc{};
+            pattern.type = "pattern";
+            pattern.loc = pattern.typeLoc = w.loc;
+            pattern.params.add("pattern", w.loc, ParamValue::ofString(w.text, w.loc));
+            pattern.params.add("normal", w.loc, ParamValue::ofBool(true, w.loc));
+            parsePatternArguments(w, pattern);
+            // A block pattern's normals per block (hexagon normal { } normal { } ...).
+            while (peek().is("normal")) {
+                unsupported(next().loc, "normals of a block pattern's blocks");
+                skipBlock();
+                accept(",");
+            }
+            // POV-Ray's optional amount after the pattern, with an optional comma before it.
+            accept(",");
+            if (startsFloat()) n.bumpSize = parseFloat();
+        } else if (w.is("bump_size")) {
+            n.bumpSize = parseFloat();
+        } else if (w.is("accuracy")) {
+            n.accuracy = parseFloat();
+            if (!(n.accuracy > 0)) fail(w.loc, "accuracy must be positive");
+        } else if (parsePatternModifier(w, pattern)) {
+        } else if (kOtherPatterns.count(w.text) || w.is("quilted") || w.is("facets")) {
+            unsupported(w.loc, "the '" + w.text + "' normal pattern");
+            while (peek().kind == Token::Kind::Number) next();
+            patterned = false;
+            n.pattern.reset();
+        } else if (w.is("control0") || w.is("control1") || w.is("coords") || w.is("size")) {
+            // quilted's and facets' own modifiers, which go with their pattern.
+            parseFloat();
+        } else if (w.is("slope_map") || w.is("normal_map") || w.is("bump_map") || w.is("warp") ||
+                   w.is("uv_mapping") || w.is("average") || w.is("function") ||
+                   w.is("pigment_pattern") || w.is("image_pattern") || w.is("no_bump_scale") ||
+                   w.is("slope") || w.is("object")) {
+            unsupported(w.loc, "'" + w.text + "' in a normal");
+            if (peek().is("{")) skipBlock();
+        } else {
+            fail(w.loc, "expected a pattern, an amount or a normal modifier, found " + describe(w));
+        }
+    }
+    expect("}");
+    if (patterned) {
+        n.pattern = std::make_shared<ObjectDesc>(std::move(pattern));
+    } else if (!pattern.params.empty() && n.pattern) {
+        // Modifiers for a normal declared elsewhere: re-open its pattern.
+        auto merged = std::make_shared<ObjectDesc>(*n.pattern);
+        for (const Param& q : pattern.params.items())
+            if (!merged->params.find(q.name)) merged->params.add(q.name, q.nameLoc, q.value);
+        n.pattern = std::move(merged);
+    }
+    return n;
 }
 
 std::optional<Value> Parser::acceptDeclared(Value::Type type) {
@@ -463,7 +569,7 @@ void Parser::parseMaterial(Object& o) {
             }
             if (o.texture) {
                 auto tex = std::make_shared<Texture>(*o.texture);
-                tex->pigment.worldFromPigment = t * tex->pigment.worldFromPigment;
+                tex->transform(t);
                 o.texture = std::move(tex);
             }
         }

@@ -43,7 +43,7 @@ void Object::transform(const Transform& t) {
     worldFromObject = t * worldFromObject;
     if (texture) {
         auto tex = std::make_shared<Texture>(*texture);
-        tex->pigment.worldFromPigment = t * tex->pigment.worldFromPigment;
+        tex->transform(t);
         texture = std::move(tex);
     }
 }

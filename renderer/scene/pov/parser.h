@@ -261,10 +261,22 @@ class Parser {
     Texture parseTexture(const Texture* base);
     void parseTextureItems(Texture& tex, const Token& start);
     Pigment parsePigment(const Pigment* base);
+    /// A pigment's items up to (not including) `close`: "}" in pigment { }, "]" in a
+    /// pigment_map's entry.
+    void parsePigmentBody(Pigment& p, const char* close);
+    /// pigment_map { [value pigment items] ... }: its entries as a colour map when they are
+    /// plain colours; empty (and a warning) when one is a pattern.
+    std::vector<MapEntry> parsePigmentMap();
     Finish parseFinish(const Finish* base);
     Interior parseInterior(const Interior* base);
     std::vector<MapEntry> parseColourMap();
-    void parseNormal();
+    /// normal { [IDENTIFIER] pattern [amount] modifiers }, from its '{'; `base` is re-opened.
+    Normal parseNormal(const Normal* base);
+    /// What follows a pattern's keyword: gradient's vector, the spirals' arms.
+    void parsePatternArguments(const Token& keyword, ObjectDesc& pattern);
+    /// A modifier that pigment and normal patterns share (turbulence, octaves, frequency, the
+    /// wave types, ...): its value into `pattern`; false when `w` is none.
+    bool parsePatternModifier(const Token& w, ObjectDesc& pattern);
     /// `material { texture interior }` applied to an object.
     void parseMaterial(Object& o);
     Colour5 decodeGamma(Colour5 c) const;

@@ -69,10 +69,29 @@ struct Interior {
     std::array<double, 3> fadeColour = {0, 0, 0};
 };
 
+/// A normal { }: the pattern texture's description (its `normal` set), without its placement
+/// and amount, which are kept apart so that a declared normal can be re-opened.
+struct Normal {
+    std::shared_ptr<const ObjectDesc> pattern;
+    /// The amount after the pattern keyword, or bump_size; and accuracy (POV-Ray's defaults).
+    double bumpSize = 0.5, accuracy = 0.02;
+    /// Maps the normal's space to the world, as Pigment::worldFromPigment does.
+    Transform worldFromNormal;
+    FileLoc loc;
+};
+
 struct Texture {
     Pigment pigment;
     Finish finish;
-    bool hasNormal = false;
+    /// Empty without a normal, or for a normal of a kind Glint does not have (a warning).
+    std::optional<Normal> normal;
+
+    /// Applies a transformation given after the texture's pigment and normal (the texture's
+    /// own, or its object's).
+    void transform(const Transform& t) {
+        pigment.worldFromPigment = t * pigment.worldFromPigment;
+        if (normal) normal->worldFromNormal = t * normal->worldFromNormal;
+    }
 };
 
 struct Object;
@@ -200,6 +219,7 @@ struct Value {
     std::shared_ptr<const pov::Object> object;
     std::shared_ptr<const pov::Texture> texture;
     std::shared_ptr<const pov::Pigment> pigment;
+    std::shared_ptr<const pov::Normal> normal;
     std::shared_ptr<const pov::Finish> finish;
     std::shared_ptr<const pov::Interior> interior;
     std::shared_ptr<const glint::Transform> transform;
