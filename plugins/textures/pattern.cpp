@@ -48,6 +48,9 @@
  * | bump_size       | float     | 0.5         | normal: the amount after the pattern        |
  * | accuracy        | float     | 0.02        | normal: the step of a slope pattern's       |
  * |                 |           |             | numerical gradient                          |
+ * | slope_map       | float[]   | []          | normal: slope_map, 3 numbers an entry       |
+ * |                 |           |             | [value, height, slope], values ascending;   |
+ * |                 |           |             | [] for the value itself                     |
  *
  * A solid texture: it is evaluated at the hit's position in the pattern's own space (the
  * inverse of `transform` applied to the world-space point, as POV-Ray evaluates a pigment), and
@@ -66,7 +69,9 @@
  * radial slopes of their ten wave sources; every other pattern is a slope pattern, its value
  * (after frequency, phase and wave) taken at four points of a tetrahedron `accuracy` around
  * the warped point and summed along the tetrahedron's directions, times -5 bump_size (0.02 /
- * accuracy), POV-Ray's own factors. The normal is normalised and taken back to render space.
+ * accuracy), POV-Ray's own factors; a slope_map maps each of the four values first, to the
+ * Hermite cubic through the heights and slopes of the two entries around it (the entry's own
+ * height at or beyond the ends). The normal is normalised and taken back to render space.
  * bump_size and accuracy are rounded to single precision, as POV-Ray stores them.
  */
 #include "pattern/colour_map.h"
@@ -167,8 +172,21 @@ class Pattern final : public glint::Texture {
         t->bumpSize_ = single(finite("bump_size", params.getDouble("bump_size")));
         t->accuracy_ = single(finite("accuracy", params.getDouble("accuracy")));
         if (!(t->accuracy_ > 0)) params.error("accuracy", "must be positive");
+        std::vector<float> sm = params.getFloats("slope_map");
+        if (sm.size() % 3 != 0)
+            params.error("slope_map", "needs 3 numbers an entry (value, height, slope), got " +
+                                          std::to_string(sm.size()));
+        for (size_t i = 0; i < sm.size(); i += 3) {
+            if (!std::isfinite(sm[i] + sm[i + 1] + sm[i + 2]))
+                params.error("slope_map", "must be finite");
+            if (i > 0 && sm[i] < sm[i - 3])
+                params.error("slope_map", "entry " + std::to_string(i / 3 + 1) +
+                                              "'s value is below the one before it: values "
+                                              "must be in ascending order");
+            t->slopeMap_.push_back({sm[i], double(sm[i + 1]), double(sm[i + 2])});
+        }
         if (!t->normal_)
-            for (const char* key : {"bump_size", "accuracy"})
+            for (const char* key : {"bump_size", "accuracy", "slope_map"})
                 if (params.given(key))
                     params.error(key, "is for normal patterns (set \"normal\": true)");
         return t.release();
@@ -246,8 +264,30 @@ class Pattern final : public glint::Texture {
         double amount = bumpSize_ * -5.0 * (0.02 / accuracy_);
         Vec3d sum{0, 0, 0};
         for (const Vec3d& dir : kPyramid)
-            sum = sum + dir * (pattern_.valueAt(w + dir * accuracy_) * amount);
+            sum = sum + dir * (slopeMapped(pattern_.valueAt(w + dir * accuracy_)) * amount);
         return sum;
+    }
+
+    // POV-Ray's Do_Slope_Map: the value itself without a map; else the entries around it
+    // (searched as a colour map is), and the Hermite cubic of their heights and slopes at the
+    // value's fraction of the way between them.
+    double slopeMapped(double value) const {
+        if (slopeMap_.empty()) return value;
+        const SlopeEntry* cur = &slopeMap_.back();
+        const SlopeEntry* prev = cur;
+        if (value < slopeMap_.back().value) {
+            cur = prev = &slopeMap_.front();
+            while (value > cur->value) prev = cur++;
+        }
+        if (value == cur->value) prev = cur;
+        if (prev == cur) return cur->height;
+        double t = (value - prev->value) / (cur->value - prev->value);
+        double tt = t * t, ttt = tt * t;
+        // In POV-Ray's order of operations, so that it rounds the same.
+        double rv = ttt * (prev->slope + cur->slope + 2.0 * (prev->height - cur->height));
+        rv += -tt * (2.0 * prev->slope + cur->slope + 3.0 * (prev->height - cur->height));
+        rv += t * prev->slope + prev->height;
+        return rv;
     }
 
     static pov::ColourMap colourMap(const glint::ParamDict& params, const std::string& name) {
@@ -307,6 +347,10 @@ class Pattern final : public glint::Texture {
     glint::Transform patternFromRender_, renderFromPattern_;
     bool normal_ = false;
     double bumpSize_ = 0.5, accuracy_ = 0.02;
+    struct SlopeEntry {
+        double value, height, slope;
+    };
+    std::vector<SlopeEntry> slopeMap_;
 };
 
 constexpr glint::ParamSpec kParams[] = {
@@ -344,6 +388,8 @@ constexpr glint::ParamSpec kParams[] = {
      "POV-Ray's normal { }: bends shading normals (classic's normal)"},
     {"bump_size", glint::ParamType::Float, "0.5", "normal: the amount after the pattern"},
     {"accuracy", glint::ParamType::Float, "0.02", "normal: a slope pattern's gradient step"},
+    {"slope_map", glint::ParamType::FloatArray, "[]",
+     "normal: entries [value, height, slope], ascending; [] for the value itself"},
 };
 
 }  // namespace

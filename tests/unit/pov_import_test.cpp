@@ -227,6 +227,23 @@ TEST(PovErrors, AnUnsupportedFeatureWarnsOnceWithItsLocationAndStrictMakesItAnEr
         << e;
 }
 
+TEST(PovErrors, ANormalsBadModifierIsAnErrorAtItsPlaceAndAMapOfNormalsAWarning) {
+    std::string e = errorOf([] { loadPov("sphere { 0, 1 normal { bumps 0.5 accuracy 0 } }"); });
+    EXPECT_NE(e.find("scene.pov:1:34: error: accuracy must be positive"), std::string::npos) << e;
+    e = errorOf([] { loadPov("sphere { 0, 1 normal { bumps 0.5 frobnicate } }"); });
+    EXPECT_NE(e.find("scene.pov:1:34: error: expected a pattern, an amount or a normal modifier"),
+              std::string::npos)
+        << e;
+    glint::SceneDescription s =
+        loadPov("sphere { 0, 1 normal { gradient x normal_map { [0 bumps] [1 dents] } } }");
+    ASSERT_EQ(s.warnings.size(), 1u);
+    EXPECT_NE(s.warnings[0].find("scene.pov:1:35: warning: 'normal_map' in a normal is not "
+                                 "supported"),
+              std::string::npos)
+        << s.warnings[0];
+    EXPECT_EQ(s.shapes.size(), 1u);
+}
+
 // ---- the scene ---------------------------------------------------------------------------------
 
 // The centre of shape i's bounds in Glint's world.

@@ -165,25 +165,43 @@ INSTANTIATE_TEST_SUITE_P(Cases, PovShadingImported,
 
 // Normal perturbations (normal { }), read by the importer: a reflective sphere whose texture
 // has the normal and whose object is moved and scaled after it, over a plane with a #declared
-// normal placed where it is used. Each needs every pixel but the edge pixels to match as the
-// other cases do (kEdgePixels), and reports its PSNR against POV-Ray's image.
-class PovShadingNormals : public testing::TestWithParam<const char*> {};
+// normal placed where it is used. Each case allows `edgePixels` pixels off (kEdgePixels but
+// where said) and needs `minPsnr` dB against POV-Ray's image.
+struct NormalCase {
+    const char* name;
+    int edgePixels = kEdgePixels;
+    double minPsnr = 75;
+};
+
+// Names the case in gtest's messages (instead of its bytes).
+void PrintTo(const NormalCase& c, std::ostream* os) {
+    *os << c.name;
+}
+
+class PovShadingNormals : public testing::TestWithParam<NormalCase> {};
 
 TEST_P(PovShadingNormals, MatchesPovRaysRender) {
-    Comparison cmp = compareWithPov(std::string("normal_") + GetParam(), true);
-    EXPECT_LE(cmp.mismatched, kEdgePixels) << cmp.first << " (PSNR " << cmp.psnr() << " dB)";
-    std::cout << "normal_" << GetParam() << ": " << cmp.mismatched << " pixels off, PSNR "
-              << cmp.psnr() << " dB\n";
+    const NormalCase& c = GetParam();
+    Comparison cmp = compareWithPov(std::string("normal_") + c.name, true);
+    EXPECT_LE(cmp.mismatched, c.edgePixels) << cmp.first << " (PSNR " << cmp.psnr() << " dB)";
+    EXPECT_GE(cmp.psnr(), c.minPsnr);
+    std::cout << "normal_" << c.name << ": " << cmp.mismatched << " pixels off, PSNR " << cmp.psnr()
+              << " dB\n";
 }
 
 // bumps: DNoise, scaled. dents: its amount after a comma, the noise cubed. ripples: frequency,
 // phase and bump_size. waves: the sources' own frequencies. wrinkles: ten octaves of DNoise,
-// turbulence on the point. hexagon: a slope pattern's gradient, with accuracy.
+// turbulence on the point. hexagon: a slope pattern's gradient, with accuracy. slope: slope_map
+// on a gradient (a repeated entry for a crease) and on a turbulent marble; the marble's far
+// plane, near the horizon, is where Glint's single-precision hit point (POV-Ray's is double)
+// moves a turbulent pattern by its rounding: a dozen pixels there are off by under 0.001.
 INSTANTIATE_TEST_SUITE_P(Cases, PovShadingNormals,
-                         testing::Values("bumps", "dents", "ripples", "waves", "wrinkles",
-                                         "hexagon"),
-                         [](const testing::TestParamInfo<const char*>& p) {
-                             return std::string(p.param);
+                         testing::Values(NormalCase{"bumps"}, NormalCase{"dents"},
+                                         NormalCase{"ripples"}, NormalCase{"waves"},
+                                         NormalCase{"wrinkles"}, NormalCase{"hexagon"},
+                                         NormalCase{"slope", 16, 80}),
+                         [](const testing::TestParamInfo<NormalCase>& p) {
+                             return std::string(p.param.name);
                          });
 
 }  // namespace

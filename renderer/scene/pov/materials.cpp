@@ -498,10 +498,29 @@ Normal Parser::parseNormal(const Normal* base) {
         } else if (w.is("control0") || w.is("control1") || w.is("coords") || w.is("size")) {
             // quilted's and facets' own modifiers, which go with their pattern.
             parseFloat();
-        } else if (w.is("slope_map") || w.is("normal_map") || w.is("bump_map") || w.is("warp") ||
-                   w.is("uv_mapping") || w.is("average") || w.is("function") ||
-                   w.is("pigment_pattern") || w.is("image_pattern") || w.is("no_bump_scale") ||
-                   w.is("slope") || w.is("object")) {
+        } else if (w.is("slope_map")) {
+            FileLoc l = peek().loc;
+            expect("{");
+            std::vector<double> flat;
+            while (accept("[")) {
+                // Read without comparisons: the '<' after the value opens the entry's vector.
+                FileLoc vl = peek().loc;
+                Value v = parseSum(false);
+                if (v.type != Value::Type::Float) fail(vl, "expected a float slope_map value");
+                double value = v.f;
+                accept(",");
+                std::array<double, 5> hs = parseVectorN(2);
+                expect("]");
+                flat.insert(flat.end(), {value, hs[0], hs[1]});
+                if (flat.size() > 3 * 256) fail(l, "a slope_map has at most 256 entries");
+            }
+            expect("}");
+            if (pattern.params.find("slope_map")) fail(w.loc, "'slope_map' given twice");
+            pattern.params.add("slope_map", l, ParamValue::ofNumbers(std::move(flat), l));
+        } else if (w.is("normal_map") || w.is("bump_map") || w.is("warp") || w.is("uv_mapping") ||
+                   w.is("average") || w.is("function") || w.is("pigment_pattern") ||
+                   w.is("image_pattern") || w.is("no_bump_scale") || w.is("slope") ||
+                   w.is("object")) {
             unsupported(w.loc, "'" + w.text + "' in a normal");
             if (peek().is("{")) skipBlock();
         } else {
