@@ -150,6 +150,21 @@ std::vector<MapEntry> Parser::parsePigmentMap() {
     bool patterned = false;
     while (accept("[")) {
         FileLoc at = peek().loc;
+        if (!startsFloat()) {
+            // An entry without a value (average's maps of functions, ...): the map is skipped.
+            unsupported(at, "pigment_map entries without a value");
+            for (int depth = 1;;) {
+                const Token& s = peekRaw();
+                if (s.kind == Token::Kind::End) expected("'}'");
+                if (s.is("{") || s.is("["))
+                    ++depth;
+                else if ((s.is("}") || s.is("]")) && --depth < 0)
+                    break;
+                advance();
+            }
+            expect("}");
+            return {};
+        }
         double value = parseFloat();
         accept(",");
         Pigment entry;
@@ -492,7 +507,9 @@ Normal Parser::parseNormal(const Normal* base) {
         } else if (parsePatternModifier(w, pattern)) {
         } else if (kOtherPatterns.count(w.text) || w.is("quilted") || w.is("facets")) {
             unsupported(w.loc, "the '" + w.text + "' normal pattern");
+            // Its arguments (mandel's iteration count, ...), then the amount after a comma.
             while (peek().kind == Token::Kind::Number) next();
+            if (accept(",") || startsFloat()) parseFloat();
             patterned = false;
             n.pattern.reset();
         } else if (w.is("control0") || w.is("control1") || w.is("coords") || w.is("size")) {
@@ -523,6 +540,8 @@ Normal Parser::parseNormal(const Normal* base) {
                    w.is("object")) {
             unsupported(w.loc, "'" + w.text + "' in a normal");
             if (peek().is("{")) skipBlock();
+            // A pattern given by a block (pigment_pattern { }, function { }) takes the amount.
+            if (accept(",") || startsFloat()) parseFloat();
         } else {
             fail(w.loc, "expected a pattern, an amount or a normal modifier, found " + describe(w));
         }
