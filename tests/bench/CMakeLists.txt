@@ -5,22 +5,23 @@ if(NOT GLINT_BUILD_BENCHMARKS)
   return()
 endif()
 
-add_executable(glint_bench glint_bench.cpp)
-target_include_directories(glint_bench PRIVATE ${PROJECT_SOURCE_DIR}/renderer)
-target_link_libraries(glint_bench PRIVATE glint_engine embree TBB::tbb Glint::warnings)
-target_compile_definitions(glint_bench PRIVATE
-  GLINT_BENCH_PLUGIN_DIR="${CMAKE_BINARY_DIR}/${GLINT_PLUGIN_SUBDIR}"
-  GLINT_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# The benchmark loads the build tree's plugins: build them first.
+# The benchmarks load the build tree's plugins: build them first.
 get_property(glint_bench_plugins DIRECTORY ${PROJECT_SOURCE_DIR}/plugins PROPERTY BUILDSYSTEM_TARGETS)
-add_dependencies(glint_bench ${glint_bench_plugins})
 
-add_executable(glint_bench_spheres sphere_bench.cpp)
-target_include_directories(glint_bench_spheres PRIVATE ${PROJECT_SOURCE_DIR}/renderer)
-target_link_libraries(glint_bench_spheres PRIVATE glint_engine embree TBB::tbb Glint::warnings)
-target_compile_definitions(glint_bench_spheres PRIVATE
-  GLINT_BENCH_PLUGIN_DIR="${CMAKE_BINARY_DIR}/${GLINT_PLUGIN_SUBDIR}")
-add_dependencies(glint_bench_spheres ${glint_bench_plugins})
+# glint_add_engine_bench(NAME SOURCE): a benchmark program on the engine and the build tree's
+# plugins, told where they are (GLINT_BENCH_PLUGIN_DIR, GLINT_BENCH_SOURCE_DIR).
+function(glint_add_engine_bench name source)
+  add_executable(${name} ${source})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/renderer)
+  target_link_libraries(${name} PRIVATE glint_engine embree TBB::tbb Glint::warnings)
+  target_compile_definitions(${name} PRIVATE
+    GLINT_BENCH_PLUGIN_DIR="${CMAKE_BINARY_DIR}/${GLINT_PLUGIN_SUBDIR}"
+    GLINT_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${name} ${glint_bench_plugins})
+endfunction()
+
+glint_add_engine_bench(glint_bench glint_bench.cpp)
+glint_add_engine_bench(glint_bench_spheres sphere_bench.cpp)
 add_test(NAME tools.bench_spheres_smoke
   COMMAND bash -c [[
     out=$("$1" --smoke) || { echo "$out"; exit 1; }
@@ -141,12 +142,7 @@ set_tests_properties(tools.bench_implicit_smoke PROPERTIES TIMEOUT 120 LABELS to
 # with itself exactly, "auto" must take less of Embree's memory far from the camera than near it
 # on every cage, and keep every pixel within its 0.5 px target on the two closed cages (on the
 # open prism Embree's own surface is some 0.05 of its size off OpenSubdiv's, README).
-add_executable(glint_bench_subdiv subdiv_bench.cpp)
-target_include_directories(glint_bench_subdiv PRIVATE ${PROJECT_SOURCE_DIR}/renderer)
-target_link_libraries(glint_bench_subdiv PRIVATE glint_engine embree TBB::tbb Glint::warnings)
-target_compile_definitions(glint_bench_subdiv PRIVATE
-  GLINT_BENCH_PLUGIN_DIR="${CMAKE_BINARY_DIR}/${GLINT_PLUGIN_SUBDIR}")
-add_dependencies(glint_bench_subdiv ${glint_bench_plugins})
+glint_add_engine_bench(glint_bench_subdiv subdiv_bench.cpp)
 add_test(NAME tools.bench_subdiv_smoke
   COMMAND bash -c [[
     dir=$(mktemp -d) && trap 'rm -rf "$dir"' EXIT

@@ -85,7 +85,7 @@ TEST(PovLimits, MacroRecursionStopsAtItsFixedDepthWithTheCallChain) {
 
 TEST(PovLimits, DeepNestingIsAnErrorNotAStackOverflow) {
     const std::string tail =
-        " (parentheses, operators, objects, textures and macro arguments "
+        " (parentheses, operators, objects, textures, directives and macro arguments "
         "together; Glint's fixed limit)";
     Loaded r = load("#declare X = " + std::string(100000, '(') + "1" + std::string(100000, ')') +
                     ";\nsphere { 0, 1 }\n");
@@ -98,6 +98,10 @@ TEST(PovLimits, DeepNestingIsAnErrorNotAStackOverflow) {
     r = load(csg + "sphere { 0, 1 }" + std::string(5000, '}'));
     // 200 unions nest; the 201st is one too many.
     expectError(r, "201:1", "nested deeper than 200 levels");
+    // A directive inside another's head is a level: the fuzzer's loop reopening a #declare at
+    // every pass (tests/fuzz/corpus/pov/crash-3ca6...) overflowed the stack.
+    r = load("#for (I, 1, 100000)\n#declare #declare J = I;\n X #end\n#end\nsphere { 0, 1 }\n");
+    EXPECT_NE(r.error.find("nested deeper than 200 levels"), std::string::npos) << r.error;
     // 190 levels are fine.
     EXPECT_EQ(load("#declare X = " + std::string(190, '(') + "1" + std::string(190, ')') +
                    ";\nsphere { 0, 1 }\n")

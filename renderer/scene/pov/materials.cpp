@@ -76,6 +76,15 @@ void Parser::parseTextureItems(Texture& tex, const Token& start) {
     expect("}");
 }
 
+ObjectDesc Parser::parsePatternHead(const Token& keyword) {
+    ObjectDesc pattern;
+    pattern.type = "pattern";
+    pattern.loc = pattern.typeLoc = keyword.loc;
+    pattern.params.add("pattern", keyword.loc, ParamValue::ofString(keyword.text, keyword.loc));
+    parsePatternArguments(keyword, pattern);
+    return pattern;
+}
+
 void Parser::parsePatternArguments(const Token& keyword, ObjectDesc& pattern) {
     if (keyword.is("gradient")) {
         FileLoc l = peek().loc;
@@ -231,12 +240,8 @@ void Parser::parsePigmentBody(Pigment& p, const char* close) {
         Token w = next();
         if (kPatterns.count(w.text)) {
             patterned = true;
-            pattern = ObjectDesc{};
-            pattern.type = "pattern";
-            pattern.loc = pattern.typeLoc = w.loc;
+            pattern = parsePatternHead(w);
             patternName = w.text;
-            pattern.params.add("pattern", w.loc, ParamValue::ofString(w.text, w.loc));
-            parsePatternArguments(w, pattern);
             // Block patterns take their colours right after the keyword.
             if (w.is("checker") || w.is("hexagon") || w.is("brick")) {
                 for (int i = 0; i < 3; ++i) {
@@ -484,12 +489,8 @@ Normal Parser::parseNormal(const Normal* base) {
         Token w = next();
         if (kPatterns.count(w.text)) {
             patterned = true;
-            pattern = ObjectDesc{};
-            pattern.type = "pattern";
-            pattern.loc = pattern.typeLoc = w.loc;
-            pattern.params.add("pattern", w.loc, ParamValue::ofString(w.text, w.loc));
+            pattern = parsePatternHead(w);
             pattern.params.add("normal", w.loc, ParamValue::ofBool(true, w.loc));
-            parsePatternArguments(w, pattern);
             // A block pattern's normals per block (hexagon normal { } normal { } ...).
             while (peek().is("normal")) {
                 unsupported(next().loc, "normals of a block pattern's blocks");

@@ -274,6 +274,9 @@ class Parser {
     Normal parseNormal(const Normal* base);
     /// What follows a pattern's keyword: gradient's vector, the spirals' arms.
     void parsePatternArguments(const Token& keyword, ObjectDesc& pattern);
+    /// A `pattern` texture for the pattern `keyword` names, its arguments read: what a
+    /// pigment's and a normal's pattern both start from.
+    ObjectDesc parsePatternHead(const Token& keyword);
     /// A modifier that pigment and normal patterns share (turbulence, octaves, frequency, the
     /// wave types, ...): its value into `pattern`; false when `w` is none.
     bool parsePatternModifier(const Token& w, ObjectDesc& pattern);
@@ -343,6 +346,8 @@ class Parser {
 
     // What the scene has asked so far, against options_.limits.
     int nesting_ = 0;
+    /// Directives being read, one inside another's head (#declare #declare ...) when above 1.
+    int directiveDepth_ = 0;
     uint64_t tokensRead_ = 0, iterations_ = 0, objectsMade_ = 0;
 };
 

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 namespace glint::pov {
 
@@ -37,8 +38,9 @@ Parser::Nest::Nest(Parser& p) : p_(p) {
     // Counted before the check, so that the destructor's decrement always matches.
     if (++p_.nesting_ > kMaxNesting)
         p_.fail(p_.peekRaw().loc, "nested deeper than " + std::to_string(kMaxNesting) +
-                                      " levels (parentheses, operators, objects, textures and "
-                                      "macro arguments together; Glint's fixed limit)");
+                                      " levels (parentheses, operators, objects, textures, "
+                                      "directives and macro arguments together; Glint's fixed "
+                                      "limit)");
 }
 
 void Parser::overLimit(const FileLoc& loc, const std::string& what, const char* name,
@@ -99,6 +101,15 @@ const Token& Parser::peek() {
         if (t.kind == Token::Kind::Directive) {
             Token d = t;
             advance();
+            // A directive read while another's head is being read (#declare #declare ...) is a
+            // level deeper: a loop that reopens one each pass would otherwise recurse once per
+            // pass until the stack ran out. One at the top is no level, as before.
+            struct Depth {
+                int& depth;
+                ~Depth() { --depth; }
+            } depth{++directiveDepth_};
+            std::optional<Nest> nest;
+            if (directiveDepth_ > 1) nest.emplace(*this);
             directive(d);
             continue;
         }
