@@ -57,6 +57,7 @@ add_library(glint_engine STATIC
   scene/gltf_objects.cpp
   scene/gltf_textures.cpp
   scene/gltf_importer.cpp
+  scene/gltf_primitive.cpp
   scene/gltf_subdiv.cpp
   scene/pov_importer.cpp
   scene/pov/lexer.cpp

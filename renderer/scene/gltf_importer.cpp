@@ -8,7 +8,7 @@
 #include "scene/gltf_accessor.h"
 #include "scene/gltf_load.h"
 #include "scene/gltf_objects.h"
-#include "scene/gltf_subdiv.h"
+#include "scene/gltf_primitive.h"
 #include "scene/importer.h"
 
 #include <algorithm>
@@ -26,16 +26,8 @@ namespace {
 using gltf::fail;
 using gltf::pointer;
 
-// A box in double: placements are composed in double before anything is rounded.
-struct Box {
-    static constexpr double kInf = std::numeric_limits<double>::infinity();
-    Vec3d lower{kInf, kInf, kInf}, upper{-kInf, -kInf, -kInf};
-    void extend(const Vec3d& p) {
-        lower = min(lower, p);
-        upper = max(upper, p);
-    }
-    bool empty() const { return !(lower.x <= upper.x); }
-};
+using gltf::Box;
+using gltf::quotedName;
 
 // The matrix of a node's local transform: `matrix` (column-major) or T * R * S.
 Matrix4 localMatrix(const tinygltf::Node& n, const std::string& file, const std::string& ptr) {
@@ -94,33 +86,10 @@ bool fitsFloat(const Transform& t) {
     return true;
 }
 
-const char* modeName(int mode) {
-    switch (mode) {
-        case TINYGLTF_MODE_POINTS:
-            return "POINTS";
-        case TINYGLTF_MODE_LINE:
-            return "LINES";
-        case TINYGLTF_MODE_LINE_LOOP:
-            return "LINE_LOOP";
-        case TINYGLTF_MODE_LINE_STRIP:
-            return "LINE_STRIP";
-        case TINYGLTF_MODE_TRIANGLE_STRIP:
-            return "TRIANGLE_STRIP";
-        case TINYGLTF_MODE_TRIANGLE_FAN:
-            return "TRIANGLE_FAN";
-        default:
-            return "unknown";
-    }
-}
-
 std::string joined(const std::set<std::string>& items) {
     std::string s;
     for (const std::string& i : items) s += (s.empty() ? "" : ", ") + i;
     return s;
-}
-
-std::string quotedName(const std::string& name, const std::string& ptr) {
-    return name.empty() ? ptr : "'" + name + "'";
 }
 
 class GltfImporter {
@@ -170,8 +139,9 @@ class GltfImporter {
     size_t lights_ = 0;
     Box bounds_;
     // What is skipped or not applied, reported once each after the walk.
-    std::set<std::string> skippedModes_, morphed_, subdivisionsDropping_, ranged_;
-    size_t singularPlacements_ = 0, primitivesWithoutPositions_ = 0;
+    gltf::PrimitiveNotes notes_;
+    std::set<std::string> ranged_;
+    size_t singularPlacements_ = 0;
 };
 
 void GltfImporter::warnUnsupported() {
@@ -375,92 +345,17 @@ const std::vector<GltfImporter::Primitive>& GltfImporter::mesh(size_t index) {
 }
 
 std::optional<GltfImporter::Primitive> GltfImporter::primitive(size_t meshIndex, size_t primIndex) {
-    const tinygltf::Mesh& mesh = model_.meshes[meshIndex];
-    const tinygltf::Primitive& prim = mesh.primitives[primIndex];
-    std::string ptr = pointer("meshes", meshIndex) + "/primitives/" + std::to_string(primIndex);
-    std::string meshName = quotedName(mesh.name, pointer("meshes", meshIndex));
-    if (prim.mode != TINYGLTF_MODE_TRIANGLES) {
-        skippedModes_.insert(modeName(prim.mode));
-        return std::nullopt;
-    }
-    if (!prim.targets.empty()) morphed_.insert(meshName);
-    auto attribute = [&](const char* name) {
-        auto it = prim.attributes.find(name);
-        return it == prim.attributes.end() ? -1 : it->second;
-    };
-    // Without positions the spec says to skip the primitive.
-    if (attribute("POSITION") < 0) {
-        ++primitivesWithoutPositions_;
-        return std::nullopt;
-    }
-    std::string at = ptr + "/attributes/";
-    gltf::AccessorData positions =
-        reader_->read(attribute("POSITION"), {TINYGLTF_TYPE_VEC3}, at + "POSITION");
-    size_t vertices = positions.count;
-    std::vector<double> indices;
-    if (prim.indices >= 0) {
-        indices = reader_->readIndices(prim.indices, vertices, ptr + "/indices");
-    } else {
-        indices.resize(vertices);
-        for (size_t i = 0; i < vertices; ++i) indices[i] = double(i);
-    }
-    if (indices.size() % 3 != 0 || indices.empty())
-        fail(file_, std::to_string(indices.size()) + " vertices do not make whole triangles",
-             prim.indices >= 0 ? pointer("accessors", size_t(prim.indices))
-                               : pointer("accessors", size_t(attribute("POSITION"))));
-    ObjectDesc desc;
-    const bool subdivision = gltf::wantsSubdivision(prim, file_, ptr);
-    desc.type = subdivision ? "subdiv" : "mesh";
-    desc.loc = desc.typeLoc = loc_;
+    std::optional<gltf::PrimitiveShape> shape =
+        gltf::describePrimitive(model_, meshIndex, primIndex, *reader_, file_, loc_, notes_);
+    if (!shape) return std::nullopt;
+    const tinygltf::Primitive& prim = model_.meshes[meshIndex].primitives[primIndex];
+    const std::string ptr =
+        pointer("meshes", meshIndex) + "/primitives/" + std::to_string(primIndex);
     Primitive out;
-    for (size_t i = 0; i < positions.values.size(); i += 3)
-        out.bounds.extend({positions.values[i], positions.values[i + 1], positions.values[i + 2]});
-    auto perVertex = [&](const char* name,
-                         std::initializer_list<int> types) -> std::optional<gltf::AccessorData> {
-        if (attribute(name) < 0) return std::nullopt;
-        gltf::AccessorData d = reader_->read(attribute(name), types, at + name);
-        if (d.count != vertices)
-            fail(file_,
-                 "has " + std::to_string(d.count) + " elements, POSITION has " +
-                     std::to_string(vertices),
-                 at + name);
-        return d;
-    };
-    // glTF's texture coordinates start at the image's top left, OBJ's (and Glint's) at its
-    // bottom left.
-    auto uvSet = [&](const char* name) {
-        std::optional<gltf::AccessorData> uvs = perVertex(name, {TINYGLTF_TYPE_VEC2});
-        if (uvs)
-            for (size_t i = 1; i < uvs->values.size(); i += 2) uvs->values[i] = 1 - uvs->values[i];
-        return uvs;
-    };
-    std::optional<gltf::AccessorData> uvs = uvSet("TEXCOORD_0");
-    const bool secondSet = attribute("TEXCOORD_1") >= 0;
-    if (subdivision) {
-        if (attribute("COLOR_0") >= 0) subdivisionsDropping_.insert(meshName + " (COLOR_0)");
-        if (secondSet) subdivisionsDropping_.insert(meshName + " (TEXCOORD_1)");
-        // The surface has its own normals: NORMAL is not read.
-        gltf::describeSubdivision(prim, positions.values, indices,
-                                  uvs ? std::move(uvs->values) : std::vector<double>{}, file_, ptr,
-                                  loc_, &desc.params);
-    } else {
-        std::optional<gltf::AccessorData> normals = perVertex("NORMAL", {TINYGLTF_TYPE_VEC3});
-        desc.params.add("positions", loc_,
-                        ParamValue::ofNumbers(std::move(positions.values), loc_));
-        desc.params.add("indices", loc_, ParamValue::ofNumbers(std::move(indices), loc_));
-        if (normals)
-            desc.params.add("normals", loc_,
-                            ParamValue::ofNumbers(std::move(normals->values), loc_));
-        if (uvs) desc.params.add("uvs", loc_, ParamValue::ofNumbers(std::move(uvs->values), loc_));
-        if (std::optional<gltf::AccessorData> uvs1 = uvSet("TEXCOORD_1"))
-            desc.params.add("uvs1", loc_, ParamValue::ofNumbers(std::move(uvs1->values), loc_));
-        if (std::optional<gltf::AccessorData> colours =
-                perVertex("COLOR_0", {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}))
-            gltf::addVertexColours(*colours, file_, at + "COLOR_0", loc_, &desc.params);
-    }
-    out.asset = builder_.addShape(std::move(desc));
+    out.bounds = shape->bounds;
+    out.asset = builder_.addShape(std::move(shape->desc));
     out.material = material(prim.material, ptr + "/material");
-    if (!secondSet && !subdivision && prim.material >= 0)
+    if (!shape->secondUvSet && !shape->subdivision && prim.material >= 0)
         if (std::optional<std::string> slot =
                 textures_->secondSetUse(pointer("materials", size_t(prim.material))))
             fail(file_, "the primitive has no TEXCOORD_1, which its material's " + *slot + " uses",
@@ -558,27 +453,26 @@ void GltfImporter::run() {
     // Warnings die with an error, so the error says what was skipped.
     if (bounds_.empty())
         throwError(loc_, "nothing to render: no node of the scene places a TRIANGLES primitive" +
-                             (skippedModes_.empty() ? std::string()
-                                                    : " (skipped: primitives of mode " +
-                                                          joined(skippedModes_) + ")") +
+                             (notes_.skippedModes.empty() ? std::string()
+                                                          : " (skipped: primitives of mode " +
+                                                                joined(notes_.skippedModes) + ")") +
                              (singularPlacements_ == 0
                                   ? std::string()
                                   : " (skipped: " + std::to_string(singularPlacements_) +
                                         " zero-scale placement(s))"));
 
-    if (!skippedModes_.empty())
-        warn("primitives of mode " + joined(skippedModes_) +
+    if (!notes_.skippedModes.empty())
+        warn("primitives of mode " + joined(notes_.skippedModes) +
              " skipped: only TRIANGLES are rendered");
-    if (primitivesWithoutPositions_ > 0)
-        warn(std::to_string(primitivesWithoutPositions_) +
-             " primitive(s) without POSITION skipped");
-    if (!morphed_.empty())
-        warn("morph targets not applied, rendering the base shape: " + joined(morphed_));
-    if (!subdivisionsDropping_.empty())
+    if (notes_.withoutPositions > 0)
+        warn(std::to_string(notes_.withoutPositions) + " primitive(s) without POSITION skipped");
+    if (!notes_.morphed.empty())
+        warn("morph targets not applied, rendering the base shape: " + joined(notes_.morphed));
+    if (!notes_.subdivisionsDropping.empty())
         warn(
             "subdivision surfaces carry neither vertex colours nor a second uv set (textures on "
             "TEXCOORD_1 use TEXCOORD_0): not applied on " +
-            joined(subdivisionsDropping_));
+            joined(notes_.subdivisionsDropping));
     if (!ranged_.empty())
         warn("light range not applied, the lights fall off as 1/d^2 without a cutoff: " +
              joined(ranged_));
