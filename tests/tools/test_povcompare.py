@@ -219,6 +219,15 @@ def case_error_row(glint, work):
     row = summary(out / "timeout")["scenes"][0]
     check(p.returncode == 1 and "timed out after 0.001 s" in (row["error"] or ""),
           f"--timeout: an error row ({row['error']})")
+    # A Glint that cannot be started (here: executable, but no program) is one line, not a
+    # traceback (one that stops starting mid-run, being relinked, is an error row instead).
+    fake = out / "not-a-program"
+    fake.write_text("not a program\n")
+    fake.chmod(0o755)
+    p = tool(fake, DATA / "sphere.pov", "--glint-scene", DATA / "sphere.json", "--ref", g,
+             "--out", out / "unstartable")
+    check(p.returncode == 1 and "Traceback" not in p.stderr and
+          "povcompare: cannot run Glint" in p.stderr, "an unstartable Glint: one clear error")
     p = tool(glint, DATA / "sphere.pov", DATA / "mirror.pov", "--glint-scene",
              DATA / "sphere.json", "--ref", g, "--ref", g, "--out", out / "usage")
     check(p.returncode == 2 and "--glint-scene is given 1 time(s) for 2 scene(s)" in p.stderr,

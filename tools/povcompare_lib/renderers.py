@@ -108,6 +108,10 @@ def _run(cmd, cwd, env, timeout):
             rc = None
             out = "".join(x.decode(errors="replace") if isinstance(x, bytes) else (x or "")
                           for x in (e.stdout, e.stderr))
+        except OSError as e:
+            # The program could not be started (missing, not executable, or being relinked):
+            # that scene's row says so, rather than the run over hundreds of scenes ending.
+            rc, out = 127, f"cannot run {cmd[0]}: {e}"
     return rc, out, t.wall_s, t.cpu_s
 
 
