@@ -29,6 +29,10 @@
  * |             |          |            | half (false: 32-bit float). Z and spp are always      |
  * |             |          |            | float: half has a step of 0.5 at 1000.                |
  * | quality     | int      | 95         | JPEG quality, 1..100.                                 |
+ * | power       | float    | 1          | Colour raised to this power before it is written or   |
+ * |             |          |            | displayed: POV-Ray's legacy assumed_gamma (a scene    |
+ * |             |          |            | lit in gamma space; its linear image is that render   |
+ * |             |          |            | to the power of the gamma). 0.1..10.                  |
  * | ocio_config | path     | ""         | Path of an OpenColorIO config; a relative path is     |
  * |             |          |            | taken from the scene file's directory. Empty: $OCIO   |
  * |             |          |            | if set, else Glint's own share/glint/ocio/config.ocio.|
@@ -204,6 +208,7 @@ class OiioOutput : public glint::Output {
         bool albedo = false, normal = false, depth = false, spp = false;
         bool half = true;
         int quality = 95;
+        float power = 1;
     };
     OiioOutput(Settings settings, OCIO::ConstCPUProcessorRcPtr processor)
         : s_(std::move(settings)), processor_(std::move(processor)) {}
@@ -218,6 +223,9 @@ class OiioOutput : public glint::Output {
                                              const glint::RenderMetadata& meta, Format format,
                                              const std::string& path) const;
 
+    /// A colour component to `power` (zero, negative and NaN values as they are).
+    float powered(float v) const { return s_.power == 1 || !(v > 0) ? v : std::pow(v, s_.power); }
+
     Settings s_;
     // A CPU processor is immutable once built and safe to apply from several threads.
     OCIO::ConstCPUProcessorRcPtr processor_;
@@ -231,6 +239,8 @@ constexpr glint::ParamSpec kParams[] = {
      "extra EXR layers: any of \"albedo\", \"normal\", \"depth\", \"spp\""},
     {"half", glint::ParamType::Bool, "true", "EXR colour/albedo/normal as half (false: float)"},
     {"quality", glint::ParamType::Int, "95", "JPEG quality, 1..100"},
+    {"power", glint::ParamType::Float, "1",
+     "colour to this power before writing: POV-Ray's legacy assumed_gamma, 0.1..10"},
     {"ocio_config", glint::ParamType::Path, R"("")",
      "OpenColorIO config path; empty: $OCIO, else Glint's share/glint/ocio/config.ocio"},
 };
@@ -242,6 +252,7 @@ glint::Object* OiioOutput::create(const glint::ParamDict& params, const glint::F
     const std::vector<std::string> aovs = params.getStrings("aovs");
     s.half = params.getBool("half");
     s.quality = params.getInt("quality");
+    s.power = params.getFloat("power");
     const std::string ocioConfig = params.getPath("ocio_config");
 
     for (const std::string& aov : aovs) {
@@ -261,6 +272,10 @@ glint::Object* OiioOutput::create(const glint::ParamDict& params, const glint::F
     constexpr int kMinQuality = 1, kMaxQuality = 100;
     if (s.quality < kMinQuality || s.quality > kMaxQuality)
         params.error("quality", "must be between 1 and 100, got " + std::to_string(s.quality));
+    // Wide enough for any gamma a scene states; past it the image is black or white.
+    constexpr float kMinPower = 0.1f, kMaxPower = 10.0f;
+    if (!(s.power >= kMinPower && s.power <= kMaxPower))
+        params.error("power", "must be between 0.1 and 10, got " + std::to_string(s.power));
 
     // Where the config comes from, for messages: a user who set $OCIO long ago may not expect it.
     std::string origin;
@@ -428,7 +443,8 @@ std::vector<unsigned char> OiioOutput::encodeExr(const glint::Image& image,
     std::vector<float> data(pixels * size_t(channels));
     for (size_t p = 0; p < pixels; ++p) {
         float* out = &data[p * channels];
-        for (int c = 0; c < 4; ++c) *out++ = finiteOr0(image.rgba[p * 4 + c], limit);
+        for (int c = 0; c < 3; ++c) *out++ = finiteOr0(powered(image.rgba[p * 4 + c]), limit);
+        *out++ = finiteOr0(image.rgba[p * 4 + 3], limit);
         if (s_.albedo)
             for (int c = 0; c < 3; ++c) *out++ = finiteOr0(image.albedo[p * 3 + c], limit);
         if (s_.normal)
@@ -459,7 +475,7 @@ std::vector<unsigned char> OiioOutput::encodeDisplay(const glint::Image& image,
         // colour (emission with no coverage) rather than dividing by zero.
         const float scale = alpha && a[p] > 0.0f ? 1.0f / a[p] : 1.0f;
         for (int c = 0; c < 3; ++c)
-            rgb[p * 3 + c] = finiteOr0(image.rgba[p * 4 + c] * scale, kFloatMax);
+            rgb[p * 3 + c] = finiteOr0(powered(image.rgba[p * 4 + c] * scale), kFloatMax);
     }
     try {
         OCIO::PackedImageDesc desc(rgb.data(), image.width, image.height, 3);

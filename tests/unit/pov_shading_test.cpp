@@ -163,6 +163,37 @@ INSTANTIATE_TEST_SUITE_P(Cases, PovShadingImported,
                              return std::string(p.param);
                          });
 
+// gamma: a 3.6 scene at assumed_gamma 2.2, which POV-Ray lights in gamma space and writes to
+// its linear image to the power 2.2. The power is the scene's output's, so the render goes
+// through it: written as an EXR (half, as POV-Ray's), read back and compared, each value
+// allowed the two half roundings.
+TEST(PovShadingGamma, ALegacyGammaSceneIsLitInGammaSpaceAndWrittenToThePower) {
+    const std::string name = "gamma";
+    Reference ref = readReference(kDir + name + ".exr");
+    glint::SceneOverrides o;
+    o.width = ref.width;
+    o.height = ref.height;
+    o.renderSpace = glint::RenderSpace::World;
+    glint::SceneDescription s = glint::loadScene(kDir + name + ".pov", glint::test::host(), o);
+    EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
+    ASSERT_TRUE(s.output);
+    glint::RenderResult r = render(s, 1);
+    const std::string written = glint::test::makeTempDir() + "/gamma.exr";
+    s.output->write(r.image, glint::RenderMetadata{}, written);
+    Reference out = readReference(written);
+    ASSERT_EQ(out.rgb.size(), ref.rgb.size());
+    int mismatched = 0;
+    double squared = 0;
+    for (size_t i = 0; i < ref.rgb.size(); ++i) {
+        const float d = std::abs(out.rgb[i] - ref.rgb[i]);
+        squared += double(d) * d;
+        if (d > std::abs(ref.rgb[i]) * 2 * kHalfRounding + kAbsolute) ++mismatched;
+    }
+    const double psnr = -10 * std::log10(squared / double(ref.rgb.size()));
+    EXPECT_LE(mismatched, kEdgePixels * 3) << "values off; PSNR " << psnr << " dB";
+    EXPECT_GE(psnr, 70);
+}
+
 // Normal perturbations (normal { }), read by the importer: a reflective sphere whose texture
 // has the normal and whose object is moved and scaled after it, over a plane with a #declared
 // normal placed where it is used. Each case allows `edgePixels` pixels off (kEdgePixels but

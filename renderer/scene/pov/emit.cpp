@@ -68,7 +68,7 @@ void Parser::emitScene() {
     builder_.setGlintFromWorld(Transform::scale({1, 1, -1}));
     FileLoc sceneLoc{path_, 1, 1};
     ParamSet scene;
-    Colour5 bg = decodeGamma(background_.value_or(Colour5{}));
+    const Colour5 bg = background_.value_or(Colour5{});
     scene.add("background", sceneLoc, rgb(bg.r, bg.g, bg.b, sceneLoc));
     scene.add("ambient_light", sceneLoc,
               rgb(ambientLight_[0], ambientLight_[1], ambientLight_[2], sceneLoc));
@@ -81,6 +81,17 @@ void Parser::emitScene() {
     integrator.params.add("max_depth", sceneLoc, ParamValue::ofNumber(maxTraceLevel_, sceneLoc));
     integrator.params.add("min_weight", sceneLoc, ParamValue::ofNumber(adcBailout_, sceneLoc));
     builder_.setIntegrator(std::move(integrator));
+
+    // POV-Ray 3.7 lights a scene of assumed_gamma g other than 1 (3.6's scenes, mostly 2.2) in
+    // that gamma's space, with its colours as written, and its linear image holds the render to
+    // the power g: so the output raises it (a shipped scene at 2.2 went from 13 to 79 dB so).
+    if (assumedGamma_ != 1) {
+        ObjectDesc output;
+        output.type = "oiio";
+        output.loc = output.typeLoc = sceneLoc;
+        output.params.add("power", sceneLoc, ParamValue::ofNumber(assumedGamma_, sceneLoc));
+        builder_.setOutput(std::move(output));
+    }
 
     emitCamera();
     for (const Light& l : lights_) emitLight(l, Transform{});
@@ -144,7 +155,7 @@ void Parser::emitSkySphere() {
                            ParamValue::ofTransform(p.worldFromPigment, pattern.loc));
         d.params.add("texture", p.loc, ParamValue::ofObject(std::move(pattern), p.loc));
     } else {
-        Colour5 c = decodeGamma(p.colour);
+        const Colour5& c = p.colour;
         d.params.add("colour", p.loc, rgb(c.r, c.g, c.b, p.loc));
     }
     // POV-Ray's sky is what rays that leave see; the Whitted integrator lights with delta lights
@@ -158,7 +169,7 @@ void Parser::emitLight(const Light& l, const Transform& worldFromLight) {
     ObjectDesc d;
     d.loc = d.typeLoc = loc;
     Vec3d p = worldFromLight.point(l.location), at = worldFromLight.point(l.pointAt);
-    Colour5 c = decodeGamma(l.colour);
+    const Colour5& c = l.colour;
     switch (l.type) {
         case Light::Type::Parallel: {
             d.type = "directional";
@@ -239,7 +250,7 @@ std::string Parser::materialFor(const Texture* tex, const Interior* interior,
     m.loc = m.typeLoc = t.pigment.loc.file.empty() ? loc : t.pigment.loc;
     const FileLoc& l = m.loc;
     const Finish& f = t.finish;
-    Colour5 c = decodeGamma(t.pigment.colour);
+    const Colour5& c = t.pigment.colour;
     auto num = [&](const char* param, double v) {
         m.params.add(param, l, ParamValue::ofNumber(v, l));
     };

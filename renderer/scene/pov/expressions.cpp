@@ -361,6 +361,9 @@ Value Parser::parseColourKeyword(const Token& t) {
     bool any = false;
     for (;;) {
         const Token& k = peek();
+        // An rgb word starts a colour: after one is read, it is the next colour's (a block
+        // pattern's second, "checker rgb 0.8 rgb <0.3, 0.2, 0.1>"), as POV-Ray reads it.
+        if (isRgbWord(k) && any) break;
         if (isRgbWord(k)) {
             Token w = next();
             std::array<double, 5> v = parseVectorN(3);

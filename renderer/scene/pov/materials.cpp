@@ -281,17 +281,15 @@ void Parser::parsePigmentBody(Pigment& p, const char* close) {
     if (patterned) {
         if (patternName == "checker" || patternName == "hexagon" || patternName == "brick") {
             std::vector<double> flat;
-            for (const Colour5& c : blockColours) {
-                Colour5 d = decodeGamma(c);
-                flat.insert(flat.end(), {d.r, d.g, d.b, d.filter, d.transmit});
-            }
+            for (const Colour5& c : blockColours)
+                flat.insert(flat.end(), {c.r, c.g, c.b, c.filter, c.transmit});
             if (!flat.empty())
                 pattern.params.add("colours", pattern.loc,
                                    ParamValue::ofNumbers(std::move(flat), pattern.loc));
         } else if (!colourMap.empty()) {
             std::vector<double> flat;
             for (const MapEntry& e : colourMap) {
-                Colour5 d = decodeGamma(e.colour);
+                const Colour5& d = e.colour;
                 flat.insert(flat.end(), {e.value, d.r, d.g, d.b, d.filter, d.transmit});
             }
             pattern.params.add("colour_map", pattern.loc,
@@ -614,12 +612,6 @@ void Parser::parseMaterial(Object& o) {
         }
     }
     expect("}");
-}
-
-Colour5 Parser::decodeGamma(Colour5 c) const {
-    if (assumedGamma_ == 1) return c;
-    for (double* v : {&c.r, &c.g, &c.b}) *v = *v > 0 ? std::pow(*v, assumedGamma_) : *v;
-    return c;
 }
 
 }  // namespace glint::pov

@@ -282,7 +282,6 @@ class Parser {
     bool parsePatternModifier(const Token& w, ObjectDesc& pattern);
     /// `material { texture interior }` applied to an object.
     void parseMaterial(Object& o);
-    Colour5 decodeGamma(Colour5 c) const;
 
     // ---- scene items (scene_items.cpp) ----
     void parseTopLevel();
