@@ -55,6 +55,10 @@ struct GeometryRecord {
     RTCGeometry subdivision = nullptr;
     // Its uvs are vertex attribute 0 (face-varying); without, a hit's uv is the face's (u, v).
     bool subdivisionUvs = false;
+    // Per face, whether it is one of the cage's holes: Embree tessellates it with the rest (so
+    // that its neighbours are shaped as OpenSubdiv shapes them) and the filters reject its hits.
+    // Empty when the cage has none.
+    std::vector<bool> holeFaces;
 
     // SpherePoints: centre and radius in render space.
     Vec3f sphereCenter;

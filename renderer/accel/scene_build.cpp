@@ -449,11 +449,14 @@ RTCGeometry GeometryBuilder::buildSubdivision(const SubdivisionCage& cage,
         std::transform(cage.cornerSharpness.begin(), cage.cornerSharpness.end(), weights,
                        embreeSharpness);
     }
+    // OpenSubdiv's holes are faces that are not drawn but still take part in the subdivision:
+    // the faces around one are shaped as if it were there. Embree's hole buffer removes the face
+    // from the topology instead, so its edges become boundaries and the surface around it
+    // reaches out to a boundary curve (0.52 from OpenSubdiv's limit on the open prism, 2 high:
+    // SubdivBoundary.*). So the hole stays a face to Embree, and the filters reject its hits.
     if (!cage.holes.empty()) {
-        auto* holes =
-            newBuffer<uint32_t>(geom, RTC_BUFFER_TYPE_HOLE, RTC_FORMAT_UINT, cage.holes.size());
-        if (!holes) return geom;
-        std::copy(cage.holes.begin(), cage.holes.end(), holes);
+        rec->holeFaces.assign(cage.faceSizes.size(), false);
+        for (uint32_t f : cage.holes) rec->holeFaces[f] = true;
     }
     rtcSetGeometrySubdivisionMode(geom, 0, embreeBoundary(cage.boundary));
     if (!cage.uvs.empty() && !setFaceVaryingUvs(geom, cage, bake && bake->determinant() < 0))
@@ -563,9 +566,10 @@ RTCGeometry GeometryBuilder::buildSpherePoint(const NativeGeometry& sphere,
 
 unsigned GeometryBuilder::attach(RTCScene target, RTCGeometry geom, GeometryRecord* rec) {
     rtcSetGeometryUserData(geom, rec);
-    if (rec->filtered || rec->cutout)
+    const bool holes = !rec->holeFaces.empty();
+    if (rec->filtered || rec->cutout || holes)
         rtcSetGeometryOccludedFilterFunction(geom, &transmissionFilter);
-    if (rec->cutout) rtcSetGeometryIntersectFilterFunction(geom, &cutoutFilter);
+    if (rec->cutout || holes) rtcSetGeometryIntersectFilterFunction(geom, &cutoutFilter);
     rtcCommitGeometry(geom);
     unsigned id = rtcAttachGeometry(target, geom);
     rtcReleaseGeometry(geom);

@@ -67,8 +67,10 @@ float hitHash(const RTCFilterFunctionNArguments* args) {
     return float(h >> 40) * 0x1p-24f;
 }
 
-// Whether the surface at this hit is cut away by its material.
+// Whether the surface at this hit is cut away: a hole of a subdivision cage, or where its
+// material cuts it out.
 bool isCutOut(const RTCFilterFunctionNArguments* args, const GeometryRecord& rec) {
+    if (!rec.holeFaces.empty()) return rec.holeFaces[RTCHitN_primID(args->hit, 1, 0)];
     if (!rec.cutout || !rec.material->hasCutouts() || !rec.indices) return false;
     SurfaceHit h;
     h.primitiveId = RTCHitN_primID(args->hit, 1, 0);
@@ -113,7 +115,8 @@ void transmissionFilter(const RTCFilterFunctionNArguments* args) {
         args->valid[0] = 0;  // the shadow ray's own end on the light
         return;
     }
-    if (!rec.material->mayTransmit()) return;  // an opaque placement of a shared mesh: blocked
+    // An opaque placement of a shared mesh (or a cage filtered only for its holes): blocked.
+    if (!rec.material || !rec.material->mayTransmit()) return;
     if (rec.indices &&
         ctx->crossings.isRepeated(rec.indices, RTCHitN_geomID(args->hit, 1, 0), instance,
                                   RTCHitN_primID(args->hit, 1, 0), RTCRayN_tfar(args->ray, 1, 0))) {

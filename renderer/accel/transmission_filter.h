@@ -43,9 +43,9 @@ class CrossingRing {
 /// each analytic crossing through rtcFilterOcclusion.
 void transmissionFilter(const RTCFilterFunctionNArguments* args);
 
-/// Intersection filter of triangles whose material cuts holes (Material::cutsOut): a hit where
-/// the surface is absent is rejected, and the ray goes on. The occlusion filter applies the same
-/// test first.
+/// Intersection filter of triangles whose material cuts holes (Material::cutsOut) and of
+/// subdivision cages with holes (GeometryRecord::holeFaces): a hit where the surface is absent
+/// is rejected, and the ray goes on. The occlusion filter applies the same test first.
 void cutoutFilter(const RTCFilterFunctionNArguments* args);
 
 }  // namespace glint::accel
