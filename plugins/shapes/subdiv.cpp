@@ -33,7 +33,9 @@
  * cage either way. A glTF primitive whose extras hold "glint_subdiv" is imported as this shape
  * (renderer/scene/gltf_subdiv.h: its triangles, or the polygons `face_sizes` says they fan).
  * `boundary` is OpenSubdiv's vertex boundary interpolation (Embree's NO_BOUNDARY,
- * SMOOTH_BOUNDARY and PIN_CORNERS).
+ * SMOOTH_BOUNDARY and PIN_CORNERS; Embree's smooth corners of one face are not OpenSubdiv's
+ * "edge_only" ones, up to 0.8% of a one-quad cage off). Holes are OpenSubdiv's: faces not drawn
+ * whose neighbours are shaped as if they were (Embree gets them as faces, their hits filtered).
  *
  * "embree" hands the cage to Embree's native subdivision geometry, tessellated at `rate`
  * segments along every edge (one rate for the whole cage, so a shared edge is diced alike on

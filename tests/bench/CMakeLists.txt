@@ -140,8 +140,8 @@ set_tests_properties(tools.bench_implicit_smoke PROPERTIES TIMEOUT 120 LABELS to
 # glint_bench_subdiv: the subdiv shape's methods and rates against its exact limit surface (the
 # data of tools/chart-subdiv). The smoke run must give every row, the limit method must agree
 # with itself exactly, "auto" must take less of Embree's memory far from the camera than near it
-# on every cage, and keep every pixel within its 0.5 px target on the two closed cages (on the
-# open prism Embree's own surface is some 0.05 of its size off OpenSubdiv's, README).
+# on every cage, and keep every pixel within its 0.5 px target on every cage (the open prism's
+# too, since Embree keeps its hole a face as OpenSubdiv does: SubdivBoundary.*).
 glint_add_engine_bench(glint_bench_subdiv subdiv_bench.cpp)
 add_test(NAME tools.bench_subdiv_smoke
   COMMAND bash -c [[
@@ -154,7 +154,7 @@ add_test(NAME tools.bench_subdiv_smoke
       if (NF != 13) { print "row " NR ": " NF " fields"; bad = 1 }
       if ($3 == "limit" && ($10 != 0 || $13 != 0)) { print "limit row " NR " differs from itself"; bad = 1 }
       if ($3 == "auto") {
-        if ($1 != "open prism" && $10 >= 0.5) { print $1 " at " $2 ": auto is " $10 " px off"; bad = 1 }
+        if ($10 >= 0.5) { print $1 " at " $2 ": auto is " $10 " px off"; bad = 1 }
         bytes[$1 "," $2] = $8
       }
     } END {
