@@ -5,30 +5,19 @@
 // it wherever a node uses the mesh.
 #pragma once
 
+#include "scene/bounds3d.h"
 #include "scene/gltf_accessor.h"
 #include "scene/param_set.h"
 
-#include <glint/math.h>
-
 #include <tiny_gltf.h>
 
-#include <limits>
 #include <optional>
 #include <set>
 #include <string>
 
 namespace glint::gltf {
 
-/// A box in double: placements are composed in double before anything is rounded.
-struct Box {
-    static constexpr double kInf = std::numeric_limits<double>::infinity();
-    Vec3d lower{kInf, kInf, kInf}, upper{-kInf, -kInf, -kInf};
-    void extend(const Vec3d& p) {
-        lower = min(lower, p);
-        upper = max(upper, p);
-    }
-    bool empty() const { return !(lower.x <= upper.x); }
-};
+using Box = Bounds3d;
 
 /// What the importer reports once, after the walk, of the primitives it skipped or read in part.
 struct PrimitiveNotes {

@@ -2,6 +2,7 @@
 #include "scene/scene_builder.h"
 
 #include "scene/area_light.h"
+#include "scene/bounds3d.h"
 #include "scene/shape_area_light.h"
 
 #include <glint/camera.h>
@@ -281,21 +282,6 @@ ChildShape SceneBuilder::createChild(const ObjectDesc& desc) const {
 }
 
 namespace {
-
-// A box in double, for choosing pivots before anything is rounded.
-struct Bounds3d {
-    static constexpr double kInf = std::numeric_limits<double>::infinity();
-    Vec3d lower{kInf, kInf, kInf}, upper{-kInf, -kInf, -kInf};
-    void extend(const Vec3d& p) {
-        lower = min(lower, p);
-        upper = max(upper, p);
-    }
-    bool empty() const { return lower.x > upper.x || lower.y > upper.y || lower.z > upper.z; }
-    bool contains(const Vec3d& p) const {
-        return p.x >= lower.x && p.x <= upper.x && p.y >= lower.y && p.y <= upper.y &&
-               p.z >= lower.z && p.z <= upper.z;
-    }
-};
 
 // The box of the Point values `desc` gives (empty when it gives none or they are malformed:
 // the shape's own checks report that).

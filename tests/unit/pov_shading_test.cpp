@@ -73,18 +73,23 @@ struct Comparison {
 
 // NAME.json, or with `imported` NAME.pov itself through the SDL importer (at the reference's
 // size, in POV-Ray's world space), against NAME.exr.
+// NAME.pov read by the importer at the reference's size, in Glint's world; it must warn of nothing.
+glint::SceneDescription importAtSizeOf(const std::string& name, const Reference& ref) {
+    glint::SceneOverrides o;
+    o.width = ref.width;
+    o.height = ref.height;
+    o.renderSpace = glint::RenderSpace::World;
+    glint::SceneDescription s = glint::loadScene(kDir + name + ".pov", glint::test::host(), o);
+    EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
+    return s;
+}
+
 Comparison compareWithPov(const std::string& name, bool imported = false) {
     Comparison cmp;
     Reference ref = readReference(kDir + name + ".exr");
     glint::RenderResult r;
     if (imported) {
-        glint::SceneOverrides o;
-        o.width = ref.width;
-        o.height = ref.height;
-        o.renderSpace = glint::RenderSpace::World;
-        glint::SceneDescription s = glint::loadScene(kDir + name + ".pov", glint::test::host(), o);
-        EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
-        r = render(s, 1);
+        r = render(importAtSizeOf(name, ref), 1);
     } else {
         r = render(loadScene(readFile(kDir + name + ".json"), kDir));
     }
@@ -170,12 +175,7 @@ INSTANTIATE_TEST_SUITE_P(Cases, PovShadingImported,
 TEST(PovShadingGamma, ALegacyGammaSceneIsLitInGammaSpaceAndWrittenToThePower) {
     const std::string name = "gamma";
     Reference ref = readReference(kDir + name + ".exr");
-    glint::SceneOverrides o;
-    o.width = ref.width;
-    o.height = ref.height;
-    o.renderSpace = glint::RenderSpace::World;
-    glint::SceneDescription s = glint::loadScene(kDir + name + ".pov", glint::test::host(), o);
-    EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
+    glint::SceneDescription s = importAtSizeOf(name, ref);
     ASSERT_TRUE(s.output);
     glint::RenderResult r = render(s, 1);
     const std::string written = glint::test::makeTempDir() + "/gamma.exr";
