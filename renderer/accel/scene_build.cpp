@@ -67,21 +67,18 @@ void checkMesh(const TriangleMesh* mesh, std::span<const Transform> placements,
         if (i >= mesh->positions.size())
             fail("index " + std::to_string(i) + " exceeds the " +
                  std::to_string(mesh->positions.size()) + " vertices");
-    if (!mesh->normals.empty() && mesh->normals.size() != mesh->positions.size())
-        fail("it has " + std::to_string(mesh->normals.size()) + " normals for " +
-             std::to_string(mesh->positions.size()) + " vertices");
-    if (!mesh->uvs.empty() && mesh->uvs.size() != mesh->positions.size())
-        fail("it has " + std::to_string(mesh->uvs.size()) + " uvs for " +
-             std::to_string(mesh->positions.size()) + " vertices");
-    if (!mesh->uvs1.empty() && mesh->uvs1.size() != mesh->positions.size())
-        fail("it has " + std::to_string(mesh->uvs1.size()) + " second-set uvs for " +
-             std::to_string(mesh->positions.size()) + " vertices");
-    if (!mesh->colours.empty() && mesh->colours.size() != mesh->positions.size())
-        fail("it has " + std::to_string(mesh->colours.size()) + " colours for " +
-             std::to_string(mesh->positions.size()) + " vertices");
-    if (!mesh->alphas.empty() && mesh->alphas.size() != mesh->colours.size())
-        fail("it has " + std::to_string(mesh->alphas.size()) + " alphas for " +
-             std::to_string(mesh->colours.size()) + " colours");
+    // An optional attribute is empty or has one value per element of what it belongs to.
+    auto optionalPer = [&](size_t count, const char* what, size_t of, const char* ofWhat) {
+        if (count != 0 && count != of)
+            fail("it has " + std::to_string(count) + " " + what + " for " + std::to_string(of) +
+                 " " + ofWhat);
+    };
+    const size_t vertices = mesh->positions.size();
+    optionalPer(mesh->normals.size(), "normals", vertices, "vertices");
+    optionalPer(mesh->uvs.size(), "uvs", vertices, "vertices");
+    optionalPer(mesh->uvs1.size(), "second-set uvs", vertices, "vertices");
+    optionalPer(mesh->colours.size(), "colours", vertices, "vertices");
+    optionalPer(mesh->alphas.size(), "alphas", mesh->colours.size(), "colours");
     for (const Vec3f& p : mesh->positions)
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
             fail("a vertex position is not finite");

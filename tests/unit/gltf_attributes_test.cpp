@@ -5,6 +5,7 @@
 // pixel is exactly the base colour at the point seen: ior 1 (f0 = 0: no reflection, no
 // highlight), diffuse 1, ambient 0, one white directional light straight onto the triangle.
 #include "gltf_writer.h"
+#include "temp_dir.h"
 #include "test_support.h"
 
 #include <OpenImageIO/imageio.h>
@@ -79,16 +80,6 @@ constexpr float kPixel = 1e-4f;
 
 class GltfAttributes : public ::testing::Test {
   protected:
-    void SetUp() override {
-        dir_ = glint::test::makeTempDir();
-        // A cache of its own, so that a stale image of another run cannot stand in.
-        setenv("GLINT_CACHE_DIR", (dir_ + "/cache").c_str(), 1);
-    }
-    void TearDown() override {
-        unsetenv("GLINT_CACHE_DIR");
-        std::filesystem::remove_all(dir_);
-    }
-
     // The one pixel seen straight down at (x, y) on the triangle.
     Colour at(GltfWriter w, float x, float y) {
         w.writeGltf(dir_ + "/tri.gltf");
@@ -106,7 +97,8 @@ class GltfAttributes : public ::testing::Test {
         return glint::test::pixel(glint::test::render(scene).image, 0, 0);
     }
 
-    std::string dir_;
+    glint::test::TempDirWithOwnCache temp_;
+    std::string dir_ = temp_.path();
 };
 
 void expectNear(const Colour& got, const Colour& expected, const std::string& what) {

@@ -2,6 +2,7 @@
 // Textures: footprints from ray cones, the filtered checkerboard, image textures through
 // OpenImageIO's TextureSystem (colour spaces, wrap modes, KHR_texture_transform), and the
 // footprint's effect on a rendered image.
+#include "temp_dir.h"
 #include "test_support.h"
 
 #include <glint/glint.h>
@@ -105,16 +106,6 @@ TEST(Checker, FilteringAveragesTheSquaresTheFootprintCovers) {
 
 class ImageTexture : public ::testing::Test {
   protected:
-    void SetUp() override {
-        dir_ = glint::test::makeTempDir();
-        // A cache of its own, so that a stale file of another run cannot stand in.
-        setenv("GLINT_CACHE_DIR", (dir_ + "/cache").c_str(), 1);
-    }
-    void TearDown() override {
-        unsetenv("GLINT_CACHE_DIR");
-        std::filesystem::remove_all(dir_);
-    }
-
     // A 4x2 RGB(A) 8-bit PNG: column i has red i * 64 + 32 and green 200 on row 0, 50 on row 1;
     // blue is 128 everywhere, alpha (with 4 channels) 255 on row 0 and 0 on row 1.
     std::string writePng(const std::string& name, int channels) {
@@ -150,7 +141,8 @@ class ImageTexture : public ::testing::Test {
         return texture("image", R"({"file": ")" + file + R"(", "filter": "closest")" + extra + "}");
     }
 
-    std::string dir_;
+    glint::test::TempDirWithOwnCache temp_;
+    std::string dir_ = temp_.path();
 };
 
 TEST_F(ImageTexture, RawValuesAtTexelCentres) {
