@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Rays spawned from implicit surfaces (each of its root finders' defaults and the container's
-// caps) in random directions, as written, sheared and far from the origin: none may re-hit the
-// surface it leaves or start on the wrong side of it. The implicit shape has no naive method;
-// its rows fill the table's robust column.
+// caps) and from a blob in random directions, as written, sheared and far from the origin: none may
+// re-hit the surface it leaves or start on the wrong side of it. The implicit shape has no naive
+// method; its rows fill the table's robust column.
 #include "stability.h"
 
 #include <gtest/gtest.h>
@@ -26,6 +26,12 @@ const ImplicitSubject kSubjects[] = {
     {"implicit blob, capped (interval)",
      R"({"type": "implicit", "builtin": "blob", "threshold": 0.2, "centers": [[-0.4, 0, 0],
          [0.5, 0.2, 0]], "radii": [1, 0.9], "strengths": [1, 1]})",
+     2},
+    {"blob: spheres, a negative one and a stretched cylinder",
+     R"({"type": "blob", "threshold": 0.3, "centers": [[-0.4, 0, 0], [0.5, 0.2, 0], [0, 0, 0.3]],
+         "radii": [1, 0.9, 0.4], "strengths": [1, 1, -0.5], "cylinder_starts": [[-0.5, -0.3, 0]],
+         "cylinder_ends": [[0.5, -0.3, 0]], "cylinder_radii": [0.5], "cylinder_strengths": [1],
+         "cylinder_transforms": [[1, 0, 0], [0, 1, 0.5], [0, 0, 0.6], [0, 0, 0]]})",
      2},
     {"implicit gyroid in a sphere (segment)",
      R"({"type": "implicit", "builtin": "gyroid", "period": 0.8, "threshold": 0.2,

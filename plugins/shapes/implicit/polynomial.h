@@ -7,6 +7,7 @@
 // monotonic, so each holds at most one root.
 #pragma once
 
+#include "bracketing.h"
 #include "tape.h"
 
 #include <glint/math.h>
@@ -19,10 +20,6 @@
 #include <vector>
 
 namespace glint::implicit {
-
-/// The highest degree the polynomial method takes (POV-Ray's poly stops at 35; beyond ~16 the
-/// double coefficients of a ray's restriction lose their roots to cancellation).
-inline constexpr int kMaxPolynomialDegree = 16;
 
 /// The degree of f as a polynomial in x, y, z, or -1 when the tape is not one (or exceeds
 /// kMaxPolynomialDegree).
@@ -145,45 +142,6 @@ inline Series seriesAlongRay(const Tape& tape, const Vec3d& o, const Vec3d& d) {
     Series out = regs[tape.code.size() - 1];
     while (out.degree > 0 && out.c[size_t(out.degree)] == 0) --out.degree;
     return out;
-}
-
-inline double hornerSeries(const double* c, int n, double s) {
-    double v = c[n];
-    for (int i = n - 1; i >= 0; --i) v = v * s + c[i];
-    return v;
-}
-
-/// The real roots of c[0] + ... + c[n] s^n in (lo, hi), ascending: the roots of the
-/// derivative split the range into monotonic pieces, each searched by safeguarded Newton where
-/// its ends differ in sign. Returns their number.
-inline int isolateRoots(const double* c, int n, double lo, double hi, double* roots) {
-    if (n <= 0) return 0;
-    if (n == 1) {
-        if (c[1] == 0) return 0;
-        double r = -c[0] / c[1];
-        if (!(r > lo && r < hi)) return 0;
-        roots[0] = r;
-        return 1;
-    }
-    double dc[kMaxPolynomialDegree];
-    for (int i = 0; i < n; ++i) dc[i] = (i + 1) * c[i + 1];
-    double ends[kMaxPolynomialDegree + 1];
-    ends[0] = lo;
-    int ne = 1 + isolateRoots(dc, n - 1, lo, hi, ends + 1);
-    ends[ne++] = hi;
-    // The double resolution of the range: roots are not resolved below it.
-    double tol = 4 * DBL_EPSILON * std::max({std::abs(lo), std::abs(hi), DBL_MIN});
-    auto f = [&](double s) { return hornerSeries(c, n, s); };
-    auto df = [&](double s) { return hornerSeries(dc, n - 1, s); };
-    int count = 0;
-    double va = f(ends[0]);
-    for (int i = 0; i + 1 < ne; ++i) {
-        double vb = f(ends[i + 1]);
-        if ((va < 0) != (vb < 0))
-            roots[count++] = bracketedRoot(f, df, ends[i], ends[i + 1], va < 0, tol);
-        va = vb;
-    }
-    return count;
 }
 
 }  // namespace glint::implicit

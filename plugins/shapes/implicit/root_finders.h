@@ -85,50 +85,6 @@ struct FinderSettings {
     GradientMonitor* monitor = nullptr;
 };
 
-/// A crossing: the root estimate t within its bracket [lo, hi], and whether g < 0 before it.
-struct Crossing {
-    double t = 0, lo = 0, hi = 0;
-    bool negativeBefore = false;
-};
-
-/// The float resolution of t on [t0, t1]: below it the t a hit reports cannot change.
-inline double tResolution(double t0, double t1) {
-    return double(kMachineEpsilon) * std::max({std::abs(t0), std::abs(t1), DBL_MIN});
-}
-
-/// Shrinks the bracket [a, b] (sign predicate g < 0 is `negA` at a and differs at b) to `tol`:
-/// Newton steps from the middle while they stay inside and halve the step, bisection otherwise
-/// (Numerical Recipes' rtsafe). When a Newton step is below `tol` the bracket is closed around
-/// it by two probes, so the result is always a bracket.
-inline Crossing refineCrossing(const RayFunction& g, double a, double b, bool negA, double tol) {
-    double x = 0.5 * (a + b), dxOld = b - a, dx = dxOld;
-    for (int iter = 0; iter < 200 && b - a > tol; ++iter) {
-        auto [fx, dfx] = g.valueSlope(x);
-        if ((fx < 0) == negA)
-            a = x;
-        else
-            b = x;
-        if (!(b - a > tol)) break;
-        double xn = (dfx != 0 && std::isfinite(dfx)) ? x - fx / dfx : a;
-        if (!(xn > a && xn < b) || std::abs(2 * fx) > std::abs(dxOld * dfx)) {
-            dxOld = dx;
-            dx = 0.5 * (b - a);
-            x = a + dx;
-            continue;
-        }
-        dxOld = dx;
-        dx = xn - x;
-        x = xn;
-        if (std::abs(dx) <= tol) {
-            double lo = std::max(a, x - tol), hi = std::min(b, x + tol);
-            if (lo > a && (g.value(lo) < 0) == negA) a = lo;
-            if (hi < b && (g.value(hi) < 0) != negA) b = hi;
-            x = 0.5 * (a + b);
-        }
-    }
-    return {0.5 * (a + b), a, b, negA};
-}
-
 namespace detail {
 
 // The near-surface probe of the tracers: a crossing within `reach` after t, bracketed.

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
-// The objects Glint intersects numerically: isosurface, blob and poly/cubic/quartic/polynomial
-// as the implicit shape, bicubic_patch as the bicubic_patch shape. Each keeps POV-Ray's own
-// parameters where the Glint shape has them, so the two renderers look for the same surface.
+// The objects Glint intersects numerically: isosurface and poly/cubic/quartic/polynomial as the
+// implicit shape, blob as the blob shape, bicubic_patch as the bicubic_patch shape. Each keeps
+// POV-Ray's own parameters where the Glint shape has them, so the two renderers look for the same
+// surface.
 #include "scene/pov/param_values.h"
 #include "scene/pov/parser.h"
 
@@ -146,7 +147,7 @@ Object Parser::parseIsosurface(const Token& t) {
 // ---- blob --------------------------------------------------------------------------------------
 
 Object Parser::parseBlob(const Token& t) {
-    Object o = openObject(t, "implicit", /*solid=*/true);
+    Object o = openObject(t, "blob", /*solid=*/true);
     struct Component {
         Vec3d a, b;  // sphere: centre (a); cylinder: its ends
         double radius = 0, strength = 0;
@@ -227,92 +228,40 @@ Object Parser::parseBlob(const Token& t) {
     }
     expect("}");
     if (parts.empty()) fail(t.loc, "a blob needs at least one component");
-    o.params.add("threshold", thresholdLoc, number(threshold, thresholdLoc));
-    // The container: every component's sphere of influence, outside which its field is zero.
-    Vec3d lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-    bool builtin = true;
-    for (Component& c : parts) {
-        if (!(c.radius > 0)) fail(c.loc, "a blob component's radius must be positive");
-        double s;
-        if (c.cylinder || !similarity(c.blobFromComponent, &s)) builtin = false;
-        // A box around the component's ends (or centre) grown by its radius, through its
-        // transform: the 8 corners' images bound the transformed box.
-        Vec3d ends[2] = {c.a, c.cylinder ? c.b : c.a};
-        for (const Vec3d& e : ends)
-            for (int corner = 0; corner < 8; ++corner) {
-                Vec3d q{e.x + (corner & 1 ? c.radius : -c.radius),
-                        e.y + (corner & 2 ? c.radius : -c.radius),
-                        e.z + (corner & 4 ? c.radius : -c.radius)};
-                Vec3d w = c.blobFromComponent.point(q);
-                lo = {std::min(lo.x, w.x), std::min(lo.y, w.y), std::min(lo.z, w.z)};
-                hi = {std::max(hi.x, w.x), std::max(hi.y, w.y), std::max(hi.z, w.z)};
-            }
-    }
-    o.params.add("container_min", t.loc, vec3(lo, t.loc));
-    o.params.add("container_max", t.loc, vec3(hi, t.loc));
-    if (builtin) {
-        std::vector<double> centers, radii, strengths;
-        for (const Component& c : parts) {
-            double s = 1;
-            similarity(c.blobFromComponent, &s);
-            Vec3d p = c.blobFromComponent.point(c.a);
-            centers.insert(centers.end(), {p.x, p.y, p.z});
-            radii.push_back(c.radius * s);
-            strengths.push_back(c.strength);
-        }
-        o.params.add("builtin", t.loc, ParamValue::ofString("blob", t.loc));
-        o.params.add("centers", t.loc, ParamValue::ofNumbers(std::move(centers), t.loc));
-        o.params.add("radii", t.loc, ParamValue::ofNumbers(std::move(radii), t.loc));
-        o.params.add("strengths", t.loc, ParamValue::ofNumbers(std::move(strengths), t.loc));
-        return o;
-    }
-    // Cylinders, or components stretched out of round: POV-Ray's field written out, each
-    // component a function of its own coordinates (a cylinder's field falls off with the
-    // distance from its axis segment: POV-Ray's cylinder with its two hemispherical caps).
-    std::vector<ParamValue> functions;
-    std::string field;
-    for (size_t i = 0; i < parts.size(); ++i) {
-        const Component& c = parts[i];
-        std::string name = cat("blob_component", std::to_string(i + 1));
-        std::string p[3], d2;
-        for (int k = 0; k < 3; ++k)
-            p[k] = cat("(a", std::to_string(k + 1), " - ", functionNumber(c.a[k]), ")");
-        if (c.cylinder) {
-            Vec3d d = c.b - c.a;
-            double len2 = dot(d, d);
-            if (!(len2 > 0)) fail(c.loc, "a blob cylinder's ends must differ");
-            // The parameter of the nearest point of the axis segment, clamped to its ends.
-            std::string s = cat("min(max((", p[0], "*", functionNumber(d.x), " + ", p[1], "*",
-                                functionNumber(d.y), " + ", p[2], "*", functionNumber(d.z), ") / ",
-                                functionNumber(len2), ", 0), 1)");
-            for (int k = 0; k < 3; ++k)
-                d2 += cat(k ? " + " : "", "(", p[k], " - ", s, "*", functionNumber(d[k]), ")^2");
-        } else {
-            for (int k = 0; k < 3; ++k) d2 += cat(k ? " + " : "", p[k], "^2");
-        }
-        functions.push_back(ParamValue::ofString(
-            cat(name, "(a1, a2, a3) = ", functionNumber(c.strength), "*max(0, 1 - (", d2, ") / ",
-                functionNumber(c.radius * c.radius), ")^2"),
-            c.loc));
-        // The component's coordinates of the blob's point.
-        const Matrix4 m = c.blobFromComponent.inverse().matrix();
-        std::string args;
-        for (int r = 0; r < 3; ++r)
-            args += cat(r ? ", " : "", "(", functionNumber(m.m[r][0]), "*x + ",
-                        functionNumber(m.m[r][1]), "*y + ", functionNumber(m.m[r][2]), "*z + ",
-                        functionNumber(m.m[r][3]), ")");
-        field += cat(i ? " + " : "", name, "(", args, ")");
-    }
-    // The implicit's solid is f < threshold: the negated field against the negated threshold
-    // (as its built-in blob does).
-    o.params.add("expression", t.loc, ParamValue::ofString("-(" + field + ")", t.loc));
-    o.params.add("functions", t.loc, ParamValue::ofList(std::move(functions), t.loc));
-    ParamSet rest;
-    for (const Param& q : o.params.items())
-        if (q.name != "threshold") rest.add(q.name, q.nameLoc, q.value);
-    rest.add("threshold", thresholdLoc, number(-threshold, thresholdLoc));
     if (!(threshold > 0)) fail(thresholdLoc, "a blob's threshold must be positive");
-    o.params = std::move(rest);
+    o.params.add("threshold", thresholdLoc, number(threshold, thresholdLoc));
+    // The blob shape takes each kind of component as parallel arrays, and their transforms
+    // (the images of the component's axes and origin) only when one of them has one.
+    for (bool cylinders : {false, true}) {
+        std::vector<double> a, b, radii, strengths, transforms;
+        bool transformed = false;
+        for (const Component& c : parts) {
+            if (c.cylinder != cylinders) continue;
+            if (!(c.radius > 0)) fail(c.loc, "a blob component's radius must be positive");
+            if (cylinders && !(dot(c.b - c.a, c.b - c.a) > 0))
+                fail(c.loc, "a blob cylinder's ends must differ");
+            a.insert(a.end(), {c.a.x, c.a.y, c.a.z});
+            b.insert(b.end(), {c.b.x, c.b.y, c.b.z});
+            radii.push_back(c.radius);
+            strengths.push_back(c.strength);
+            const Matrix4 m = c.blobFromComponent.matrix();
+            for (int col = 0; col < 4; ++col)
+                for (int row = 0; row < 3; ++row) {
+                    transforms.push_back(m.m[row][col]);
+                    transformed = transformed || m.m[row][col] != (row == col ? 1 : 0);
+                }
+        }
+        if (radii.empty()) continue;
+        auto add = [&](const char* name, std::vector<double> values) {
+            o.params.add(name, t.loc, ParamValue::ofNumbers(std::move(values), t.loc));
+        };
+        add(cylinders ? "cylinder_starts" : "centers", std::move(a));
+        if (cylinders) add("cylinder_ends", std::move(b));
+        add(cylinders ? "cylinder_radii" : "radii", std::move(radii));
+        add(cylinders ? "cylinder_strengths" : "strengths", std::move(strengths));
+        if (transformed)
+            add(cylinders ? "cylinder_transforms" : "sphere_transforms", std::move(transforms));
+    }
     return o;
 }
 
