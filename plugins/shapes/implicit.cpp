@@ -70,9 +70,11 @@
  * (segment tracing on local bounds from the enclosure of the slope: it needs no declared bound
  * and ignores one), "newton" (brackets found
  * by sampling every `step`, refined by safeguarded Newton), "polynomial" (for f a polynomial of
- * degree up to 16: exact real-root isolation of its restriction to the ray). "auto" is
- * "polynomial" for a polynomial f, else "segment" when a bound is declared (max_gradient given,
- * or a built-in's own), else "interval". The bound used
+ * degree up to 16: exact real-root isolation of its restriction to the ray), "convex" (for f
+ * known convex, the built-in superellipsoid with e, n <= 2: at most two roots along a ray, found
+ * from the end tangents' lower envelope). "auto" is "polynomial" for a polynomial f, else
+ * "convex" for a convex one, else "segment" when a bound is declared (max_gradient given, or a
+ * built-in's own), else "interval". The bound used
  * by bisection and the tracers is max_gradient when given, else the built-in's, else 1.1.
  * Every method refines the crossing it finds to the float resolution of t; `accuracy` is where
  * its search stops looking. Normals are grad f; the hit's error bound is the bracket's width
@@ -179,6 +181,7 @@ void compileFunction(const glint::ParamDict& params, Config* cfg, double* declar
         cfg->tape = builder.finish(parser.parse(bf.expression));
         if (bf.solidAbove) cfg->level = -cfg->level;
         *declaredBound = bf.lipschitz;
+        cfg->finder.convex = bf.convex;
         return;
     }
     for (size_t i = 0; i < functions.size(); ++i) {
@@ -273,11 +276,12 @@ class Implicit final : public glint::Shape {
             {"segment", im::Method::Segment},
             {"interval", im::Method::Interval},
             {"newton", im::Method::Newton},
-            {"polynomial", im::Method::Polynomial}};
+            {"polynomial", im::Method::Polynomial},
+            {"convex", im::Method::Convex}};
         cfg.finder.degree = im::polynomialDegree(cfg.tape);
         bool polynomial = cfg.finder.degree >= 1;
         bool known = m == "auto";
-        cfg.finder.method = im::autoMethod(cfg.finder.degree, hasBound);
+        cfg.finder.method = im::autoMethod(cfg.finder.degree, hasBound, cfg.finder.convex);
         for (const auto& [name, method] : kMethods) {
             if (m != name) continue;
             known = true;
@@ -286,13 +290,18 @@ class Implicit final : public glint::Shape {
         if (!known)
             params.error("method",
                          "must be \"auto\", \"interval\", \"bisection\", \"sphere\", "
-                         "\"sphere_relaxed\", \"segment\", \"newton\" or \"polynomial\", not \"" +
+                         "\"sphere_relaxed\", \"segment\", \"newton\", \"polynomial\" or "
+                         "\"convex\", not \"" +
                              m + "\"");
         if (cfg.finder.method == im::Method::Polynomial && !polynomial)
             params.error("method",
                          "\"polynomial\" needs f to be a polynomial in x, y, z (+ - * "
                          "and integer powers) of degree 1 to " +
                              std::to_string(im::kMaxPolynomialDegree));
+        if (cfg.finder.method == im::Method::Convex && !cfg.finder.convex)
+            params.error("method",
+                         "\"convex\" needs f known to be convex: the built-in superellipsoid "
+                         "with both exponents at most 2");
         cfg.monitored = cfg.finder.method == im::Method::Bisection ||
                         cfg.finder.method == im::Method::Sphere ||
                         cfg.finder.method == im::Method::SphereRelaxed;
@@ -457,7 +466,7 @@ constexpr glint::ParamSpec kParams[] = {
     {"accuracy", glint::ParamType::Float, "0.001", "length where the searches stop subdividing"},
     {"max_trace", glint::ParamType::Int, "0", "crossings reported per ray (0: all)"},
     {"method", glint::ParamType::String, "\"auto\"",
-     "auto, interval, bisection, sphere, sphere_relaxed, segment, newton or polynomial"},
+     "auto, interval, bisection, sphere, sphere_relaxed, segment, newton, polynomial or convex"},
     {"step", glint::ParamType::Float, "0.01", "sample spacing of \"newton\""},
     {"contained_by", glint::ParamType::String, "\"box\"", "\"box\" or \"sphere\""},
     {"container_min", glint::ParamType::Vec3, "[-1, -1, -1]", "the box's lower corner"},

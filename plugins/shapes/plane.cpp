@@ -78,6 +78,11 @@ class Plane final : public glint::Shape {
 
     bool isSolid() const override { return true; }
     bool inside(const glint::Vec3d& p) const override { return glint::dot(n_, Vec3d(p)) < offset_; }
+    bool halfSpace(Vec3d* normal, double* offset) const override {
+        *normal = n_;
+        *offset = offset_;
+        return true;
+    }
 
     bool intersect(uint32_t, const glint::Ray& ray, float tMin, float tMax,
                    glint::ShapeHit* hit) const override {

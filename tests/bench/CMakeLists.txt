@@ -116,9 +116,12 @@ add_test(NAME tools.bench_implicit_smoke
       if ($1 == "sphere distance") { sphere++; if (fails != 0) { print $2 " fails the easy sphere"; bad = 1 } }
       if ($2 == "auto") autos++
       poly += ($2 == "polynomial")
+      convex += ($2 == "convex")
+      if ($2 == "convex" && fails != 0) { print "convex fails the " $1; bad = 1 }
     } END {
-      # 8 surfaces, 7 methods each (auto included), and the polynomial one on the heart and the sextic.
-      if (rows != 58 || sphere != 7 || autos != 8 || poly != 2) { print "rows " rows ", sphere " sphere ", auto " autos ", polynomial " poly; bad = 1 }
+      # 8 surfaces, 7 methods each (auto included), the polynomial one on the heart and the
+      # sextic, and the convex one on the superellipsoid.
+      if (rows != 59 || sphere != 7 || autos != 8 || poly != 2 || convex != 1) { print "rows " rows ", sphere " sphere ", auto " autos ", polynomial " poly ", convex " convex; bad = 1 }
       exit bad
     }' "$dir/chart.csv" || exit 1
     # The maps: one letter per ray of the grid, tallies that match the letters.
@@ -133,7 +136,7 @@ add_test(NAME tools.bench_implicit_smoke
       if (m != f[6] || x != f[7] || ff != f[8]) { print "map " NR ": tallies disagree"; bad = 1 }
       if (method == "interval" && m + x + ff != 0) { print "map " NR ": interval disagrees with itself"; bad = 1 }
       rows++
-    } END { if (rows != 56) { print rows " maps"; bad = 1 } exit bad }' "$dir/maps.csv"
+    } END { if (rows != 57) { print rows " maps"; bad = 1 } exit bad }' "$dir/maps.csv"
   ]] bench_implicit_smoke $<TARGET_FILE:glint_bench_implicit>)
 set_tests_properties(tools.bench_implicit_smoke PROPERTIES TIMEOUT 120 LABELS tool)
 

@@ -96,14 +96,17 @@ struct Contender {
 };
 
 /// The methods that apply to the case: every one, the polynomial method where f is a
-/// polynomial, and (with `withAuto`) "auto", resolved by the plugin's rule.
+/// polynomial, the convex search where f is convex, and (with `withAuto`) "auto", resolved by the
+/// plugin's rule.
 std::vector<Contender> contenders(const cases::MapCase& c, bool withAuto) {
     std::vector<Contender> out = {
         {"interval", im::Method::Interval}, {"bisection", im::Method::Bisection},
         {"sphere", im::Method::Sphere},     {"sphere_relaxed", im::Method::SphereRelaxed},
         {"segment", im::Method::Segment},   {"newton", im::Method::Newton}};
     if (c.base.degree >= 1) out.push_back({"polynomial", im::Method::Polynomial});
-    if (withAuto) out.push_back({"auto", im::autoMethod(c.base.degree, c.boundDeclared)});
+    if (c.base.convex) out.push_back({"convex", im::Method::Convex});
+    if (withAuto)
+        out.push_back({"auto", im::autoMethod(c.base.degree, c.boundDeclared, c.base.convex)});
     return out;
 }
 

@@ -357,9 +357,9 @@ inline MapCase grazingSuperellipsoid(int n) {
     // A boxy superellipsoid (e = n = 0.3: flat faces, rounded edges), given its true bound.
     im::BuiltinParams bp;
     bp.exponentE = bp.exponentN = 0.3;
-    MapCase c =
-        makeCase("grazing a superellipsoid",
-                 compile(im::builtinFunction("superellipsoid", bp).expression), -1.05, 1.05);
+    im::BuiltinFunction fn = im::builtinFunction("superellipsoid", bp);
+    MapCase c = makeCase("grazing a superellipsoid", compile(fn.expression), -1.05, 1.05);
+    c.base.convex = fn.convex;
     // |grad| of (|x|^a + |y|^a)^(1) + |z|^a - 1 with a = 2 / 0.3: a |x|^(a-1) <= a in the cube.
     c.base.lipschitz = std::sqrt(3.0) * (2 / 0.3) * std::pow(1.05, 2 / 0.3 - 1);
     c.base.step = 0.01;

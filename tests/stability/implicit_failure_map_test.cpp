@@ -120,7 +120,11 @@ TEST(ImplicitFailureMap, HighFrequencyGyroid) {
 TEST(ImplicitFailureMap, GrazingRays) {
     auto tb = runCase(cases::grazingBlob(1000), kAll);
     EXPECT_EQ(tb["interval"].failures, 0);
-    runCase(cases::grazingSuperellipsoid(1000), kAll);
+    // The superellipsoid is convex: the convex search ("auto" there) against the reference.
+    std::vector<std::pair<std::string, im::Method>> methods = kAll;
+    methods.emplace_back("convex (auto)", im::Method::Convex);
+    auto ts = runCase(cases::grazingSuperellipsoid(1000), methods);
+    EXPECT_EQ(ts["convex (auto)"].failures, 0);
 }
 
 TEST(ImplicitFailureMap, RootsCloserThanTheStep) {

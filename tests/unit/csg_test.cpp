@@ -417,6 +417,80 @@ TEST(Csg, BoundsFollowTheOperation) {
         EXPECT_TRUE(make(op)->bounded()) << op;
 }
 
+// POV-Ray's polyhedra are intersections of planes, each unbounded alone: the intersection is
+// bounded by the polytope they enclose, whose box holds every hit and its error box, and which is
+// as tight as its vertices; planes that leave a direction open keep it unbounded.
+TEST(Csg, IntersectionsOfPlanesAreBoundedByTheirPolytope) {
+    // shapes2.inc's tetrahedron: plane {-y, 1} and three planes {-z, 1} tilted by 19.47 degrees
+    // about x and turned by 0, -120 and 120 about y; and the same, turned and moved.
+    auto plane = [](const std::string& normal, const std::string& transform) {
+        return R"({"type": "plane", "normal": )" + normal + R"(, "offset": 1)" +
+               (transform.empty() ? "" : R"(, "transform": )" + transform) + "}";
+    };
+    auto tilted = [&](int turn) {
+        return plane("[0, 0, -1]", R"([{"rotate": [19.47, 1, 0, 0]}, {"rotate": [)" +
+                                       std::to_string(turn) + R"(, 0, 1, 0]}])");
+    };
+    std::string faces =
+        plane("[0, -1, 0]", "") + ", " + tilted(0) + ", " + tilted(-120) + ", " + tilted(120);
+    for (const char* placement : {"", R"(, "transform": [{"rotate": [35, 1, 2, 3]},
+                                        {"translate": [300, -20, 7]}])"}) {
+        auto tet =
+            loadShape(R"({"type": "intersection", "children": [)" + faces + "]" + placement + "}");
+        ASSERT_TRUE(tet->bounded()) << placement;
+        glint::Bounds3f b = tet->bounds(0);
+        // In its own space the bottom face is y = -1 and the apex is at y = 3 (the faces lean
+        // 19.47 degrees: the base's corners are 2 sqrt(2) from the axis).
+        if (*placement == 0) {
+            EXPECT_NEAR(b.lower.y, -1, 1e-5);
+            EXPECT_NEAR(b.upper.y, 3, 1e-3);
+            EXPECT_NEAR(b.upper.z, 2 * std::sqrt(2.0), 1e-3);
+        }
+        // Rays from all around: every hit point, with its error box, lies in the bounds.
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<float> u(-1, 1);
+        glint::Vec3f centre = 0.5f * (b.lower + b.upper);
+        int hits = 0;
+        for (int i = 0; i < 2000; ++i) {
+            glint::Vec3f dir = glint::normalize(glint::Vec3f{u(rng), u(rng), u(rng)});
+            glint::Vec3f o = centre - dir * 20.f + glint::Vec3f{u(rng), u(rng), u(rng)} * 1.5f;
+            for (const glint::ShapeHit& h : crossings(*tet, {o, dir})) {
+                ++hits;
+                for (int k = 0; k < 3; ++k) {
+                    EXPECT_LE(b.lower[k], h.p[k] - h.pError[k]) << i;
+                    EXPECT_GE(b.upper[k], h.p[k] + h.pError[k]) << i;
+                }
+            }
+        }
+        EXPECT_GT(hits, 1000);
+    }
+    // A cube of six planes is its box; five leave it open, and four parallel to one axis (a
+    // square prism) enclose no bounded polytope.
+    const char* six[] = {"[1, 0, 0]",  "[-1, 0, 0]", "[0, 1, 0]",
+                         "[0, -1, 0]", "[0, 0, 1]",  "[0, 0, -1]"};
+    auto csgOf = [&](int count) {
+        std::string kids;
+        for (int i = 0; i < count; ++i) kids += (i ? ", " : "") + plane(six[i], "");
+        return loadShape(R"({"type": "intersection", "children": [)" + kids + "]}");
+    };
+    auto cube = csgOf(6);
+    ASSERT_TRUE(cube->bounded());
+    glint::Bounds3f c = cube->bounds(0);
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_LE(c.lower[k], -1.f);
+        EXPECT_GE(c.lower[k], -1.0001f);
+        EXPECT_GE(c.upper[k], 1.f);
+        EXPECT_LE(c.upper[k], 1.0001f);
+    }
+    EXPECT_FALSE(csgOf(5)->bounded());
+    EXPECT_FALSE(csgOf(4)->bounded());
+    // A bounded operand still bounds the rest: the cube's box meets the sphere's.
+    auto capped = loadShape(R"({"type": "intersection", "children": [)" + plane(six[0], "") +
+                            R"(, {"type": "sphere", "radius": 0.5}]})");
+    EXPECT_TRUE(capped->bounded());
+    EXPECT_NEAR(capped->bounds(0).upper.x, 0.5f, 1e-5);
+}
+
 // More children than the walk keeps on the stack.
 TEST(Csg, ManyChildren) {
     std::string kids = R"({"type": "box", "min": [-10, -1, -1], "max": [10, 1, 1]})";

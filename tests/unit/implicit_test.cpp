@@ -199,6 +199,46 @@ TEST(Implicit, SdfCapsuleTorusAndRoundedBoxCrossingsAtKnownT) {
     }
 }
 
+// The superellipsoid with both exponents at most 2 is convex: the convex search ("auto" for it)
+// finds every crossing interval subdivision finds, on rays through its box from all sides, for
+// a round and a boxy one; with an exponent past 2 it is not convex and "convex" is refused.
+TEST(Implicit, ConvexSearchAgreesWithIntervalsOnSuperellipsoids) {
+    for (const char* exps : {"[1, 1]", "[0.3, 0.3]", "[1, 0.1]", "[2, 0.5]"}) {
+        auto shape = [&](const char* method) {
+            return makeImplicit(std::string(R"({"builtin": "superellipsoid", "exponents": )") +
+                                exps + R"(, "method": ")" + method + R"("})");
+        };
+        auto convex = shape("convex"), automatic = shape("auto"), reference = shape("interval");
+        std::mt19937 rng(11);
+        std::uniform_real_distribution<float> u(-1.f, 1.f);
+        int crossings2 = 0;
+        for (int i = 0; i < 300; ++i) {
+            Vec3f o = glint::test::randomUnit(rng) * 4.f;
+            Vec3f target{u(rng), u(rng), u(rng)};
+            glint::Ray ray{o, target - o};
+            std::vector<glint::ShapeHit> a = crossings(*convex, ray),
+                                         r = crossings(*reference, ray);
+            ASSERT_EQ(a.size(), r.size()) << exps << " ray " << i;
+            ASSERT_EQ(crossings(*automatic, ray).size(), r.size()) << exps << " ray " << i;
+            crossings2 += int(a.size());
+            for (size_t k = 0; k < a.size(); ++k)
+                for (int axis = 0; axis < 3; ++axis)
+                    EXPECT_LE(std::abs(a[k].p[axis] - r[k].p[axis]),
+                              a[k].pError[axis] + r[k].pError[axis])
+                        << exps << " ray " << i << " crossing " << k;
+        }
+        EXPECT_GT(crossings2, 300) << exps;  // most rays cross twice
+    }
+    try {
+        makeImplicit(R"({"builtin": "superellipsoid", "exponents": [3, 1], "method": "convex"})");
+        ADD_FAILURE() << "a superellipsoid with e = 3 is not convex";
+    } catch (const glint::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("\"convex\" needs f known to be convex"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
 TEST(Implicit, InsideFromTheSignOfF) {
     auto s = makeImplicit(R"({"builtin": "torus", "major_radius": 0.6, "minor_radius": 0.2})");
     EXPECT_TRUE(s->isSolid());

@@ -13,6 +13,7 @@
 #include "csg_operands.h"
 #include "csg_resume.h"
 #include "csg_walk.h"
+#include "halfspace_bounds.h"
 
 #include <atomic>
 #include <cstddef>
@@ -26,7 +27,9 @@ namespace glint::shapes {
 class Csg final : public glint::Shape {
   public:
     Csg(Operation op, glint::IntersectMethod method, std::vector<Operand> operands)
-        : rule_(op, operands.size()), method_(method), operands_(std::move(operands)) {}
+        : rule_(op, operands.size()), method_(method), operands_(std::move(operands)) {
+        if (op == Operation::Intersection) boundHalfSpaces();
+    }
 
     static glint::Object* create(Operation op, const glint::ParamDict& params) {
         std::vector<glint::ChildShape> children = params.getShapes("children");
@@ -78,6 +81,7 @@ class Csg final : public glint::Shape {
                     if (!op.shape->bounded()) return false;
                 return true;
             case Operation::Intersection:
+                if (polytope_) return true;
                 for (const Operand& op : operands_)
                     if (op.shape->bounded()) return true;
                 return false;
@@ -95,8 +99,8 @@ class Csg final : public glint::Shape {
             for (const Operand& op : operands_) b.extend(op.bounds());
             return b;
         }
-        glint::Bounds3f b;
-        bool any = false;
+        glint::Bounds3f b = polytopeBox_;
+        bool any = polytope_;
         for (const Operand& op : operands_) {
             if (!op.shape->bounded()) continue;
             glint::Bounds3f ob = op.bounds();
@@ -139,6 +143,30 @@ class Csg final : public glint::Shape {
     }
 
   private:
+    // The polytope the half-space operands enclose (POV-Ray's polyhedra are intersections of
+    // planes), each carried into the node's space: dot(n, C p + t) < d is dot(C^T n, p) <
+    // d - dot(n, t) for the operand's childFromParent C p + t.
+    void boundHalfSpaces() {
+        std::vector<HalfSpace> halfSpaces;
+        for (const Operand& op : operands_) {
+            glint::Vec3d n;
+            double d;
+            if (!op.shape->halfSpace(&n, &d)) continue;
+            const auto& m = op.placement.childFromParent().matrix().m;
+            glint::Vec3d nParent{m[0][0] * n.x + m[1][0] * n.y + m[2][0] * n.z,
+                                 m[0][1] * n.x + m[1][1] * n.y + m[2][1] * n.z,
+                                 m[0][2] * n.x + m[1][2] * n.y + m[2][2] * n.z};
+            halfSpaces.push_back({nParent, d - (n.x * m[0][3] + n.y * m[1][3] + n.z * m[2][3])});
+        }
+        glint::Vec3d lo, hi;
+        if (!polytopeBounds(halfSpaces, &lo, &hi)) return;
+        for (int k = 0; k < 3; ++k) {
+            polytopeBox_.lower[k] = glint::nextFloatDown(float(lo[k]));
+            polytopeBox_.upper[k] = glint::nextFloatUp(float(hi[k]));
+        }
+        polytope_ = true;
+    }
+
     // Maps an operand's hit into the CSG's space; a subtracted operand's normals turn round to
     // point out of the result.
     void report(size_t i, const glint::ShapeHit& operandHit, glint::ShapeHit* hit) const {
@@ -193,6 +221,8 @@ class Csg final : public glint::Shape {
     Rule rule_;
     glint::IntersectMethod method_;
     std::vector<Operand> operands_;
+    bool polytope_ = false;  // the half-space operands enclose a bounded polytope
+    glint::Bounds3f polytopeBox_;
     uint64_t id_ = nextId();  // keys this node's slots in the threads' ResumeCache
 };
 

@@ -50,6 +50,8 @@ struct BuiltinFunction {
     /// The solid is where the function is *above* the threshold (POV-Ray's blob: the field
     /// exceeds it): the expression is then the negated field, compared with -threshold.
     bool solidAbove = false;
+    /// f is convex, so along any ray it has at most two roots (Method::Convex).
+    bool convex = false;
     /// User functions the expression calls (declared before it is parsed).
     std::vector<std::string> functions;
 };
@@ -243,6 +245,9 @@ inline BuiltinFunction builtinFunction(const std::string& name, const BuiltinPar
         std::string e = number(2 / p.exponentE), n = number(2 / p.exponentN);
         f.expression = "(abs(x)^" + e + "+abs(y)^" + e + ")^" + number(p.exponentE / p.exponentN) +
                        "+abs(z)^" + n + "-1";
+        // With a = 2/e and c = 2/n, f = N(x, y)^c + |z|^c - 1 for N = (|x|^a + |y|^a)^(1/a),
+        // a norm when a >= 1: both terms are convex when, besides, c >= 1.
+        f.convex = p.exponentE <= 2 && p.exponentN <= 2;
     } else if (name == "blob") {
         if (p.centers.empty()) throw std::invalid_argument("centers: a blob needs components");
         if (p.radii.size() != p.centers.size() || p.strengths.size() != p.centers.size())

@@ -39,7 +39,16 @@
 
 namespace glint::implicit {
 
-enum class Method { Bisection, Sphere, SphereRelaxed, Segment, Interval, Newton, Polynomial };
+enum class Method {
+    Bisection,
+    Sphere,
+    SphereRelaxed,
+    Segment,
+    Interval,
+    Newton,
+    Polynomial,
+    Convex
+};
 
 inline const char* methodName(Method m) {
     switch (m) {
@@ -57,15 +66,18 @@ inline const char* methodName(Method m) {
             return "newton";
         case Method::Polynomial:
             return "polynomial";
+        case Method::Convex:
+            return "convex";
     }
     return "?";
 }
 
 /// The root finder "auto" picks (the implicit plugin's rule, shared with the bench): exact root
-/// isolation for a polynomial f (degree >= 1), segment tracing where a Lipschitz bound is
-/// declared, interval subdivision otherwise.
-inline Method autoMethod(int degree, bool boundDeclared) {
+/// isolation for a polynomial f (degree >= 1), the convex search for a function known convex,
+/// segment tracing where a Lipschitz bound is declared, interval subdivision otherwise.
+inline Method autoMethod(int degree, bool boundDeclared, bool convex) {
     if (degree >= 1) return Method::Polynomial;
+    if (convex) return Method::Convex;
     return boundDeclared ? Method::Segment : Method::Interval;
 }
 
@@ -81,6 +93,9 @@ struct FinderSettings {
     /// f's degree as a polynomial (polynomialDegree), for Method::Polynomial; -1 when f is none,
     /// and the method then falls back to interval subdivision.
     int degree = -1;
+    /// f is convex (its restriction to every ray is), for Method::Convex; without it the method
+    /// falls back to interval subdivision.
+    bool convex = false;
     /// Where bisection and sphere tracing report the gradients they see (may be null).
     GradientMonitor* monitor = nullptr;
 };
@@ -342,6 +357,57 @@ inline bool polynomialRoots(const RayFunction& g, double t0, double t1, int degr
     return false;
 }
 
+// The first crossing of a convex g in (t0, t1): g has at most two roots along the ray and lies
+// above its tangents. Inside at t0, the one crossing left is the exit, bracketed by t1 if g is
+// not negative there. Outside at both ends, g dips below zero between them only if the lower
+// envelope of the two end tangents does: where they meet is the next probe, and the side its slope
+// points down to is kept, until a probe is inside (the entry is bracketed) or the envelope stays
+// above zero (no crossing). A ray grazing the surface within the rounding of g may be missed; a
+// slope that is not finite (a cusp of the function on the ray) hands the segment to interval
+// subdivision.
+inline bool convexCrossing(const RayFunction& g, double t0, double t1, Crossing* out) {
+    double tol = tResolution(t0, t1);
+    auto [ga, sa] = g.valueSlope(t0);
+    if (!std::isfinite(ga) || !std::isfinite(sa)) return intervalSubdivision(g, t0, t1, out);
+    if (ga < 0) {
+        if (g.value(t1) < 0) return false;
+        *out = refineCrossing(g, t0, t1, true, tol);
+        return true;
+    }
+    auto [gb, sb] = g.valueSlope(t1);
+    if (!std::isfinite(gb) || !std::isfinite(sb)) return intervalSubdivision(g, t0, t1, out);
+    if (gb < 0) {
+        *out = refineCrossing(g, t0, t1, false, tol);
+        return true;
+    }
+    double a = t0, b = t1;
+    for (int iter = 0; iter < 200 && b - a > tol; ++iter) {
+        // Rising from a, or still falling at b: g is at least min(g(a), g(b)) >= 0 between.
+        if (!(sa < 0) || !(sb > 0)) return false;
+        double meet = (gb - ga + sa * a - sb * b) / (sa - sb);
+        if (!(ga + sa * (meet - a) <= 0)) return false;
+        // Tangents that meet at an end make no progress: halve instead.
+        double m = meet > a && meet < b ? meet : 0.5 * (a + b);
+        if (iter % 8 == 7) m = 0.5 * (a + b);
+        auto [gm, sm] = g.valueSlope(m);
+        if (!std::isfinite(gm) || !std::isfinite(sm)) return intervalSubdivision(g, a, b, out);
+        if (gm < 0) {
+            *out = refineCrossing(g, a, m, false, tol);
+            return true;
+        }
+        if (sm < 0) {
+            a = m;
+            ga = gm;
+            sa = sm;
+        } else {
+            b = m;
+            gb = gm;
+            sb = sm;
+        }
+    }
+    return false;
+}
+
 inline bool sampledNewton(const RayFunction& g, double t0, double t1, const FinderSettings& s,
                           Crossing* out) {
     double tol = tResolution(t0, t1), h = s.step / g.speed();
@@ -379,6 +445,9 @@ inline bool findCrossing(const RayFunction& g, double t0, double t1, const Finde
             return detail::sampledNewton(g, t0, t1, s, out);
         case Method::Polynomial:
             return detail::polynomialRoots(g, t0, t1, s.degree, out);
+        case Method::Convex:
+            return s.convex ? detail::convexCrossing(g, t0, t1, out)
+                            : detail::intervalSubdivision(g, t0, t1, out);
     }
     return false;
 }

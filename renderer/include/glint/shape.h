@@ -168,6 +168,11 @@ class GLINT_API Shape : public Object {
     /// out of its bounding hierarchy. bounds() is not called for them.
     virtual bool bounded() const { return true; }
 
+    /// True when the shape is the half-space dot(normal, p) < offset of its object space (a
+    /// plane), written to the arguments. CSG bounds an intersection of half-spaces (POV-Ray's
+    /// polyhedra) by the polytope they enclose, where each alone is unbounded. Since ABI 11.0.
+    virtual bool halfSpace(Vec3d* /*normal*/, double* /*offset*/) const { return false; }
+
     /// True for closed solids (and half-spaces), which CSG can combine: their intersect()
     /// reports every boundary crossing with `ng` pointing out of the solid, and inside() is
     /// implemented.
