@@ -23,7 +23,7 @@ glint_add_plugin(cone shapes/cone.cpp)
 glint_add_plugin(box shapes/box.cpp)
 glint_add_plugin(implicit shapes/implicit.cpp LIBS glint_povray_noise)
 glint_add_plugin(bicubic_patch shapes/bicubic_patch.cpp)
-glint_add_plugin(subdiv shapes/subdiv.cpp shapes/subdiv/adaptive_mesh.cpp shapes/subdiv/cage_check.cpp shapes/subdiv/limit_intersector.cpp shapes/subdiv/limit_surface.cpp shapes/subdiv/obj_cage.cpp shapes/subdiv/osd_refiner.cpp LIBS Glint::OpenSubdiv)
+glint_add_plugin(subdiv shapes/subdiv.cpp shapes/subdiv/adaptive_mesh.cpp shapes/subdiv/cage_check.cpp shapes/subdiv/limit_intersector.cpp shapes/subdiv/limit_surface.cpp shapes/subdiv/obj_cage.cpp shapes/subdiv/osd_refiner.cpp shapes/subdiv/uniform_refinement.cpp LIBS Glint::OpenSubdiv)
 # Types sharing one shape implementation: one module each, one source per type and the module's
 # list of them (shapes/modules/).
 glint_add_plugin(quadrics shapes/quadric.cpp shapes/ellipsoid.cpp shapes/paraboloid.cpp shapes/hyperboloid.cpp shapes/modules/quadrics.cpp)

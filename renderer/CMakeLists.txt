@@ -79,6 +79,7 @@ add_library(glint_engine STATIC
   accel/hit_error.cpp
   accel/subdivision_modes.cpp
   accel/tessellation_rate.cpp
+  accel/subdivision_choice.cpp
   accel/user_geometry.cpp
   accel/transmission_filter.cpp
   accel/scene_build.cpp

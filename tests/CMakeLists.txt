@@ -49,7 +49,7 @@ list(FILTER unit_sources EXCLUDE REGEX "/subdiv(_[a-z]+)?_test.cpp$")
 set(subdiv_plugin_dir ${PROJECT_SOURCE_DIR}/plugins/shapes/subdiv)
 glint_add_test_executable(glint_subdiv_tests unit/subdiv_test.cpp unit/subdiv_shadow_test.cpp
                           unit/subdiv_uv_test.cpp unit/subdiv_limit_test.cpp
-                          unit/subdiv_boundary_test.cpp
+                          unit/subdiv_boundary_test.cpp unit/subdiv_auto_test.cpp
                           ${subdiv_plugin_dir}/limit_surface.cpp
                           ${subdiv_plugin_dir}/limit_intersector.cpp
                           ${subdiv_plugin_dir}/adaptive_mesh.cpp ${subdiv_plugin_dir}/osd_refiner.cpp)

@@ -20,8 +20,8 @@
  * | uv_interpolation   | string  | "all"             | "none", "corners_only", "corners_plus1",   |
  * |                    |         |                   | "corners_plus2", "boundaries", "all"       |
  * | method             | string  | "embree"          | "embree" (native), "osd" (OpenSubdiv's     |
- * |                    |         |                   | triangles), "auto" (Embree's, at rates     |
- * |                    |         |                   | from max_pixel_error) or "limit" (exact)   |
+ * |                    |         |                   | triangles), "auto" (the cheaper of the two |
+ * |                    |         |                   | for max_pixel_error) or "limit" (exact)    |
  * | rate               | float   | 8                 | embree: segments per edge (1 to 4096)      |
  * | pixels_per_segment | float   | 0                 | embree: > 0: rate from size on screen      |
  * | level              | int     | 3                 | osd: refinement level (1 to 8)             |
@@ -61,9 +61,14 @@
  * its diagonal), so an edge of length L where a pixel is w wide (where the edge comes nearest
  * the camera) takes L / sqrt(4 e w / k) segments. k is measured on OpenSubdiv's limit surface
  * (its patch table isolated to level 3, 16 points inside each patch, the larger of an edge's
- * two faces'). Of the ways to render, Embree's is the one whose rate the scene's camera can
- * set per edge (the others are built before the camera is known), and the cheapest for
- * equal error (README, tools/chart-subdiv).
+ * two faces'). An edge of a face that is not a quad also takes twice what the inner edge from
+ * its midpoint to the face's centre needs: Embree dices such a face as one quad per corner,
+ * whose inner edges take half the level of the cage edge they start from. The shape also
+ * offers the host OpenSubdiv's uniform refinement (made when asked for, up to the deepest
+ * level the memory budget holds), and the host, which knows the camera, renders it instead
+ * where the shallowest level whose 2^level segments reach every edge's rate is estimated to
+ * take less memory than Embree's grids at those rates (a model fitted to Embree's memory:
+ * README, tools/chart-subdiv); `glint render` says which way each such shape took.
  *
  * "limit" is for measuring the others against: the limit surface itself, as user geometry of
  * one primitive per patch of OpenSubdiv's feature-adaptive table (isolated to level 10,
@@ -94,6 +99,7 @@
 #include "subdiv/limit_surface.h"
 #include "subdiv/obj_cage.h"
 #include "subdiv/osd_refiner.h"
+#include "subdiv/uniform_refinement.h"
 
 #include <glint/glint.h>
 
@@ -224,8 +230,11 @@ SubdivisionCage::Boundary boundaryFrom(const glint::ParamDict& params) {
 
 class Subdiv final : public glint::Shape {
   public:
-    // Embree's native subdivision of `cage`.
-    explicit Subdiv(std::shared_ptr<const SubdivisionCage> cage) : cage_(std::move(cage)) {
+    // Embree's native subdivision of `cage`, or for "auto" its `refinement` where the host
+    // finds that cheaper.
+    explicit Subdiv(std::shared_ptr<const SubdivisionCage> cage,
+                    std::unique_ptr<const subdiv::UniformRefinement> refinement = nullptr)
+        : cage_(std::move(cage)), refinement_(std::move(refinement)) {
         for (const Vec3f& p : cage_->positions) bounds_.extend(p);
     }
     // OpenSubdiv's refinement, as triangles.
@@ -335,10 +344,23 @@ class Subdiv final : public glint::Shape {
         where.holes = params.loc("holes");
         subdiv::checkCage(*cage, where, embree ? kEmbreeMaxFaceSize : UINT32_MAX);
         const FileLoc& where_ = file.empty() ? loc : params.loc("file");
+        const uint64_t uvBytes = cage->uvs.empty() ? 0 : kUvBytesPerRefinedQuad;
         if (method == "auto") {
             cage->maxPixelError = maxPixelError;
             cage->edgeCurvature = subdiv::edgeCurvatures(
                 *cage, subdiv::LimitSurface(*cage, kCurvatureIsolation, where_));
+            // The host may take OpenSubdiv's uniform refinement instead, up to the deepest
+            // level the memory budget holds.
+            int deepest = 0;
+            while (deepest < kMaxLevel && refinementFits(*cage, deepest + 1, uvBytes)) ++deepest;
+            if (deepest == 0)
+                return new Subdiv(std::shared_ptr<const SubdivisionCage>(std::move(cage)));
+            std::shared_ptr<SubdivisionCage> shared = std::move(cage);
+            auto uniform =
+                std::make_unique<const subdiv::UniformRefinement>(shared, deepest, where_);
+            shared->refinement = uniform.get();
+            return new Subdiv(std::shared_ptr<const SubdivisionCage>(std::move(shared)),
+                              std::move(uniform));
         }
         if (embree) return new Subdiv(std::shared_ptr<const SubdivisionCage>(std::move(cage)));
         if (method == "limit" || adaptive) {
@@ -361,11 +383,17 @@ class Subdiv final : public glint::Shape {
                     subdiv::tessellatePatches(*surface, patchSegments)));
             return new Subdiv(std::make_unique<const subdiv::LimitIntersector>(std::move(surface)));
         }
-        checkRefinementBudget(params, *cage, level, cage->uvs.empty() ? 0 : kUvBytesPerRefinedQuad);
+        checkRefinementBudget(params, *cage, level, uvBytes);
         return new Subdiv(std::make_shared<const glint::TriangleMesh>(
             subdiv::refineToLimit(*cage, level, where_)));
     }
 
+    static bool refinementFits(const SubdivisionCage& cage, int level, uint64_t extraPerQuad) {
+        return glint::memoryBudgetExceeded(
+                   glint::bytesFor(refinedQuads(cage, level), kBytesPerRefinedQuad + extraPerQuad),
+                   "")
+            .empty();
+    }
     static void checkRefinementBudget(const glint::ParamDict& params, const SubdivisionCage& cage,
                                       int level, uint64_t extraPerQuad) {
         const uint64_t quads = refinedQuads(cage, level);
@@ -394,6 +422,8 @@ class Subdiv final : public glint::Shape {
 
   private:
     std::shared_ptr<const SubdivisionCage> cage_;
+    // "auto": the cage's `refinement` points at it.
+    std::unique_ptr<const subdiv::UniformRefinement> refinement_;
     std::shared_ptr<const glint::TriangleMesh> mesh_;
     std::unique_ptr<const subdiv::LimitIntersector> limit_;
     glint::Bounds3f bounds_;

@@ -334,6 +334,10 @@ EmbreeScene::EmbreeScene(const SceneDescription& desc, Options options)
 
 EmbreeScene::~EmbreeScene() = default;
 
+std::span<const accel::SubdivisionChoice> EmbreeScene::subdivisionChoices() const {
+    return built_->subdivisionChoices;
+}
+
 int EmbreeScene::sharedMeshes() const {
     return built_->sharedMeshes;
 }

@@ -6,12 +6,14 @@
 #pragma once
 
 #include "accel/device.h"
+#include "accel/subdivision_choice.h"
 #include "scene/scene.h"
 
 #include <glint/scene.h>
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 namespace glint {
@@ -51,6 +53,9 @@ class EmbreeScene final : public SceneView {
     int instances() const;
     /// Bytes Embree allocated for the scene (its memory monitor), after the build.
     int64_t acceleratorBytes() const { return acceleratorBytes_; }
+    /// The way and rates of each subdiv shape whose "auto" method the build chose, in scene
+    /// order.
+    std::span<const accel::SubdivisionChoice> subdivisionChoices() const;
 
     /// Bare Embree queries on the same scene, without hit resolution or shading: the baseline
     /// the benchmarks compare integrators against.

@@ -3,6 +3,7 @@
 
 #include "accel/device.h"
 #include "accel/hit_error.h"
+#include "accel/subdivision_choice.h"
 #include "accel/subdivision_modes.h"
 #include "accel/tessellation_rate.h"
 #include "accel/transmission_filter.h"
@@ -17,7 +18,6 @@
 #include <limits>
 #include <span>
 #include <string>
-#include <unordered_map>
 #include <utility>
 
 namespace glint::accel {
@@ -207,6 +207,12 @@ class GeometryBuilder {
     static bool setFaceVaryingUvs(RTCGeometry geom, const SubdivisionCage& cage, bool mirrored);
     void setEdgeLevels(RTCGeometry geom, const SubdivisionCage& cage, const uint32_t* indices,
                        const ShapeOrigin& origin);
+    void requireFootprint(const ShapeOrigin& origin) const;
+    // "auto": OpenSubdiv's triangles in place of the cage where the cost model finds them
+    // cheaper at the rates the placements need; the choice is recorded either way.
+    NativeGeometry chooseSubdivisionWay(const NativeGeometry& native,
+                                        std::span<const Transform> placements,
+                                        const ShapeOrigin& origin);
     RTCGeometry buildSpherePoint(const NativeGeometry& sphere, const Transform& renderFromObject,
                                  const ShapeOrigin& origin, GeometryRecord* rec);
 
@@ -238,12 +244,34 @@ void GeometryBuilder::add(const ShapeRecord& s) {
         checkCage(native.cage, transforms, origin);
     else if (shape.bounded())
         checkBounds(shape, transforms, origin);
+    if (native.type == Type::Subdivision && native.cage->maxPixelError > 0) {
+        native = chooseSubdivisionWay(native, transforms, origin);
+        if (native.type == Type::Triangles) checkMesh(native.mesh, transforms, origin);
+    }
     bool shareable = native.type == Type::Triangles || native.type == Type::Subdivision;
     if (shareable && s.placements.size() > 1) {
         instanceMesh(shape, native, s.placements, origin);
         return;
     }
     for (const ShapePlacement& p : s.placements) addPlaced(shape, native, p, origin);
+}
+
+NativeGeometry GeometryBuilder::chooseSubdivisionWay(const NativeGeometry& native,
+                                                     std::span<const Transform> placements,
+                                                     const ShapeOrigin& origin) {
+    requireFootprint(origin);
+    const SubdivisionCage& cage = *native.cage;
+    const std::vector<float> levels =
+        cageEdgeLevels(cage, cage.indices.data(), placements, footprint_);
+    const SubdivisionRefinement* refinement = cage.refinement;
+    const SubdivisionCost cost =
+        subdivisionCost(cage, levels, refinement ? refinement->maxLevel() : 0);
+    if (!refinement || !refinementIsCheaper(cost)) {
+        out_.subdivisionChoices.push_back({origin.loc, false, cost});
+        return native;
+    }
+    out_.subdivisionChoices.push_back({origin.loc, true, cost});
+    return NativeGeometry::triangles(&refinement->uniform(cost.level));
 }
 
 void GeometryBuilder::instanceMesh(const Shape& shape, const NativeGeometry& native,
@@ -500,45 +528,19 @@ bool GeometryBuilder::setFaceVaryingUvs(RTCGeometry geom, const SubdivisionCage&
 
 void GeometryBuilder::setEdgeLevels(RTCGeometry geom, const SubdivisionCage& cage,
                                     const uint32_t* indices, const ShapeOrigin& origin) {
+    requireFootprint(origin);
+    auto* levels =
+        newBuffer<float>(geom, RTC_BUFFER_TYPE_LEVEL, RTC_FORMAT_FLOAT, cage.indices.size());
+    if (!levels) return;
+    const std::vector<float> perCorner = cageEdgeLevels(cage, indices, viewedFrom_, footprint_);
+    std::copy(perCorner.begin(), perCorner.end(), levels);
+}
+
+void GeometryBuilder::requireFootprint(const ShapeOrigin& origin) const {
     if (!footprint_.known())
         throwError(origin.loc, "shape '" + origin.typeName +
                                    "': a tessellation rate in pixels needs a camera that "
                                    "reports its pixel footprint; give a fixed rate instead");
-    auto* levels =
-        newBuffer<float>(geom, RTC_BUFFER_TYPE_LEVEL, RTC_FORMAT_FLOAT, cage.indices.size());
-    if (!levels) return;
-    // Keyed by the undirected edge: both faces of an edge read one value, so its two sides
-    // are diced alike and the tessellation has no cracks.
-    std::unordered_map<uint64_t, float> edgeLevel;
-    size_t first = 0;
-    for (uint32_t n : cage.faceSizes) {
-        for (uint32_t k = 0; k < n; ++k) {
-            uint32_t a = indices[first + k], b = indices[first + (k + 1) % n];
-            uint64_t key = a < b ? (uint64_t(a) << 32 | b) : (uint64_t(b) << 32 | a);
-            auto [it, inserted] = edgeLevel.try_emplace(key, 1.f);
-            if (inserted)
-                for (const Transform& t : viewedFrom_) {
-                    const Vec3f pa = t.point(cage.positions[a]), pb = t.point(cage.positions[b]);
-                    float segments = 0;
-                    if (cage.maxPixelError > 0) {
-                        // The curvature in render space: scaled as the edge is (exact for a
-                        // similarity, the edge's own stretch otherwise).
-                        const double object = length(Vec3d(cage.positions[b] - cage.positions[a]));
-                        const double render = length(Vec3d(pb - pa));
-                        const double curvature =
-                            render > 0 ? double(cage.edgeCurvature[first + k]) * object / render
-                                       : 0;
-                        segments = autoEdgeSegments(pa, pb, float(curvature), footprint_,
-                                                    cage.maxPixelError);
-                    } else {
-                        segments = edgeSegments(pa, pb, footprint_, cage.pixelsPerSegment);
-                    }
-                    it->second = std::max(it->second, segments);
-                }
-            levels[first + k] = it->second;
-        }
-        first += n;
-    }
 }
 
 RTCGeometry GeometryBuilder::buildSpherePoint(const NativeGeometry& sphere,

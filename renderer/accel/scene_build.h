@@ -7,6 +7,7 @@
 #pragma once
 
 #include "accel/geometry_record.h"
+#include "accel/subdivision_choice.h"
 
 #include "scene/scene.h"
 
@@ -33,6 +34,8 @@ struct BuiltScene {
     std::vector<std::unique_ptr<Vec3f[]>> ownedNormals;
     /// Meshes built once and instanced, and the Embree instances placing them.
     int sharedMeshes = 0, instances = 0;
+    /// The way and rates "auto" took for each subdiv shape that asked for them, in scene order.
+    std::vector<SubdivisionChoice> subdivisionChoices;
 
     BuiltScene() = default;
     ~BuiltScene();

@@ -192,6 +192,9 @@ int cmdRender(const Args& a) {
     else
         build();
     EmbreeScene& accel = *accelPtr;
+    if (!a.quiet)
+        for (const accel::SubdivisionChoice& c : accel.subdivisionChoices())
+            std::fprintf(stderr, "glint: %s\n", accel::describe(c).c_str());
     if (a.timeLimit)
         deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                       std::chrono::duration<double>(*a.timeLimit));

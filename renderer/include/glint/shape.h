@@ -63,6 +63,21 @@ struct TriangleMesh {
     uint32_t triangleCount() const { return uint32_t(indices.size() / 3); }
 };
 
+/// OpenSubdiv's uniform refinement of a cage to its limit surface, made on demand (since ABI
+/// 11.0). The subdiv shape offers it with a cage whose "auto" rates the host sets, so that the
+/// host, which knows the camera, can render the cage's triangles instead of Embree's native
+/// surface where they meet the pixel error for less memory.
+class SubdivisionRefinement {
+  public:
+    virtual ~SubdivisionRefinement() = default;
+    /// The deepest level it refines to (the plugin's limit and the memory budget's), >= 1.
+    virtual int maxLevel() const = 0;
+    /// The cage refined uniformly to `level` (1 to maxLevel()), every vertex at its limit
+    /// position with its limit normal, as a `mesh` gives them: owned by the shape and alive as
+    /// long as it is. The host calls it from one thread while it builds the scene.
+    virtual const TriangleMesh& uniform(int level) const = 0;
+};
+
 /// A Catmull-Clark control cage in object space: faces of any size (Embree takes 3 to 15
 /// corners), with OpenSubdiv's and Embree's common feature set. Validated by the shape.
 struct SubdivisionCage {
@@ -106,6 +121,10 @@ struct SubdivisionCage {
     /// curvature (object space) about the edge from that corner to the next of its face, the
     /// same on both faces of an edge.
     std::vector<float> edgeCurvature;
+    /// With maxPixelError (since ABI 11.0), optional: the cage's OpenSubdiv refinement, which
+    /// the host renders instead where its cost model finds it cheaper for the pixel error
+    /// (the uniform level whose segments are at least each edge's rate). Owned by the shape.
+    const SubdivisionRefinement* refinement = nullptr;
     /// OpenSubdiv's convention: a sharpness of 10 or more is infinitely sharp.
     static constexpr float kInfiniteSharpness = 10;
 };
