@@ -140,8 +140,9 @@ set_tests_properties(tools.bench_implicit_smoke PROPERTIES TIMEOUT 120 LABELS to
 # glint_bench_subdiv: the subdiv shape's methods and rates against its exact limit surface (the
 # data of tools/chart-subdiv). The smoke run must give every row, the limit method must agree
 # with itself exactly, "auto" must take less of Embree's memory far from the camera than near it
-# on every cage, and keep every pixel within its 0.5 px target on every cage (the open prism's
-# too, since Embree keeps its hole a face as OpenSubdiv does: SubdivBoundary.*).
+# on every cage (or the same uniform level both times, as on the triangle dome at the smoke's 48x36
+# pixels), and keep every pixel within its 0.5 px target on every cage (the open prism's too,
+# since Embree keeps its hole a face as OpenSubdiv does: SubdivBoundary.*).
 glint_add_engine_bench(glint_bench_subdiv subdiv_bench.cpp)
 add_test(NAME tools.bench_subdiv_smoke
   COMMAND bash -c [[
@@ -156,12 +157,17 @@ add_test(NAME tools.bench_subdiv_smoke
       if ($3 == "auto") {
         if ($10 >= 0.5) { print $1 " at " $2 ": auto is " $10 " px off"; bad = 1 }
         bytes[$1 "," $2] = $8
+        way[$1 "," $2] = $4
       }
     } END {
-      if (rows != 48) { print rows " rows"; bad = 1 }
+      if (rows != 64) { print rows " rows"; bad = 1 }
       for (k in bytes) {
         split(k, p, ",")
-        if (p[2] == 24 && bytes[k] >= bytes[p[1] ",4"]) { print p[1] ": far auto not cheaper"; bad = 1 }
+        near = p[1] ",4"
+        same = way[k] == way[near] && way[k] ~ /osd level/
+        if (p[2] == 24 && (bytes[k] > bytes[near] || (bytes[k] == bytes[near] && !same))) {
+          print p[1] ": far auto not cheaper"; bad = 1
+        }
       }
       exit bad
     }' "$dir/chart.csv"

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // glint_bench_subdiv: every way of rendering the subdiv shape against its exact limit surface
-// (the data of tools/chart-subdiv). Three cages (a creased cube, a smooth cage with extraordinary
-// vertices, an open prism with a hole and boundaries), each near the camera and far from it;
+// (the data of tools/chart-subdiv). Four cages (a creased cube, a smooth cage with extraordinary
+// vertices, an open prism with a hole and boundaries, a dome of triangles), each near the camera
+// and far from it (the way "auto" took follows its setting);
 // for each method and rate: the camera rays' time through EmbreeScene::intersect (best of
 // interleaved rounds), the scene's build time and Embree's memory, and against the "limit"
 // method's hits on the same rays, the per-pixel position error (the distance along the limit
@@ -33,8 +34,36 @@ namespace {
 
 struct Cage {
     const char* name;
-    const char* json;  // the shape's cage keys
+    std::string json;  // the shape's cage keys
 };
+
+// A shallow dome of 128 triangles, 4 wide (a triangle mesh given to Catmull-Clark, whose every
+// face Embree dices as three patches): far away, OpenSubdiv's uniform level 1 meets the target
+// with less memory than Embree's patches, and "auto" takes it.
+std::string domeCage() {
+    constexpr int n = 8;
+    std::string positions, indices;
+    for (int i = 0; i <= n; ++i)
+        for (int j = 0; j <= n; ++j) {
+            const double x = -2 + 4.0 * i / n, y = -2 + 4.0 * j / n;
+            char p[96];
+            std::snprintf(p, sizeof p, "%s[%g,%g,%g]", positions.empty() ? "" : ",", x, y,
+                          -0.15 * (x * x + y * y));
+            positions += p;
+        }
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            const int a = i * (n + 1) + j, b = a + n + 1, c = b + 1, d = a + 1;
+            for (int k : {a, b, c, a, c, d}) {
+                if (!indices.empty()) indices += ',';
+                indices += std::to_string(k);
+            }
+        }
+    std::string sizes = "3";
+    for (int f = 1; f < 2 * n * n; ++f) sizes += ",3";
+    return R"("positions": [)" + positions + R"(], "face_sizes": [)" + sizes +
+           R"(], "indices": [)" + indices + "]";
+}
 
 const Cage kCages[] = {
     {"creased cube",
@@ -53,6 +82,7 @@ const Cage kCages[] = {
      R"("positions": [[1,-1,0],[-0.5,-1,0.866],[-0.5,-1,-0.866],[1,1,0],[-0.5,1,0.866],[-0.5,1,-0.866]],
         "face_sizes": [3, 3, 4, 4, 4], "indices": [0,1,2, 3,5,4, 0,3,4,1, 1,4,5,2, 2,5,3,0],
         "holes": [1], "boundary": "edge_and_corner")"},
+    {"triangle dome", domeCage()},
 };
 
 struct Contender {
@@ -148,6 +178,11 @@ int main(int argc, char** argv) {
                     glint::loadScene((dir / "scene.json").string(), host, {}));
                 c.accel = std::make_unique<glint::EmbreeScene>(*c.desc);
                 c.build = seconds(start);
+                // Which way "auto" took, in its setting.
+                for (const glint::accel::SubdivisionChoice& choice : c.accel->subdivisionChoices())
+                    c.setting += choice.refined
+                                     ? " -> osd level " + std::to_string(choice.cost.level)
+                                     : " -> embree";
                 all.push_back(std::move(c));
             }
             const glint::Camera& cam = *all[0].desc->camera;
