@@ -48,7 +48,9 @@ float stretchSegments(const SubdivisionCage& cage, const Vec3f& a, const Vec3f& 
 }
 
 // Embree's own rounding of an edge level (SubdivPatch1Base): up, and at least one segment.
-double discrete(float level) { return std::max(std::ceil(double(level)), 1.0); }
+double discrete(float level) {
+    return std::max(std::ceil(double(level)), 1.0);
+}
 
 // Points of one patch's grid: each side as fine as the finer of its two opposite edges.
 double gridVertices(double l0, double l1, double l2, double l3) {
@@ -71,22 +73,21 @@ std::vector<float> cageEdgeLevels(const SubdivisionCage& cage, const uint32_t* i
         for (uint32_t k = 0; k < n; ++k) {
             const uint32_t a = indices[first + k], b = indices[first + (k + 1) % n];
             // Both faces of an edge carry its curvature, the larger of theirs.
-            const float curvature =
-                cage.maxPixelError > 0 ? cage.edgeCurvature[first + k] : 0.f;
+            const float curvature = cage.maxPixelError > 0 ? cage.edgeCurvature[first + k] : 0.f;
             const Vec3f oa = cage.positions[a], ob = cage.positions[b];
             const Vec3f mid = (oa + ob) * 0.5f;
             float& level = edgeLevel.try_emplace(edgeKey(a, b), 1.f).first->second;
             for (const Transform& t : placements) {
                 const Vec3f pa = t.point(oa), pb = t.point(ob);
-                float segments = stretchSegments(cage, pa, pb, curvature,
-                                                 length(Vec3d(ob - oa)), footprint);
+                float segments =
+                    stretchSegments(cage, pa, pb, curvature, length(Vec3d(ob - oa)), footprint);
                 if (n != 4)
                     // Embree gives the inner edge from this edge's midpoint half this edge's
                     // level: the edge takes twice what the inner one needs.
-                    segments = std::max(
-                        segments, 2 * stretchSegments(cage, t.point(mid), t.point(centre),
-                                                      curvature, length(Vec3d(centre - mid)),
-                                                      footprint));
+                    segments =
+                        std::max(segments,
+                                 2 * stretchSegments(cage, t.point(mid), t.point(centre), curvature,
+                                                     length(Vec3d(centre - mid)), footprint));
                 level = std::max(level, std::min(segments, kMaxLevel));
             }
         }
@@ -96,7 +97,8 @@ std::vector<float> cageEdgeLevels(const SubdivisionCage& cage, const uint32_t* i
     first = 0;
     for (uint32_t n : cage.faceSizes) {
         for (uint32_t k = 0; k < n; ++k)
-            levels[first + k] = edgeLevel.at(edgeKey(indices[first + k], indices[first + (k + 1) % n]));
+            levels[first + k] =
+                edgeLevel.at(edgeKey(indices[first + k], indices[first + (k + 1) % n]));
         first += n;
     }
     return levels;
@@ -155,7 +157,8 @@ SubdivisionCost subdivisionCost(const SubdivisionCage& cage, std::span<const flo
 std::string describe(const SubdivisionChoice& choice) {
     const SubdivisionCost& c = choice.cost;
     char native[128], refined[128];
-    std::snprintf(native, sizeof native, "Embree's native surface at edge levels %g to %g, est. %.0f KiB",
+    std::snprintf(native, sizeof native,
+                  "Embree's native surface at edge levels %g to %g, est. %.0f KiB",
                   double(c.minLevel), double(c.maxLevel), c.nativeBytes / 1024);
     if (c.level > 0)
         std::snprintf(refined, sizeof refined,

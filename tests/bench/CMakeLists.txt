@@ -147,6 +147,7 @@ set_tests_properties(tools.bench_implicit_smoke PROPERTIES TIMEOUT 120 LABELS to
 # pixels), and keep every pixel within its 0.5 px target on every cage (the open prism's too,
 # since Embree keeps its hole a face as OpenSubdiv does: SubdivBoundary.*).
 glint_add_engine_bench(glint_bench_subdiv subdiv_bench.cpp)
+target_include_directories(glint_bench_subdiv PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)  # subdiv_cages.h
 add_test(NAME tools.bench_subdiv_smoke
   COMMAND bash -c [[
     dir=$(mktemp -d) && trap 'rm -rf "$dir"' EXIT

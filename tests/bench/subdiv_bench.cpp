@@ -14,6 +14,7 @@
 #include "accel/embree_scene.h"
 #include "host/plugin_host.h"
 #include "scene/scene.h"
+#include "subdiv_cages.h"
 
 #include <glint/glint.h>
 
@@ -37,33 +38,7 @@ struct Cage {
     std::string json;  // the shape's cage keys
 };
 
-// A shallow dome of 128 triangles, 4 wide (a triangle mesh given to Catmull-Clark, whose every
-// face Embree dices as three patches): far away, OpenSubdiv's uniform level 1 meets the target
-// with less memory than Embree's patches, and "auto" takes it.
-std::string domeCage() {
-    constexpr int n = 8;
-    std::string positions, indices;
-    for (int i = 0; i <= n; ++i)
-        for (int j = 0; j <= n; ++j) {
-            const double x = -2 + 4.0 * i / n, y = -2 + 4.0 * j / n;
-            char p[96];
-            std::snprintf(p, sizeof p, "%s[%g,%g,%g]", positions.empty() ? "" : ",", x, y,
-                          -0.15 * (x * x + y * y));
-            positions += p;
-        }
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) {
-            const int a = i * (n + 1) + j, b = a + n + 1, c = b + 1, d = a + 1;
-            for (int k : {a, b, c, a, c, d}) {
-                if (!indices.empty()) indices += ',';
-                indices += std::to_string(k);
-            }
-        }
-    std::string sizes = "3";
-    for (int f = 1; f < 2 * n * n; ++f) sizes += ",3";
-    return R"("positions": [)" + positions + R"(], "face_sizes": [)" + sizes +
-           R"(], "indices": [)" + indices + "]";
-}
+using glint::test::domeCage;
 
 const Cage kCages[] = {
     {"creased cube",
@@ -72,11 +47,7 @@ const Cage kCages[] = {
         "creases": [4,5, 5,6, 6,7, 7,4, 0,4, 1,5, 2,6, 3,7],
         "crease_sharpness": [10, 10, 10, 10, 2, 2, 2, 2])"},
     // A pentagonal prism, pinched and leaning: valence-3 corners, valence-5 cap centres.
-    {"smooth pentagonal blob",
-     R"("positions": [[1,0,-1],[0.31,0.95,-1],[-0.81,0.59,-1],[-0.81,-0.59,-1],[0.31,-0.95,-1],
-                      [0.5,0.2,1.2],[0.1,0.6,1],[-0.5,0.3,1],[-0.4,-0.3,1.1],[0.2,-0.5,1]],
-        "face_sizes": [5, 5, 4, 4, 4, 4, 4],
-        "indices": [4,3,2,1,0, 5,6,7,8,9, 0,1,6,5, 1,2,7,6, 2,3,8,7, 3,4,9,8, 4,0,5,9])"},
+    {"smooth pentagonal blob", glint::test::kPentagonalPrism},
     // scenes/subdiv.json's open prism: two triangles and three quads, the top a hole.
     {"open prism",
      R"("positions": [[1,-1,0],[-0.5,-1,0.866],[-0.5,-1,-0.866],[1,1,0],[-0.5,1,0.866],[-0.5,1,-0.866]],

@@ -10,6 +10,7 @@
 #include <array>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace glint::test {
@@ -77,6 +78,18 @@ std::string readFile(const std::string& path) {
 
 void writeFile(const std::string& path, const std::string& text) {
     std::ofstream(path, std::ios::binary) << text;
+}
+
+std::vector<ShapeHit> crossingsAlong(const Shape& shape, const Ray& ray, size_t most) {
+    std::vector<ShapeHit> out;
+    ShapeHit h;
+    float t = 0;
+    while (out.size() < most &&
+           shape.intersect(0, ray, t, std::numeric_limits<float>::infinity(), &h)) {
+        out.push_back(h);
+        t = h.t;
+    }
+    return out;
 }
 
 Vec3f randomUnit(std::mt19937& rng) {

@@ -14,6 +14,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace glint::test {
 
@@ -48,6 +49,10 @@ void writeFile(const std::string& path, const std::string& text);
 
 /// Uniformly distributed unit vector.
 Vec3f randomUnit(std::mt19937& rng);
+
+/// Every crossing of `shape` (primitive 0) along `ray`, found as CSG and transmissive shadows
+/// find them: each call's tMin is the last hit's t. At most `most` of them.
+std::vector<ShapeHit> crossingsAlong(const Shape& shape, const Ray& ray, size_t most = 64);
 
 struct CommandResult {
     int status = -1;     // exit status; -1 if the program did not exit normally

@@ -27,16 +27,7 @@ std::shared_ptr<glint::Shape> makeBlob(const std::string& json) {
     return makeShape("blob", json);
 }
 
-std::vector<glint::ShapeHit> crossings(const glint::Shape& s, const glint::Ray& ray) {
-    std::vector<glint::ShapeHit> out;
-    glint::ShapeHit h;
-    float t = 0;
-    while (out.size() < 32 && s.intersect(0, ray, t, kInf, &h)) {
-        out.push_back(h);
-        t = h.t;
-    }
-    return out;
-}
+using glint::test::crossingsAlong;
 
 // The hit's error box holds the exact point `exact` on the ray, and is a few ulps, not a
 // tolerance.
@@ -51,7 +42,7 @@ TEST(Blob, OneSphereComponentMeetsItsThresholdWhereTheFieldSaysSo) {
     // strength 1, radius 1: (1 - r^2)^2 = 0.25 at r = sqrt(0.5).
     auto s = makeBlob(R"({"centers": [[0, 0, 0]], "radii": [1], "strengths": [1],
                           "threshold": 0.25})");
-    std::vector<glint::ShapeHit> hs = crossings(*s, {{-3, 0, 0}, {1, 0, 0}});
+    std::vector<glint::ShapeHit> hs = crossingsAlong(*s, {{-3, 0, 0}, {1, 0, 0}});
     ASSERT_EQ(hs.size(), 2u);
     float r = float(std::sqrt(0.5L));
     expectAt(hs[0], {-r, 0, 0}, "entry");
@@ -75,7 +66,7 @@ TEST(Blob, TwoComponentsMeltTogether) {
     // 1 - sqrt(0.5) = 0.29 < 0.25 + 0.25).
     auto s = makeBlob(R"({"centers": [[-0.5, 0, 0], [0.5, 0, 0]], "radii": [1, 1],
                           "strengths": [1, 1], "threshold": 0.5})");
-    std::vector<glint::ShapeHit> hs = crossings(*s, {{0, -3, 0}, {0, 1, 0}});
+    std::vector<glint::ShapeHit> hs = crossingsAlong(*s, {{0, -3, 0}, {0, 1, 0}});
     ASSERT_EQ(hs.size(), 2u);
     expectAt(hs[0], {0, -0.5f, 0}, "neck entry");
     expectAt(hs[1], {0, 0.5f, 0}, "neck exit");
@@ -86,8 +77,8 @@ TEST(Blob, TwoComponentsMeltTogether) {
                             "radii": [1, 1, 0.6], "strengths": [1, 1, -1], "threshold": 0.5})");
     EXPECT_FALSE(cut->inside({0, 0, 0}));
     EXPECT_TRUE(s->inside({0, 0, 0}));
-    EXPECT_EQ(crossings(*cut, {{0, -3, 0}, {0, 1, 0}}).size(), 0u);
-    EXPECT_EQ(crossings(*cut, {{-3, 0, 0}, {1, 0, 0}}).size(), 4u);
+    EXPECT_EQ(crossingsAlong(*cut, {{0, -3, 0}, {0, 1, 0}}).size(), 0u);
+    EXPECT_EQ(crossingsAlong(*cut, {{-3, 0, 0}, {1, 0, 0}}).size(), 4u);
 }
 
 TEST(Blob, CylinderComponentsAreCapsules) {
@@ -109,7 +100,7 @@ TEST(Blob, CylinderComponentsAreCapsules) {
     expectAt(h, {float(-1 - std::sqrt(0.5L - Real(0.3f) * Real(0.3f))), 0.3f, 0}, "cap, off axis");
     // Slanted through body and caps: two crossings, the field's own sign between.
     std::vector<glint::ShapeHit> hs =
-        crossings(*s, {{-3, -1, 0.1f}, glint::normalize(Vec3f{3, 1, 0})});
+        crossingsAlong(*s, {{-3, -1, 0.1f}, glint::normalize(Vec3f{3, 1, 0})});
     ASSERT_EQ(hs.size(), 2u);
     EXPECT_TRUE(s->inside(glint::Vec3d(0.5f * (hs[0].p + hs[1].p))));
 }
@@ -152,7 +143,8 @@ TEST(Blob, AgreesWithIntervalSubdivisionOfTheSameField) {
         Vec3f o{3 * u(rng), 3 * u(rng), -4};
         Vec3f target{0.9f * u(rng), 0.9f * u(rng), 0.5f * u(rng)};
         glint::Ray ray{o, glint::normalize(target - o)};
-        std::vector<glint::ShapeHit> a = crossings(*blob, ray), b = crossings(*reference, ray);
+        std::vector<glint::ShapeHit> a = crossingsAlong(*blob, ray),
+                                     b = crossingsAlong(*reference, ray);
         ++rays;
         ASSERT_EQ(a.size(), b.size()) << "ray " << i;
         for (size_t k = 0; k < a.size(); ++k) {

@@ -34,17 +34,7 @@ std::shared_ptr<glint::Shape> makeBox(const std::string& json) {
         glint::test::createObject(glint::Kind::Shape, "box", json));
 }
 
-// Every crossing along the ray, found as CSG and transmissive shadows do: tMin = previous t.
-std::vector<glint::ShapeHit> crossings(const glint::Shape& s, const glint::Ray& ray) {
-    std::vector<glint::ShapeHit> out;
-    glint::ShapeHit h;
-    float t = 0;
-    while (out.size() < 64 && s.intersect(0, ray, t, kInf, &h)) {
-        out.push_back(h);
-        t = h.t;
-    }
-    return out;
-}
+using glint::test::crossingsAlong;
 
 // Roots of |o + t d - c|^2 = r^2 in long double (t0 <= t1); false on a miss.
 bool sphereRoots(const glint::Ray& ray, Vec3f c, Real r, Real* t0, Real* t1) {
@@ -76,7 +66,7 @@ Real normalError(Vec3f n, RefPoint p, Vec3f c, Real r, Real sign) {
 
 TEST(Box, KnownHitsNormalsAndBothCrossings) {
     auto box = makeBox(R"({"min": [-1, -2, -3], "max": [1, 2, 3]})");
-    auto hits = crossings(*box, {{5, 0.5f, 0.25f}, {-1, 0, 0}});
+    auto hits = crossingsAlong(*box, {{5, 0.5f, 0.25f}, {-1, 0, 0}});
     ASSERT_EQ(hits.size(), 2u);
     EXPECT_EQ(hits[0].t, 4.f);
     EXPECT_EQ(hits[0].ng, (Vec3f{1, 0, 0}));
@@ -84,7 +74,7 @@ TEST(Box, KnownHitsNormalsAndBothCrossings) {
     EXPECT_EQ(hits[1].t, 6.f);
     EXPECT_EQ(hits[1].ng, (Vec3f{-1, 0, 0}));
     // From inside: only the leaving crossing, outward normal.
-    hits = crossings(*box, {{0, 0, 0}, {0, 0, 2}});
+    hits = crossingsAlong(*box, {{0, 0, 0}, {0, 0, 2}});
     ASSERT_EQ(hits.size(), 1u);
     EXPECT_EQ(hits[0].t, 1.5f);
     EXPECT_EQ(hits[0].ng, (Vec3f{0, 0, 1}));
@@ -108,7 +98,7 @@ TEST(Box, RaysInFacePlanesAndZeroDirectionComponents) {
         EXPECT_FALSE(box->intersect(0, {{5, 1, 0}, {-1, zero, zero}}, 0, kInf, &h));
         EXPECT_FALSE(box->intersect(0, {{5, -1, 0.3f}, {-1, zero, 0}}, 0, kInf, &h));
         // Inside the slabs it is parallel to: both crossings, finite and exact.
-        auto hits = crossings(*box, {{5, 0.5f, -0.25f}, {-1, zero, zero}});
+        auto hits = crossingsAlong(*box, {{5, 0.5f, -0.25f}, {-1, zero, zero}});
         ASSERT_EQ(hits.size(), 2u);
         EXPECT_EQ(hits[0].t, 4.f);
         EXPECT_EQ(hits[1].t, 6.f);
@@ -280,7 +270,7 @@ TEST(Csg, DifferenceCavityNormalPointsIntoTheCavity) {
         for (int i = 0; i < 500; ++i) {
             Vec3f o{5, u(rng), u(rng)}, target{-5, u(rng), u(rng)};
             glint::Ray ray{o, glint::normalize(target - o)};
-            auto hits = crossings(*csg, ray);
+            auto hits = crossingsAlong(*csg, ray);
             ASSERT_EQ(hits.size(), 2u) << b;
             Real b0, b1, a0, a1;
             ASSERT_TRUE(sphereRoots(ray, cB, 1, &b0, &b1));
@@ -304,7 +294,7 @@ TEST(Csg, IntersectionLensBothHitsAnalytic) {
     for (int i = 0; i < 1000; ++i) {
         Vec3f o{-5, u(rng), u(rng)}, target{5, u(rng), u(rng)};
         glint::Ray ray{o, target - o};  // unnormalised on purpose
-        auto hits = crossings(*lens, ray);
+        auto hits = crossingsAlong(*lens, ray);
         ASSERT_EQ(hits.size(), 2u);
         Real a0, a1, b0, b1;
         ASSERT_TRUE(sphereRoots(ray, cA, 1, &a0, &a1));
@@ -335,11 +325,11 @@ TEST(Csg, MergeHasNoInteriorSurfacesUnionKeepsThem) {
         if (!sphereRoots(ray, {-0.5f, 0, 0}, 1, &a0, &a1) ||
             !sphereRoots(ray, {0.5f, 0, 0}, 1, &b0, &b1) || !(b0 < a1))
             continue;  // the ray must cross the overlap
-        auto m = crossings(*merge, ray);
+        auto m = crossingsAlong(*merge, ray);
         ASSERT_EQ(m.size(), 2u);
         EXPECT_LE(std::abs(m[0].t - a0), 1e-6L * a0);
         EXPECT_LE(std::abs(m[1].t - b1), 1e-6L * b1);
-        auto un = crossings(*unite, ray);
+        auto un = crossingsAlong(*unite, ray);
         ASSERT_EQ(un.size(), 4u);
         Real ref[4] = {a0, b0, a1, b1};
         for (int k = 0; k < 4; ++k) EXPECT_LE(std::abs(un[k].t - ref[k]), 1e-6L * ref[k]);
@@ -355,7 +345,7 @@ TEST(Csg, NestedDifferenceOfMerge) {
         {"type": "merge", "children": [{"type": "sphere", "center": [-0.5, 0, 0]},
                                        {"type": "sphere", "center": [0.5, 0, 0]}]},
         {"type": "box", "min": [-0.125, -1, -1], "max": [0.125, 1, 1], "transform": {"scale": [2, 2, 2]}}]})");
-    auto hits = crossings(*csg, {{-5, 0, 0}, {1, 0, 0}});
+    auto hits = crossingsAlong(*csg, {{-5, 0, 0}, {1, 0, 0}});
     ASSERT_EQ(hits.size(), 4u);
     float xs[4] = {-1.5f, -0.25f, 0.25f, 1.5f}, nx[4] = {-1, 1, -1, 1};
     for (int k = 0; k < 4; ++k) {
@@ -454,7 +444,7 @@ TEST(Csg, IntersectionsOfPlanesAreBoundedByTheirPolytope) {
         for (int i = 0; i < 2000; ++i) {
             glint::Vec3f dir = glint::normalize(glint::Vec3f{u(rng), u(rng), u(rng)});
             glint::Vec3f o = centre - dir * 20.f + glint::Vec3f{u(rng), u(rng), u(rng)} * 1.5f;
-            for (const glint::ShapeHit& h : crossings(*tet, {o, dir})) {
+            for (const glint::ShapeHit& h : crossingsAlong(*tet, {o, dir})) {
                 ++hits;
                 for (int k = 0; k < 3; ++k) {
                     EXPECT_LE(b.lower[k], h.p[k] - h.pError[k]) << i;
@@ -500,7 +490,7 @@ TEST(Csg, ManyChildren) {
     auto csg = loadShape(R"({"type": "difference", "children": [)" + kids + "]}");
     // Along the axis: the box's end faces are inside the first and last spheres, so the ray
     // enters and leaves the result once between each pair of neighbouring spheres.
-    auto hits = crossings(*csg, {{-20, 0, 0}, {1, 0, 0}});
+    auto hits = crossingsAlong(*csg, {{-20, 0, 0}, {1, 0, 0}});
     ASSERT_EQ(hits.size(), 20u);
     for (size_t k = 0; k < hits.size(); ++k) {
         float x = -20 + hits[k].t;
@@ -584,10 +574,10 @@ TEST(Csg, CoincidentFacesCountOnceWhenStepping) {
             Vec3f o{5, 0.9f * u(rng), 0.9f * u(rng)};
             Vec3f target{-5, o.y + 0.05f * u(rng), o.z + 0.05f * u(rng)};
             glint::Ray ray{o, glint::normalize(target - o)};
-            auto a = crossings(*inter, ray);
+            auto a = crossingsAlong(*inter, ray);
             bool ok = a.size() == 2 && std::abs(a[0].p.x - 1) < 1e-6f && a[0].ng.x > 0.999f &&
                       std::abs(a[1].p.x) < 1e-6f && a[1].ng.x < -0.999f;
-            auto b = crossings(*diff, ray);
+            auto b = crossingsAlong(*diff, ray);
             ok = ok && b.size() == 2 && std::abs(b[0].p.x) < 1e-6f && b[0].ng.x > 0.999f &&
                  std::abs(b[1].p.x + 1) < 1e-6f;
             wrong += !ok;
@@ -611,7 +601,7 @@ TEST(Csg, MergeOfBoxesSharingAFaceHasNoInteriorFace) {
         int wrong = 0;
         for (int i = 0; i < 2000; ++i) {
             Vec3f o{-5, u(rng), u(rng)}, target{5, u(rng), u(rng)};
-            auto h = crossings(*merge, {o, target - o});
+            auto h = crossingsAlong(*merge, {o, target - o});
             wrong += !(h.size() == 2 && std::abs(h[0].p.x + 1) < 1e-6f &&
                        std::abs(h[1].p.x - 1) < 1e-6f);
         }

@@ -29,16 +29,7 @@ std::shared_ptr<glint::Shape> makeImplicit(const std::string& json) {
         glint::test::createObject(glint::Kind::Shape, "implicit", json));
 }
 
-std::vector<glint::ShapeHit> crossings(const glint::Shape& s, const glint::Ray& ray) {
-    std::vector<glint::ShapeHit> out;
-    glint::ShapeHit h;
-    float t = 0;
-    while (out.size() < 16 && s.intersect(0, ray, t, kInf, &h)) {
-        out.push_back(h);
-        t = h.t;
-    }
-    return out;
-}
+using glint::test::crossingsAlong;
 
 // The hit's error box holds the exact surface point the ray meets, and the normal is the
 // exact one to within float rounding.
@@ -184,7 +175,7 @@ TEST(Implicit, SdfCapsuleTorusAndRoundedBoxCrossingsAtKnownT) {
             auto s = makeImplicit(R"({"builtin": "sdf", )" + c.params + R"(, "method": ")" + m +
                                   R"(", "accuracy": 1e-4})");
             glint::Ray ray{c.o, c.d};
-            std::vector<glint::ShapeHit> hits = crossings(*s, ray);
+            std::vector<glint::ShapeHit> hits = crossingsAlong(*s, ray);
             ASSERT_EQ(hits.size(), c.t.size()) << m << " " << c.what;
             for (size_t i = 0; i < hits.size(); ++i)
                 for (int k = 0; k < 3; ++k) {
@@ -216,10 +207,10 @@ TEST(Implicit, ConvexSearchAgreesWithIntervalsOnSuperellipsoids) {
             Vec3f o = glint::test::randomUnit(rng) * 4.f;
             Vec3f target{u(rng), u(rng), u(rng)};
             glint::Ray ray{o, target - o};
-            std::vector<glint::ShapeHit> a = crossings(*convex, ray),
-                                         r = crossings(*reference, ray);
+            std::vector<glint::ShapeHit> a = crossingsAlong(*convex, ray),
+                                         r = crossingsAlong(*reference, ray);
             ASSERT_EQ(a.size(), r.size()) << exps << " ray " << i;
-            ASSERT_EQ(crossings(*automatic, ray).size(), r.size()) << exps << " ray " << i;
+            ASSERT_EQ(crossingsAlong(*automatic, ray).size(), r.size()) << exps << " ray " << i;
             crossings2 += int(a.size());
             for (size_t k = 0; k < a.size(); ++k)
                 for (int axis = 0; axis < 3; ++axis)
@@ -255,17 +246,17 @@ TEST(Implicit, CapsCloseTheSolidUnlessOpen) {
     auto capped = makeImplicit(std::string("{") + cyl + "}");
     auto open = makeImplicit(std::string("{") + cyl + R"(, "open": true})");
     glint::Ray down{{0.1f, 0.1f, 3}, {0, 0, -1}};
-    std::vector<glint::ShapeHit> hs = crossings(*capped, down);
+    std::vector<glint::ShapeHit> hs = crossingsAlong(*capped, down);
     ASSERT_EQ(hs.size(), 2u);
     EXPECT_FLOAT_EQ(hs[0].t, 2);
     EXPECT_EQ(hs[0].ng.z, 1);
     EXPECT_FLOAT_EQ(hs[1].t, 4);
     EXPECT_EQ(hs[1].ng.z, -1);
-    EXPECT_TRUE(crossings(*open, down).empty());
+    EXPECT_TRUE(crossingsAlong(*open, down).empty());
     // Across the cylinder: entering and leaving, normals out of the solid.
     glint::Ray across{{-3, 0.1f, 0.2f}, {1, 0, 0}};
     for (const auto* s : {capped.get(), open.get()}) {
-        hs = crossings(*s, across);
+        hs = crossingsAlong(*s, across);
         ASSERT_EQ(hs.size(), 2u);
         Real x = std::sqrt(0.25L - Real(0.1f) * Real(0.1f));
         EXPECT_LE(std::abs(Real(hs[0].p.x) + x), Real(hs[0].pError.x));
@@ -280,9 +271,9 @@ TEST(Implicit, MaxTraceLimitsTheCrossings) {
     std::string f = R"("expression": "min(sqrt((x+0.5)^2+y^2+z^2), sqrt((x-0.5)^2+y^2+z^2)) - 0.3",
                        "container_min": [-1, -1, -1], "container_max": [1, 1, 1])";
     glint::Ray ray{{-3, 0.05f, 0}, {1, 0, 0}};
-    EXPECT_EQ(crossings(*makeImplicit("{" + f + "}"), ray).size(), 4u);
-    EXPECT_EQ(crossings(*makeImplicit("{" + f + R"(, "max_trace": 1})"), ray).size(), 1u);
-    EXPECT_EQ(crossings(*makeImplicit("{" + f + R"(, "max_trace": 3})"), ray).size(), 3u);
+    EXPECT_EQ(crossingsAlong(*makeImplicit("{" + f + "}"), ray).size(), 4u);
+    EXPECT_EQ(crossingsAlong(*makeImplicit("{" + f + R"(, "max_trace": 1})"), ray).size(), 1u);
+    EXPECT_EQ(crossingsAlong(*makeImplicit("{" + f + R"(, "max_trace": 3})"), ray).size(), 3u);
 }
 
 TEST(Implicit, BlobIsPovRaysField) {
@@ -308,7 +299,7 @@ TEST(Implicit, CsgOperandAndShadows) {
         {"type": "box", "min": [-1, -1, -1], "max": [1, 1, 1]},
         {"type": "implicit", "builtin": "sphere", "radius": 0.5}]}]})");
     const glint::Shape& csg = *scene.shapes[0].shape;
-    std::vector<glint::ShapeHit> hs = crossings(csg, {{-3, 0.1f, 0}, {1, 0, 0}});
+    std::vector<glint::ShapeHit> hs = crossingsAlong(csg, {{-3, 0.1f, 0}, {1, 0, 0}});
     ASSERT_EQ(hs.size(), 4u);
     double x = std::sqrt(0.25 - 0.01);
     EXPECT_FLOAT_EQ(hs[0].p.x, -1);

@@ -3,6 +3,7 @@
 // inner edges, its cost model counts what Embree builds, and the way it takes (Embree's native
 // surface or OpenSubdiv's uniform refinement) is the cheaper one and stays within its pixel
 // error against the "limit" method's render of the same rays.
+#include "subdiv_cages.h"
 #include "test_support.h"
 
 #include "accel/embree_scene.h"
@@ -23,39 +24,8 @@ using glint::Vec3f;
 
 constexpr int kWidth = 160, kHeight = 120;
 
-// tools/chart-subdiv's pinched pentagonal prism: two five-sided caps, five quads.
-const char* kPentagonalPrism =
-    R"("positions": [[1,0,-1],[0.31,0.95,-1],[-0.81,0.59,-1],[-0.81,-0.59,-1],[0.31,-0.95,-1],
-                     [0.5,0.2,1.2],[0.1,0.6,1],[-0.5,0.3,1],[-0.4,-0.3,1.1],[0.2,-0.5,1]],
-       "face_sizes": [5, 5, 4, 4, 4, 4, 4],
-       "indices": [4,3,2,1,0, 5,6,7,8,9, 0,1,6,5, 1,2,7,6, 2,3,8,7, 3,4,9,8, 4,0,5,9])";
-
-// A shallow dome of 128 triangles, 4 wide: the kind of cage (a triangle mesh given to
-// Catmull-Clark) whose every face Embree dices as three patches.
-std::string domeCage() {
-    constexpr int n = 8;
-    std::string positions, indices;
-    for (int i = 0; i <= n; ++i)
-        for (int j = 0; j <= n; ++j) {
-            const double x = -2 + 4.0 * i / n, y = -2 + 4.0 * j / n;
-            char p[96];
-            std::snprintf(p, sizeof p, "%s[%g,%g,%g]", positions.empty() ? "" : ",", x, y,
-                          -0.15 * (x * x + y * y));
-            positions += p;
-        }
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) {
-            const int a = i * (n + 1) + j, b = a + n + 1, c = b + 1, d = a + 1;
-            for (int k : {a, b, c, a, c, d}) {
-                if (!indices.empty()) indices += ',';
-                indices += std::to_string(k);
-            }
-        }
-    std::string sizes = "3";
-    for (int f = 1; f < 2 * n * n; ++f) sizes += ",3";
-    return R"("positions": [)" + positions + R"(], "face_sizes": [)" + sizes +
-           R"(], "indices": [)" + indices + "]";
-}
+using glint::test::domeCage;
+using glint::test::kPentagonalPrism;
 
 glint::SceneDescription sceneOf(const std::string& cage, const std::string& method,
                                 const std::string& position) {
@@ -85,9 +55,9 @@ double maxPixelError(const glint::SceneDescription& desc, const glint::SceneDesc
             if (!accel.intersect(ray, 1e30f, &a) || !reference.intersect(ray, 1e30f, &b)) continue;
             if (dot(a.ng, b.ng) < sameSurface) continue;
             ++compared;
-            worst = std::max(worst, std::abs(dot(glint::Vec3d(a.p) - glint::Vec3d(b.p),
-                                                 glint::Vec3d(b.ng))) /
-                                        double(cone.widthAt(b.t)));
+            worst = std::max(
+                worst, std::abs(dot(glint::Vec3d(a.p) - glint::Vec3d(b.p), glint::Vec3d(b.ng))) /
+                           double(cone.widthAt(b.t)));
         }
     // Far away the chart's cages cover some 100 pixels.
     EXPECT_GT(compared, 50);
@@ -121,8 +91,8 @@ TEST(SubdivAuto, EdgeLevelsCoverANonQuadFacesInnerEdges) {
     cage.edgeCurvature.assign(cage.indices.size(), 2.f);
     const glint::accel::PixelFootprint footprint{{0, 0, 10}, {0, 0.002f}};
     const glint::Transform identity;
-    const std::vector<float> levels = glint::accel::cageEdgeLevels(
-        cage, cage.indices.data(), std::span(&identity, 1), footprint);
+    const std::vector<float> levels =
+        glint::accel::cageEdgeLevels(cage, cage.indices.data(), std::span(&identity, 1), footprint);
     ASSERT_EQ(levels.size(), cage.indices.size());
     Vec3f centre;
     for (int k = 0; k < 5; ++k) centre += cage.positions[size_t(k)] * 0.2f;
@@ -136,8 +106,8 @@ TEST(SubdivAuto, EdgeLevelsCoverANonQuadFacesInnerEdges) {
     }
     // The shared edge: the pentagon's inner edge decides on both faces.
     EXPECT_EQ(levels[0], levels[5 + 3]);
-    const float quadOnly = glint::accel::autoEdgeSegments(cage.positions[5], cage.positions[6],
-                                                          2.f, footprint, 0.5f);
+    const float quadOnly =
+        glint::accel::autoEdgeSegments(cage.positions[5], cage.positions[6], 2.f, footprint, 0.5f);
     EXPECT_EQ(levels[5 + 1], quadOnly);
 }
 
@@ -202,19 +172,19 @@ TEST(SubdivAuto, TakesOpenSubdivWhereItIsCheaperAndEmbreeWhereThatIs) {
         int64_t autoBytes = 0;
         const glint::accel::SubdivisionChoice choice = choiceOf(autoScene, &autoBytes);
         EXPECT_EQ(choice.refined, c.refined) << c.position;
-        std::printf("[subdiv] dome at %s: %s\n", c.position, glint::accel::describe(choice).c_str());
+        std::printf("[subdiv] dome at %s: %s\n", c.position,
+                    glint::accel::describe(choice).c_str());
         // What the two ways measure, built as the fixed methods: uniform at the level auto
         // names, Embree at the finest of auto's edge levels (where auto's levels are all one).
         int64_t osdBytes = 0, embreeBytes = 0;
         {
-            glint::EmbreeScene osd(sceneOf(
-                cage, R"("method": "osd", "level": )" + std::to_string(choice.cost.level),
-                c.position));
-            osdBytes = osd.acceleratorBytes();
-            glint::EmbreeScene embree(
-                sceneOf(cage,
-                        R"("method": "embree", "rate": )" + std::to_string(choice.cost.maxLevel),
+            glint::EmbreeScene osd(
+                sceneOf(cage, R"("method": "osd", "level": )" + std::to_string(choice.cost.level),
                         c.position));
+            osdBytes = osd.acceleratorBytes();
+            glint::EmbreeScene embree(sceneOf(
+                cage, R"("method": "embree", "rate": )" + std::to_string(choice.cost.maxLevel),
+                c.position));
             embreeBytes = embree.acceleratorBytes();
         }
         if (c.refined) {
