@@ -303,6 +303,29 @@ TEST(PovScene, TheCameraLooksWhereItsLookAtSaysWithRightToTheRight) {
     EXPECT_NEAR(top.d.y / -top.d.z, 0.75, 1e-5);
 }
 
+// POV-Ray 3.7 sizes an orthographic camera given an angle (or neither up nor right) as the
+// perspective camera of that angle sees the plane through look_at (camera/orthographic.pov): 35
+// degrees at 10 from look_at make the view 2 tan(17.5 deg) 10 = 6.31 wide.
+TEST(PovScene, AnOrthographicCameraWithAnAngleSeesWhatAPerspectiveOneSeesAtLookAt) {
+    auto halfWidth = [](const std::string& camera) {
+        glint::SceneDescription s = loadPov(camera + "\nsphere { 0, 1 }\n");
+        glint::Ray left = s.camera->generateRay({0, 240}, 640, 480);
+        glint::Ray right = s.camera->generateRay({640, 240}, 640, 480);
+        EXPECT_NEAR(left.d.x, right.d.x, 1e-6);  // parallel rays
+        return 0.5 * std::abs(double(right.o.x) - double(left.o.x));
+    };
+    double h = std::tan(17.5 * 3.14159265358979 / 180) * 10;
+    EXPECT_NEAR(halfWidth("camera { orthographic location <0, 0, -10> look_at 0 "
+                          "right x*4/3 angle 35 }"),
+                h, 1e-4);
+    // Without an angle, right and up as given are the view's size; given neither, the default
+    // right (1.33) grows by the distance to look_at over direction's length (1).
+    EXPECT_NEAR(halfWidth("camera { orthographic location <0, 0, -10> look_at 0 right x*4/3 }"),
+                2.0 / 3, 1e-5);
+    EXPECT_NEAR(halfWidth("camera { orthographic location <0, 0, -10> look_at 0 }"), 0.665 * 10,
+                1e-4);
+}
+
 TEST(PovScene, CsgInverseAndUnionsMapOntoGlintsShapes) {
     glint::SceneDescription s = loadPov(
         "union { sphere { 0, 1 pigment { rgb x } } box { -1, 1 translate 3*x } }\n"

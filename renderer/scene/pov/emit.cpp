@@ -104,7 +104,8 @@ void Parser::emitCamera() {
     Camera c = camera_.value_or(Camera{});
     FileLoc loc = camera_ ? c.loc : FileLoc{path_, 1, 1};
     Vec3d d = c.direction, r = c.right, u = c.up;
-    if (c.angle && c.type == Camera::Type::Perspective)
+    // The angle sets direction's length from right's, for either projection (POV-Ray 3.7).
+    if (c.angle)
         d = scaled(normalized(d), 0.5 * lengthd(r) / std::tan(*c.angle * 3.1415926535897932 / 360));
     if (c.lookAt) {
         // POV-Ray's look_at keeps the lengths of direction, right and up and turns them to look
@@ -125,6 +126,19 @@ void Parser::emitCamera() {
         d = scaled(d, dl);
         r = scaled(r, handedness > 0 ? rl : -rl);
         u = scaled(u, ul);
+    }
+    // An orthographic camera given an angle, or neither up nor right, sees the area a
+    // perspective one would at its look_at: right and up grow by the distance to look_at (POV-Ray's
+    // default <0, 0, 1> when none is given) over direction's length.
+    if (c.type == Camera::Type::Orthographic && (c.angle || (!c.upGiven && !c.rightGiven))) {
+        Vec3d target = c.lookAt.value_or(Vec3d{0, 0, 1});
+        double k1 = lengthd(
+            Vec3d{target.x - c.location.x, target.y - c.location.y, target.z - c.location.z});
+        double k2 = lengthd(d);
+        if (k1 > 0 && k2 > 0) {
+            r = scaled(r, k1 / k2);
+            u = scaled(u, k1 / k2);
+        }
     }
     Vec3d p = c.transform.point(c.location);
     d = c.transform.vector(d);

@@ -100,8 +100,10 @@ Camera Parser::parseCamera(const Camera* base) {
             c.direction = parseVector3();
         } else if (w.is("up")) {
             c.up = parseVector3();
+            c.upGiven = true;
         } else if (w.is("right")) {
             c.right = parseVector3();
+            c.rightGiven = true;
         } else if (w.is("sky")) {
             c.sky = parseVector3();
         } else if (w.is("look_at")) {
@@ -110,7 +112,7 @@ Camera Parser::parseCamera(const Camera* base) {
             c.angle = parseFloat();
             if (accept(",")) parseFloat();
             if (!(*c.angle > 0 && *c.angle < 180))
-                fail(w.loc, "a perspective camera's angle must be between 0 and 180 degrees");
+                fail(w.loc, "a camera's angle must be between 0 and 180 degrees");
         } else if (w.is("aperture") || w.is("blur_samples") || w.is("focal_point") ||
                    w.is("confidence") || w.is("variance")) {
             if (w.is("focal_point"))

@@ -150,6 +150,9 @@ struct Camera {
     Vec3d location{0, 0, 0}, direction{0, 0, 1}, up{0, 1, 0}, right{1.33, 0, 0}, sky{0, 1, 0};
     std::optional<Vec3d> lookAt;
     std::optional<double> angle;
+    // Whether the camera block gave up or right: an orthographic camera given neither (or given
+    // an angle) is sized from its distance to look_at.
+    bool upGiven = false, rightGiven = false;
     Transform transform;
     FileLoc loc;
 };
