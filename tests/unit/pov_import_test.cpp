@@ -223,6 +223,16 @@ TEST(PovErrors, ABadSceneExitsWithStatusTwoAndWritesNothing) {
     EXPECT_EQ(glint::test::readFile(dir + "/out.png"), "keep me");
 }
 
+TEST(PovErrors, FilterOrTransmitPastOneIsClampedWithAWarning) {
+    glint::SceneDescription s = loadPov(
+        "sphere { 0, 1 pigment { rgb 0.5 transmit 100 } }\nsphere { x, 1 pigment { rgbt "
+        "<1, 1, 1, 0.5> } }\n");
+    ASSERT_EQ(s.warnings.size(), 1u);
+    EXPECT_NE(s.warnings[0].find("scene.pov:1:23: warning: filter or transmit outside 0 to 1"),
+              std::string::npos)
+        << s.warnings[0];
+}
+
 TEST(PovErrors, AnUnsupportedFeatureWarnsOnceWithItsLocationAndStrictMakesItAnError) {
     const std::string text =
         "fog { distance 3 color rgb 1 }\nfog { distance 4 color rgb 1 }\n"

@@ -278,6 +278,10 @@ std::string Parser::materialFor(const Texture* tex, const Interior* interior,
         m.params.add("pigment", l, ParamValue::ofObject(std::move(pattern), l));
     } else {
         m.params.add("pigment", l, rgb(c.r, c.g, c.b, l));
+        // POV-Ray lets filter and transmit go past 1 (bwstripe.pov's transmit 100 before the
+        // camera turns every shade into black or white); Glint's surfaces pass at most all.
+        if (!(c.filter >= 0 && c.filter <= 1 && c.transmit >= 0 && c.transmit <= 1))
+            warnOnce(l, "filter or transmit outside 0 to 1 (clamped to that range)");
         num("filter", std::clamp(c.filter, 0.0, 1.0));
         num("transmit", std::clamp(c.transmit, 0.0, 1.0));
     }
