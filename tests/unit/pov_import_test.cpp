@@ -223,6 +223,29 @@ TEST(PovErrors, ABadSceneExitsWithStatusTwoAndWritesNothing) {
     EXPECT_EQ(glint::test::readFile(dir + "/out.png"), "keep me");
 }
 
+TEST(PovErrors, CsgOperandsTexturesThatGlintDropsAreAWarning) {
+    // The difference has no texture: the first operand's is the whole shape's, the second's
+    // is lost.
+    glint::SceneDescription a = loadPov(
+        "difference { box { -1, 1 pigment { rgb x } } sphere { 0, 1.2 pigment { rgb y } } "
+        "}\n");
+    ASSERT_EQ(a.warnings.size(), 1u);
+    EXPECT_NE(a.warnings[0].find("scene.pov:1:46: warning: operands of difference with their own "
+                                 "textures take the first one's"),
+              std::string::npos)
+        << a.warnings[0];
+    // The texture comes from outside (incdemo/sundial.pov's grooves): the operand's is lost too.
+    glint::SceneDescription b = loadPov(
+        "union { difference { box { -1, 1 } sphere { 0, 1.2 pigment { rgb y } } } "
+        "pigment { rgb 1 } }\n");
+    ASSERT_EQ(b.warnings.size(), 1u);
+    EXPECT_NE(b.warnings[0].find("take the difference's for now"), std::string::npos)
+        << b.warnings[0];
+    // Operands without textures of their own lose nothing.
+    EXPECT_TRUE(loadPov("difference { box { -1, 1 } sphere { 0, 1.2 } pigment { rgb 1 } }\n")
+                    .warnings.empty());
+}
+
 TEST(PovErrors, FilterOrTransmitPastOneIsClampedWithAWarning) {
     glint::SceneDescription s = loadPov(
         "sphere { 0, 1 pigment { rgb 0.5 transmit 100 } }\nsphere { x, 1 pigment { rgbt "

@@ -428,19 +428,25 @@ void Parser::emitObject(const Object& o, const Transform& worldFromParent,
             emitObject(c, worldFromObject, tex, interior, worldFromPigment);
         return;
     }
-    if (!o.children.empty() && !tex) {
-        // One material for the whole CSG shape: the first operand's that has one.
-        for (const Object& c : o.children)
-            if (c.texture) {
-                tex = c.texture;
-                worldFromPigment = worldFromObject * c.texture->pigment.worldFromPigment;
-                if (!interior) interior = c.interior;
-                break;
-            }
+    if (!o.children.empty()) {
+        // One material for the whole CSG shape: its own or inherited texture, else the first
+        // operand's that has one. An operand's own texture, which POV-Ray shows on the part of
+        // the surface that operand makes (a difference's cut faces), is then lost: say so,
+        // whether the texture that wins came from the operands or from outside.
+        bool fromOutside = tex != nullptr;
+        if (!tex)
+            for (const Object& c : o.children)
+                if (c.texture) {
+                    tex = c.texture;
+                    worldFromPigment = worldFromObject * c.texture->pigment.worldFromPigment;
+                    if (!interior) interior = c.interior;
+                    break;
+                }
         for (const Object& c : o.children)
             if (c.texture && c.texture != tex) {
-                warnOnce(c.loc, "operands of " + o.type +
-                                    " with their own textures take the first one's for now");
+                warnOnce(c.loc, "operands of " + o.type + " with their own textures take " +
+                                    (fromOutside ? "the " + o.type + "'s" : "the first one's") +
+                                    " for now");
                 break;
             }
     }
