@@ -127,6 +127,32 @@ TEST(PovLanguage, MacrosTakeParametersRecurseAndKeepLocalsLocal) {
               std::string::npos);
 }
 
+// POV-Ray 3.7 passes an identifier argument by reference: #declare on the parameter assigns
+// the caller's identifier, through a macro that passes it on too; an expression argument is a
+// copy, and the parameter's #declare stays in the macro (no global of its name). POV-Ray 3.7
+// prints "5 5 5 - 2" for the same lines (language/macros/macro2.pov turns an object so).
+TEST(PovLanguage, IdentifierArgumentsArePassedByReference) {
+    EXPECT_EQ(debugOf("#macro M(P) #declare P = 5; #end\n#macro N(Q) M(Q) #end\n"
+                      "#declare A = 1; M(A) #declare B = 1; N(B)\n"
+                      "#debug concat(str(A, 0, 0), \" \", str(B, 0, 0))\n"
+                      "M(3) #ifdef (P) #debug \" P\" #else #debug \" -\" #end\n"
+                      "#declare C = 2; M(C + 0) #debug concat(\" \", str(C, 0, 0))"),
+              "5 5 - 2");
+    // An object's declaration ends with its '}', where the macro's body ends too: the object
+    // still reaches the caller's identifier (macro2.pov: 19.8 dB before, 106 dB now).
+    glint::SceneDescription s = loadPov(
+        "#macro Grow(S) #declare S = sphere { 0, 2 } #end\n#declare O = sphere { 0, 1 }\n"
+        "Grow(O)\nobject { O }\n");
+    ASSERT_EQ(s.shapes.size(), 1u);
+    const glint::ShapeRecord& rec = s.shapes[0];
+    EXPECT_NEAR(rec.placements.at(0).renderFromObject.bounds(rec.shape->bounds(0)).upper.x, 2,
+                1e-5);
+    // #local on the parameter leaves the caller's identifier alone.
+    EXPECT_EQ(debugOf("#macro L(P) #local P = 7; #end\n#declare D = 1; L(D)\n"
+                      "#debug str(D, 0, 0)"),
+              "1");
+}
+
 TEST(PovLanguage, ArraysAreIndexedCheckedAndCopiedOnDeclare) {
     EXPECT_EQ(debugOf("#declare A = array[3] {1, 2, 3};\n#declare A[1] = 5;\n"
                       "#declare B = A; #declare B[0] = 100;\n"

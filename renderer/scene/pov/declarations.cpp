@@ -190,6 +190,9 @@ void Parser::declareDirective(const Token& t, bool local) {
         indices = parseIndices(*array, name);
     }
     expect("=");
+    // A macro's parameter passed an identifier is a reference to it (POV-Ray 3.7).
+    std::vector<std::pair<std::string, size_t>> targets;
+    if (!local && !array) targets = parameterTargets(name.text);
     bool needsSemicolon = false;
     Value value = parseAnyValue(&needsSemicolon);
     // An unsupported declaration is still declared: using it names what it was.
@@ -209,6 +212,11 @@ void Parser::declareDirective(const Token& t, bool local) {
         return;
     }
     (void)t;
+    if (!targets.empty()) {
+        for (const auto& [target, scope] : targets)
+            if (scope < scopes_.size()) scopes_[scope][target] = value;
+        return;
+    }
     define(name.text, std::move(value), local);
 }
 

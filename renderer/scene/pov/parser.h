@@ -131,6 +131,9 @@ class Parser {
         FileLoc from;
         std::string name;
         size_t scopes = 0, controls = 0;
+        /// A macro's parameters given a bare identifier, which POV-Ray passes by reference: the
+        /// identifier and the scope it was found in.
+        std::map<std::string, std::pair<std::string, size_t>> references;
     };
     struct Control {
         enum class Kind { If, While, For, Switch } kind;
@@ -168,6 +171,11 @@ class Parser {
     Value parseAnyValue(bool* needsSemicolon);
     void macroDefinition(const Token& t);
     void callMacro(const Token& name, const Macro& macro);
+    /// Where #declare of `name` assigns when it is a parameter of the macro being run: the
+    /// parameter and, through references, the identifiers it stands for (each with its scope);
+    /// empty when it is none. Found before the value is read: reading an object's value to its
+    /// end can leave the macro's body, and its frame.
+    std::vector<std::pair<std::string, size_t>> parameterTargets(const std::string& name) const;
     void ifDirective(const Token& t, bool condition);
     void whileDirective(const Token& t);
     void forDirective(const Token& t);

@@ -277,10 +277,26 @@ void Parser::macroDefinition(const Token& t) {
 void Parser::callMacro(const Token& name, const Macro& macro) {
     expect("(");
     std::vector<Value> args;
+    // An argument that is a bare identifier is passed by reference (POV-Ray 3.7): the name and
+    // the scope that holds it, for #declare in the body.
+    std::vector<std::optional<std::pair<std::string, size_t>>> refs;
     if (!peek().is(")")) {
         do {
+            std::optional<std::pair<std::string, size_t>> ref;
+            const Token& first = peek();
+            const Frame& f = frames_.back();
+            if (first.kind == Token::Kind::Identifier && f.pos + 1 < f.end) {
+                const Token& after = (*f.tokens)[f.pos + 1];
+                if (after.is(",") || after.is(")"))
+                    for (size_t i = scopes_.size(); i-- > 0;)
+                        if (scopes_[i].count(first.text)) {
+                            ref.emplace(first.text, i);
+                            break;
+                        }
+            }
             bool unused = false;
             args.push_back(parseAnyValue(&unused));
+            refs.push_back(std::move(ref));
         } while (accept(","));
     }
     expect(")");
@@ -303,8 +319,33 @@ void Parser::callMacro(const Token& name, const Macro& macro) {
     f.scopes = scopes_.size();
     f.controls = controls_.size();
     scopes_.emplace_back();
-    for (size_t i = 0; i < args.size(); ++i) scopes_.back()[macro.params[i]] = std::move(args[i]);
+    for (size_t i = 0; i < args.size(); ++i) {
+        scopes_.back()[macro.params[i]] = std::move(args[i]);
+        if (refs[i]) f.references[macro.params[i]] = *refs[i];
+    }
     frames_.push_back(std::move(f));
+}
+
+std::vector<std::pair<std::string, size_t>> Parser::parameterTargets(
+    const std::string& name) const {
+    std::vector<std::pair<std::string, size_t>> targets;
+    const Frame* macro = nullptr;
+    for (size_t k = frames_.size(); k-- > 0 && !macro;)
+        if (frames_[k].kind == Frame::Kind::Macro) macro = &frames_[k];
+    if (!macro || !scopes_[macro->scopes].count(name)) return targets;
+    targets.emplace_back(name, macro->scopes);
+    // Follow the reference down, through the parameters of outer macros it names in turn.
+    auto ref = macro->references.find(name);
+    while (ref != macro->references.end()) {
+        targets.push_back(ref->second);
+        const Frame* outer = nullptr;
+        for (const Frame& fr : frames_)
+            if (fr.kind == Frame::Kind::Macro && fr.scopes == ref->second.second) outer = &fr;
+        if (!outer) break;
+        ref = outer->references.find(ref->second.first);
+        if (ref == outer->references.end()) break;
+    }
+    return targets;
 }
 
 // ---- symbols -----------------------------------------------------------------------------------
