@@ -210,27 +210,10 @@ class Blob final : public glint::Shape {
         // the surface to first order.
         double across =
             gl > 0 && std::isfinite(gl) ? (std::abs(g) + field_.evaluationError(p)) / gl : extent_;
-        across = std::min(across, extent_);
-        double along = f.c.hi - f.c.lo;
-        Vec3d err;
-        for (int i = 0; i < 3; ++i)
-            err[i] = std::min(along * std::abs(f.d[i]) + across, extent_) +
-                     glint::gammaD(4) * std::abs(p[i]);
-        // g < 0 inside, so grad g points out of the solid. It must agree with the way the ray
-        // crosses (CSG reads entering from it); where it vanishes or disagrees, the ray's own
-        // direction stands in.
-        bool entering = !f.c.negativeBefore;
-        Vec3d n = gl > 0 && std::isfinite(gl) ? grad / gl : Vec3d{};
-        double nd = glint::dot(n, f.d);
-        if (!(gl > 0) || !std::isfinite(gl) || (entering ? nd >= 0 : nd <= 0))
-            n = f.d * ((entering ? -1 : 1) / glint::length(f.d));
-        hit->t = float(f.c.t);
-        hit->p = Vec3f(p);
-        for (int i = 0; i < 3; ++i)
-            hit->pError[i] = glint::nextFloatUp(
-                float(err[i] + double(glint::gamma(1)) * std::abs(double(hit->p[i]))));
-        hit->ng = hit->ns = glint::normalize(Vec3f(n));
-        hit->uv = {0, 0};
+        Vec3d err = glint::implicit::crossingError(f.c, f.d, p, across, extent_);
+        // g < 0 inside, so grad g points out of the solid.
+        Vec3d n = glint::implicit::crossingNormal(grad, f.d, !f.c.negativeBefore);
+        glint::implicit::writeCrossingHit(f.c.t, p, err, n, hit);
     }
 
     enum Counter { kQueries, kSegments, kCounters };

@@ -403,7 +403,6 @@ class Implicit final : public glint::Shape {
     void fill(const Found& f, glint::ShapeHit* hit) const {
         const im::Container& box = cfg_.container;
         Vec3d p = f.o + f.d * f.c.t;
-        double dn = glint::length(f.d);
         bool entering = !f.c.negativeBefore;
         Vec3d n;
         Vec3d err;
@@ -427,25 +426,10 @@ class Implicit final : public glint::Shape {
                 im::evaluateTape<im::Interval>(cfg_.tape, p.x, p.y, p.z) - im::Interval(cfg_.level);
             double across = gl > 0 && std::isfinite(gl) ? fp.magnitude() / gl : 0;
             if (!std::isfinite(across)) across = box.extent();
-            double along = (f.c.hi - f.c.lo);
-            for (int i = 0; i < 3; ++i)
-                err[i] = std::min(along * std::abs(f.d[i]) + across, box.extent()) +
-                         glint::gammaD(4) * std::abs(p[i]);
-            n = gl > 0 && std::isfinite(gl) ? grad / gl : Vec3d{};
-            // The normal must say which way the ray crosses (CSG reads entering from it); a
-            // gradient that vanishes or disagrees with the sign change (a crease of min/max)
-            // gives way to the ray's own direction.
-            double nd = glint::dot(n, f.d);
-            if (!(gl > 0) || !std::isfinite(gl) || (entering ? nd >= 0 : nd <= 0))
-                n = f.d * ((entering ? -1 : 1) / dn);
+            err = im::crossingError(f.c, f.d, p, across, box.extent());
+            n = im::crossingNormal(grad, f.d, entering);
         }
-        hit->t = float(f.c.t);
-        hit->p = Vec3f(p);
-        for (int i = 0; i < 3; ++i)
-            hit->pError[i] = glint::nextFloatUp(
-                float(err[i] + double(glint::gamma(1)) * std::abs(double(hit->p[i]))));
-        hit->ng = hit->ns = glint::normalize(Vec3f(n));
-        hit->uv = {0, 0};
+        im::writeCrossingHit(f.c.t, p, err, n, hit);
     }
 
     enum Counter { kQueries, kF, kGradient, kInterval, kCounters };

@@ -8,6 +8,7 @@
 
 #include <glint/math.h>
 #include <glint/roots.h>
+#include <glint/shape.h>
 
 #include <algorithm>
 #include <cfloat>
@@ -102,6 +103,43 @@ inline int isolateRoots(const double* c, int n, double lo, double hi, double* ro
         va = vb;
     }
     return count;
+}
+
+/// The error box of the point p of a refined crossing `c` along direction d: the bracket's width
+/// along the ray plus `across`, p's distance to the surface to first order (abs(g) with its
+/// rounding, over abs(grad g)), each axis at most `extent` (the shape's size), and p's rounding.
+inline Vec3d crossingError(const Crossing& c, const Vec3d& d, const Vec3d& p, double across,
+                           double extent) {
+    double along = c.hi - c.lo;
+    Vec3d err;
+    for (int i = 0; i < 3; ++i)
+        err[i] = std::min(along * std::abs(d[i]) + across, extent) + gammaD(4) * std::abs(p[i]);
+    return err;
+}
+
+/// The unit normal of a crossing, grad g / abs(grad g) with g < 0 inside. It must say which way
+/// the ray crosses (CSG reads entering from it): a gradient that vanishes, is not finite or
+/// disagrees with the sign change (a crease of min or max) gives way to the ray's own direction.
+inline Vec3d crossingNormal(const Vec3d& grad, const Vec3d& d, bool entering) {
+    double gl = length(grad);
+    bool usable = gl > 0 && std::isfinite(gl);
+    Vec3d n = usable ? grad / gl : Vec3d{};
+    double nd = dot(n, d);
+    if (!usable || (entering ? nd >= 0 : nd <= 0)) n = d * ((entering ? -1 : 1) / length(d));
+    return n;
+}
+
+/// Writes the hit of a crossing at t, point p, error box err (rounded up with p's float
+/// rounding) and normal n; no uv.
+inline void writeCrossingHit(double t, const Vec3d& p, const Vec3d& err, const Vec3d& n,
+                             ShapeHit* hit) {
+    hit->t = float(t);
+    hit->p = Vec3f(p);
+    for (int i = 0; i < 3; ++i)
+        hit->pError[i] =
+            nextFloatUp(float(err[i] + double(gamma(1)) * std::abs(double(hit->p[i]))));
+    hit->ng = hit->ns = normalize(Vec3f(n));
+    hit->uv = {0, 0};
 }
 
 }  // namespace glint::implicit
