@@ -273,13 +273,8 @@ class Pattern final : public glint::Texture {
     // value's fraction of the way between them.
     double slopeMapped(double value) const {
         if (slopeMap_.empty()) return value;
-        const SlopeEntry* cur = &slopeMap_.back();
-        const SlopeEntry* prev = cur;
-        if (value < slopeMap_.back().value) {
-            cur = prev = &slopeMap_.front();
-            while (value > cur->value) prev = cur++;
-        }
-        if (value == cur->value) prev = cur;
+        const SlopeEntry *prev, *cur;
+        pov::mapNeighbours(slopeMap_, value, &prev, &cur);
         if (prev == cur) return cur->height;
         double t = (value - prev->value) / (cur->value - prev->value);
         double tt = t * t, ttt = tt * t;

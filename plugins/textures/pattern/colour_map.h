@@ -22,6 +22,21 @@ struct MapEntry {
     Rgbft colour;
 };
 
+/// The entries around `value` in a map sorted by non-decreasing value, as POV-Ray's
+/// Search_Blend_Map finds them: below the first entry the first alone, above the last the last,
+/// an entry equal to the value alone (`prev == cur` then), else the pair with prev->value <
+/// value < cur->value. The map has at least one entry.
+template <class Entry>
+void mapNeighbours(const std::vector<Entry>& entries, double value, const Entry** prev,
+                   const Entry** cur) {
+    *cur = *prev = &entries.back();
+    if (value < entries.back().value) {
+        *cur = *prev = &entries.front();
+        while (value > (*cur)->value) *prev = (*cur)++;
+    }
+    if (value == (*cur)->value) *prev = *cur;
+}
+
 class ColourMap {
   public:
     ColourMap() = default;
@@ -29,15 +44,9 @@ class ColourMap {
     explicit ColourMap(std::vector<MapEntry> entries) : entries_(std::move(entries)) {}
 
     Rgbft at(double value) const {
-        // Below the first entry the first colour, above the last the last; between two, the
-        // blend of the pair around the value (an entry equal to the value is taken alone).
-        const MapEntry* cur = &entries_.back();
-        const MapEntry* prev = cur;
-        if (value < entries_.back().value) {
-            cur = prev = &entries_.front();
-            while (value > cur->value) prev = cur++;
-        }
-        if (value == cur->value) prev = cur;
+        // Between two entries the blend of the pair around the value.
+        const MapEntry *prev, *cur;
+        mapNeighbours(entries_, value, &prev, &cur);
         if (prev == cur) return cur->colour;
         double f = (value - prev->value) / (cur->value - prev->value);
         const Rgbft &a = prev->colour, &b = cur->colour;
