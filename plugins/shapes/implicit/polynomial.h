@@ -1,22 +1,16 @@
 // SPDX-License-Identifier: Apache-2.0
-// Exact real-root isolation for polynomial f (the heart, Barth's sextic, any expression of
-// + - * and integer powers): along a ray f is a polynomial in t, whose coefficients the tape
-// yields when evaluated on truncated power series; its real roots are isolated by the
-// monotonic-interval method the torus uses (Yuksel, HPG 2022): the roots of the derivative,
-// found the same way one degree down, split the segment into pieces on which the polynomial is
-// monotonic, so each holds at most one root.
+// Polynomial f (the heart, Barth's sextic, any expression of + - * and integer powers): its
+// degree, and along a ray its coefficients in t, which the tape yields when evaluated on
+// truncated power series. Their real roots are isolated in bracketing.h (isolateRoots).
 #pragma once
 
 #include "bracketing.h"
 #include "tape.h"
 
 #include <glint/math.h>
-#include <glint/roots.h>
 
 #include <algorithm>
 #include <array>
-#include <cfloat>
-#include <cmath>
 #include <vector>
 
 namespace glint::implicit {
