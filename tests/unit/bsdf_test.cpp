@@ -14,6 +14,7 @@
 #include <glint/rng.h>
 #include <glint/shading.h>
 
+#include "common/clearcoat.h"
 #include "common/conductor.h"
 #include "common/dielectric.h"
 #include "common/lambert.h"
@@ -130,6 +131,29 @@ std::string roughName(const char* what, float r) {
     return std::string(what) + "_r" + std::to_string(int(std::lround(r * 100)));
 }
 
+struct PbrCase {
+    const char* name;
+    gm::PbrParameters p;
+};
+
+// KHR_materials_clearcoat over rough and smooth bases, the coat rough or smooth (a delta lobe).
+gm::PbrParameters coated(gm::PbrParameters p, float clearcoat, float clearcoatRoughness) {
+    p.clearcoat = clearcoat;
+    p.clearcoatRoughness = clearcoatRoughness;
+    return p;
+}
+std::vector<PbrCase> coatedCases() {
+    return {
+        {"pbr_coated_plastic", coated({kTint, 0, 0.5f, 1.5f, 0}, 1, 0.3f)},
+        {"pbr_coated_metal", coated({kTint, 1, 0.6f, 1.5f, 0}, 0.6f, 0.1f)},
+        {"pbr_coated_smooth_coat", coated({kTint, 0, 0.7f, 1.5f, 0.4f}, 0.8f, 0)},
+        {"pbr_coated_smooth_base", coated({kTint, 0.3f, 0, 1.5f, 0.5f}, 1, 0.4f)},
+    };
+}
+// Normals of a normal-mapped base and coat, 25 and 20 degrees off the shading normal.
+const Vec3f kBaseNormal = glint::normalize(Vec3f{0.4f, 0.2f, 1});
+const Vec3f kCoatNormal = glint::normalize(Vec3f{-0.25f, 0.25f, 1});
+
 /// Every non-delta lobe of every BSDF, at wo from normal to grazing incidence and from below,
 /// and roughness from 0.05 to 1.
 std::vector<Case> lobeCases() {
@@ -155,10 +179,6 @@ std::vector<Case> lobeCases() {
             cases.push_back(makeCase(roughName("thin_dielectric", r),
                                      erase(gm::ThinDielectric(1.5f, ggx(r))), deg,
                                      glint::roughnessToAlpha(r)));
-    struct PbrCase {
-        const char* name;
-        gm::PbrParameters p;
-    };
     const PbrCase pbrs[] = {
         {"pbr_plastic", {kTint, 0, 0.5f, 1.5f, 0}},
         {"pbr_metal", {kTint, 1, 0.3f, 1.5f, 0}},
@@ -171,6 +191,25 @@ std::vector<Case> lobeCases() {
         for (double deg : {30.0, 80.0, 135.0})
             cases.push_back(makeCase(pc.name, erase(gm::Pbr(pc.p)), deg,
                                      glint::roughnessToAlpha(pc.p.roughness)));
+    // Grazing (80 degrees) for the first only: each case is a million samples in Chi2Lobe.
+    const std::vector<PbrCase> coatedPbrs = coatedCases();
+    for (size_t i = 0; i < coatedPbrs.size(); ++i)
+        for (double deg : {30.0, 80.0, 135.0}) {
+            if (deg == 80 && i > 0) continue;
+            const gm::PbrParameters& p = coatedPbrs[i].p;
+            float alpha = glint::roughnessToAlpha(std::min(p.roughness, p.clearcoatRoughness));
+            cases.push_back(makeCase(coatedPbrs[i].name, erase(gm::CoatedPbr(p)), deg, alpha));
+        }
+    // Normal-mapped: the base's and the coat's normals tilted away from the shading normal (and
+    // from each other), each lobe in its own frame.
+    gm::CoatedPbr mapped(coatedPbrs[0].p);
+    mapped.setNormals(kBaseNormal, kCoatNormal);
+    for (double deg : {30.0, 140.0}) {
+        Case c = makeCase("pbr_coated_mapped", erase(mapped), deg, glint::roughnessToAlpha(0.3f));
+        for (const Vec3f& n : {kBaseNormal, kCoatNormal})
+            c.peaks.push_back(glint::reflect(c.wo, n));
+        cases.push_back(c);
+    }
     return cases;
 }
 
@@ -642,6 +681,9 @@ TEST(Bsdf, ReflectionIsReciprocal) {
         {"thin_dielectric_r50", erase(gm::ThinDielectric(1.5f, ggx(0.5f))), true},
         {"pbr_plastic", erase(gm::Pbr({kTint, 0, 0.5f, 1.5f, 0})), false},
         {"pbr_transmissive", erase(gm::Pbr({kTint, 0.3f, 0.4f, 1.5f, 0.6f})), true},
+        {"pbr_coated", erase(gm::CoatedPbr(coated({kTint, 0, 0.5f, 1.5f, 0}, 0.7f, 0.3f))), false},
+        {"pbr_coated_transmissive",
+         erase(gm::CoatedPbr(coated({kTint, 0.3f, 0.4f, 1.5f, 0.6f}, 1, 0.5f))), true},
     };
     glint::Rng rng(5, 5);
     for (const Named& l : lobes)
@@ -913,6 +955,157 @@ TEST(Pbr, EvalIsTheSpecificationsFormula) {
 }
 
 // ---- The microfacet distribution and Fresnel ----------------------------------------------------
+
+// ---- KHR_materials_clearcoat -------------------------------------------------------------------
+
+TEST(Clearcoat, NoCoatIsTheBaseExactly) {
+    // clearcoat 0 leaves the base's f, pdf and samples as they are, bit for bit.
+    glint::Rng rng(9, 6);
+    for (const PbrCase& pc : coatedCases()) {
+        gm::PbrParameters p = pc.p;
+        p.clearcoat = 0;
+        gm::Pbr base(p);
+        gm::CoatedPbr coatedLobe(p);
+        EXPECT_EQ(coatedLobe.flags(), base.flags()) << pc.name;
+        for (int i = 0; i < 2000; ++i) {
+            Vec3f wo = randomDirection(rng), wi = randomDirection(rng);
+            ASSERT_EQ(coatedLobe.eval(wo, wi), base.eval(wo, wi)) << pc.name;
+            ASSERT_EQ(coatedLobe.pdf(wo, wi), base.pdf(wo, wi)) << pc.name;
+            float uc = rng.uniform();
+            Vec2f u{rng.uniform(), rng.uniform()};
+            BsdfSample a, b;
+            bool okA = coatedLobe.sample(wo, uc, u, &a), okB = base.sample(wo, uc, u, &b);
+            ASSERT_EQ(okA, okB) << pc.name;
+            if (!okA) continue;
+            ASSERT_EQ(a.f, b.f) << pc.name;
+            ASSERT_EQ(a.pdf, b.pdf) << pc.name;
+            ASSERT_EQ(a.wi, b.wi) << pc.name;
+            ASSERT_EQ(a.flags, b.flags) << pc.name;
+        }
+    }
+}
+
+// A base that reflects nothing: black, dielectric, with KHR_materials_specular's factor 0.
+gm::PbrParameters blackBase(float clearcoat, float clearcoatRoughness) {
+    gm::PbrParameters p{Colour(0), 0, 0.5f, 1.5f, 0, 0};
+    return coated(p, clearcoat, clearcoatRoughness);
+}
+
+TEST(Clearcoat, SmoothCoatOnABlackBaseReflectsItsFresnelReflectance) {
+    // All that is reflected is the coat's mirror, clearcoat F(cos theta_o) with Schlick's F of
+    // ior 1.5: 0.04 head-on. Every sample picks the coat (the base's weight is 0), so the
+    // estimate has no variance and agrees to float rounding.
+    EXPECT_NEAR(gm::CoatedPbr::kCoatF0, 0.04f, FLT_EPSILON);
+    for (float clearcoat : {1.f, 0.5f})
+        for (double deg : {0.0, 60.0, 120.0}) {
+            gm::CoatedPbr lobe(blackBase(clearcoat, 0));
+            Vec3f wo = woAt(deg);
+            double m = 1 - std::abs(double(wo.z));
+            double expected = clearcoat * (0.04 + 0.96 * m * m * m * m * m);
+            Albedo a = monteCarloAlbedo(erase(lobe), wo, 1000, 3);
+            EXPECT_NEAR(a.mean.r, expected, 16 * FLT_EPSILON * expected)
+                << "clearcoat " << clearcoat << " at " << deg;
+            EXPECT_EQ(a.mean.r, a.mean.b);
+            BsdfSample s;
+            ASSERT_TRUE(lobe.sample(wo, 0.5f, {0.5f, 0.5f}, &s));
+            EXPECT_EQ(s.flags, BsdfFlags::SpecularReflection);
+            EXPECT_NEAR(s.wi.z, wo.z, FLT_EPSILON);
+        }
+}
+
+// Schlick's Fresnel of ior 1.5, the coat's, as a conductor's Fresnel term.
+struct CoatFresnel {
+    Colour operator()(float cosTheta) const {
+        double m = 1 - std::abs(double(cosTheta));
+        return Colour(float(0.04 + 0.96 * m * m * m * m * m));
+    }
+};
+
+TEST(Clearcoat, RoughCoatOnABlackBaseIsAConductorOfTheCoatsFresnel) {
+    // Over a base that reflects nothing the coat's lobe is all there is: clearcoat times GGX
+    // with Schlick's F at the microfacet normal, which is the conductor lobe with that Fresnel
+    // term (conductor.h, which shares no code with clearcoat.h but the distribution).
+    glint::Rng rng(10, 7);
+    for (float r : {0.3f, 0.7f})
+        for (float clearcoat : {1.f, 0.25f}) {
+            gm::CoatedPbr lobe(blackBase(clearcoat, r));
+            gm::MicrofacetConductor<CoatFresnel> reference(ggx(r), {});
+            for (int i = 0; i < 5000; ++i) {
+                Vec3f wo = randomDirection(rng), wi = randomDirection(rng);
+                if (!glint::sameHemisphere(wo, wi)) wi = gm::mirrorZ(wi);
+                Colour a = lobe.eval(wo, wi), b = reference.eval(wo, wi) * clearcoat;
+                auto fOf = [&](const Vec3f& w) { return double(luminance(lobe.eval(wo, w))); };
+                ASSERT_LE(relativeError(a, b), roundingTolerance(fOf, wi, 1))
+                    << "roughness " << r << ", clearcoat " << clearcoat << ": " << a.r << " vs "
+                    << b.r;
+            }
+        }
+}
+
+TEST(Clearcoat, SmoothCoatOverWhiteLambertTakesItsFresnelOffTheBase) {
+    // A white Lambert base (specular 0) under a smooth coat, seen head-on: the coat mirrors
+    // F(1) = 0.04 and the base reflects (1 - F(wo.h)) / pi over the hemisphere, h the half
+    // vector, at theta / 2 from the normal for wi at theta: 1D quadrature of that, by Simpson.
+    gm::CoatedPbr lobe(coated({Colour(1), 0, 0.5f, 1.5f, 0, 0}, 1, 0));
+    auto fresnel = [](double c) { return 0.04 + 0.96 * std::pow(1 - c, 5); };
+    constexpr int kSteps = 2000;
+    double base = 0;
+    for (int i = 0; i <= kSteps; ++i) {
+        double theta = kPi / 2 * i / kSteps, w = (i == 0 || i == kSteps) ? 1 : i % 2 ? 4 : 2;
+        // (1 - F) / pi cos sin dtheta dphi, over phi: 2 (1 - F) cos sin.
+        base += w * 2 * (1 - fresnel(std::cos(theta / 2))) * std::cos(theta) * std::sin(theta);
+    }
+    base *= kPi / 2 / kSteps / 3;
+    Albedo a = monteCarloAlbedo(erase(lobe), {0, 0, 1}, 200000, 13);
+    EXPECT_NEAR(a.mean.r, 0.04 + base, 4 * a.sigma.r);
+}
+
+TEST(Clearcoat, EmissionIsDimmedByTheCoatsFresnelAtTheView) {
+    gm::CoatedPbr lobe(blackBase(0.5f, 0.2f));
+    EXPECT_FLOAT_EQ(lobe.emissionWeight({0, 0, 1}), 1 - 0.5f * 0.04f);
+    Vec3f wo = woAt(60);
+    EXPECT_FLOAT_EQ(lobe.emissionWeight(wo), float(1 - 0.5 * (0.04 + 0.96 * std::pow(0.5, 5))));
+    EXPECT_EQ(gm::CoatedPbr(blackBase(0, 0)).emissionWeight(wo), 1);
+}
+
+TEST(Clearcoat, MappedBaseReflectsWithTheCosineOfItsOwnNormal) {
+    // A white Lambert base (no coat, specular 0) on a tilted normal nb: what it reflects,
+    // f |cos theta_i| with the cosine in the shading frame, is max(wi.nb, 0) / pi, Lambert's
+    // cosine law about its own normal, and nothing across the shading plane (no leak into the
+    // surface where wi is above the base's plane but below the shading plane).
+    gm::CoatedPbr lobe(coated({Colour(1), 0, 0.5f, 1.5f, 0, 0}, 0, 0));
+    lobe.setNormals(kBaseNormal, {0, 0, 1});
+    glint::Rng rng(12, 8);
+    int leaks = 0;
+    for (int i = 0; i < 5000; ++i) {
+        Vec3f wo = randomDirection(rng), wi = randomDirection(rng);
+        if (glint::dot(wo, kBaseNormal) <= 0 || wo.z <= 0) continue;
+        double cosB = glint::dot(wi, kBaseNormal);
+        double expected = wi.z > 0 ? std::max(0.0, cosB) / kPi : 0;
+        double got = double(lobe.eval(wo, wi).r) * std::abs(wi.z);
+        ASSERT_NEAR(got, expected, 8 * FLT_EPSILON * (1 / kPi))
+            << wi.x << " " << wi.y << " " << wi.z;
+        if (wi.z < 0 && cosB > 0) {
+            ++leaks;
+            EXPECT_EQ(lobe.pdf(wo, wi), 0);
+        }
+    }
+    EXPECT_GT(leaks, 0);
+}
+
+TEST(Clearcoat, MappedCoatMirrorsAboutItsOwnNormal) {
+    // A smooth coat on a tilted normal reflects wo about that normal, and its f |cos theta_i|
+    // in the shading frame is clearcoat F(wo.n), whatever the base's normal.
+    gm::CoatedPbr lobe(blackBase(1, 0));
+    lobe.setNormals(kBaseNormal, kCoatNormal);
+    Vec3f wo = woAt(30);
+    BsdfSample s;
+    ASSERT_TRUE(lobe.sample(wo, 0.5f, {0.5f, 0.5f}, &s));
+    Vec3f expected = glint::reflect(wo, kCoatNormal);
+    EXPECT_LT(angleBetween(s.wi, expected), 1e-5);
+    double m = 1 - double(glint::dot(wo, kCoatNormal));
+    EXPECT_NEAR(s.f.r * std::abs(s.wi.z) / s.pdf, 0.04 + 0.96 * std::pow(m, 5), 1e-6);
+}
 
 TEST(TrowbridgeReitz, NormalsProjectOntoTheSurface) {
     // The projected areas of the microfacets add up to the surface's: the integral of

@@ -57,6 +57,10 @@ struct PbrParameters {
     /// f0 = min(dielectricF0(ior) specularColour, 1) specular to f90 = specular.
     float specular = 1;
     Colour specularColour{1, 1, 1};
+    /// KHR_materials_clearcoat: the coat's weight and perceptual roughness (common/clearcoat.h
+    /// lays the coat over this lobe; Pbr itself does not read them).
+    float clearcoat = 0;
+    float clearcoatRoughness = 0;
 };
 
 /// Schlick's Fresnel from f0 to f90 (KHR_materials_specular's generalisation).
@@ -150,6 +154,14 @@ class Pbr {
             wi = mirrorZ(wi);
         }
         return pdfUpper(wo, wi, lobeProbabilities(wo.z));
+    }
+
+    /// The estimate of the lobes' albedo at cos theta_o that sampling weighs them by (see the
+    /// top of this file): what a layer above weighs this one by against itself.
+    float albedoEstimate(float cosO) const {
+        float c = std::abs(cosO), notFd = 1 - dielectricFresnel(c);
+        return luminance(fresnelSchlick(c, f0_, f90_)) +
+               notFd * (luminance(diffuse_) + luminance(transmitted_));
     }
 
     /// Reflectance at normal incidence of the specular lobe, mix(f0_dielectric, base, metallic).
