@@ -27,6 +27,16 @@
  * | emissive_texture  | texture | null           | emissiveTexture: multiplies emissive         |
  * | normal_texture    | texture | null           | normalTexture: tangent-space normals, raw    |
  * | normal_scale      | float  | 1               | normalTexture.scale: scales the map's x, y   |
+ * | clearcoat         | float  | 0               | KHR_materials_clearcoat clearcoatFactor,     |
+ * |                   |        |                 | 0..1: the coat's weight (0: no coat)         |
+ * | clearcoat_roughness | float | 0              | clearcoatRoughnessFactor, 0..1: GGX alpha =  |
+ * |                   |        |                 | clearcoat_roughness^2                        |
+ * | clearcoat_texture | texture | null           | clearcoatTexture: red multiplies clearcoat   |
+ * | clearcoat_roughness_texture | texture | null  | clearcoatRoughnessTexture: green multiplies  |
+ * |                   |        |                 | clearcoat_roughness                          |
+ * | clearcoat_normal_texture | texture | null     | clearcoatNormalTexture: the coat's normals,  |
+ * |                   |        |                 | raw (without it the coat is not mapped)      |
+ * | clearcoat_normal_scale | float | 1           | clearcoatNormalTexture.scale                 |
  * | alpha             | float  | 1               | coverage: baseColorFactor's alpha, times the |
  * |                   |        |                 | base colour texture's, 0..1                  |
  * | alpha_mode        | string | "opaque"        | glTF's alphaMode: "opaque", "mask" or        |
@@ -51,16 +61,26 @@
  * looked up unfiltered there, before the hit is shaded.
  *
  * With KHR_materials_ior, KHR_materials_specular, KHR_materials_transmission (thin-walled, as
- * without KHR_materials_volume) and KHR_materials_emissive_strength. The BRDF is that of the
- * glTF 2.0 specification's Appendix B: a Lambert base of base_colour (1 - metallic) under a GGX
- * specular layer with height-correlated Smith G, mixed by Schlick's Fresnel at the half vector
- * (fresnel_mix for the dielectric, conductor_fresnel with f0 = base_colour for the metal).
- * transmission replaces that share of the dielectric's diffuse base by the specular lobe
- * transmitted through a thin wall (no refraction: the lobe mirrored through the surface), tinted by
- * base_colour. plugins/materials/common/pbr.h has the formulas and how a lobe is chosen when
- * sampling. Like the specification's, the model does not conserve energy at grazing incidence.
+ * without KHR_materials_volume), KHR_materials_emissive_strength and KHR_materials_clearcoat. The
+ * BRDF is that of the glTF 2.0 specification's Appendix B: a Lambert base of base_colour (1 -
+ * metallic) under a GGX specular layer with height-correlated Smith G, mixed by Schlick's Fresnel
+ * at the half vector (fresnel_mix for the dielectric, conductor_fresnel with f0 = base_colour for
+ * the metal). transmission replaces that share of the dielectric's diffuse base by the specular
+ * lobe transmitted through a thin wall (no refraction: the lobe mirrored through the surface),
+ * tinted by base_colour. plugins/materials/common/pbr.h has the formulas and how a lobe is chosen
+ * when sampling. Like the specification's, the model does not conserve energy at grazing incidence.
  * Two-sided; emits emissive * emissive_strength from both sides, or only along the normal without
  * two_sided_emission; opaque to shadow rays (the path tracer samples the transmission instead).
+ *
+ * clearcoat lays KHR_materials_clearcoat's coat over all of that: a GGX lobe of alpha
+ * clearcoat_roughness^2 with Schlick's Fresnel of ior 1.5 (f0 0.04), mixed in by clearcoat F
+ * (coated = mix(material, coat, clearcoat F)), F at the half vector, which is the
+ * specification's V.Nc for a smooth coat (plugins/materials/common/clearcoat.h says why), and
+ * the emission dimmed by 1 - clearcoat F(V.Nc). The coat lies on the interpolated normal, or on
+ * clearcoat_normal_texture's, never on normal_texture's: a coated surface keeps the interpolated
+ * normal as its shading normal and evaluates the base on its mapped normal and the coat on its
+ * own, each with the cosine of its own normal (so Whitted, which shades with the shading
+ * normal, does not see normal_texture on a coated surface).
  *
  * The defaults differ from glTF's factors (base colour 1, metallic 1, roughness 1), which
  * multiply textures; these describe a plain grey plastic.
@@ -70,10 +90,13 @@
  * f0 = mix(((ior - 1) / (ior + 1))^2, base_colour, metallic), transmission = base_colour
  * (1 - metallic) transmission with ior 1 (straight through) and no Fresnel weighting, and a Phong
  * highlight of strength the luminance of f0 and phong_size (1 / alpha^2 - 1) / 2 (at least 1);
+ * a coat takes c = 0.04 clearcoat off pigment, transmission and that reflection and adds
+ * c (1 - clearcoat_roughness) to the reflection;
  * the emission is Material::emitted(), which the classic finish has no term for.
  */
 #include <glint/glint.h>
 
+#include "common/clearcoat.h"
 #include "common/lobe_material.h"
 #include "common/lookup_cache.h"
 #include "common/material_params.h"
@@ -82,6 +105,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 namespace {
 
@@ -91,16 +115,39 @@ using glint::SurfaceHit;
 using glint::Vec3f;
 
 // The classic finish the Whitted integrator renders the material with (see the doc block).
-glint::ClassicFinish classicOf(const gm::PbrParameters& p, const gm::Pbr& lobe) {
+glint::ClassicFinish classicOf(const gm::PbrParameters& p, const gm::CoatedPbr& lobe) {
     float dielectric = 1 - p.metallic;
+    const Colour& f0 = lobe.base().f0();
+    // What the coat reflects head-on is taken off the rest and mirrored by itself.
+    float coat = gm::CoatedPbr::kCoatF0 * p.clearcoat;
     glint::ClassicFinish finish = gm::blankFinish();
-    finish.pigment = p.baseColour * (dielectric * (1 - p.transmission));
+    finish.pigment = p.baseColour * (dielectric * (1 - p.transmission) * (1 - coat));
     finish.diffuse = 1;
-    finish.setReflection(lobe.f0() * (1 - p.roughness));
-    finish.transmission = p.baseColour * (dielectric * p.transmission);
+    finish.setReflection(f0 * ((1 - p.roughness) * (1 - coat)) +
+                         Colour(coat * (1 - p.clearcoatRoughness)));
+    finish.transmission = p.baseColour * (dielectric * p.transmission * (1 - coat));
     finish.ior = 1;
-    gm::addHighlight(glint::roughnessToAlpha(p.roughness), glint::luminance(lobe.f0()), &finish);
+    gm::addHighlight(glint::roughnessToAlpha(p.roughness), glint::luminance(f0), &finish);
     return finish;
+}
+
+// The tangent-space normal `texel` of a normal map at `hit`, scaled by `scale`, in render
+// space; nothing where the hit has no uv frame or the normal would turn away from ng.
+std::optional<Vec3f> mappedNormal(const SurfaceHit& hit, const Colour& texel, float scale) {
+    Vec3f local{(2 * texel.r - 1) * scale, (2 * texel.g - 1) * scale, 2 * texel.b - 1};
+    Vec3f n = hit.ns;
+    Vec3f tangent = hit.dpdu - n * glint::dot(n, hit.dpdu);
+    float len = glint::length(tangent);
+    if (!(len > 0) || !std::isfinite(len)) return std::nullopt;
+    tangent = tangent / len;
+    Vec3f bitangent = glint::cross(n, tangent);
+    if (glint::dot(bitangent, hit.dpdv) < 0) bitangent = -bitangent;
+    Vec3f mapped = tangent * local.x + bitangent * local.y + n * local.z;
+    float mappedLength = glint::length(mapped);
+    if (!(mappedLength > 0) || !std::isfinite(mappedLength)) return std::nullopt;
+    mapped = mapped / mappedLength;
+    if (glint::dot(mapped, hit.ng) <= 0) return std::nullopt;
+    return mapped;
 }
 
 class Pbr final : public glint::Material, public glint::ClassicShading {
@@ -115,6 +162,8 @@ class Pbr final : public glint::Material, public glint::ClassicShading {
         p.transmission = gm::floatIn(params, "transmission", 0, 1);
         p.specular = gm::floatIn(params, "specular", 0, 1);
         p.specularColour = gm::nonNegativeColour(params, "specular_colour");
+        p.clearcoat = gm::floatIn(params, "clearcoat", 0, 1);
+        p.clearcoatRoughness = gm::floatIn(params, "clearcoat_roughness", 0, 1);
         Colour emissive = gm::nonNegativeColour(params, "emissive");
         float strength = params.getFloat("emissive_strength");
         if (!(strength >= 0) || !std::isfinite(strength))
@@ -128,6 +177,10 @@ class Pbr final : public glint::Material, public glint::ClassicShading {
         m->emissiveTexture_ = params.getTexture("emissive_texture");
         m->normalTexture_ = params.getTexture("normal_texture");
         m->normalScale_ = params.getFloat("normal_scale");
+        m->clearcoatTexture_ = params.getTexture("clearcoat_texture");
+        m->clearcoatRoughnessTexture_ = params.getTexture("clearcoat_roughness_texture");
+        m->clearcoatNormalTexture_ = params.getTexture("clearcoat_normal_texture");
+        m->clearcoatNormalScale_ = params.getFloat("clearcoat_normal_scale");
         m->alpha_ = gm::floatIn(params, "alpha", 0, 1);
         m->alphaCutoff_ = gm::floatIn(params, "alpha_cutoff", 0, 1);
         std::string mode = params.getString("alpha_mode");
@@ -141,10 +194,13 @@ class Pbr final : public glint::Material, public glint::ClassicShading {
             params.error("alpha_mode",
                          "must be \"opaque\", \"mask\" or \"blend\", not \"" + mode + "\"");
         if (!std::isfinite(m->normalScale_)) params.error("normal_scale", "must be finite");
+        if (!std::isfinite(m->clearcoatNormalScale_))
+            params.error("clearcoat_normal_scale", "must be finite");
         return m.release();
     }
 
-    explicit Pbr(const gm::PbrParameters& p) : base_(p), lobe_(p), finish_(classicOf(p, lobe_)) {}
+    explicit Pbr(const gm::PbrParameters& p)
+        : base_(p), lobe_(p), finish_(classicOf(p, lobe_)), coated_(p.clearcoat > 0) {}
 
     glint::BsdfFlags flags() const override {
         glint::BsdfFlags f = lobe_.flags();
@@ -152,6 +208,8 @@ class Pbr final : public glint::Material, public glint::ClassicShading {
         if (metallicRoughnessTexture_)
             f = f | glint::BsdfFlags::Glossy | glint::BsdfFlags::Specular |
                 glint::BsdfFlags::Diffuse;
+        if (coated_ && clearcoatRoughnessTexture_)
+            f = f | glint::BsdfFlags::Glossy | glint::BsdfFlags::Specular;
         return f;
     }
     Colour eval(const SurfaceHit& hit, const Vec3f& wo, const Vec3f& wi) const override {
@@ -168,8 +226,10 @@ class Pbr final : public glint::Material, public glint::ClassicShading {
     Colour emitted(const SurfaceHit& hit, const Vec3f& wo) const override {
         // wo is local to the shading frame, whose normal is on the geometric normal's side.
         if (!twoSidedEmission_ && wo.z <= 0) return {};
-        if (emissiveTexture_) return emission_ * emissiveTexture_->eval(hit.textureQuery()).rgb;
-        return emission_;
+        Colour e = emission_;
+        if (emissiveTexture_) e = e * emissiveTexture_->eval(hit.textureQuery()).rgb;
+        if (coated_) e = e * (variesAt(hit) ? lobeAt(hit) : lobe_).emissionWeight(wo);
+        return e;
     }
     bool isEmissive() const override { return !emission_.isBlack(); }
 
@@ -191,53 +251,55 @@ class Pbr final : public glint::Material, public glint::ClassicShading {
         return alphaMode_ == AlphaMode::Mask ? a < alphaCutoff_ : u >= a;
     }
 
+    // A coated surface keeps the interpolated normal as its shading normal: the coat is on it
+    // unless it has a normal map of its own, and both lobes' normals are mapped from it
+    // (lobeAt).
     void perturbShading(SurfaceHit* hit) const override {
-        if (!normalTexture_) return;
+        if (!normalTexture_ || coated_) return;
         Colour t = normalTexture_->eval(hit->textureQuery()).rgb;
-        Vec3f local{(2 * t.r - 1) * normalScale_, (2 * t.g - 1) * normalScale_, 2 * t.b - 1};
-        Vec3f n = hit->ns;
-        Vec3f tangent = hit->dpdu - n * glint::dot(n, hit->dpdu);
-        float len = glint::length(tangent);
-        if (!(len > 0) || !std::isfinite(len)) return;  // no uv parametrisation: no frame
-        tangent = tangent / len;
-        Vec3f bitangent = glint::cross(n, tangent);
-        if (glint::dot(bitangent, hit->dpdv) < 0) bitangent = -bitangent;
-        Vec3f mapped = tangent * local.x + bitangent * local.y + n * local.z;
-        float mappedLength = glint::length(mapped);
-        if (!(mappedLength > 0) || !std::isfinite(mappedLength)) return;
-        mapped = mapped / mappedLength;
-        if (glint::dot(mapped, hit->ng) <= 0) return;
-        hit->ns = mapped;
+        if (std::optional<Vec3f> n = mappedNormal(*hit, t, normalScale_)) hit->ns = *n;
     }
 
     const glint::ClassicShading* classicShading() const override { return this; }
     glint::ClassicFinish classic(const SurfaceHit& hit) const override {
         if (!variesAt(hit)) return finish_;
-        gm::PbrParameters p = parametersAt(hit);
-        return classicOf(p, gm::Pbr(p));
+        gm::PbrParameters p = lookupAt(hit).p;
+        return classicOf(p, gm::CoatedPbr(p));
     }
 
   private:
     enum class AlphaMode { Opaque, Mask, Blend };
 
-    bool textured() const { return baseColourTexture_ || metallicRoughnessTexture_; }
+    // The parameters at a query, and the texels of the normal maps a coated surface applies in
+    // its lobes (the shading normal is left as it is for it: perturbShading).
+    struct Lookup {
+        gm::PbrParameters p;
+        Colour normal, coatNormal;
+    };
+
+    bool coatNormalMapped() const { return coated_ && (normalTexture_ || clearcoatNormalTexture_); }
+    bool textured() const {
+        return baseColourTexture_ || metallicRoughnessTexture_ ||
+               (coated_ && (clearcoatTexture_ || clearcoatRoughnessTexture_)) || coatNormalMapped();
+    }
     bool variesAt(const SurfaceHit& hit) const {
         return textured() || hit.vertexColour != Colour(1);
     }
 
-    gm::PbrParameters parametersAt(const SurfaceHit& hit) const {
-        gm::PbrParameters p = base_;
+    Lookup lookupAt(const SurfaceHit& hit) const {
+        Lookup l{base_, {}, {}};
         if (textured()) {
             // Several calls at one hit look up the same texels: once per thread and query.
-            thread_local gm::LookupCache<gm::PbrParameters> cache;
-            p = cache.get(lookupKey_, hit.textureQuery(),
+            thread_local gm::LookupCache<Lookup> cache;
+            l = cache.get(lookupKey_, hit.textureQuery(),
                           [this](const glint::TextureQuery& q) { return lookUp(q); });
         }
-        p.baseColour = gm::clampUnit(p.baseColour * hit.vertexColour);
-        return p;
+        l.p.baseColour = gm::clampUnit(l.p.baseColour * hit.vertexColour);
+        return l;
     }
-    gm::PbrParameters lookUp(const glint::TextureQuery& q) const {
-        gm::PbrParameters p = base_;
+    Lookup lookUp(const glint::TextureQuery& q) const {
+        Lookup l{base_, {}, {}};
+        gm::PbrParameters& p = l.p;
         if (baseColourTexture_)
             p.baseColour = gm::clampUnit(p.baseColour * baseColourTexture_->eval(q).rgb);
         if (metallicRoughnessTexture_) {
@@ -245,13 +307,37 @@ class Pbr final : public glint::Material, public glint::ClassicShading {
             p.roughness = std::clamp(p.roughness * mr.g, 0.f, 1.f);
             p.metallic = std::clamp(p.metallic * mr.b, 0.f, 1.f);
         }
-        return p;
+        if (coated_) {
+            if (clearcoatTexture_)
+                p.clearcoat = std::clamp(p.clearcoat * clearcoatTexture_->eval(q).rgb.r, 0.f, 1.f);
+            if (clearcoatRoughnessTexture_)
+                p.clearcoatRoughness = std::clamp(
+                    p.clearcoatRoughness * clearcoatRoughnessTexture_->eval(q).rgb.g, 0.f, 1.f);
+            if (normalTexture_) l.normal = normalTexture_->eval(q).rgb;
+            if (clearcoatNormalTexture_) l.coatNormal = clearcoatNormalTexture_->eval(q).rgb;
+        }
+        return l;
     }
-    gm::Pbr lobeAt(const SurfaceHit& hit) const { return gm::Pbr(parametersAt(hit)); }
+    gm::CoatedPbr lobeAt(const SurfaceHit& hit) const {
+        Lookup l = lookupAt(hit);
+        gm::CoatedPbr lobe(l.p);
+        if (coatNormalMapped()) {
+            // In the frame the host hands directions in; a map that gives no normal leaves it.
+            glint::Frame frame = glint::Frame::fromNormal(hit.ns);
+            auto local = [&](const glint::Texture* t, const Colour& texel, float scale) {
+                std::optional<Vec3f> n = t ? mappedNormal(hit, texel, scale) : std::nullopt;
+                return n ? glint::normalize(frame.toLocal(*n)) : Vec3f{0, 0, 1};
+            };
+            lobe.setNormals(local(normalTexture_, l.normal, normalScale_),
+                            local(clearcoatNormalTexture_, l.coatNormal, clearcoatNormalScale_));
+        }
+        return lobe;
+    }
 
     gm::PbrParameters base_;
-    gm::Pbr lobe_;
+    gm::CoatedPbr lobe_;
     glint::ClassicFinish finish_;
+    bool coated_ = false;
     Colour emission_;
     bool twoSidedEmission_ = true;
     const glint::Texture* baseColourTexture_ = nullptr;
@@ -259,6 +345,10 @@ class Pbr final : public glint::Material, public glint::ClassicShading {
     const glint::Texture* emissiveTexture_ = nullptr;
     const glint::Texture* normalTexture_ = nullptr;
     float normalScale_ = 1;
+    const glint::Texture* clearcoatTexture_ = nullptr;
+    const glint::Texture* clearcoatRoughnessTexture_ = nullptr;
+    const glint::Texture* clearcoatNormalTexture_ = nullptr;
+    float clearcoatNormalScale_ = 1;
     float alpha_ = 1, alphaCutoff_ = 0.5f;
     AlphaMode alphaMode_ = AlphaMode::Opaque;
     uint64_t lookupKey_ = gm::newLookupKey();
@@ -288,6 +378,16 @@ constexpr glint::ParamSpec kParams[] = {
     {"emissive_texture", glint::ParamType::Texture, "null", "emissiveTexture: multiplies emissive"},
     {"normal_texture", glint::ParamType::Texture, "null", "normalTexture: tangent-space normals"},
     {"normal_scale", glint::ParamType::Float, "1", "normalTexture.scale"},
+    {"clearcoat", glint::ParamType::Float, "0", "KHR_materials_clearcoat clearcoatFactor, 0..1"},
+    {"clearcoat_roughness", glint::ParamType::Float, "0",
+     "clearcoatRoughnessFactor, 0..1 (GGX alpha = clearcoat_roughness^2)"},
+    {"clearcoat_texture", glint::ParamType::Texture, "null",
+     "clearcoatTexture: red multiplies clearcoat"},
+    {"clearcoat_roughness_texture", glint::ParamType::Texture, "null",
+     "clearcoatRoughnessTexture: green multiplies clearcoat_roughness"},
+    {"clearcoat_normal_texture", glint::ParamType::Texture, "null",
+     "clearcoatNormalTexture: the coat's tangent-space normals"},
+    {"clearcoat_normal_scale", glint::ParamType::Float, "1", "clearcoatNormalTexture.scale"},
     {"alpha", glint::ParamType::Float, "1", "coverage (baseColorFactor's alpha), 0..1"},
     {"alpha_mode", glint::ParamType::String, "\"opaque\"",
      "\"opaque\", \"mask\" (absent where alpha < alpha_cutoff) or \"blend\""},

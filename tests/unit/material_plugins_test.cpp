@@ -49,6 +49,8 @@ TEST(MaterialPlugins, RejectBadParameters) {
                          Bad{"pbr", R"({"ior": 0.9})", "ior"},
                          Bad{"pbr", R"({"transmission": -1})", "transmission"},
                          Bad{"pbr", R"({"emissive": [-1, 0, 0]})", "emissive"},
+                         Bad{"pbr", R"({"clearcoat": 1.5})", "clearcoat"},
+                         Bad{"pbr", R"({"clearcoat_roughness": -0.1})", "clearcoat_roughness"},
                          Bad{"pbr", R"({"emissive_strength": -2})", "emissive_strength"},
                          Bad{"classic", R"({"filter": 1.5})", "filter"},
                          Bad{"classic", R"({"transmit": -0.1})", "transmit"},
@@ -235,6 +237,57 @@ TEST(MaterialPlugins, PbrEmitsAndMapsMetallicRoughnessToTheClassicFinish) {
     auto plain = material("pbr", "{}");
     EXPECT_FALSE(plain->isEmissive());
     EXPECT_TRUE(plain->emitted(kHit, kWo).isBlack());
+}
+
+// A smooth coat over a base that reflects nothing, its coat and base normal maps constant
+// textures of `coatNormal` and `baseNormal` (tangent-space rgb, or none where empty).
+const glint::Material* coatedMaterial(glint::SceneDescription* scene, const std::string& coatNormal,
+                                      const std::string& baseNormal) {
+    std::string maps;
+    if (!coatNormal.empty())
+        maps +=
+            R"(, "clearcoat_normal_texture": {"type": "constant", "value": )" + coatNormal + "}";
+    if (!baseNormal.empty())
+        maps += R"(, "normal_texture": {"type": "constant", "value": )" + baseNormal + "}";
+    *scene = glint::test::loadScene(R"({"camera": {"type": "perspective"},
+      "materials": [{"name": "m", "type": "pbr", "base_colour": 0, "specular": 0,
+                     "emissive": [1, 1, 1], "clearcoat": 1, "clearcoat_roughness": 0)" +
+                                    maps + R"(}],
+      "shapes": [{"type": "sphere", "material": "m"}]})");
+    return scene->namedMaterials.at("m");
+}
+
+TEST(MaterialPlugins, PbrCoatLiesOnItsOwnNormalMapOrTheInterpolatedNormal) {
+    // A hit with the shading frame's axes as its tangents: the maps' tangent space is the frame.
+    glint::SurfaceHit hit;
+    hit.ng = hit.ns = {0, 0, 1};
+    hit.dpdu = {1, 0, 0};
+    hit.dpdv = {0, 1, 0};
+    const Vec3f wo{0, 0, 1};
+    glint::SceneDescription scene;
+    // The coat's map (0.75, 0.5, 1) is the normal (0.5, 0, 1): the mirror about it.
+    const glint::Material* m = coatedMaterial(&scene, "[0.75, 0.5, 1]", "");
+    glint::SurfaceHit h = hit;
+    m->perturbShading(&h);
+    EXPECT_EQ(h.ns, hit.ns);
+    glint::BsdfSample s;
+    ASSERT_TRUE(m->sample(h, wo, 0.5f, {0.5f, 0.5f}, &s));
+    Vec3f n = glint::normalize(Vec3f{0.5f, 0, 1});
+    Vec3f expected = glint::reflect(wo, n);
+    EXPECT_NEAR(s.wi.x, expected.x, 1e-6);
+    EXPECT_NEAR(s.wi.z, expected.z, 1e-6);
+    // Emission is dimmed by the coat's Fresnel at wo.n.
+    double f = 0.04 + 0.96 * std::pow(1 - double(n.z), 5);
+    EXPECT_NEAR(m->emitted(h, wo).r, 1 - f, 1e-6);
+    // The base's map alone leaves the coat on the interpolated normal: straight back. The
+    // shading normal is not replaced on a coated surface.
+    m = coatedMaterial(&scene, "", "[0.75, 0.5, 1]");
+    h = hit;
+    m->perturbShading(&h);
+    EXPECT_EQ(h.ns, hit.ns);
+    ASSERT_TRUE(m->sample(h, wo, 0.5f, {0.5f, 0.5f}, &s));
+    EXPECT_EQ(s.wi, wo);
+    EXPECT_NEAR(m->emitted(h, wo).r, 0.96, 1e-6);
 }
 
 }  // namespace

@@ -104,6 +104,36 @@ TEST(PathTracer, GlassSphereInAFurnaceLosesNothing) {
     EXPECT_NEAR(m.r, 0.5f, 0.0025f);
 }
 
+TEST(PathTracer, ClearcoatedBlackSphereReflectsTheCoatsFresnel) {
+    // A black pbr sphere that reflects nothing of its own (specular 0) under a smooth coat, in
+    // an environment of radiance 1: a point at angle theta from the view reflects the coat's
+    // clearcoat F(cos theta), Schlick's of ior 1.5, 0.04 head-on. Seen through one orthographic
+    // pixel kPixel wide, whose normals span kPixel / cos theta radians around the centre's, over
+    // which F changes by at most its slope 5 (1 - f0) (1 - cos)^4 sin per radian.
+    constexpr double kPixel = 1e-4;
+    for (double clearcoat : {1.0, 0.5})
+        for (double x : {0.0, 0.866}) {
+            char buf[1024];
+            std::snprintf(buf, sizeof buf, R"({"render": {"resolution": [1, 1], "spp": 4},
+              "camera": {"type": "orthographic", "position": [%.9g, 0, 5],
+                         "look_at": [%.9g, 0, 0], "height": %.9g},
+              "integrator": {"type": "path"},
+              "lights": [{"type": "environment", "colour": 1}],
+              "materials": [{"name": "m", "type": "pbr", "base_colour": 0, "specular": 0,
+                             "clearcoat": %.9g, "clearcoat_roughness": 0}],
+              "shapes": [{"type": "sphere", "radius": 1, "material": "m"}]})",
+                          x, x, kPixel, clearcoat);
+            double cosTheta = std::sqrt(1 - x * x), m = 1 - cosTheta;
+            double expected = clearcoat * (0.04 + 0.96 * std::pow(m, 5));
+            double slope = 5 * 0.96 * std::pow(m, 4) * x;
+            Colour c = pixel(render(loadScene(buf)).image, 0, 0);
+            double tolerance = clearcoat * slope * kPixel / cosTheta + 1e-6;
+            EXPECT_NEAR(c.r, expected, tolerance) << "clearcoat " << clearcoat << " at x " << x;
+            EXPECT_EQ(c.r, c.g);
+            EXPECT_EQ(c.r, c.b);
+        }
+}
+
 TEST(PathTracer, RussianRouletteKeepsTheEstimateUnbiased) {
     // Roulette from the first bounce on: a path leaving the grey sphere survives with
     // probability 0.5 and must then count twice, or the sphere comes out darker than 0.5 * 1.
