@@ -40,11 +40,12 @@ std::string number(double v) {
 bool isSupportedExtension(std::string_view name) {
     // KHR_mesh_quantization only widens the component types allowed for attributes, and every
     // component type is read.
-    constexpr std::array<std::string_view, 8> kSupported = {
+    constexpr std::array<std::string_view, 9> kSupported = {
         "KHR_lights_punctual",        "KHR_materials_ior",
         "KHR_materials_transmission", "KHR_materials_emissive_strength",
         "EXT_mesh_gpu_instancing",    "KHR_mesh_quantization",
-        "KHR_texture_transform",      "KHR_materials_specular"};
+        "KHR_texture_transform",      "KHR_materials_specular",
+        "KHR_materials_clearcoat"};
     for (std::string_view s : kSupported)
         if (s == name) return true;
     return false;

@@ -50,6 +50,7 @@ struct Factors {
     Vec3d specularColour{1, 1, 1};
     Vec3d emissive{0, 0, 0};
     double emissiveStrength = 1;
+    double clearcoat = 0, clearcoatRoughness = 0;
 };
 
 // glTF's metallic-roughness model is Glint's pbr material, factor for factor.
@@ -67,6 +68,8 @@ ObjectDesc pbrMaterial(const Factors& f, const std::string& file) {
     add(d, "specular_colour", f.specularColour);
     add(d, "emissive", f.emissive);
     add(d, "emissive_strength", f.emissiveStrength);
+    add(d, "clearcoat", f.clearcoat);
+    add(d, "clearcoat_roughness", f.clearcoatRoughness);
     return d;
 }
 
@@ -103,6 +106,52 @@ double extensionNumber(const tinygltf::Material& m, const char* ext, const char*
     std::string at = ptr + "/extensions/" + ext + "/" + key;
     if (!v.IsNumber()) fail(file, "must be a number", at);
     return v.GetNumberAsDouble();
+}
+
+// A textureInfo inside a material extension, which tinygltf leaves as JSON (a normalTextureInfo
+// has a scale besides).
+struct ExtensionTexture {
+    int index = -1, texCoord = 0;
+    tinygltf::ExtensionMap extensions;
+    double scale = 1;
+};
+
+// A non-negative integer that fits an int.
+int indexIn(const tinygltf::Value& v, const std::string& file, const std::string& ptr) {
+    double x = v.IsNumber() ? v.GetNumberAsDouble() : -1;
+    if (!(x >= 0 && x <= std::numeric_limits<int>::max() && x == std::floor(x)))
+        fail(file, "must be a non-negative integer", ptr);
+    return int(x);
+}
+
+// The texture `key` of material extension `ext` (empty: index -1); `at` is its pointer.
+ExtensionTexture extensionTexture(const tinygltf::Material& m, const char* ext, const char* key,
+                                  const std::string& file, const std::string& at) {
+    ExtensionTexture t;
+    auto it = m.extensions.find(ext);
+    if (it == m.extensions.end() || !it->second.IsObject() || !it->second.Has(key)) return t;
+    const tinygltf::Value& v = it->second.Get(key);
+    if (!v.IsObject()) fail(file, "must be an object (a textureInfo)", at);
+    if (!v.Has("index")) fail(file, "has no index", at);
+    t.index = indexIn(v.Get("index"), file, at + "/index");
+    if (v.Has("texCoord")) t.texCoord = indexIn(v.Get("texCoord"), file, at + "/texCoord");
+    if (v.Has("scale")) {
+        const tinygltf::Value& s = v.Get("scale");
+        if (!s.IsNumber() || !std::isfinite(s.GetNumberAsDouble()))
+            fail(file, "must be a finite number", at + "/scale");
+        t.scale = s.GetNumberAsDouble();
+    }
+    if (v.Has("extensions")) {
+        const tinygltf::Value& e = v.Get("extensions");
+        if (!e.IsObject()) fail(file, "must be an object", at + "/extensions");
+        for (const std::string& name : e.Keys()) t.extensions[name] = e.Get(name);
+    }
+    return t;
+}
+
+// The material extensions whose textures the pbr material applies.
+bool texturesApplied(const std::string& extension) {
+    return extension == "KHR_materials_clearcoat";
 }
 
 }  // namespace
@@ -149,6 +198,8 @@ ObjectDesc materialDesc(const tinygltf::Model& model, size_t index, const std::s
     }
     f.emissiveStrength =
         ext("KHR_materials_emissive_strength", "emissiveStrength", 1, 0, kUnbounded);
+    f.clearcoat = ext("KHR_materials_clearcoat", "clearcoatFactor", 0, 0, 1);
+    f.clearcoatRoughness = ext("KHR_materials_clearcoat", "clearcoatRoughnessFactor", 0, 0, 1);
     ObjectDesc d = pbrMaterial(f, file);
     auto slot = [&](const char* param, const auto& info, const char* colourSpace,
                     const std::string& slotPtr) {
@@ -168,6 +219,19 @@ ObjectDesc materialDesc(const tinygltf::Model& model, size_t index, const std::s
             fail(file, "must be finite", ptr + "/normalTexture/scale");
         add(d, "normal_scale", m.normalTexture.scale);
     }
+    // The coat's textures are read, and their errors reported, whatever the factors.
+    std::string coat = ptr + "/extensions/KHR_materials_clearcoat";
+    auto coatSlot = [&](const char* param, const char* key) {
+        ExtensionTexture t =
+            extensionTexture(m, "KHR_materials_clearcoat", key, file, coat + "/" + key);
+        slot(param, t, "raw", coat + "/" + key);
+        return t;
+    };
+    coatSlot("clearcoat_texture", "clearcoatTexture");
+    coatSlot("clearcoat_roughness_texture", "clearcoatRoughnessTexture");
+    if (ExtensionTexture n = coatSlot("clearcoat_normal_texture", "clearcoatNormalTexture");
+        n.index >= 0)
+        add(d, "clearcoat_normal_scale", n.scale);
     return d;
 }
 
@@ -200,7 +264,7 @@ std::vector<std::string> unappliedTextureSlots(const tinygltf::Material& m) {
     if (m.occlusionTexture.index >= 0) slots.emplace_back("occlusionTexture");
     // Textures of extensions are objects with an "index" inside the extension's object.
     for (const auto& [name, value] : m.extensions) {
-        if (!value.IsObject()) continue;
+        if (!value.IsObject() || texturesApplied(name)) continue;
         for (const std::string& key : value.Keys())
             if (const tinygltf::Value& v = value.Get(key); v.IsObject() && v.Has("index"))
                 slots.push_back(std::string(name).append(".").append(key));

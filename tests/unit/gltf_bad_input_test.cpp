@@ -197,6 +197,43 @@ TEST_F(GltfBadInput, FactorOutOfRange) {
         "must be from 0 to 1, not 2", "/materials/0/pbrMetallicRoughness/metallicFactor");
 }
 
+TEST_F(GltfBadInput, ClearcoatFactorsOutOfRange) {
+    for (const char* key : {"clearcoatFactor", "clearcoatRoughnessFactor"})
+        expectBroken(
+            [&](GltfWriter& w) {
+                w.json["extensionsUsed"] = {"KHR_materials_clearcoat"};
+                w.json["materials"] = {
+                    {{"extensions", {{"KHR_materials_clearcoat", {{key, 1.5}}}}}}};
+                w.json["meshes"][0]["primitives"][0]["material"] = 0;
+            },
+            "must be from 0 to 1, not 1.5",
+            std::string("/materials/0/extensions/KHR_materials_clearcoat/") + key);
+}
+
+TEST_F(GltfBadInput, ClearcoatTextureThatDoesNotExist) {
+    expectBroken(
+        [](GltfWriter& w) {
+            w.json["extensionsUsed"] = {"KHR_materials_clearcoat"};
+            w.json["materials"] = {
+                {{"extensions",
+                  {{"KHR_materials_clearcoat",
+                    {{"clearcoatFactor", 1}, {"clearcoatNormalTexture", {{"index", 3}}}}}}}}};
+            w.json["meshes"][0]["primitives"][0]["material"] = 0;
+        },
+        "texture 3 does not exist",
+        "/materials/0/extensions/KHR_materials_clearcoat/clearcoatNormalTexture/index");
+    expectBroken(
+        [](GltfWriter& w) {
+            w.json["extensionsUsed"] = {"KHR_materials_clearcoat"};
+            w.json["materials"] = {
+                {{"extensions",
+                  {{"KHR_materials_clearcoat", {{"clearcoatTexture", {{"index", -1}}}}}}}}};
+            w.json["meshes"][0]["primitives"][0]["material"] = 0;
+        },
+        "must be a non-negative integer",
+        "/materials/0/extensions/KHR_materials_clearcoat/clearcoatTexture/index");
+}
+
 // A URI may not leave the model's folder unless the command line allows it.
 TEST_F(GltfBadInput, UriOutsideTheModelsFolder) {
     fs::create_directory(dir_ + "/model");

@@ -7,6 +7,7 @@
 #include "scene/gltf_objects.h"
 #include "test_support.h"
 
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -466,6 +467,66 @@ TEST_F(Gltf, MaterialsArePbrWithTheirFactors) {
     EXPECT_FALSE(s.shapes[1].placements[0].material->isEmissive());
 }
 
+// KHR_materials_clearcoat: the factors and the three textures, with texCoord,
+// KHR_texture_transform and the normal texture's scale read as the core textures' are, reach the
+// pbr material; the file loads without a warning.
+TEST_F(Gltf, ClearcoatReachesThePbrMaterial) {
+    {
+        std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(dir_ + "/coat.png");
+        ASSERT_TRUE(out);
+        const unsigned char px[3] = {255, 128, 0};
+        ASSERT_TRUE(out->open(dir_ + "/coat.png", OIIO::ImageSpec(1, 1, 3, OIIO::TypeDesc::UINT8)));
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, px));
+        out->close();
+    }
+    GltfWriter w = GltfWriter::triangle();
+    w.json["extensionsUsed"] = {"KHR_materials_clearcoat", "KHR_texture_transform"};
+    w.json["images"] = {{{"uri", "coat.png"}}};
+    w.json["textures"] = {{{"source", 0}}};
+    nlohmann::json offset = {{"KHR_texture_transform", {{"offset", {0.5, 0}}}}};
+    nlohmann::json coat = {{"clearcoatFactor", 0.75},
+                           {"clearcoatRoughnessFactor", 0.25},
+                           {"clearcoatTexture", {{"index", 0}, {"texCoord", 1}}},
+                           {"clearcoatRoughnessTexture", {{"index", 0}, {"extensions", offset}}},
+                           {"clearcoatNormalTexture", {{"index", 0}, {"scale", 0.5}}}};
+    w.json["materials"] = {{{"extensions", {{"KHR_materials_clearcoat", coat}}}}};
+    w.json["meshes"][0]["primitives"][0]["material"] = 0;
+    std::string path = write(w);
+
+    tinygltf::Model model = glint::gltf::load(path, {});
+    glint::gltf::TextureImporter textures(model, path);
+    glint::ObjectDesc m = glint::gltf::materialDesc(model, 0, path, textures);
+    EXPECT_EQ(numbers(m, "clearcoat"), std::vector<double>{0.75});
+    EXPECT_EQ(numbers(m, "clearcoat_roughness"), std::vector<double>{0.25});
+    EXPECT_EQ(numbers(m, "clearcoat_normal_scale"), std::vector<double>{0.5});
+    auto texture = [&](const char* name) -> const glint::ObjectDesc& {
+        const glint::Param* p = m.params.find(name);
+        if (!p || !p->value.isObject()) throw std::runtime_error(std::string("no ") + name);
+        return *p->value.object;
+    };
+    for (const char* name :
+         {"clearcoat_texture", "clearcoat_roughness_texture", "clearcoat_normal_texture"}) {
+        const glint::ObjectDesc& t = texture(name);
+        EXPECT_EQ(t.type, "image") << name;
+        const glint::Param* space = t.params.find("colour_space");
+        ASSERT_TRUE(space) << name;
+        EXPECT_EQ(space->value.string, "raw") << name;
+    }
+    EXPECT_EQ(numbers(texture("clearcoat_texture"), "uv_set"), std::vector<double>{1});
+    EXPECT_TRUE(numbers(texture("clearcoat_roughness_texture"), "uv_set").empty());
+    EXPECT_EQ(numbers(texture("clearcoat_roughness_texture"), "uv_offset"),
+              (std::vector<double>{0.5, 0}));
+
+    // The triangle has no TEXCOORD_1: in the scene the coat's texture uses the first set.
+    w.json["materials"][0]["extensions"]["KHR_materials_clearcoat"]["clearcoatTexture"].erase(
+        "texCoord");
+    glint::SceneDescription s = load(write(w));
+    EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
+    ASSERT_EQ(s.shapes.size(), 1u);
+    EXPECT_NE(s.shapes[0].placements[0].material->flags() & glint::BsdfFlags::Glossy,
+              glint::BsdfFlags::None);
+}
+
 // Every unsupported feature is one warning line naming it, however often it occurs.
 TEST_F(Gltf, UnsupportedFeaturesWarnOncePerFile) {
     GltfWriter w = GltfWriter::triangle();
@@ -479,7 +540,7 @@ TEST_F(Gltf, UnsupportedFeaturesWarnOncePerFile) {
     w.json["materials"] = {
         {{"name", "painted"},
          {"occlusionTexture", {{"index", 0}}},
-         {"extensions", {{"KHR_materials_clearcoat", {{"clearcoatTexture", {{"index", 0}}}}}}}},
+         {"extensions", {{"KHR_materials_sheen", {{"sheenColorTexture", {{"index", 0}}}}}}}},
         {{"name", "glass"}, {"alphaMode", "BLEND"}}};
     w.json["meshes"][0]["primitives"][0]["material"] = 0;
     int t = w.accessor(w.view(std::vector<float>{0, 1}), GltfWriter::kFloat, 2, "SCALAR");
@@ -494,7 +555,7 @@ TEST_F(Gltf, UnsupportedFeaturesWarnOncePerFile) {
         file + ": warning: extensions not supported, ignored: EXT_made_up",
         file +
             ": warning: textures not applied: 'painted' (occlusionTexture, "
-            "KHR_materials_clearcoat.clearcoatTexture)",
+            "KHR_materials_sheen.sheenColorTexture)",
         file + ": warning: primitives of mode LINES skipped: only TRIANGLES are rendered"};
     EXPECT_EQ(s.warnings, expected);
     EXPECT_EQ(s.shapes.size(), 1u);
