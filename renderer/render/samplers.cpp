@@ -9,53 +9,55 @@ namespace glint {
 namespace {
 
 uint32_t reverseBits(uint32_t v) {
+    v = __builtin_bswap32(v);
     v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
     v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
-    v = ((v >> 4) & 0x0f0f0f0fu) | ((v & 0x0f0f0f0fu) << 4);
-    v = ((v >> 8) & 0x00ff00ffu) | ((v & 0x00ff00ffu) << 8);
-    return (v >> 16) | (v << 16);
+    return ((v >> 4) & 0x0f0f0f0fu) | ((v & 0x0f0f0f0fu) << 4);
 }
 
-// Sobol's generator matrices for dimensions 0 and 1, column by column (bit i of the index
-// selects column i). Dimension 0 is the van der Corput radical inverse; dimension 1 comes from
-// the primitive polynomial x + 1, whose direction numbers follow v_i = v_{i-1} ^ (v_{i-1} >> 1).
-struct SobolMatrices {
-    uint32_t m[2][32];
-    constexpr SobolMatrices() : m{} {
+// Sobol's generator matrix for dimension 1, column by column (bit i of the index selects column
+// i), each column bit-reversed: the scrambler below works on reversed values, so the reversal of
+// the XOR of columns is the XOR of reversed columns. Dimension 0 is the van der Corput radical
+// inverse, whose matrix is the bit reversal itself. Dimension 1 comes from the primitive
+// polynomial x + 1, whose direction numbers follow v_i = v_{i-1} ^ (v_{i-1} >> 1).
+struct ReversedSobolDimension1 {
+    uint32_t m[32];
+    constexpr ReversedSobolDimension1() : m{} {
         uint32_t v = 0x80000000u;
         for (int i = 0; i < 32; ++i) {
-            m[0][i] = 0x80000000u >> i;
-            m[1][i] = v;
+            uint32_t r = 0;
+            for (int b = 0; b < 32; ++b)
+                if (v & (1u << b)) r |= 0x80000000u >> b;
+            m[i] = r;
             v ^= v >> 1;
         }
     }
 };
-constexpr SobolMatrices kSobol;
+constexpr ReversedSobolDimension1 kSobol1;
 
 // Laine and Karras's hash-based Owen scrambling in the form pbrt-v4 uses (FastOwenScrambler):
-// each bit is flipped by a hash of the bits above it, which keeps the net's stratification.
-uint32_t owenScramble(uint32_t v, uint32_t seed) {
-    v = reverseBits(v);
+// each bit is flipped by a hash of the bits above it, which keeps the net's stratification. It
+// takes and returns the point's bits reversed (pbrt-v4 reverses on the way in and out).
+uint32_t owenScrambleReversed(uint32_t v, uint32_t seed) {
     v ^= v * 0x3d20adeau;
     v += seed;
     v *= (seed >> 16) | 1u;
     v ^= v * 0x05526c56u;
     v ^= v * 0x53a22864u;
-    return reverseBits(v);
+    return v;
 }
 
 }  // namespace
 
 float sobolOwen(uint32_t a, int dimension, uint32_t scramble) {
-    // Dimension 0's matrix is the bit reversal itself; dimension 1's columns are XORed for the
-    // index's set bits only. The sampler's cost is here, paid at every dimension of every path.
-    uint32_t v = 0;
-    if (dimension == 0) {
-        v = reverseBits(a);
-    } else {
-        for (; a != 0; a &= a - 1) v ^= kSobol.m[dimension][std::countr_zero(a)];
+    // The point's bits reversed: for dimension 0 that is the index itself. The sampler's cost is
+    // here, paid at every dimension of every path, hence the one reversal per point.
+    uint32_t reversed = a;
+    if (dimension != 0) {
+        reversed = 0;
+        for (; a != 0; a &= a - 1) reversed ^= kSobol1.m[std::countr_zero(a)];
     }
-    v = owenScramble(v, scramble);
+    uint32_t v = reverseBits(owenScrambleReversed(reversed, scramble));
     // The largest float below one: 0x1p-32 * v may round up to 1.
     return std::min(float(v) * 0x1p-32f, 0x1.fffffep-1f);
 }
