@@ -2,13 +2,16 @@
 /**
  * screen — a camera given by its image plane's vectors (POV-Ray's camera model).
  *
- * | parameter  | type   | default        | meaning                                          |
- * |------------|--------|----------------|--------------------------------------------------|
- * | position   | vec3   | [0, 0, 0]      | eye (perspective) or image centre (orthographic)  |
- * | direction  | vec3   | [0, 0, -1]     | from the eye to the image plane's centre          |
- * | right      | vec3   | [1.333, 0, 0]  | the image's full width, left to right             |
- * | up         | vec3   | [0, 1, 0]      | the image's full height, bottom to top            |
- * | projection | string | "perspective"  | "perspective" or "orthographic"                   |
+ * | parameter      | type   | default        | meaning                                        |
+ * |----------------|--------|----------------|------------------------------------------------|
+ * | position       | vec3   | [0, 0, 0]      | eye (perspective) or image centre (orthographic) |
+ * | direction      | vec3   | [0, 0, -1]     | from the eye to the image plane's centre       |
+ * | right          | vec3   | [1.333, 0, 0]  | the image's full width, left to right          |
+ * | up             | vec3   | [0, 1, 0]      | the image's full height, bottom to top         |
+ * | projection     | string | "perspective"  | one of the projections below                   |
+ * | angle          | float  | 90             | degrees: the non-planar projections' angle     |
+ * | vertical_angle | float  | 0              | degrees: the spherical projection's vertical one (0:
+ * half of angle) |
  *
  * A pixel's ray goes through position + direction + x right + y up, with x and y from -1/2 to
  * 1/2 across the image: the vectors' lengths fix the field of view and the aspect ratio, which
@@ -16,15 +19,59 @@
  * `right x*image_width/image_height`). The orthographic projection shifts the origin by
  * x right + y up instead and looks along direction. The POV-Ray importer fills these from
  * location, look_at, sky, angle, right, up and direction.
+ *
+ * The other projections are POV-Ray 3.7's (its tracepixel.cpp), each with x and y as above and
+ * a = angle in radians. `ultra_wide_angle`: the ray turns by x a towards right and by
+ * y a |up|/|right| towards up. `panoramic` (Graphics Gems III): longitude (1/2 - x) pi and
+ * latitude y pi, the ray cos(lon) right + tan(lat) up + sin(lon) direction. `cylinder_1`: the
+ * ray turns by x a about up and rises by y |up|; `cylinder_2` turns by y a about right and moves
+ * by x |right|; `cylinder_3` and `cylinder_4` are the same with the rise (the move) applied to
+ * the origin instead, parallel rays along the axis. `spherical`: longitude x angle and latitude
+ * y vertical_angle about up and right. All but panoramic and spherical use the vectors'
+ * directions only, as POV-Ray does.
  */
 #include <glint/glint.h>
 
 #include <cmath>
 #include <memory>
+#include <string>
 
 namespace {
 
 using glint::Vec3f;
+
+enum class Projection {
+    Perspective,
+    Orthographic,
+    UltraWideAngle,
+    Panoramic,
+    Cylinder1,
+    Cylinder2,
+    Cylinder3,
+    Cylinder4,
+    Spherical
+};
+
+constexpr struct {
+    const char* name;
+    Projection projection;
+} kProjections[] = {{"perspective", Projection::Perspective},
+                    {"orthographic", Projection::Orthographic},
+                    {"ultra_wide_angle", Projection::UltraWideAngle},
+                    {"panoramic", Projection::Panoramic},
+                    {"cylinder_1", Projection::Cylinder1},
+                    {"cylinder_2", Projection::Cylinder2},
+                    {"cylinder_3", Projection::Cylinder3},
+                    {"cylinder_4", Projection::Cylinder4},
+                    {"spherical", Projection::Spherical}};
+
+constexpr float kDegrees = glint::kPi / 180;
+
+// v turned by `angle` about the unit `axis` (Rodrigues).
+Vec3f rotated(const Vec3f& v, const Vec3f& axis, float angle) {
+    float c = std::cos(angle), s = std::sin(angle);
+    return v * c + glint::cross(axis, v) * s + axis * (glint::dot(axis, v) * (1 - c));
+}
 
 class Screen final : public glint::Camera {
   public:
@@ -35,11 +82,24 @@ class Screen final : public glint::Camera {
         cam->right_ = params.getRenderVector("right");
         cam->up_ = params.getRenderVector("up");
         std::string projection = params.getString("projection");
-        if (projection == "orthographic")
-            cam->orthographic_ = true;
-        else if (projection != "perspective")
-            params.error("projection",
-                         "must be \"perspective\" or \"orthographic\", not \"" + projection + "\"");
+        bool known = false;
+        for (const auto& p : kProjections)
+            if (projection == p.name) {
+                cam->projection_ = p.projection;
+                known = true;
+            }
+        if (!known) {
+            std::string names;
+            for (const auto& p : kProjections)
+                names += std::string(names.empty() ? "" : ", ") + p.name;
+            params.error("projection", "must be one of " + names + ", not \"" + projection + "\"");
+        }
+        float angle = params.getFloat("angle"), vertical = params.getFloat("vertical_angle");
+        if (!(angle > 0) || !std::isfinite(angle)) params.error("angle", "must be positive");
+        if (!(vertical >= 0) || !std::isfinite(vertical))
+            params.error("vertical_angle", "must be positive, or 0 for half of angle");
+        cam->angle_ = angle * kDegrees;
+        cam->verticalAngle_ = (vertical > 0 ? vertical : angle / 2) * kDegrees;
         for (const char* name : {"direction", "right", "up"}) {
             Vec3f v = params.getRenderVector(name);
             if (!(glint::length(v) > 0) || !std::isfinite(glint::length(v)))
@@ -47,26 +107,91 @@ class Screen final : public glint::Camera {
         }
         if (!(glint::length(glint::cross(cam->right_, cam->up_)) > 0))
             params.error("up", "must not be parallel to right");
+        cam->rightUnit_ = glint::normalize(cam->right_);
+        cam->upUnit_ = glint::normalize(cam->up_);
+        cam->directionUnit_ = glint::normalize(cam->direction_);
+        cam->rightLength_ = glint::length(cam->right_);
+        cam->upLength_ = glint::length(cam->up_);
         return cam.release();
     }
 
     glint::Ray generateRay(glint::Vec2f p, int width, int height) const override {
         float x = p.x / float(width) - 0.5f, y = 0.5f - p.y / float(height);
-        Vec3f offset = right_ * x + up_ * y;
-        if (orthographic_) return {origin_ + offset, glint::normalize(direction_)};
-        return {origin_, glint::normalize(direction_ + offset)};
+        const Vec3f &r = rightUnit_, &u = upUnit_, &d = directionUnit_;
+        switch (projection_) {
+            case Projection::Perspective:
+                return {origin_, glint::normalize(direction_ + right_ * x + up_ * y)};
+            case Projection::Orthographic:
+                return {origin_ + right_ * x + up_ * y, d};
+            case Projection::UltraWideAngle: {
+                float h = x * angle_, v = y * angle_ * upLength_ / rightLength_;
+                return {origin_, glint::normalize(r * std::sin(h) + u * std::sin(v) +
+                                                  d * (std::cos(h) * std::cos(v)))};
+            }
+            case Projection::Panoramic: {
+                // POV-Ray's x runs 0 to 1 and y -1 to 1 here; at the poles tan(lat) is up.
+                // The top row's edge is the pole itself, where float pi / 2 would put tan on
+                // the wrong side of its pole.
+                if (std::abs(y) >= 0.5f) return {origin_, y > 0 ? u : -u};
+                float longitude = (0.5f - x) * glint::kPi, latitude = y * glint::kPi;
+                return {origin_,
+                        glint::normalize(right_ * std::cos(longitude) + up_ * std::tan(latitude) +
+                                         direction_ * std::sin(longitude))};
+            }
+            case Projection::Cylinder1:
+                return {origin_, glint::normalize(r * std::sin(x * angle_) + u * (y * upLength_) +
+                                                  d * std::cos(x * angle_))};
+            case Projection::Cylinder2:
+                return {origin_,
+                        glint::normalize(r * (x * rightLength_) + u * std::sin(y * angle_) +
+                                         d * std::cos(y * angle_))};
+            case Projection::Cylinder3:
+                return {origin_ + u * (y * upLength_),
+                        glint::normalize(r * std::sin(x * angle_) + d * std::cos(x * angle_))};
+            case Projection::Cylinder4:
+                return {origin_ + r * (x * rightLength_),
+                        glint::normalize(u * std::sin(y * angle_) + d * std::cos(y * angle_))};
+            case Projection::Spherical: {
+                // POV-Ray turns direction by -latitude about right, then by longitude about up,
+                // in its left-handed world; mirrored into Glint's right-handed one, each turn
+                // is by the opposite angle.
+                Vec3f v = rotated(direction_, r, y * verticalAngle_);
+                return {origin_, glint::normalize(rotated(v, u, -x * angle_))};
+            }
+        }
+        return {origin_, d};
     }
 
-    // A pixel at the image centre is |up| / height across at distance |direction|.
-    glint::RayCone pixelCone(int, int height) const override {
-        float pixel = glint::length(up_) / float(height);
-        if (orthographic_) return {pixel, 0};
-        return {0, pixel / glint::length(direction_)};
+    // A pixel at the image centre: |up| / height across at distance |direction| for the planar
+    // projections; for the others the angle a pixel turns the ray by, or the width it moves the
+    // origin by (a cone of no spread) where the rays are parallel along one axis.
+    glint::RayCone pixelCone(int width, int height) const override {
+        switch (projection_) {
+            case Projection::Perspective:
+                return {0, upLength_ / float(height) / glint::length(direction_)};
+            case Projection::Orthographic:
+                return {upLength_ / float(height), 0};
+            case Projection::UltraWideAngle:
+            case Projection::Cylinder1:
+            case Projection::Cylinder3:
+                return {0, angle_ / float(width)};
+            case Projection::Cylinder2:
+            case Projection::Cylinder4:
+                return {0, angle_ / float(height)};
+            case Projection::Panoramic:
+                return {0, glint::kPi / float(height)};
+            case Projection::Spherical:
+                return {0, verticalAngle_ / float(height)};
+        }
+        return {};
     }
 
   private:
     Vec3f origin_, direction_, right_, up_;
-    bool orthographic_ = false;
+    Vec3f rightUnit_, upUnit_, directionUnit_;
+    float rightLength_ = 1, upLength_ = 1;
+    Projection projection_ = Projection::Perspective;
+    float angle_ = 90 * kDegrees, verticalAngle_ = 45 * kDegrees;
 };
 
 constexpr glint::ParamSpec kParams[] = {
@@ -74,7 +199,12 @@ constexpr glint::ParamSpec kParams[] = {
     {"direction", glint::ParamType::Vec3, "[0, 0, -1]", "from the eye to the image centre"},
     {"right", glint::ParamType::Vec3, "[1.333, 0, 0]", "the image's full width"},
     {"up", glint::ParamType::Vec3, "[0, 1, 0]", "the image's full height"},
-    {"projection", glint::ParamType::String, "\"perspective\"", "perspective or orthographic"},
+    {"projection", glint::ParamType::String, "\"perspective\"",
+     "perspective, orthographic, ultra_wide_angle, panoramic, cylinder_1 to cylinder_4 or "
+     "spherical"},
+    {"angle", glint::ParamType::Float, "90", "degrees: the non-planar projections' angle"},
+    {"vertical_angle", glint::ParamType::Float, "0",
+     "degrees: the spherical projection's vertical angle (0: half of angle)"},
 };
 
 }  // namespace

@@ -385,6 +385,76 @@ TEST(PovScene, AnOrthographicCameraWithAnAngleSeesWhatAPerspectiveOneSeesAtLookA
                 1e-4);
 }
 
+// POV-Ray 3.7's other projections (its tracepixel.cpp), looking along POV-Ray's +z (Glint's -z)
+// with right +x and up +y: rays at chosen pixels of a 640x480 image against the formulas'
+// closed forms (tools/povcompare holds the whole images to POV-Ray's renders of
+// scenes/camera/*.pov: 112 to 126 dB).
+TEST(PovScene, TheNonPlanarCamerasAimAsPovRaysProjectionsDo) {
+    auto ray = [](const std::string& camera, float px, float py) {
+        glint::SceneDescription s =
+            loadPov("camera { " + camera + " location 0 look_at z }\nsphere { 0, 1 }\n");
+        return s.camera->generateRay({px, py}, 640, 480);
+    };
+    const double pi = 3.14159265358979;
+    // Ultra wide angle: x a about up, y a |up| / |right| about right.
+    glint::Ray r = ray("ultra_wide_angle right x*4/3 angle 180", 640, 240);
+    EXPECT_NEAR(r.d.x, 1, 1e-6);
+    r = ray("ultra_wide_angle right x*4/3 angle 180", 320, 0);
+    EXPECT_NEAR(r.d.y / -r.d.z, std::tan(0.5 * pi * 0.75), 1e-4);
+    EXPECT_NEAR(r.d.x, 0, 1e-6);
+    // Cylinder 1: turned by x a about up, raised by y |up| (a cylinder of radius 1).
+    r = ray("cylinder 1 up 2*y angle 90", 640, 0);
+    EXPECT_NEAR(r.d.x / -r.d.z, 1, 1e-5);
+    EXPECT_NEAR(r.d.y / std::hypot(r.d.x, r.d.z), 1, 1e-5);
+    // Cylinder 2: turned by y a about right, moved by x |right| across.
+    r = ray("cylinder 2 right 4*x angle 90", 640, 0);
+    EXPECT_NEAR(r.d.y / -r.d.z, 1, 1e-5);
+    EXPECT_NEAR(r.d.x / std::hypot(r.d.y, r.d.z), 2, 1e-5);
+    // Cylinders 3 and 4: the rise (the move) is the origin's; the rays stay level (upright).
+    r = ray("cylinder 3 up 20*y angle 200", 320, 0);
+    EXPECT_NEAR(r.o.y, 10, 1e-5);
+    EXPECT_NEAR(r.d.y, 0, 1e-6);
+    EXPECT_NEAR(r.d.z, -1, 1e-6);
+    r = ray("cylinder 4 right 30*x angle 200", 0, 240);
+    EXPECT_NEAR(r.o.x, -15, 1e-5);
+    EXPECT_NEAR(r.d.x, 0, 1e-6);
+    // Panoramic: longitude (1/2 - x) pi over right and direction, tan(y pi) up.
+    r = ray("panoramic right x*4/3", 0, 240);
+    EXPECT_NEAR(r.d.x, -1, 1e-6);
+    r = ray("panoramic right x*4/3", 320, 120);
+    EXPECT_NEAR(r.d.y / -r.d.z, 1, 1e-5);
+    // Spherical: longitude x angle about up, latitude y vertical angle about right.
+    r = ray("spherical angle 360, 180", 480, 240);
+    EXPECT_NEAR(r.d.x, 1, 1e-6);
+    r = ray("spherical angle 360 120", 320, 120);
+    EXPECT_NEAR(r.d.y / -r.d.z, std::tan(pi / 6), 1e-5);
+    // The vertical angle is half the horizontal one when not given.
+    r = ray("spherical angle 240", 320, 120);
+    EXPECT_NEAR(r.d.y / -r.d.z, std::tan(pi / 6), 1e-5);
+}
+
+TEST(PovErrors, CamerasGlintLacksAndBadAnglesAreErrorsAtTheirPlace) {
+    std::string e = errorOf([] { loadPov("camera { fisheye angle 180 }\nsphere { 0, 1 }\n"); });
+    EXPECT_NE(e.find("scene.pov:1:10: error: the fisheye camera is not supported"),
+              std::string::npos)
+        << e;
+    e = errorOf([] { loadPov("camera { cylinder 5 }\nsphere { 0, 1 }\n"); });
+    EXPECT_NE(e.find("scene.pov:1:19: error: a cylinder camera is of type 1, 2, 3 or 4"),
+              std::string::npos)
+        << e;
+    e = errorOf([] { loadPov("camera { perspective angle 200 }\nsphere { 0, 1 }\n"); });
+    EXPECT_NE(e.find("scene.pov:1:22: error: a camera's angle must be between 0 and 180"),
+              std::string::npos)
+        << e;
+    // The other projections take wider angles.
+    glint::SceneDescription s = loadPov("camera { cylinder 1 angle 200 }\nsphere { 0, 1 }\n");
+    EXPECT_TRUE(s.camera);
+    e = errorOf([] { loadPov("camera { spherical angle 360, -1 }\nsphere { 0, 1 }\n"); });
+    EXPECT_NE(e.find("scene.pov:1:20: error: a spherical camera's angles must be positive"),
+              std::string::npos)
+        << e;
+}
+
 TEST(PovScene, CsgInverseAndUnionsMapOntoGlintsShapes) {
     glint::SceneDescription s = loadPov(
         "union { sphere { 0, 1 pigment { rgb x } } box { -1, 1 translate 3*x } }\n"

@@ -52,6 +52,31 @@ ParamValue operand(const ObjectDesc& desc, const Transform& parentFromChild, con
     return ParamValue::ofObject(std::move(d), loc);
 }
 
+// The `screen` camera's name for a POV-Ray projection.
+const char* projectionName(Camera::Type type) {
+    switch (type) {
+        case Camera::Type::Perspective:
+            return "perspective";
+        case Camera::Type::Orthographic:
+            return "orthographic";
+        case Camera::Type::UltraWideAngle:
+            return "ultra_wide_angle";
+        case Camera::Type::Panoramic:
+            return "panoramic";
+        case Camera::Type::Cylinder1:
+            return "cylinder_1";
+        case Camera::Type::Cylinder2:
+            return "cylinder_2";
+        case Camera::Type::Cylinder3:
+            return "cylinder_3";
+        case Camera::Type::Cylinder4:
+            return "cylinder_4";
+        case Camera::Type::Spherical:
+            return "spherical";
+    }
+    return "perspective";
+}
+
 }  // namespace
 
 bool Parser::isSolid(const Object& o) const {
@@ -104,8 +129,10 @@ void Parser::emitCamera() {
     Camera c = camera_.value_or(Camera{});
     FileLoc loc = camera_ ? c.loc : FileLoc{path_, 1, 1};
     Vec3d d = c.direction, r = c.right, u = c.up;
-    // The angle sets direction's length from right's, for either projection (POV-Ray 3.7).
-    if (c.angle)
+    const bool planar = c.type == Camera::Type::Perspective || c.type == Camera::Type::Orthographic;
+    // The angle sets direction's length from right's, for either planar projection (POV-Ray
+    // 3.7); the others take it as an angle of their own.
+    if (c.angle && planar)
         d = scaled(normalized(d), 0.5 * lengthd(r) / std::tan(*c.angle * 3.1415926535897932 / 360));
     if (c.lookAt) {
         // POV-Ray's look_at keeps the lengths of direction, right and up and turns them to look
@@ -151,9 +178,15 @@ void Parser::emitCamera() {
     cam.params.add("direction", loc, vec3(d, loc));
     cam.params.add("right", loc, vec3(r, loc));
     cam.params.add("up", loc, vec3(u, loc));
-    cam.params.add("projection", loc,
-                   ParamValue::ofString(
-                       c.type == Camera::Type::Orthographic ? "orthographic" : "perspective", loc));
+    cam.params.add("projection", loc, ParamValue::ofString(projectionName(c.type), loc));
+    if (c.type == Camera::Type::Spherical) {
+        double h = c.angle.value_or(360);
+        cam.params.add("angle", loc, ParamValue::ofNumber(h, loc));
+        cam.params.add("vertical_angle", loc,
+                       ParamValue::ofNumber(c.verticalAngle.value_or(h / 2), loc));
+    } else if (!planar) {
+        cam.params.add("angle", loc, ParamValue::ofNumber(c.angle.value_or(90), loc));
+    }
     builder_.setCamera(std::move(cam));
 }
 

@@ -90,10 +90,27 @@ Camera Parser::parseCamera(const Camera* base) {
             c.type = Camera::Type::Perspective;
         } else if (w.is("orthographic")) {
             c.type = Camera::Type::Orthographic;
-        } else if (w.is("fisheye") || w.is("ultra_wide_angle") || w.is("omnimax") ||
-                   w.is("panoramic") || w.is("cylinder") || w.is("spherical") ||
-                   w.is("mesh_camera")) {
-            fail(w.loc, "the " + w.text + " camera is not supported (perspective, orthographic)");
+        } else if (w.is("ultra_wide_angle")) {
+            c.type = Camera::Type::UltraWideAngle;
+        } else if (w.is("panoramic")) {
+            c.type = Camera::Type::Panoramic;
+        } else if (w.is("spherical")) {
+            c.type = Camera::Type::Spherical;
+        } else if (w.is("cylinder")) {
+            const Token& at = peek();
+            double kind = parseFloat();
+            constexpr Camera::Type kCylinders[] = {Camera::Type::Cylinder1, Camera::Type::Cylinder2,
+                                                   Camera::Type::Cylinder3,
+                                                   Camera::Type::Cylinder4};
+            if (!(kind >= 1 && kind < 5))
+                fail(at.loc,
+                     "a cylinder camera is of type 1, 2, 3 or 4, not " + std::to_string(kind));
+            c.type = kCylinders[int(kind) - 1];
+        } else if (w.is("fisheye") || w.is("omnimax") || w.is("mesh_camera") ||
+                   w.is("user_defined")) {
+            fail(w.loc, "the " + w.text +
+                            " camera is not supported (perspective, orthographic, "
+                            "ultra_wide_angle, panoramic, cylinder 1-4, spherical)");
         } else if (w.is("location")) {
             c.location = parseVector3();
         } else if (w.is("direction")) {
@@ -110,9 +127,20 @@ Camera Parser::parseCamera(const Camera* base) {
             c.lookAt = parseVector3();
         } else if (w.is("angle")) {
             c.angle = parseFloat();
-            if (accept(",")) parseFloat();
-            if (!(*c.angle > 0 && *c.angle < 180))
-                fail(w.loc, "a camera's angle must be between 0 and 180 degrees");
+            if (c.type == Camera::Type::Spherical) {
+                // Horizontal, then (comma optional) vertical, as POV-Ray reads them.
+                accept(",");
+                if (startsFloat()) c.verticalAngle = parseFloat();
+                if (!(*c.angle > 0) || (c.verticalAngle && !(*c.verticalAngle > 0)))
+                    fail(w.loc, "a spherical camera's angles must be positive");
+            } else if (c.type == Camera::Type::Perspective ||
+                       c.type == Camera::Type::Orthographic) {
+                if (accept(",")) parseFloat();
+                if (!(*c.angle > 0 && *c.angle < 180))
+                    fail(w.loc, "a camera's angle must be between 0 and 180 degrees");
+            } else if (!(*c.angle > 0)) {
+                fail(w.loc, "a camera's angle must be positive");
+            }
         } else if (w.is("aperture") || w.is("blur_samples") || w.is("focal_point") ||
                    w.is("confidence") || w.is("variance")) {
             if (w.is("focal_point"))
@@ -234,8 +262,18 @@ Light Parser::parseLight(const Light* base) {
 Object Parser::parseLooksLike(const Vec3d& at) {
     Nest nest(*this);
     expect("{");
-    if (!isObjectKeyword(peek())) expected("an object");
-    Object o = parseObject();
+    Object o;
+    // An object, or the name of a declared one (POV-Ray reads both).
+    const Value* declared = peek().kind == Token::Kind::Identifier ? lookup(peek().text) : nullptr;
+    if (declared && declared->type == Value::Type::Object) {
+        Token name = next();
+        countObjects(declared->object->nodes, name.loc);
+        o = *declared->object;
+        o.loc = name.loc;
+    } else {
+        if (!isObjectKeyword(peek())) expected("an object or an object identifier");
+        o = parseObject();
+    }
     // POV-Ray moves the object to where the light is when looks_like is read; what follows in
     // the light moves both.
     o.transform(Transform::translate(at));

@@ -146,10 +146,26 @@ struct Object {
 };
 
 struct Camera {
-    enum class Type { Perspective, Orthographic } type = Type::Perspective;
+    // The projections of POV-Ray 3.7 that Glint's `screen` camera has (fisheye and omnimax
+    // trace no ray outside their circle, which a Glint camera cannot say yet).
+    enum class Type {
+        Perspective,
+        Orthographic,
+        UltraWideAngle,
+        Panoramic,
+        Cylinder1,
+        Cylinder2,
+        Cylinder3,
+        Cylinder4,
+        Spherical
+    } type = Type::Perspective;
     Vec3d location{0, 0, 0}, direction{0, 0, 1}, up{0, 1, 0}, right{1.33, 0, 0}, sky{0, 1, 0};
     std::optional<Vec3d> lookAt;
+    /// Degrees: the perspective field of view, or the other projections' angle (POV-Ray's
+    /// default 90); a spherical camera's horizontal angle, with `verticalAngle` (default half
+    /// of it).
     std::optional<double> angle;
+    std::optional<double> verticalAngle;
     // Whether the camera block gave up or right: an orthographic camera given neither (or given
     // an angle) is sized from its distance to look_at.
     bool upGiven = false, rightGiven = false;
