@@ -21,14 +21,17 @@
  * location, look_at, sky, angle, right, up and direction.
  *
  * The other projections are POV-Ray 3.7's (its tracepixel.cpp), each with x and y as above and
- * a = angle in radians. `ultra_wide_angle`: the ray turns by x a towards right and by
+ * a = angle in radians. `fisheye`: within the circle |(2 x |right|, 2 y |up|)| <= 1, the ray
+ * leaves direction by the radius times a / 2 towards that point; outside it the camera sees
+ * nothing (a black, transparent sample). `omnimax`: POV-Ray's dome lens (angle unused).
+ * `ultra_wide_angle`: the ray turns by x a towards right and by
  * y a |up|/|right| towards up. `panoramic` (Graphics Gems III): longitude (1/2 - x) pi and
  * latitude y pi, the ray cos(lon) right + tan(lat) up + sin(lon) direction. `cylinder_1`: the
  * ray turns by x a about up and rises by y |up|; `cylinder_2` turns by y a about right and moves
  * by x |right|; `cylinder_3` and `cylinder_4` are the same with the rise (the move) applied to
  * the origin instead, parallel rays along the axis. `spherical`: longitude x angle and latitude
- * y vertical_angle about up and right. All but panoramic and spherical use the vectors'
- * directions only, as POV-Ray does.
+ * y vertical_angle about up and right. All but perspective, orthographic, panoramic and
+ * spherical use the vectors' directions only, as POV-Ray does.
  */
 #include <glint/glint.h>
 
@@ -43,6 +46,8 @@ using glint::Vec3f;
 enum class Projection {
     Perspective,
     Orthographic,
+    Fisheye,
+    Omnimax,
     UltraWideAngle,
     Panoramic,
     Cylinder1,
@@ -57,6 +62,8 @@ constexpr struct {
     Projection projection;
 } kProjections[] = {{"perspective", Projection::Perspective},
                     {"orthographic", Projection::Orthographic},
+                    {"fisheye", Projection::Fisheye},
+                    {"omnimax", Projection::Omnimax},
                     {"ultra_wide_angle", Projection::UltraWideAngle},
                     {"panoramic", Projection::Panoramic},
                     {"cylinder_1", Projection::Cylinder1},
@@ -66,6 +73,10 @@ constexpr struct {
                     {"spherical", Projection::Spherical}};
 
 constexpr float kDegrees = glint::kPi / 180;
+// POV-Ray's omnimax lens: the widest image its circle fills (wider ones shift it down), and
+// the odd polynomial from radius on the image to the angle off the axis.
+constexpr float kOmnimaxWidest = 1.283458f;
+constexpr float kOmnimaxLens[3] = {1.411269f, -0.09439f, 0.25674f};
 
 // v turned by `angle` about the unit `axis` (Rodrigues).
 Vec3f rotated(const Vec3f& v, const Vec3f& axis, float angle) {
@@ -123,6 +134,37 @@ class Screen final : public glint::Camera {
                 return {origin_, glint::normalize(direction_ + right_ * x + up_ * y)};
             case Projection::Orthographic:
                 return {origin_ + right_ * x + up_ * y, d};
+            case Projection::Fisheye: {
+                // Within the circle of radius 1 over |right| x |up|, the ray leaves the axis by
+                // half the angle at the rim.
+                float fx = 2 * x * rightLength_, fy = 2 * y * upLength_;
+                float rad = std::hypot(fx, fy);
+                if (rad > 1) return {origin_, {}};
+                return {origin_, radial(fx, fy, rad, rad * angle_ / 2)};
+            }
+            case Projection::Omnimax: {
+                // POV-Ray's model of the dome projection: the circle fitted to the image
+                // (shifted down and widened for images wider than 1.283458 : 1), an odd
+                // polynomial from radius to the angle off the axis, and nothing below 45
+                // degrees under the axis.
+                float fx = 2 * x, fy = 2 * y, aspect = rightLength_ / upLength_;
+                if (aspect > kOmnimaxWidest) {
+                    fx *= aspect / kOmnimaxWidest;
+                    fy = (fy - 1) / kOmnimaxWidest + 1;
+                } else if (aspect > 1) {
+                    fy = (fy - 1) / aspect + 1;
+                } else {
+                    fy /= aspect;
+                }
+                float rad = std::hypot(fx, fy);
+                if (rad > 1) return {origin_, {}};
+                float r3 = rad * rad * rad;
+                float off =
+                    kOmnimaxLens[0] * rad + kOmnimaxLens[1] * r3 + kOmnimaxLens[2] * r3 * rad * rad;
+                float sinUp = rad > 0 ? fy / rad : 0;
+                if (sinUp * std::sin(off) < -std::cos(off)) return {origin_, {}};
+                return {origin_, radial(fx, fy, rad, off)};
+            }
             case Projection::UltraWideAngle: {
                 float h = x * angle_, v = y * angle_ * upLength_ / rightLength_;
                 return {origin_, glint::normalize(r * std::sin(h) + u * std::sin(v) +
@@ -171,6 +213,10 @@ class Screen final : public glint::Camera {
                 return {0, upLength_ / float(height) / glint::length(direction_)};
             case Projection::Orthographic:
                 return {upLength_ / float(height), 0};
+            case Projection::Fisheye:
+                return {0, angle_ * upLength_ / float(height)};
+            case Projection::Omnimax:
+                return {0, kOmnimaxLens[0] * 2 / float(height)};
             case Projection::UltraWideAngle:
             case Projection::Cylinder1:
             case Projection::Cylinder3:
@@ -187,6 +233,14 @@ class Screen final : public glint::Camera {
     }
 
   private:
+    // The unit ray `off` radians from the axis, towards (fx, fy) on the image (rad = |(fx, fy)|).
+    Vec3f radial(float fx, float fy, float rad, float off) const {
+        if (!(rad > 0)) return directionUnit_;
+        float s = std::sin(off);
+        return glint::normalize(rightUnit_ * (fx / rad * s) + upUnit_ * (fy / rad * s) +
+                                directionUnit_ * std::cos(off));
+    }
+
     Vec3f origin_, direction_, right_, up_;
     Vec3f rightUnit_, upUnit_, directionUnit_;
     float rightLength_ = 1, upLength_ = 1;
@@ -200,8 +254,8 @@ constexpr glint::ParamSpec kParams[] = {
     {"right", glint::ParamType::Vec3, "[1.333, 0, 0]", "the image's full width"},
     {"up", glint::ParamType::Vec3, "[0, 1, 0]", "the image's full height"},
     {"projection", glint::ParamType::String, "\"perspective\"",
-     "perspective, orthographic, ultra_wide_angle, panoramic, cylinder_1 to cylinder_4 or "
-     "spherical"},
+     "perspective, orthographic, fisheye, omnimax, ultra_wide_angle, panoramic, cylinder_1 to "
+     "cylinder_4 or spherical"},
     {"angle", glint::ParamType::Float, "90", "degrees: the non-planar projections' angle"},
     {"vertical_angle", glint::ParamType::Float, "0",
      "degrees: the spherical projection's vertical angle (0: half of angle)"},

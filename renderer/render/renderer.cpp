@@ -240,7 +240,8 @@ RenderResult renderImage(const Camera& camera, Integrator& integrator, const Sce
                     aov.depth = -1;
                     aov.albedoWanted = s.albedoAov;
                     TraceContext ctx{&scene, &rng, &ts.stats, &aov, &sampler, cone};
-                    Colour L = integrator.radiance(ray, ctx);
+                    const bool seen = ray.d.x != 0 || ray.d.y != 0 || ray.d.z != 0;
+                    Colour L = seen ? integrator.radiance(ray, ctx) : Colour(0.f);
                     if (!finite(L)) {
                         ++ts.nonFinite;
                         L = Colour(0.f);
@@ -257,7 +258,7 @@ RenderResult renderImage(const Camera& camera, Integrator& integrator, const Sce
                     // Alpha is coverage over a transparent (black) background, as in POV-Ray;
                     // a coloured background is opaque. Colour is then premultiplied either way.
                     const float covered =
-                        aov.depth >= 0 || !scene.background(ray).isBlack() ? 1.f : 0.f;
+                        seen && (aov.depth >= 0 || !scene.background(ray).isBlack()) ? 1.f : 0.f;
                     for (int k = 0; k < window; ++k) {
                         wx[k] = filter.weight1D(float(k - margin) + 0.5f - u);
                         wy[k] = filter.weight1D(float(k - margin) + 0.5f - v);

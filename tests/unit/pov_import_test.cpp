@@ -431,11 +431,48 @@ TEST(PovScene, TheNonPlanarCamerasAimAsPovRaysProjectionsDo) {
     // The vertical angle is half the horizontal one when not given.
     r = ray("spherical angle 240", 320, 120);
     EXPECT_NEAR(r.d.y / -r.d.z, std::tan(pi / 6), 1e-5);
+    // Fisheye: radius 1/2 on the circle (2 x 4/3 = 1/2 at x = 3/16) is a quarter of 180
+    // degrees off the axis; outside the circle the camera sees nothing.
+    r = ray("fisheye right x*4/3 angle 180", 440, 240);
+    EXPECT_NEAR(r.d.x / -r.d.z, 1, 1e-5);
+    EXPECT_NEAR(r.d.y, 0, 1e-6);
+    r = ray("fisheye right x*4/3 angle 180", 2, 2);
+    EXPECT_EQ(r.d.x, 0);
+    EXPECT_EQ(r.d.y, 0);
+    EXPECT_EQ(r.d.z, 0);
+    // Omnimax with square vectors (right x, up y): the circle fills the image's height. The top
+    // centre is at radius 1, where the lens is 1.411269 - 0.09439 + 0.25674 radians off the
+    // axis; the bottom centre as far below it, which is more than 45 degrees: not seen.
+    r = ray("omnimax right x", 320, 0);
+    EXPECT_NEAR(r.d.x, 0, 1e-6);
+    EXPECT_NEAR(std::atan2(double(r.d.y), -double(r.d.z)), 1.411269 - 0.09439 + 0.25674, 1e-4);
+    r = ray("omnimax right x", 320, 479);
+    EXPECT_EQ(r.d.z, 0);
+    EXPECT_EQ(r.d.y, 0);
+}
+
+// Where a camera sees nothing the sample is black and transparent, whatever the background, as
+// POV-Ray leaves it.
+TEST(PovScene, AFisheyeSeesNothingOutsideItsCircle) {
+    glint::SceneOverrides o;
+    o.width = 12;
+    o.height = 9;
+    glint::SceneDescription s = loadPov(
+        "camera { fisheye location 0 look_at z right x*4/3 angle 180 }\n"
+        "background { rgb <0.2, 0.4, 0.6> }\nsphere { 5*z, 1 pigment { rgb 1 } }\n",
+        o);
+    glint::Image image = glint::test::render(s, 1).image;
+    auto alpha = [&](int x, int y) { return image.rgba[4 * (size_t(y) * 12 + size_t(x)) + 3]; };
+    EXPECT_EQ(glint::test::pixel(image, 0, 0).r, 0);
+    EXPECT_EQ(alpha(0, 0), 0);
+    // Inside the circle, off the sphere, the background: opaque.
+    EXPECT_NEAR(glint::test::pixel(image, 3, 4).b, 0.6f, 1e-6);
+    EXPECT_EQ(alpha(3, 4), 1);
 }
 
 TEST(PovErrors, CamerasGlintLacksAndBadAnglesAreErrorsAtTheirPlace) {
-    std::string e = errorOf([] { loadPov("camera { fisheye angle 180 }\nsphere { 0, 1 }\n"); });
-    EXPECT_NE(e.find("scene.pov:1:10: error: the fisheye camera is not supported"),
+    std::string e = errorOf([] { loadPov("camera { mesh_camera { 1 0 } }\nsphere { 0, 1 }\n"); });
+    EXPECT_NE(e.find("scene.pov:1:10: error: the mesh_camera camera is not supported"),
               std::string::npos)
         << e;
     e = errorOf([] { loadPov("camera { cylinder 5 }\nsphere { 0, 1 }\n"); });

@@ -59,6 +59,10 @@ const char* projectionName(Camera::Type type) {
             return "perspective";
         case Camera::Type::Orthographic:
             return "orthographic";
+        case Camera::Type::Fisheye:
+            return "fisheye";
+        case Camera::Type::Omnimax:
+            return "omnimax";
         case Camera::Type::UltraWideAngle:
             return "ultra_wide_angle";
         case Camera::Type::Panoramic:

@@ -90,6 +90,10 @@ Camera Parser::parseCamera(const Camera* base) {
             c.type = Camera::Type::Perspective;
         } else if (w.is("orthographic")) {
             c.type = Camera::Type::Orthographic;
+        } else if (w.is("fisheye")) {
+            c.type = Camera::Type::Fisheye;
+        } else if (w.is("omnimax")) {
+            c.type = Camera::Type::Omnimax;
         } else if (w.is("ultra_wide_angle")) {
             c.type = Camera::Type::UltraWideAngle;
         } else if (w.is("panoramic")) {
@@ -106,11 +110,10 @@ Camera Parser::parseCamera(const Camera* base) {
                 fail(at.loc,
                      "a cylinder camera is of type 1, 2, 3 or 4, not " + std::to_string(kind));
             c.type = kCylinders[int(kind) - 1];
-        } else if (w.is("fisheye") || w.is("omnimax") || w.is("mesh_camera") ||
-                   w.is("user_defined")) {
+        } else if (w.is("mesh_camera") || w.is("user_defined")) {
             fail(w.loc, "the " + w.text +
-                            " camera is not supported (perspective, orthographic, "
-                            "ultra_wide_angle, panoramic, cylinder 1-4, spherical)");
+                            " camera is not supported (perspective, orthographic, fisheye, "
+                            "omnimax, ultra_wide_angle, panoramic, cylinder 1-4, spherical)");
         } else if (w.is("location")) {
             c.location = parseVector3();
         } else if (w.is("direction")) {

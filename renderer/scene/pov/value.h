@@ -146,11 +146,12 @@ struct Object {
 };
 
 struct Camera {
-    // The projections of POV-Ray 3.7 that Glint's `screen` camera has (fisheye and omnimax
-    // trace no ray outside their circle, which a Glint camera cannot say yet).
+    // The projections of POV-Ray 3.7 that Glint's `screen` camera has.
     enum class Type {
         Perspective,
         Orthographic,
+        Fisheye,
+        Omnimax,
         UltraWideAngle,
         Panoramic,
         Cylinder1,
