@@ -9,6 +9,9 @@
  * |           |        |                                | channel                                |
  * | roughness | float  | 0                              | glTF perceptual roughness, 0..1: GGX   |
  * |           |        |                                | alpha = roughness^2; 0: a mirror       |
+ * | energy_compensation | bool | true                 | add Kulla-Conty's multiple-scattering  |
+ * |           |        |                                | lobe, which returns the energy the     |
+ * |           |        |                                | single-scattering lobe loses           |
  *
  * The defaults are gold: the RGB reduction of measured n and k that Mitsuba and other renderers
  * give for Au, relative to air. Reflectance is Fresnel's for the complex index n + i k per
@@ -16,6 +19,18 @@
  * With roughness, it is Torrance-Sparrow microfacet reflection with the Trowbridge-Reitz (GGX)
  * distribution and height-correlated Smith shadowing, sampled through the visible normals; below
  * an alpha of 10^-3 (roughness 0.0316) it is a perfect mirror. Two-sided; opaque to shadow rays.
+ *
+ * That lobe reflects each ray once, and the light that would reflect again among the microfacets
+ * is lost: a white rough metal comes out dark (at roughness 1 it reflects 31% of the light at
+ * normal incidence). energy_compensation adds Kulla and Conty's lobe for that light (their
+ * SIGGRAPH 2017 course; common/energy_compensation.h): (1 - E(mu_o)) (1 - E(mu_i)) /
+ * (pi (1 - Eavg)), E the single-scattering lobe's white directional albedo, computed numerically
+ * when first needed, times their Fresnel factor Favg^2 Eavg / (1 - Favg (1 - Eavg)), Favg this
+ * index's Fresnel reflectance averaged over the hemisphere; a white furnace then returns the
+ * environment. It is on by default, as Cycles' Glossy and Principled BSDFs default to
+ * "Multiscatter GGX", which likewise returns the single-scattering loss: a metal should not
+ * darken as it roughens. Mitsuba 3's roughconductor and pbrt-v4's conductor have no such term;
+ * false gives their lobe, for comparisons with them.
  *
  * The Whitted integrator renders it with the classic finish reflection = the reflectance at
  * normal incidence, diffuse 0, ambient 0, and a Phong highlight of strength the luminance of
@@ -41,7 +56,8 @@ glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
     glint::ClassicFinish finish = gm::blankFinish();
     finish.setReflection(fresnel(1));
     gm::addHighlight(alpha, glint::luminance(finish.reflectionMax), &finish);
-    gm::Conductor lobe(glint::TrowbridgeReitz(alpha), fresnel);
+    gm::Conductor lobe(glint::TrowbridgeReitz(alpha), fresnel,
+                       params.getBool("energy_compensation"));
     return std::make_unique<gm::LobeMaterial<gm::Conductor>>(lobe, finish).release();
 }
 
@@ -52,6 +68,8 @@ constexpr glint::ParamSpec kParams[] = {
      "imaginary part k of the index (absorption), per channel (default: gold)"},
     {"roughness", glint::ParamType::Float, "0",
      "glTF perceptual roughness 0..1 (GGX alpha = roughness^2); 0: a mirror"},
+    {"energy_compensation", glint::ParamType::Bool, "true",
+     "add Kulla-Conty's multiple-scattering lobe (a white rough metal loses no energy)"},
 };
 
 }  // namespace

@@ -32,6 +32,8 @@
  * | alpha_mode        | string | "opaque"        | glTF's alphaMode: "opaque", "mask" or        |
  * |                   |        |                 | "blend"                                      |
  * | alpha_cutoff      | float  | 0.5             | alphaCutoff of "mask", 0..1                  |
+ * | energy_compensation | bool | true            | Kulla-Conty's multiple-scattering lobe for   |
+ * |                   |        |                 | the metal part (see below)                   |
  *
  * A mesh's vertex colours (glTF's COLOR_0, SurfaceHit::vertexColour) multiply base_colour and
  * its texture, and its vertex alphas the coverage, as glTF's base colour is
@@ -59,6 +61,17 @@
  * transmitted through a thin wall (no refraction: the lobe mirrored through the surface), tinted by
  * base_colour. plugins/materials/common/pbr.h has the formulas and how a lobe is chosen when
  * sampling. Like the specification's, the model does not conserve energy at grazing incidence.
+ *
+ * The specification's specular lobe scatters once, and loses the light that would reflect again
+ * among the microfacets: a white metal at roughness 1 reflects 31% of the light at normal
+ * incidence. energy_compensation adds Kulla and Conty's lobe for that light to the metal part
+ * (common/energy_compensation.h: (1 - E(mu_o)) (1 - E(mu_i)) / (pi (1 - Eavg)), E the lobe's
+ * white directional albedo computed numerically when first needed, times metallic and their
+ * Fresnel factor for Schlick's term from base_colour), so that a white metal in a white furnace
+ * returns the environment; the dielectric's specular layer is left as the specification has it
+ * (common/pbr.h says why). It is on by default because Cycles' Principled BSDF, which Blender's
+ * glTF importer builds, defaults to "Multiscatter GGX", which returns that loss too; false gives
+ * the specification's single-scattering model, which Mitsuba 3's and pbrt-v4's GGX lobes share.
  * Two-sided; emits emissive * emissive_strength from both sides, or only along the normal without
  * two_sided_emission; opaque to shadow rays (the path tracer samples the transmission instead).
  *
@@ -115,6 +128,7 @@ class Pbr final : public glint::Material, public glint::ClassicShading {
         p.transmission = gm::floatIn(params, "transmission", 0, 1);
         p.specular = gm::floatIn(params, "specular", 0, 1);
         p.specularColour = gm::nonNegativeColour(params, "specular_colour");
+        p.energyCompensation = params.getBool("energy_compensation");
         Colour emissive = gm::nonNegativeColour(params, "emissive");
         float strength = params.getFloat("emissive_strength");
         if (!(strength >= 0) || !std::isfinite(strength))
@@ -292,6 +306,9 @@ constexpr glint::ParamSpec kParams[] = {
     {"alpha_mode", glint::ParamType::String, "\"opaque\"",
      "\"opaque\", \"mask\" (absent where alpha < alpha_cutoff) or \"blend\""},
     {"alpha_cutoff", glint::ParamType::Float, "0.5", "alphaCutoff of \"mask\", 0..1"},
+    {"energy_compensation", glint::ParamType::Bool, "true",
+     "Kulla-Conty's multiple-scattering lobe for the metal part (a white rough metal loses no "
+     "energy)"},
 };
 
 }  // namespace

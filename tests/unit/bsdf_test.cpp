@@ -16,6 +16,7 @@
 
 #include "common/conductor.h"
 #include "common/dielectric.h"
+#include "common/energy_compensation.h"
 #include "common/lambert.h"
 #include "common/pbr.h"
 
@@ -27,6 +28,7 @@
 #include <functional>
 #include <numeric>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -140,6 +142,11 @@ std::vector<Case> lobeCases() {
         for (double deg : {0.0, 45.0, 85.0, 130.0})
             cases.push_back(makeCase(roughName("conductor", r), erase(gm::Conductor(ggx(r), kGold)),
                                      deg, glint::roughnessToAlpha(r)));
+    // With Kulla and Conty's compensation lobe, sampled by the cosine besides the visible normals.
+    for (auto [r, deg] : {std::pair{0.3f, 45.0}, {0.3f, 130.0}, {1.f, 0.0}, {1.f, 85.0}})
+        cases.push_back(makeCase(roughName("conductor_ms", r),
+                                 erase(gm::Conductor(ggx(r), kGold, true)), deg,
+                                 glint::roughnessToAlpha(r)));
     for (double deg : {45.0, 85.0})
         cases.push_back(makeCase("conductor_anisotropic",
                                  erase(gm::Conductor(glint::TrowbridgeReitz(0.05f, 0.4f), kGold)),
@@ -166,6 +173,8 @@ std::vector<Case> lobeCases() {
         {"pbr_transmissive", {kTint, 0, 0.6f, 1.5f, 0.7f}},
         {"pbr_smooth_transmissive", {kTint, 0.2f, 0, 1.5f, 0.5f}},
         {"pbr_specular_tinted", {kTint, 0.3f, 0.6f, 1.5f, 0.2f, 0.5f, {1, 0.5f, 2}}},
+        // Every lobe: specular, diffuse, transmission and the metal's compensation.
+        {"pbr_metal_ms", {kTint, 0.7f, 0.8f, 1.5f, 0.2f, 1, {1, 1, 1}, true}},
     };
     for (const PbrCase& pc : pbrs)
         for (double deg : {30.0, 80.0, 135.0})
@@ -596,6 +605,118 @@ TEST(ThinDielectric, ReflectedAndTransmittedAddUpToTheUnitConductor) {
         }
 }
 
+Vec3f randomDirection(glint::Rng& rng);
+
+// ---- Energy compensation ------------------------------------------------------------------------
+
+TEST(EnergyCompensation, WhiteConductorReflectsEverything) {
+    // With F = 1 the single-scattering lobe's albedo E(mu_o) and the compensation lobe's
+    // 1 - E(mu_o) (from the table) add up to 1 but for the table's interpolation error in E,
+    // measured at most 1e-3 at these mu and roughnesses (6.5e-3 at worst, at mu 0.016 and
+    // roughness 0.11, where E dips steeply near grazing). The albedo is from eval() by quadrature
+    // (1e-4 relative), and by Monte Carlo through sample() (4 sigma besides).
+    for (float r : {0.1f, 0.3f, 0.6f, 1.f}) {
+        gm::MicrofacetConductor<UnitFresnel> lobe(ggx(r), {}, true);
+        ASSERT_TRUE(lobe.compensation().active()) << r;
+        for (double mu : {0.1, 0.3, 0.6, 1.0}) {
+            double deg = std::acos(mu) * 180 / kPi;
+            Case c = makeCase("unit_ms", erase(lobe), deg, glint::roughnessToAlpha(r));
+            Albedo mc = monteCarloAlbedo(c.lobe, c.wo, 200000, 11);
+            EXPECT_NEAR(mc.mean.r, 1, 1e-3 + 4 * mc.sigma.r) << "roughness " << r << " mu " << mu;
+            if (r < 0.3f) continue;  // quadrature of a lobe this narrow takes seconds
+            Colour quad = quadratureAlbedo(c.lobe, c.wo, c.peaks, c.width, 1);
+            EXPECT_NEAR(quad.r, 1, 1.2e-3) << "roughness " << r << " mu " << mu;
+        }
+    }
+}
+
+TEST(EnergyCompensation, TableMatchesTheLobesQuadrature) {
+    // The tabulated E is the albedo of the white single-scattering lobe's eval(), integrated
+    // over wi here independently of the table's quadrature over visible normals.
+    const gm::GgxAlbedoTable& table = gm::GgxAlbedoTable::get();
+    for (float r : {0.3f, 0.45f, 0.6f, 1.f}) {
+        gm::MicrofacetConductor<UnitFresnel> lobe(ggx(r), {});
+        gm::GgxAlbedoTable::Row row = table.rowOf(r);
+        for (double mu : {0.2, 0.5, 0.9}) {
+            Case c = makeCase("unit", erase(lobe), std::acos(mu) * 180 / kPi,
+                              glint::roughnessToAlpha(r));
+            float quad = quadratureAlbedo(c.lobe, c.wo, c.peaks, c.width, 1).r;
+            EXPECT_NEAR(table.E(row, float(mu)), quad, 1e-3) << "roughness " << r << " mu " << mu;
+        }
+    }
+}
+
+TEST(EnergyCompensation, GoldGetsKullaContysFresnelFactor) {
+    // A coloured conductor's compensation lobe is the white one times Favg^2 Eavg / (1 - Favg
+    // (1 - Eavg)): its albedo at wo, the compensated lobe's less the plain one's, is that times
+    // 1 - E(mu_o). Favg and Eavg here come from quadratures of their own: Favg of gold's complex
+    // Fresnel by 4096 midpoints, Eavg from the white lobe's albedo on 48 Simpson panels in mu.
+    double fAvg[3] = {};
+    constexpr int kMid = 4096;
+    for (int i = 0; i < kMid; ++i) {
+        float mu = (float(i) + 0.5f) / kMid;
+        Colour f = kGold(mu);
+        fAvg[0] += 2.0 * f.r * mu / kMid;
+        fAvg[1] += 2.0 * f.g * mu / kMid;
+        fAvg[2] += 2.0 * f.b * mu / kMid;
+    }
+    Colour simpson = gm::hemisphericalAverage(kGold);
+    EXPECT_NEAR(simpson.r, fAvg[0], 1e-5);
+    EXPECT_NEAR(simpson.b, fAvg[2], 1e-5);
+    const float r = 0.8f;
+    glint::TrowbridgeReitz d = ggx(r);
+    constexpr int kPanels = 48;
+    double eAvg = 0;
+    for (int i = 0; i <= 2 * kPanels; ++i) {
+        double mu = double(i) / (2 * kPanels);
+        double w = (i == 0 || i == 2 * kPanels) ? 1 : (i % 2 == 1 ? 4 : 2);
+        eAvg += 2 * w * mu * gm::whiteGgxAlbedo(d, float(mu), 256) / (6 * kPanels);
+    }
+    gm::Conductor plain(d, kGold), compensated(d, kGold, true);
+    const gm::GgxAlbedoTable& table = gm::GgxAlbedoTable::get();
+    for (int k = 0; k < 3; ++k) {
+        double tint = fAvg[k] * fAvg[k] * eAvg / (1 - fAvg[k] * (1 - eAvg));
+        const Colour& t = compensated.compensation().tint();
+        EXPECT_NEAR(k == 0 ? t.r : k == 1 ? t.g : t.b, tint, 2e-3 * tint) << "channel " << k;
+    }
+    for (double mu : {0.25, 0.7}) {
+        Vec3f wo = woAt(std::acos(mu) * 180 / kPi);
+        Case c =
+            makeCase("gold", erase(plain), std::acos(mu) * 180 / kPi, glint::roughnessToAlpha(r));
+        Colour single = quadratureAlbedo(erase(plain), wo, c.peaks, c.width);
+        Colour both = quadratureAlbedo(erase(compensated), wo, c.peaks, c.width);
+        double lost = 1 - table.E(table.rowOf(r), float(mu));
+        for (int k = 0; k < 3; ++k) {
+            double tint = fAvg[k] * fAvg[k] * eAvg / (1 - fAvg[k] * (1 - eAvg));
+            double added = k == 0   ? both.r - single.r
+                           : k == 1 ? both.g - single.g
+                                    : both.b - single.b;
+            EXPECT_NEAR(added, tint * lost, 2e-3 * tint * lost + 1e-5)
+                << "mu " << mu << " channel " << k;
+        }
+    }
+}
+
+TEST(EnergyCompensation, PbrWhiteMetalReflectsEverythingAndTheDielectricIsUnchanged) {
+    // pbr's metal part is the unit-Fresnel conductor for a white base: compensated, it reflects
+    // all; its dielectric part (metallic 0) is the specification's with or without the option.
+    for (float r : {0.3f, 1.f}) {
+        gm::Pbr metal({Colour(1), 1, r, 1.5f, 0, 1, {1, 1, 1}, true});
+        for (double deg : {0.0, 60.0}) {
+            Albedo mc = monteCarloAlbedo(erase(metal), woAt(deg), 200000, 13);
+            EXPECT_NEAR(mc.mean.g, 1, 1e-3 + 4 * mc.sigma.g) << "roughness " << r << " at " << deg;
+        }
+    }
+    gm::Pbr plastic({kTint, 0, 0.7f, 1.5f, 0}),
+        compensated({kTint, 0, 0.7f, 1.5f, 0, 1, {1, 1, 1}, true});
+    glint::Rng rng(9, 9);
+    for (int i = 0; i < 1000; ++i) {
+        Vec3f wo = randomDirection(rng), wi = randomDirection(rng);
+        EXPECT_EQ(plastic.eval(wo, wi), compensated.eval(wo, wi));
+        EXPECT_EQ(plastic.pdf(wo, wi), compensated.pdf(wo, wi));
+    }
+}
+
 TEST(Lambert, AlbedoIsTheReflectance) {
     gm::Lambert lambert(kTint);
     for (double deg : {0.0, 60.0, 89.0, 100.0, 180.0}) {
@@ -642,6 +763,9 @@ TEST(Bsdf, ReflectionIsReciprocal) {
         {"thin_dielectric_r50", erase(gm::ThinDielectric(1.5f, ggx(0.5f))), true},
         {"pbr_plastic", erase(gm::Pbr({kTint, 0, 0.5f, 1.5f, 0})), false},
         {"pbr_transmissive", erase(gm::Pbr({kTint, 0.3f, 0.4f, 1.5f, 0.6f})), true},
+        {"conductor_ms_r60", erase(gm::Conductor(ggx(0.6f), kGold, true)), false},
+        {"pbr_half_metal_ms", erase(gm::Pbr({kTint, 0.5f, 0.7f, 1.5f, 0.3f, 1, {1, 1, 1}, true})),
+         true},
     };
     glint::Rng rng(5, 5);
     for (const Named& l : lobes)

@@ -23,11 +23,22 @@
 // The model is the specification's: it does not conserve energy exactly (the diffuse term is
 // weighted by 1 - F at the half vector, not by what the specular lobe leaves).
 //
+// With energyCompensation, the metal part gets Kulla and Conty's multiple-scattering lobe
+// (energy_compensation.h), the light its single-scattering specular lobe loses:
+//
+//   f += metallic tint(Favg) (1 - E(mu_o)) (1 - E(mu_i)) / (pi (1 - Eavg)),
+//
+// with Favg = f0 + (1 - f0) / 21 the hemispherical average of Schlick's term from f0 = base. The
+// dielectric's specular layer gets none: fresnel_mix already weights the base by 1 - F at the half
+// vector, more than the layer takes at grazing incidence, and returning the layer's loss on top
+// would brighten what is already too bright there.
+//
 // Sampling picks a lobe with a probability proportional to an estimate of its albedo at wo,
 // taking the microfacet normal to be the shading normal (V.H = cos theta_o): specular
-// luminance(F(f0)), diffuse (1 - F_d) luminance((1 - metallic) (1 - transmission) base) and
+// luminance(F(f0)), diffuse (1 - F_d) luminance((1 - metallic) (1 - transmission) base),
 // transmission (1 - F_d) luminance((1 - metallic) transmission base), with F and F_d at
-// cos theta_o. The specular lobes sample the visible normals; the diffuse one the cosine.
+// cos theta_o, and the compensation lobe its albedo metallic luminance(tint) (1 - E(mu_o)).
+// The specular lobes sample the visible normals; the diffuse and compensation ones the cosine.
 // sample() returns the whole f and the mixture pdf of the lobes (one-sample MIS), so its f and
 // pdf are eval()'s and pdf()'s; a smooth surface (alpha below TrowbridgeReitz::kSmoothAlpha)
 // has delta specular lobes instead, which only sample() reaches.
@@ -40,6 +51,7 @@
 #include <glint/shading.h>
 #include <algorithm>
 
+#include "energy_compensation.h"
 #include "sampling.h"
 
 namespace glint::materials {
@@ -57,6 +69,9 @@ struct PbrParameters {
     /// f0 = min(dielectricF0(ior) specularColour, 1) specular to f90 = specular.
     float specular = 1;
     Colour specularColour{1, 1, 1};
+    /// Kulla and Conty's multiple-scattering lobe for the metal part (the pbr plugin's default
+    /// is on; here it is off, the specification's model).
+    bool energyCompensation = false;
 };
 
 /// Schlick's Fresnel from f0 to f90 (KHR_materials_specular's generalisation).
@@ -75,7 +90,11 @@ class Pbr {
           f0_(f0Dielectric_ * (1 - p.metallic) + p.baseColour * p.metallic),
           f90_(Colour(f90Dielectric_ * (1 - p.metallic) + p.metallic)),
           diffuse_(p.baseColour * ((1 - p.metallic) * (1 - p.transmission))),
-          transmitted_(p.baseColour * ((1 - p.metallic) * p.transmission)) {}
+          transmitted_(p.baseColour * ((1 - p.metallic) * p.transmission)) {
+        if (p.energyCompensation)
+            metalCompensation_ =
+                EnergyCompensation(distrib_, schlickAverage(p.baseColour, Colour(1)), p.metallic);
+    }
 
     BsdfFlags flags() const {
         BsdfFlags f = BsdfFlags::Reflection |
@@ -98,23 +117,29 @@ class Pbr {
         float notFd = 1 - dielectricFresnel(cosH);
         float specular = distrib_.D(wm) * distrib_.G(wo, wr) / (4 * wo.z * wr.z);
         if (transmit) return transmitted_ * (notFd * specular);
-        return diffuse_ * (notFd / kPi) + fresnelSchlick(cosH, f0_, f90_) * specular;
+        return diffuse_ * (notFd / kPi) + fresnelSchlick(cosH, f0_, f90_) * specular +
+               metalCompensation_.eval(wo.z, wr.z);
     }
 
     bool sample(const Vec3f& wo, float uLobe, Vec2f u, BsdfSample* s) const {
         if (wo.z == 0) return false;
         Vec3f w = wo.z < 0 ? mirrorZ(wo) : wo;
         LobeProbabilities p = lobeProbabilities(w.z);
-        int lobe = uLobe < p.specular ? 0 : uLobe < p.specular + p.diffuse ? 1 : 2;
-        // Rounding can leave uLobe past the sum of the first two: it then means the last lobe.
+        float toTransmission = p.specular + p.diffuse + p.transmission;
+        int lobe = uLobe < p.specular               ? 0
+                   : uLobe < p.specular + p.diffuse ? 1
+                   : uLobe < toTransmission         ? 2
+                                                    : 3;
+        // Rounding can leave uLobe past the sum of the others: it then means the last lobe.
+        if (lobe == 3 && !(p.multiple > 0)) lobe = 2;
         if (lobe == 2 && !(p.transmission > 0)) lobe = p.diffuse > 0 ? 1 : 0;
-        if (!(p.specular + p.diffuse + p.transmission > 0)) return false;
+        if (!(toTransmission + p.multiple > 0)) return false;
         *s = BsdfSample{};
         Vec3f wi;
         bool smooth = distrib_.effectivelySmooth();
-        if (lobe == 1) {
+        if (lobe == 1 || lobe == 3) {
             wi = sampleCosineHemisphere(u);
-            s->flags = BsdfFlags::DiffuseReflection;
+            s->flags = lobe == 1 ? BsdfFlags::DiffuseReflection : BsdfFlags::GlossyReflection;
         } else if (smooth) {
             if (lobe == 0) {
                 wi = {-w.x, -w.y, w.z};
@@ -158,22 +183,23 @@ class Pbr {
 
   private:
     struct LobeProbabilities {
-        float specular = 0, diffuse = 0, transmission = 0;
+        float specular = 0, diffuse = 0, transmission = 0, multiple = 0;
     };
 
     LobeProbabilities lobeProbabilities(float cosO) const {
         float notFd = 1 - dielectricFresnel(cosO);
         LobeProbabilities p{luminance(fresnelSchlick(cosO, f0_, f90_)), notFd * luminance(diffuse_),
-                            notFd * luminance(transmitted_)};
-        float sum = p.specular + p.diffuse + p.transmission;
+                            notFd * luminance(transmitted_),
+                            luminance(metalCompensation_.albedo(cosO))};
+        float sum = p.specular + p.diffuse + p.transmission + p.multiple;
         if (!(sum > 0)) return {};
-        return {p.specular / sum, p.diffuse / sum, p.transmission / sum};
+        return {p.specular / sum, p.diffuse / sum, p.transmission / sum, p.multiple / sum};
     }
 
     // The density of the non-delta lobes' mixture, wo above the surface.
     float pdfUpper(const Vec3f& wo, const Vec3f& wi, const LobeProbabilities& p) const {
         bool transmit = wi.z < 0;
-        float pdf = transmit ? 0 : p.diffuse * wi.z / kPi;
+        float pdf = transmit ? 0 : (p.diffuse + p.multiple) * wi.z / kPi;
         if (distrib_.effectivelySmooth()) return pdf;
         Vec3f wr = transmit ? mirrorZ(wi) : wi;
         Vec3f wm = normalize(wo + wr);
@@ -196,6 +222,7 @@ class Pbr {
     Colour f0Dielectric_;
     float f90Dielectric_;
     Colour f0_, f90_, diffuse_, transmitted_;
+    EnergyCompensation metalCompensation_;
 };
 
 }  // namespace glint::materials
