@@ -27,8 +27,8 @@
  * (pi (1 - Eavg)), E the single-scattering lobe's white directional albedo, computed numerically
  * when first needed, times their Fresnel factor Favg^2 Eavg / (1 - Favg (1 - Eavg)), Favg this
  * index's Fresnel reflectance averaged over the hemisphere; a white furnace then returns the
- * environment. It is on by default, as Cycles' Glossy and Principled BSDFs default to
- * "Multiscatter GGX", which likewise returns the single-scattering loss: a metal should not
+ * environment. It is on by default, as a new Principled BSDF in Cycles (and its Conductor BSDF)
+ * is "Multiscatter GGX", which likewise returns the single-scattering loss: a metal should not
  * darken as it roughens. Mitsuba 3's roughconductor and pbrt-v4's conductor have no such term;
  * false gives their lobe, for comparisons with them.
  *

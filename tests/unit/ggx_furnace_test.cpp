@@ -118,10 +118,10 @@ TEST(GgxFurnace, SingleScatteringReturnsTheDirectionalAlbedo) {
                                    R"(, "energy_compensation": false)";
             Estimate seen = imageMean(render(loadScene(furnace(material, kSpp))).image);
             double expected = 0.5 * meanAlbedoOverTheView(r);
-            std::printf("%-9s roughness %.1f: furnace / environment %.4f, / directional albedo "
-                        "%.4f (standard error %.4f)\n",
-                        m.name, double(r), seen.mean / 0.5, seen.mean / expected,
-                        seen.sigma / expected);
+            std::printf(
+                "%-9s roughness %.1f: furnace / environment %.4f, / directional albedo "
+                "%.4f (standard error %.4f)\n",
+                m.name, double(r), seen.mean / 0.5, seen.mean / expected, seen.sigma / expected);
             EXPECT_LT(3 * seen.sigma, kTolerance * expected) << m.name << " roughness " << r;
             EXPECT_NEAR(seen.mean / expected, 1, kTolerance) << m.name << " roughness " << r;
             if (r == 1.f) {
@@ -137,9 +137,10 @@ TEST(GgxFurnace, CompensatedReturnsTheEnvironment) {
                                    R"(, "energy_compensation": true)";
             int spp = r < 0.5f ? kSpp : kCompensatedRoughSpp;
             Estimate seen = imageMean(render(loadScene(furnace(material, spp))).image);
-            std::printf("%-9s roughness %.1f, compensated: furnace / environment %.4f (standard "
-                        "error %.4f)\n",
-                        m.name, double(r), seen.mean / 0.5, seen.sigma / 0.5);
+            std::printf(
+                "%-9s roughness %.1f, compensated: furnace / environment %.4f (standard "
+                "error %.4f)\n",
+                m.name, double(r), seen.mean / 0.5, seen.sigma / 0.5);
             EXPECT_LT(3 * seen.sigma, kTolerance * 0.5) << m.name << " roughness " << r;
             EXPECT_NEAR(seen.mean / 0.5, 1, kTolerance) << m.name << " roughness " << r;
         }

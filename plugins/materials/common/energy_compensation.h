@@ -22,10 +22,10 @@
 // sqrt(alpha) and mu, and interpolated bilinearly. Each row of the table (one roughness) is
 // computed once per process (per plugin module: each has its own copy of this header's statics),
 // when a lobe first needs it, under std::call_once, so that threads share it safely and a scene
-// pays only for the roughnesses it has (a row takes about 5 ms); Eavg is the exact hemispherical average of
-// that interpolant, so the two lobes' albedos add up to 1 + (the interpolant's error in E), with
-// no second error from Eavg. An anisotropic distribution is looked up at the geometric mean of
-// its two alphas (as Cycles does): an approximation, exact when they are equal.
+// pays only for the roughnesses it has (a row takes about 5 ms); Eavg is the exact hemispherical
+// average of that interpolant, so the two lobes' albedos add up to 1 + (the interpolant's error in
+// E), with no second error from Eavg. An anisotropic distribution is looked up at the geometric
+// mean of its two alphas (as Cycles does): an approximation, exact when they are equal.
 #pragma once
 
 #include <glint/math.h>
