@@ -264,20 +264,24 @@ void resolveHit(const GeometryRecord& rec, const Ray& ray, const RTCRayHit& rh,
 
 // ---- Shapes outside the BVH --------------------------------------------------------------------
 
-// The closest hit on the unbounded shapes with t < tMax: its record ID, or -1.
-int closestUnbounded(const BuiltScene& built, const Ray& ray, float tMax, SurfaceHit* hit) {
-    int best = -1;
+// The closest hit on the unbounded shapes with t < tMax, in its shape's space: converted to
+// render space (toRender) only once it is known that nothing in the BVH is closer.
+struct UnboundedHit {
+    int id = -1;  // record ID, or -1: none
+    uint32_t primitive = 0;
+    ShapeHit shapeHit;
+};
+
+UnboundedHit closestUnbounded(const BuiltScene& built, const Ray& ray, float tMax) {
+    UnboundedHit best;
     for (unsigned id : built.unbounded) {
         const GeometryRecord& rec = *built.records[id];
         Ray objRay = rec.placement.toChild(ray);
         for (uint32_t prim = 0; prim < rec.shape->primitiveCount(); ++prim) {
             ShapeHit sh;
             if (!rec.shape->intersect(prim, objRay, 0.f, tMax, &sh)) continue;
-            *hit = toRender(rec, sh);
-            hit->geometryId = id;
-            hit->primitiveId = prim;
+            best = {int(id), prim, sh};
             tMax = sh.t;
-            best = int(id);
         }
     }
     return best;
@@ -351,15 +355,16 @@ bool EmbreeScene::intersect(const Ray& ray, float tMax, SurfaceHit* hit) const {
     QueryContext ctx;
     initContext(ctx, *built_);
     // Unbounded shapes first: their hit, if any, shortens the ray Embree traverses.
-    SurfaceHit unboundedHit;
-    int unboundedId = closestUnbounded(*built_, ray, tMax, &unboundedHit);
-    if (unboundedId >= 0) tMax = unboundedHit.t;
+    UnboundedHit unbounded = closestUnbounded(*built_, ray, tMax);
+    if (unbounded.id >= 0) tMax = unbounded.shapeHit.t;
     RTCRayHit rh;
     initRayHit(rh, ray, tMax);
     rtcIntersect1(built_->scene, &ctx.rtc, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
-        if (unboundedId < 0) return false;
-        *hit = unboundedHit;
+        if (unbounded.id < 0) return false;
+        *hit = toRender(*built_->records[size_t(unbounded.id)], unbounded.shapeHit);
+        hit->geometryId = unsigned(unbounded.id);
+        hit->primitiveId = unbounded.primitive;
         return true;
     }
     // A hit inside an instance is the instance's: its record has the placement and material.
@@ -394,9 +399,9 @@ Colour EmbreeScene::transmittanceTo(const Ray& ray, float tMax, const Light* lig
 
 bool EmbreeScene::rawIntersect(const Ray& ray, float tMax) const {
     if (!isValid(ray, tMax)) return false;
-    SurfaceHit unboundedHit;
-    bool hitUnbounded = closestUnbounded(*built_, ray, tMax, &unboundedHit) >= 0;
-    if (hitUnbounded) tMax = unboundedHit.t;
+    UnboundedHit unbounded = closestUnbounded(*built_, ray, tMax);
+    bool hitUnbounded = unbounded.id >= 0;
+    if (hitUnbounded) tMax = unbounded.shapeHit.t;
     QueryContext ctx;
     initContext(ctx, *built_);
     RTCRayHit rh;
@@ -407,8 +412,7 @@ bool EmbreeScene::rawIntersect(const Ray& ray, float tMax) const {
 
 bool EmbreeScene::rawOccluded(const Ray& ray, float tMax) const {
     if (!isValid(ray, tMax)) return true;
-    SurfaceHit unboundedHit;
-    if (closestUnbounded(*built_, ray, tMax, &unboundedHit) >= 0) return true;
+    if (closestUnbounded(*built_, ray, tMax).id >= 0) return true;
     QueryContext ctx;
     initContext(ctx, *built_);
     RTCRay r;
