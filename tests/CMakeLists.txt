@@ -36,6 +36,9 @@ glint_add_header_test(glint_bsdf_tests bsdf_test.cpp ${PROJECT_SOURCE_DIR}/plugi
 # The environment light's 2D distribution (plugins/lights/common).
 glint_add_header_test(glint_distribution_tests distribution_test.cpp
                       ${PROJECT_SOURCE_DIR}/plugins/lights)
+# The spherical rectangle an emissive polygon samples (plugins/shapes/common).
+glint_add_header_test(glint_spherical_rectangle_tests spherical_rectangle_test.cpp
+                      ${PROJECT_SOURCE_DIR}/plugins/shapes)
 # The implicit surface's tape, enclosures and root finders (plugins/shapes/implicit).
 glint_add_header_test(glint_implicit_tests implicit_tape_test.cpp ${PROJECT_SOURCE_DIR}/plugins/shapes)
 target_link_libraries(glint_implicit_tests PRIVATE glint_povray_noise)  # f_noise3d

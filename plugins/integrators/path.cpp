@@ -20,8 +20,9 @@
  * arriving light as the radiance of a white Lambertian surface facing it (glint/light.h), so
  * its irradiance is pi times that: a classic scene keeps its brightness under both integrators.
  * Emissive triangle meshes are area lights (sampled by area), and so are emissive spheres (by
- * the cone of directions they subtend) and disks (by area) under transforms that keep angles;
- * other emissive shapes are found by BSDF sampling alone. A ray that
+ * the cone of directions they subtend), disks (by area) and four-point polygons that are
+ * rectangles (by the solid angle they subtend) or parallelograms (by area) under transforms
+ * that keep angles; other emissive shapes are found by BSDF sampling alone. A ray that
  * leaves the scene sees the environment lights, or the scene's background when it has none.
  * The path keeps the stack of media (solid dielectrics) it has entered, so that a boundary
  * refracts against the medium outside it, not against air: glass in water bends light by

@@ -32,6 +32,16 @@
  * uv: the hit point's coordinates along an orthonormal frame of the plane whose first axis
  * follows the first edge, normalised by the points' bounding rectangle in that frame.
  *
+ * Emission: a polygon of one loop of four points that form a parallelogram (the fourth point
+ * where the other three put it, to within the rounding of the points: 4 delta) is an area light
+ * when its material emits. A rectangle among them (its sides square to within 2 delta times
+ * their summed lengths) is sampled uniformly in the solid angle it subtends, by Urena, Fajardo and
+ * King's spherical rectangle (common/spherical_rectangle.h), which leaves only the cosine at the
+ * lit point to the noise; where it subtends less than about 1.9e-7 sr, and that parametrisation
+ * is coarser than float (SphericalRectangle::exact), and for other parallelograms, it is sampled
+ * uniformly by area. Other polygons are lit by BSDF sampling alone. The rectangle is expressed
+ * as this polygon rather than a shape of its own, whose intersector would repeat this one.
+ *
  * "robust": plane crossing in double, the hit point projected onto the plane, and a crossing
  * test in double that treats every edge the same whatever the polygon or the direction it is
  * walked in (endpoints ordered by their 2D y, half-open in y), so that two polygons sharing an
@@ -40,11 +50,14 @@
  */
 #include <glint/glint.h>
 
+#include "common/spherical_rectangle.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -78,6 +91,14 @@ class Polygon final : public glint::Shape {
         Vec3d s, t;                               // uv frame
         double uMin = 0, uScale = 1, vMin = 0, vScale = 1;
         glint::Bounds3f bounds;
+        /// For a parallelogram, what it emits from: corner + a ex + b ey, a and b in [0, 1], in
+        /// the plane; ex and ey square for a rectangle.
+        struct Emitter {
+            Vec3d corner, ex, ey;
+            bool rectangle = false;
+            double area = 0;
+        };
+        std::optional<Emitter> emitter;
     };
 
     Polygon(Geometry g, glint::IntersectMethod method)
@@ -152,6 +173,8 @@ class Polygon final : public glint::Shape {
                 params.error("points", buf);
             }
         }
+
+        if (sizes.size() == 1 && points.size() == 4) g.emitter = parallelogram(g, points, delta);
 
         Vec3d an = glint::abs(g.n);
         g.dropAxis = an.x > an.y ? (an.x > an.z ? 0 : 2) : (an.y > an.z ? 1 : 2);
@@ -255,7 +278,88 @@ class Polygon final : public glint::Shape {
         return solve(ray, tMin, tMax, &t, &p, &s);
     }
 
+    // Area-light sampling of a parallelogram (see the doc block): the spherical rectangle where
+    // it is exact, else by area.
+    bool sampleFrom(const Vec3f& ref, glint::Vec2f u, glint::ShapeSample* s) const override {
+        if (!g_.emitter) return false;
+        const Geometry::Emitter& e = *g_.emitter;
+        Vec3d r(ref);
+        double a = u.x, b = u.y;
+        std::optional<glint::shapes::SphericalRectangle> sr = sphericalRectangle(r);
+        if (sr) {
+            // Back to the rectangle's parameters, so that the point lies on the rectangle to the
+            // rounding of the sum below whichever way it was found.
+            Vec3d q = sr->sample(u) - e.corner;
+            a = std::clamp(glint::dot(q, e.ex) / glint::dot(e.ex, e.ex), 0.0, 1.0);
+            b = std::clamp(glint::dot(q, e.ey) / glint::dot(e.ey, e.ey), 0.0, 1.0);
+        }
+        Vec3d p = e.corner + e.ex * a + e.ey * b;
+        s->p = Vec3f(p);
+        // A few double roundings of |corner| + |ex| + |ey|, then one float rounding.
+        Vec3f err =
+            glint::abs(s->p) * glint::gamma(1) +
+            Vec3f((glint::abs(e.corner) + glint::abs(e.ex) + glint::abs(e.ey)) * glint::gammaD(8));
+        s->pError = {glint::nextFloatUp(err.x), glint::nextFloatUp(err.y),
+                     glint::nextFloatUp(err.z)};
+        s->n = nf_;
+        s->pdf = sr ? float(1 / sr->solidAngle()) : areaPdf(r, Vec3d(s->p));
+        return std::isfinite(s->pdf) && s->pdf > 0;
+    }
+    float pdfFrom(const Vec3f& ref, const Vec3f& onSurface, const Vec3f&) const override {
+        if (!g_.emitter) return 0;
+        std::optional<glint::shapes::SphericalRectangle> sr = sphericalRectangle(Vec3d(ref));
+        float pdf = sr ? float(1 / sr->solidAngle()) : areaPdf(Vec3d(ref), Vec3d(onSurface));
+        return std::isfinite(pdf) ? pdf : 0;
+    }
+    float area() const override { return g_.emitter ? float(g_.emitter->area) : 0; }
+
   private:
+    // The four points as a parallelogram in the polygon's plane, when they are one to within
+    // their rounding to float (each moved by up to delta): the fourth point 4 delta from where
+    // the others put it, and for a rectangle the sides' dot product within what moving each end
+    // by delta does to it. Double rounding of the projection is far below delta.
+    static std::optional<Geometry::Emitter> parallelogram(const Geometry& g,
+                                                          const std::vector<Vec3f>& points,
+                                                          double delta) {
+        Vec3d q[4];
+        for (int i = 0; i < 4; ++i) {
+            Vec3d p(points[size_t(i)]);
+            q[i] = p - g.n * (glint::dot(g.n, p) - g.offset);
+        }
+        Vec3d ex = q[1] - q[0], ey = q[3] - q[0];
+        if (glint::length(q[0] + q[2] - q[1] - q[3]) > 4 * delta) return std::nullopt;
+        Geometry::Emitter e;
+        e.corner = q[0];
+        double lx = glint::length(ex), ly = glint::length(ey);
+        e.rectangle = std::abs(glint::dot(ex, ey)) <= 2 * delta * (lx + ly + 2 * delta);
+        // A rectangle's second side made square to the first: its points move by no more than
+        // their rounding allowed.
+        if (e.rectangle) ey = ey - ex * (glint::dot(ex, ey) / glint::dot(ex, ex));
+        e.ex = ex;
+        e.ey = ey;
+        e.area = glint::length(glint::cross(ex, ey));
+        return e;
+    }
+
+    // The spherical rectangle a rectangle subtends at `ref`, where its sampling is exact.
+    std::optional<glint::shapes::SphericalRectangle> sphericalRectangle(const Vec3d& ref) const {
+        const Geometry::Emitter& e = *g_.emitter;
+        if (!e.rectangle) return std::nullopt;
+        auto sr = glint::shapes::SphericalRectangle::seenFrom(ref, e.corner, e.ex, e.ey);
+        if (sr && !sr->exact()) return std::nullopt;
+        return sr;
+    }
+
+    // Uniform by area: the density per unit solid angle at `p` on the parallelogram.
+    float areaPdf(const Vec3d& ref, const Vec3d& p) const {
+        Vec3d wi = p - ref;
+        double dist2 = glint::dot(wi, wi);
+        double cos = std::abs(glint::dot(g_.n, wi)) / std::sqrt(dist2);
+        if (!(dist2 > 0) || !(cos > 0)) return 0;
+        float pdf = float(dist2 / (cos * g_.emitter->area));
+        return std::isfinite(pdf) ? pdf : 0;
+    }
+
     bool solve(const glint::Ray& ray, float tMin, float tMax, double* t, Vec3d* p,
                double* s) const {
         Vec3d d(ray.d);

@@ -43,9 +43,22 @@ ShapeAreaLight::ShapeAreaLight(const Shape& shape, const Transform& renderFromOb
       objectFromRender_(renderFromObject.inverse()),
       area_(float(double(shape.area()) * scale * scale)),
       material_(material) {
-    // For light selection: the emission straight out of a point of the surface.
+    // For light selection: the emission straight out of a point of the surface, sampled from the
+    // origin or, where that sees nothing of it (a flat shape whose plane holds the origin), from
+    // one of six points a diagonal of its box away from the box's centre along the axes: a plane
+    // holds at most four of them (both of an axis's pair only if it holds the centre and that
+    // axis, which not all three can be).
     ShapeSample s;
-    if (shape.sampleFrom({0, 0, 0}, {0.5f, 0.5f}, &s)) {
+    Bounds3f box = shape.bounds(0);
+    Vec3f centre = (box.lower + box.upper) * 0.5f;
+    float reach = length(box.upper - box.lower);
+    bool found = shape.sampleFrom({0, 0, 0}, {0.5f, 0.5f}, &s);
+    for (int k = 0; k < 6 && !found; ++k) {
+        Vec3f ref = centre;
+        ref[k % 3] += k < 3 ? reach : -reach;
+        found = shape.sampleFrom(ref, {0.5f, 0.5f}, &s);
+    }
+    if (found) {
         SurfaceHit h;
         h.p = renderFromObject.point(s.p);
         h.ng = h.ns = normalize(renderFromObject.normal(s.n));

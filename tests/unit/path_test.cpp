@@ -5,11 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <tuple>
 #include <utility>
+#include <vector>
 
 namespace {
 
@@ -382,6 +384,92 @@ TEST(PathTracer, EmissiveSpheresAndDisksAreLightsThatMatchTheirClosedForms) {
     }
 }
 
+// Polygon "points" as JSON.
+std::string pointsJson(const std::vector<glint::Vec3d>& points) {
+    std::string s = "[";
+    for (size_t i = 0; i < points.size(); ++i) {
+        char buf[128];
+        std::snprintf(buf, sizeof buf, "%s[%.9g, %.9g, %.9g]", i ? ", " : "", points[i].x,
+                      points[i].y, points[i].z);
+        s += buf;
+    }
+    return s + "]";
+}
+
+TEST(PathTracer, EmissiveRectanglesAndParallelogramsAreLightsThatMatchTheirClosedForms) {
+    // Polygons of four points over the plane of analyticLightOverPlane, against Lambert's
+    // contour formula (polygonIrradiance): a tilted rectangle off to the side (sampled by its
+    // spherical rectangle), a square so small and far that it subtends 1.1e-7 sr (below the
+    // 1.9e-7 where the spherical rectangle hands over to area sampling), a parallelogram that
+    // is not a rectangle (by area), and a trapezoid, which is no light (BSDF sampling alone);
+    // and a rectangle in the plane of its object space's origin, placed by a translation.
+    // The points are decimals, which float rounds: the shapes are recognised within that.
+    struct Case {
+        const char* what;
+        glint::Vec3d corner, ex, ey;
+        bool light;
+        bool tiny;        // too small for BSDF sampling to find
+        double lift = 0;  // placed this far up by a translation
+    };
+    const Case cases[] = {
+        {"rectangle", {-0.2, 0.6, -0.5}, {0.8, 0, 0}, {0, 0.3, 0.6}, true, false},
+        {"far square", {-0.0005, 3, -0.0005}, {0.001, 0, 0}, {0, 0, 0.001}, true, true},
+        {"parallelogram", {-0.5, 0.8, -0.4}, {0.8, 0, 0}, {0.3, 0, 0.7}, true, false},
+        {"trapezoid", {-0.5, 0.8, -0.4}, {0.8, 0, 0}, {0.3, 0, 0.7}, false, false},
+        {"placed rectangle", {-0.4, 0, -0.3}, {0.8, 0, 0}, {0, 0, 0.6}, true, false, 0.9},
+    };
+    for (const Case& c : cases) {
+        // Counter-clockwise seen from below: the emitting side faces the plane's origin.
+        std::vector<glint::Vec3d> v = {c.corner, c.corner + c.ex, c.corner + c.ex + c.ey,
+                                       c.corner + c.ey};
+        if (!c.light) v[2] = v[2] + c.ex * 0.5;  // one side longer than its opposite
+        char placement[96];
+        std::snprintf(placement, sizeof placement, R"(, "transform": [{"translate": [0, %g, 0]}])",
+                      c.lift);
+        std::string emitter = R"({"type": "polygon", "material": "lamp", "points": )" +
+                              pointsJson(v) + (c.lift != 0 ? placement : "") + "}";
+        for (glint::Vec3d& p : v) p.y += c.lift;
+        double expected = 0.5 / glint::kPiD * polygonIrradiance(v, {0, 0, 0}, {0, 1, 0}, 10);
+        glint::SceneDescription scene = loadScene(analyticLightOverPlane(emitter, "mis", 1));
+        ASSERT_EQ(scene.lights.size(), c.light ? 1u : 0u) << c.what;
+        if (c.light) {
+            // Light selection by power: pi L per unit area (one-sided); the placed rectangle's
+            // power is found from a point off its plane, where its object space's origin sees
+            // nothing of it. Within a few float roundings of the area and the product.
+            double area = glint::length(glint::cross(c.ex, c.ey));
+            EXPECT_NEAR(scene.lights[0]->power(glint::Bounds3f{}), glint::kPiD * 10 * area,
+                        1e-6 * glint::kPiD * 10 * area)
+                << c.what;
+            // Uniform in solid angle, the rectangle's density is the same for every sample (1 /
+            // its solid angle); by area it follows d^2 / cos from point to point.
+            float lo = INFINITY, hi = 0;
+            for (float ux : {0.125f, 0.375f, 0.625f, 0.875f})
+                for (float uy : {0.125f, 0.375f, 0.625f, 0.875f}) {
+                    glint::LightSample ls;
+                    ASSERT_TRUE(scene.lights[0]->sample({0, 0, 0}, {ux, uy}, &ls));
+                    lo = std::min(lo, ls.pdf);
+                    hi = std::max(hi, ls.pdf);
+                }
+            const bool bySolidAngle = std::string(c.what).ends_with("rectangle");
+            EXPECT_EQ(lo == hi, bySolidAngle) << c.what << ": densities " << lo << " to " << hi;
+        }
+        for (std::string strategy : {"mis", "light", "bsdf"}) {
+            if (!c.light && strategy == "light") continue;  // nothing to sample
+            if (c.tiny && strategy == "bsdf") continue;     // nothing found
+            // BSDF sampling alone hits these with probability 0.19 to 0.24: at 2^18 samples
+            // the rectangle's estimate spreads by 0.6% over seeds (theory, independent samples:
+            // 0.4%), allowed four times that. Light sampling at 4096 samples is within 0.1%.
+            const bool bsdfOnly = strategy == "bsdf" || !c.light;
+            Colour px = pixel(render(loadScene(analyticLightOverPlane(emitter, strategy.c_str(),
+                                                                      bsdfOnly ? 1 << 18 : 4096)))
+                                  .image,
+                              0, 0);
+            EXPECT_NEAR(px.r, expected, (bsdfOnly ? 0.025 : 0.005) * expected)
+                << c.what << ", " << strategy;
+        }
+    }
+}
+
 // A water ball (index 1.33) in front of emissive stripes, with a marble of index `marbleIor`
 // in its middle (none at 0), seen by an orthographic camera through the path tracer.
 glint::Image marbleInWater(double marbleIor) {
@@ -408,7 +496,7 @@ glint::Image marbleInWater(double marbleIor) {
 double meanAbsoluteDifference(const glint::Image& a, const glint::Image& b) {
     double sum = 0;
     for (size_t i = 0; i < a.rgba.size(); i += 4) sum += std::abs(a.rgba[i] - b.rgba[i]);
-    return sum / double(a.rgba.size() / 4);
+    return sum / (double(a.rgba.size()) / 4);
 }
 
 TEST(PathTracer, NestedDielectricsRefractByTheRatioOfTheirIndices) {
