@@ -39,6 +39,9 @@ glint_add_header_test(glint_distribution_tests distribution_test.cpp
 # The spherical rectangle an emissive polygon samples (plugins/shapes/common).
 glint_add_header_test(glint_spherical_rectangle_tests spherical_rectangle_test.cpp
                       ${PROJECT_SOURCE_DIR}/plugins/shapes)
+# The path tracer's light BVH (plugins/integrators/common).
+glint_add_header_test(glint_light_bvh_tests light_bvh_test.cpp
+                      ${PROJECT_SOURCE_DIR}/plugins/integrators)
 # The implicit surface's tape, enclosures and root finders (plugins/shapes/implicit).
 glint_add_header_test(glint_implicit_tests implicit_tape_test.cpp ${PROJECT_SOURCE_DIR}/plugins/shapes)
 target_link_libraries(glint_implicit_tests PRIVATE glint_povray_noise)  # f_noise3d

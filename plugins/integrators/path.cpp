@@ -11,10 +11,17 @@
  * | strategy  | string | "mis"   | "mis"; "light" or "bsdf" use one strategy alone for area  |
  * |           |        |         | and environment light (delta lights are always sampled),  |
  * |           |        |         | to compare them: all three converge to the same image     |
+ * | light_sampler | string | "power" | how next-event estimation chooses a light: "power" or |
+ * |           |        |         | "bvh" (a light BVH; see below)                            |
  *
- * At every vertex with a non-specular lobe, one light is chosen in proportion to its power and
- * sampled (next-event estimation); the direction the BSDF samples next also finds emitters, and
- * the two estimates of light from an emitter that both can reach are combined with the power
+ * At every vertex with a non-specular lobe, one light is chosen and sampled (next-event
+ * estimation): in proportion to its power ("power"), or ("bvh") by pbrt-v4's light BVH over
+ * the lights' bounds, power and cones of normals (common/light_bvh.h), which weighs each for
+ * the vertex by distance and orientation; an emissive mesh is one entry per triangle there, and
+ * lights without bounds (environments, directions) are chosen apart, each as likely as the
+ * whole BVH. "power" stays the default: with a few lights the BVH gains little, and it keeps
+ * the images of every scene made so far. The direction the BSDF samples next also finds emitters,
+ * and the two estimates of light from an emitter that both can reach are combined with the power
  * heuristic (Veach 1997). Delta lights (point, spot, directional) are reached by next-event
  * estimation alone, specular lobes by BSDF sampling alone. Lights report a delta light's
  * arriving light as the radiance of a white Lambertian surface facing it (glint/light.h), so
@@ -33,12 +40,13 @@
 #include <glint/bsdf.h>
 #include <glint/glint.h>
 
+#include "common/light_selection.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 namespace {
@@ -109,6 +117,13 @@ class PathTracer final : public glint::Integrator {
             p->strategy_ = Strategy::Bsdf;
         else
             params.error("strategy", "must be \"mis\", \"light\" or \"bsdf\"");
+        std::string sampler = params.getString("light_sampler");
+        if (sampler == "power")
+            p->lightMode_ = glint::integrators::LightSelection::Mode::Power;
+        else if (sampler == "bvh")
+            p->lightMode_ = glint::integrators::LightSelection::Mode::Bvh;
+        else
+            params.error("light_sampler", "must be \"power\" or \"bvh\"");
         if (p->maxDepth_ < 1 || p->maxDepth_ > 1024)
             params.error("max_depth", "must be from 1 to 1024");
         if (p->rrDepth_ < 1) params.error("rr_depth", "must be at least 1");
@@ -118,30 +133,11 @@ class PathTracer final : public glint::Integrator {
     }
 
     void prepare(const glint::SceneView& scene) override {
-        // Light selection in proportion to power; uniform where no light reports any.
         auto lights = scene.lights();
-        glint::Bounds3f bounds = scene.bounds();
-        selectPdf_.assign(lights.size(), 0.f);
-        cdf_.assign(lights.size(), 0.f);
         infinite_.clear();
-        selectPdfOf_.clear();
-        double total = 0;
-        std::vector<double> power(lights.size());
-        for (size_t i = 0; i < lights.size(); ++i) {
-            float p = lights[i]->power(bounds);
-            power[i] = std::isfinite(p) && p > 0 ? p : 0;
-            total += power[i];
-            if (lights[i]->isInfinite()) infinite_.push_back(lights[i]);
-        }
-        double acc = 0;
-        for (size_t i = 0; i < lights.size(); ++i) {
-            double p = total > 0 ? power[i] / total : 1.0 / double(lights.size());
-            selectPdf_[i] = float(p);
-            selectPdfOf_[lights[i]] = float(p);
-            acc += p;
-            cdf_[i] = float(acc);
-        }
-        if (!cdf_.empty()) cdf_.back() = 1;
+        for (const glint::Light* l : lights)
+            if (l->isInfinite()) infinite_.push_back(l);
+        selection_.prepare(lights, scene.bounds(), lightMode_);
     }
 
     Colour radiance(const glint::Ray& cameraRay, glint::TraceContext& ctx) const override {
@@ -162,7 +158,7 @@ class PathTracer final : public glint::Integrator {
         Colour L, beta{1, 1, 1};
         bool specularBounce = true;  // the camera ray: emitters it sees count in full
         float prevPdf = 0;           // of the BSDF sample that made `ray`
-        Vec3f prevP;
+        Vec3f prevP, prevN;          // where it left from, and the shading normal there
         float etaScale = 1;
         // The ray's cone keeps the camera's spread along the path: reflection off curved
         // surfaces, which would widen it, is not modelled, so indirect lookups err on the sharp
@@ -193,7 +189,8 @@ class PathTracer final : public glint::Integrator {
                 ctx.aov->depth = hit.t * glint::length(ray.d);
             }
             if (m.isEmissive())
-                L += beta * m.emitted(hit, wo) * emitterWeight(hit, specularBounce, prevPdf, prevP);
+                L += beta * m.emitted(hit, wo) *
+                     emitterWeight(hit, specularBounce, prevPdf, prevP, prevN);
             if (depth == maxDepth_) break;
 
             glint::BsdfFlags flags = m.flags();
@@ -208,6 +205,7 @@ class PathTracer final : public glint::Integrator {
             specularBounce = bs.isSpecular();
             prevPdf = bs.pdf;
             prevP = hit.p;
+            prevN = hit.ns;
             if (bs.isTransmission()) {
                 ++ctx.stats->refraction;
                 etaScale *= bs.eta * bs.eta;
@@ -245,7 +243,8 @@ class PathTracer final : public glint::Integrator {
             } else if (strategy_ == Strategy::Light) {
                 continue;
             } else {
-                float lightPdf = selectPdf_[i] * lights[i]->pdf(prevP, glint::normalize(ray.d));
+                float lightPdf =
+                    selection_.pmfOfInfinite(i) * lights[i]->pdf(prevP, glint::normalize(ray.d));
                 Le += c * powerHeuristic(prevPdf, lightPdf);
             }
         }
@@ -256,31 +255,31 @@ class PathTracer final : public glint::Integrator {
     // next-event estimation picked the same point; emitters that are not lights, and what a
     // camera ray or a specular bounce sees, count in full.
     float emitterWeight(const glint::SurfaceHit& hit, bool specularBounce, float prevPdf,
-                        const Vec3f& prevP) const {
+                        const Vec3f& prevP, const Vec3f& prevN) const {
         if (specularBounce || !hit.light) return 1;
         if (strategy_ == Strategy::Bsdf) return 1;
         if (strategy_ == Strategy::Light) return 0;
-        auto it = selectPdfOf_.find(hit.light);
-        if (it == selectPdfOf_.end()) return 1;
-        float lightPdf = it->second * hit.light->pdfOfHit(prevP, hit);
+        if (!selection_.chooses(hit.light)) return 1;
+        float lightPdf = selection_.pdfOfHit(prevP, prevN, hit);
         return powerHeuristic(prevPdf, lightPdf);
     }
 
-    // One light, chosen by power, sampled and weighted against the BSDF's sampling.
+    // One light, chosen by the light sampler, sampled and weighted against the BSDF's sampling.
     Colour direct(const glint::Material& m, const glint::SurfaceHit& hit, const glint::Frame& frame,
                   const Vec3f& wo, glint::TraceContext& ctx) const {
         auto lights = ctx.scene->lights();
         if (lights.empty()) return {};
         float uLight = ctx.sampler->get1D();
         glint::Vec2f u = ctx.sampler->get2D();
-        size_t i = size_t(std::upper_bound(cdf_.begin(), cdf_.end(), uLight) - cdf_.begin());
-        i = std::min(i, lights.size() - 1);
-        while (i > 0 && selectPdf_[i] == 0) --i;  // uLight on a zero-width step
-        if (!(selectPdf_[i] > 0)) return {};
-        const glint::Light& light = *lights[i];
+        auto choice = selection_.sample(hit.p, hit.ns, uLight);
+        if (!choice) return {};
+        const glint::Light& light = *choice->light;
+        const float selectPdf = choice->pmf;
         ++ctx.stats->lightSamples;
         glint::LightSample ls;
-        if (!light.sample(hit.p, u, &ls) || ls.radiance.isBlack() || !(ls.pdf > 0)) return {};
+        if (!glint::integrators::LightSelection::sampleChoice(*choice, hit.p, u, &ls) ||
+            ls.radiance.isBlack() || !(ls.pdf > 0))
+            return {};
         Vec3f wi = frame.toLocal(ls.wi);
         Colour f = m.eval(hit, wo, wi);
         if (f.isBlack()) return {};
@@ -290,18 +289,19 @@ class PathTracer final : public glint::Integrator {
             light, ls, hit, ctx, [](const glint::LightSample&, const Colour& c) { return c; });
         if (Li.isBlack()) return {};
         float cos = glint::absCosTheta(wi);
-        if (ls.delta) return f * Li * (glint::kPi * cos / selectPdf_[i]);
+        if (ls.delta) return f * Li * (glint::kPi * cos / selectPdf);
         if (strategy_ == Strategy::Bsdf) return {};
-        float lightPdf = selectPdf_[i] * ls.pdf;
+        float lightPdf = selectPdf * ls.pdf;
         float w = strategy_ == Strategy::Light ? 1.f : powerHeuristic(lightPdf, m.pdf(hit, wo, wi));
         return f * Li * (cos * w / lightPdf);
     }
 
     int maxDepth_ = 8, rrDepth_ = 3;
     float clamp_ = 0;
-    std::vector<float> selectPdf_, cdf_;
     std::vector<const glint::Light*> infinite_;
-    std::unordered_map<const glint::Light*, float> selectPdfOf_;
+    glint::integrators::LightSelection selection_;
+    glint::integrators::LightSelection::Mode lightMode_ =
+        glint::integrators::LightSelection::Mode::Power;
     Strategy strategy_ = Strategy::Mis;
 };
 
@@ -311,6 +311,8 @@ constexpr glint::ParamSpec kParams[] = {
     {"clamp", glint::ParamType::Float, "0", "largest radiance of one sample (0: off)"},
     {"strategy", glint::ParamType::String, "\"mis\"",
      "mis, or light / bsdf: one strategy alone, for comparisons"},
+    {"light_sampler", glint::ParamType::String, "\"power\"",
+     "how a light is chosen: power, or bvh (a light BVH weighing distance and orientation)"},
 };
 
 }  // namespace

@@ -32,6 +32,7 @@
  * `area_illumination`.
  */
 #include <glint/glint.h>
+#include <glint/light_parts.h>
 
 #include "common/area_grid_params.h"
 
@@ -42,7 +43,7 @@
 
 namespace {
 
-class PointLight final : public glint::Light {
+class PointLight final : public glint::Light, public glint::LightParts {
   public:
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
         auto l = std::make_unique<PointLight>();
@@ -83,6 +84,21 @@ class PointLight final : public glint::Light {
         return 4 * glint::kPi * intensity;
     }
     bool castsShadows() const override { return !shadowless_; }
+
+    // For a light BVH: a point emitting in every direction.
+    uint32_t partCount() const override { return 1; }
+    glint::LightBounds partBounds(uint32_t) const override {
+        glint::LightBounds b;
+        b.bounds = {position_, position_};
+        b.phi = power({});
+        return b;
+    }
+    bool samplePart(uint32_t, const glint::Vec3f& p, glint::Vec2f u,
+                    glint::LightSample* s) const override {
+        return sample(p, u, s);
+    }
+    uint32_t partOf(const glint::SurfaceHit&) const override { return 0; }
+    float pdfOfHitInPart(const glint::Vec3f&, const glint::SurfaceHit&) const override { return 0; }
 
   private:
     glint::Vec3f position_;

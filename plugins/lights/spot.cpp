@@ -31,6 +31,7 @@
  * lights are). The area_* parameters give it POV-Ray's area_light, as for the point light.
  */
 #include <glint/glint.h>
+#include <glint/light_parts.h>
 
 #include "common/area_grid_params.h"
 
@@ -42,7 +43,7 @@
 
 namespace {
 
-class SpotLight final : public glint::Light {
+class SpotLight final : public glint::Light, public glint::LightParts {
   public:
     static glint::Object* create(const glint::ParamDict& params, const glint::FileLoc&) {
         auto l = std::make_unique<SpotLight>();
@@ -107,6 +108,26 @@ class SpotLight final : public glint::Light {
         return 2 * glint::kPi * (1 - cosMid) * intensity;
     }
     bool castsShadows() const override { return !shadowless_; }
+
+    // For a light BVH (pbrt-v4's SpotLight::Bounds): a point whose "normals" are the fully lit
+    // cone, from whose edge light spreads out to the falloff angle.
+    uint32_t partCount() const override { return 1; }
+    glint::LightBounds partBounds(uint32_t) const override {
+        glint::LightBounds b;
+        b.bounds = {position_, position_};
+        b.phi = power({});
+        b.w = glint::normalize(axis_);
+        b.cosThetaO = cosRadius_;
+        b.cosThetaE = std::cos(std::acos(std::clamp(cosFalloff_, -1.f, 1.f)) -
+                               std::acos(std::clamp(cosRadius_, -1.f, 1.f)));
+        return b;
+    }
+    bool samplePart(uint32_t, const glint::Vec3f& p, glint::Vec2f u,
+                    glint::LightSample* s) const override {
+        return sample(p, u, s);
+    }
+    uint32_t partOf(const glint::SurfaceHit&) const override { return 0; }
+    float pdfOfHitInPart(const glint::Vec3f&, const glint::SurfaceHit&) const override { return 0; }
 
   private:
     glint::Vec3f position_, axis_;

@@ -11,6 +11,7 @@ MeshAreaLight::MeshAreaLight(const TriangleMesh& mesh, const Transform& renderFr
     : material_(material) {
     double total = 0;
     std::vector<double> areas;
+    partOfTriangle_.assign(mesh.triangleCount(), kNoPart);
     for (uint32_t t = 0; t < mesh.triangleCount(); ++t) {
         Triangle tri;
         tri.p0 = renderFromObject.point(mesh.positions[mesh.indices[3 * t]]);
@@ -21,6 +22,8 @@ MeshAreaLight::MeshAreaLight(const TriangleMesh& mesh, const Transform& renderFr
         if (!(twiceArea > 0) || !std::isfinite(twiceArea)) continue;  // degenerate: emits nothing
         tri.n = c / twiceArea;
         tri.index = t;
+        tri.area = 0.5f * twiceArea;
+        partOfTriangle_[t] = uint32_t(triangles_.size());
         triangles_.push_back(tri);
         areas.push_back(0.5 * double(twiceArea));
         total += areas.back();
@@ -40,6 +43,7 @@ MeshAreaLight::MeshAreaLight(const TriangleMesh& mesh, const Transform& renderFr
         h.ng = h.ns = t.n;
         h.material = &material_;
         meanRadiance_ = material_.emitted(h, {0, 0, 1});
+        twoSided_ = !material_.emitted(h, {0, 0, -1}).isBlack();
     }
 }
 
@@ -51,7 +55,12 @@ bool MeshAreaLight::sample(const Vec3f& p, Vec2f u, LightSample* s) const {
     i = std::min(i, triangles_.size() - 1);
     float lo = i > 0 ? cdf_[i - 1] : 0.f, width = cdf_[i] - lo;
     float ux = width > 0 ? std::clamp((u.x - lo) / width, 0.f, 1.f) : 0.5f;
-    const Triangle& t = triangles_[i];
+    return sampleTriangle(triangles_[i], totalArea_, p, {ux, u.y}, s);
+}
+
+bool MeshAreaLight::sampleTriangle(const Triangle& t, float area, const Vec3f& p, Vec2f u,
+                                   LightSample* s) const {
+    float ux = u.x;
     // Uniform on the triangle (pbrt-v4's SampleUniformTriangle in its square-root form).
     float su = std::sqrt(ux);
     float b0 = 1 - su, b1 = u.y * su, b2 = 1 - b0 - b1;
@@ -80,7 +89,7 @@ bool MeshAreaLight::sample(const Vec3f& p, Vec2f u, LightSample* s) const {
     s->wi = wi;
     s->distance = length(end - p);
     s->radiance = L;
-    s->pdf = dist2 / (cosLight * totalArea_);
+    s->pdf = dist2 / (cosLight * area);
     s->delta = false;
     s->primitive = t.index;
     return std::isfinite(s->pdf);
@@ -92,6 +101,41 @@ float MeshAreaLight::pdfOfHit(const Vec3f& p, const SurfaceHit& onLight) const {
     float cosLight = std::abs(dot(onLight.ng, d)) / std::sqrt(dist2);
     if (!(cosLight > 0) || !(totalArea_ > 0)) return 0;
     float pdf = dist2 / (cosLight * totalArea_);
+    return std::isfinite(pdf) ? pdf : 0;
+}
+
+LightBounds MeshAreaLight::partBounds(uint32_t part) const {
+    const Triangle& t = triangles_[part];
+    LightBounds b;
+    b.bounds.extend(t.p0);
+    b.bounds.extend(t.p1);
+    b.bounds.extend(t.p2);
+    b.phi = kPi * t.area * luminance(meanRadiance_);
+    b.w = t.n;
+    b.cosThetaO = 1;
+    b.cosThetaE = 0;
+    b.twoSided = twoSided_;
+    return b;
+}
+
+bool MeshAreaLight::samplePart(uint32_t part, const Vec3f& p, Vec2f u, LightSample* s) const {
+    return part < triangles_.size() &&
+           sampleTriangle(triangles_[part], triangles_[part].area, p, u, s);
+}
+
+uint32_t MeshAreaLight::partOf(const SurfaceHit& onLight) const {
+    return onLight.primitiveId < partOfTriangle_.size() ? partOfTriangle_[onLight.primitiveId]
+                                                        : kNoPart;
+}
+
+float MeshAreaLight::pdfOfHitInPart(const Vec3f& p, const SurfaceHit& onLight) const {
+    uint32_t part = partOf(onLight);
+    if (part == kNoPart) return 0;
+    Vec3f d = onLight.p - p;
+    float dist2 = dot(d, d);
+    float cosLight = std::abs(dot(onLight.ng, d)) / std::sqrt(dist2);
+    if (!(cosLight > 0)) return 0;
+    float pdf = dist2 / (cosLight * triangles_[part].area);
     return std::isfinite(pdf) ? pdf : 0;
 }
 

@@ -50,6 +50,10 @@ ShapeAreaLight::ShapeAreaLight(const Shape& shape, const Transform& renderFromOb
     // axis, which not all three can be).
     ShapeSample s;
     Bounds3f box = shape.bounds(0);
+    for (int corner = 0; corner < 8; ++corner)
+        bounds_.extend(renderFromObject.point(Vec3f{corner & 1 ? box.upper.x : box.lower.x,
+                                                    corner & 2 ? box.upper.y : box.lower.y,
+                                                    corner & 4 ? box.upper.z : box.lower.z}));
     Vec3f centre = (box.lower + box.upper) * 0.5f;
     float reach = length(box.upper - box.lower);
     bool found = shape.sampleFrom({0, 0, 0}, {0.5f, 0.5f}, &s);
@@ -101,6 +105,13 @@ float ShapeAreaLight::pdfOfHit(const Vec3f& p, const SurfaceHit& onLight) const 
     Vec3f n = normalize(objectFromRender_.normal(onLight.ng));
     float pdf = shape_.pdfFrom(objectFromRender_.point(p), objectFromRender_.point(onLight.p), n);
     return std::isfinite(pdf) && pdf > 0 ? pdf : 0;
+}
+
+LightBounds ShapeAreaLight::partBounds(uint32_t) const {
+    LightBounds b;
+    b.bounds = bounds_;
+    b.phi = power({});
+    return b;
 }
 
 float ShapeAreaLight::power(const Bounds3f&) const {

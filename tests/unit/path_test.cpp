@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The path tracer against closed forms: a white furnace, a grey sphere in a uniform
 // environment, a Lambert plane under a point light, and its determinism across threads.
+#include "irradiance.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
@@ -18,6 +19,7 @@ namespace {
 using glint::Colour;
 using glint::test::loadScene;
 using glint::test::pixel;
+using glint::test::polygonIrradiance;
 using glint::test::render;
 
 // A unit sphere filling most of a 16x16 orthographic view, inside an environment of radiance
@@ -196,23 +198,6 @@ TEST(PathTracer, LightBsdfAndMisEstimatesConvergeToTheSameValue) {
         Colour c = pixel(render(loadScene(squareLightOverPlane(1, strategy, spp))).image, 0, 0);
         EXPECT_NEAR(c.r, expected, tolerance * expected) << strategy;
     }
-}
-
-// Irradiance at `p` (surface normal n) from a Lambertian polygon of radiance L entirely above
-// p's horizon: Lambert's formula, E = L / 2 sum_i beta_i n . (r_i x r_i+1) / |r_i x r_i+1|, with
-// r_i the unit directions to the vertices and beta_i the angle between neighbours. Its sign
-// follows the winding; the magnitude is the irradiance.
-double polygonIrradiance(const std::vector<glint::Vec3d>& vertices, const glint::Vec3d& p,
-                         const glint::Vec3d& n, double L) {
-    double sum = 0;
-    for (size_t i = 0; i < vertices.size(); ++i) {
-        glint::Vec3d a = glint::normalize(vertices[i] - p);
-        glint::Vec3d b = glint::normalize(vertices[(i + 1) % vertices.size()] - p);
-        glint::Vec3d c = glint::cross(a, b);
-        sum += std::acos(std::clamp(glint::dot(a, b), -1.0, 1.0)) * glint::dot(n, c) /
-               glint::length(c);
-    }
-    return std::abs(sum) * L / 2;
 }
 
 TEST(PathTracer, AreaLightSeenNearlyEdgeOnIsNotShadowedByItself) {
