@@ -14,8 +14,8 @@ namespace glint::test {
 // p's horizon: Lambert's formula, E = L / 2 sum_i beta_i n . (r_i x r_i+1) / |r_i x r_i+1|, with
 // r_i the unit directions to the vertices and beta_i the angle between neighbours. Its sign
 // follows the winding; the magnitude is the irradiance.
-inline double polygonIrradiance(const std::vector<Vec3d>& vertices, const Vec3d& p,
-                                const Vec3d& n, double L) {
+inline double polygonIrradiance(const std::vector<Vec3d>& vertices, const Vec3d& p, const Vec3d& n,
+                                double L) {
     double sum = 0;
     for (size_t i = 0; i < vertices.size(); ++i) {
         Vec3d a = normalize(vertices[i] - p);

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // The light BVH of plugins/integrators/common/light_bvh.h over random light bounds: its pmfs
-// sum to one, less the chance that it chooses nothing, the pmf it reports is the frequency with which it
-// picks each entry (chi-square), and a one-sided light is never chosen behind itself.
+// sum to one, less the chance that it chooses nothing, the pmf it reports is the frequency with
+// which it picks each entry (chi-square), a one-sided light is never chosen behind itself and a
+// spot only inside its cone.
 #include "common/light_bvh.h"
 
 #include <gtest/gtest.h>
@@ -141,8 +142,8 @@ TEST(LightBvh, PicksEachEntryWithThePmfItReports) {
             ++cells;
         }
         if (pooledExpected > 0) {
-            chi2 += (pooledCount - pooledExpected) * (pooledCount - pooledExpected) /
-                    pooledExpected;
+            chi2 +=
+                (pooledCount - pooledExpected) * (pooledCount - pooledExpected) / pooledExpected;
             ++cells;
         }
         double dof = cells - 1, z = 3.719;  // the 0.9999 quantile of the normal
@@ -151,7 +152,7 @@ TEST(LightBvh, PicksEachEntryWithThePmfItReports) {
     }
 }
 
-TEST(LightBvh, NeverChoosesAOneSidedLightBehindItself) {
+TEST(LightBvh, ChoosesOneSidedLightsInFrontAndSpotsInsideTheirCones) {
     // A square lamp facing +z and a point lamp: below the square's plane only the point lamp
     // can be chosen; above it both, the nearer square more often from right over it.
     LightBounds square;
@@ -167,6 +168,17 @@ TEST(LightBvh, NeverChoosesAOneSidedLightBehindItself) {
     EXPECT_EQ(bvh.pmf({0, 0, -1}, {0, 0, 0}, 1), 1.f);
     EXPECT_GT(bvh.pmf({0, 0, 1}, {0, 0, 0}, 0), 0.5f);
     EXPECT_NEAR(bvh.pmf({0, 0, 1}, {0, 0, 0}, 0) + bvh.pmf({0, 0, 1}, {0, 0, 0}, 1), 1, 1e-6);
+    // A spot of hard edge (emission spread 0) 30 degrees wide, pointing down: chosen inside
+    // its cone, not outside.
+    LightBounds spot;
+    spot.bounds = {{0, 5, 0}, {0, 5, 0}};
+    spot.phi = 1;
+    spot.w = {0, -1, 0};
+    spot.cosThetaO = std::cos(glint::radians(30.f));
+    spot.cosThetaE = 1;
+    LightBvh spots({spot, point});
+    EXPECT_GT(spots.pmf({0, 0, 1}, {0, 1, 0}, 0), 0.f);
+    EXPECT_EQ(spots.pmf({5, 4, 0}, {0, 1, 0}, 0), 0.f);
     // Alone, and only behind it: nothing to choose.
     LightBvh alone({square});
     EXPECT_FALSE(alone.sample({0, 0, -1}, {0, 0, 1}, 0.5f));

@@ -21,10 +21,10 @@ using glint::test::pixel;
 using glint::test::polygonIrradiance;
 using glint::test::render;
 
-constexpr int kGrid = 16;           // squares along each side of the ceiling
-constexpr double kSide = 0.1;       // of each square
-constexpr double kHeight = 1;       // of the ceiling over the floor
-constexpr double kRadiance = 10;    // of each square
+constexpr int kGrid = 16;         // squares along each side of the ceiling
+constexpr double kSide = 0.1;     // of each square
+constexpr double kHeight = 1;     // of the ceiling over the floor
+constexpr double kRadiance = 10;  // of each square
 constexpr double kReflectance = 0.5;
 
 // The squares, one unit apart, centred on the origin, counter-clockwise seen from below.
@@ -57,12 +57,13 @@ std::string ceilingScene(const std::string& camera, const char* sampler, const c
         }
         int b = v - 4;
         char buf[96];
-        std::snprintf(buf, sizeof buf, "%s%d, %d, %d, %d, %d, %d", b ? ", " : "", b, b + 1, b + 2, b,
-                      b + 2, b + 3);
+        std::snprintf(buf, sizeof buf, "%s%d, %d, %d, %d, %d, %d", b ? ", " : "", b, b + 1, b + 2,
+                      b, b + 2, b + 3);
         indices += buf;
     }
     char head[1024];
-    std::snprintf(head, sizeof head, R"({"render": {"resolution": [%d, %d], "spp": %d, "threads": %d},
+    std::snprintf(head, sizeof head,
+                  R"({"render": {"resolution": [%d, %d], "spp": %d, "threads": %d},
       "camera": %s,
       "integrator": {"type": "path", "max_depth": 1, "light_sampler": "%s", "strategy": "%s"},
       "materials": [{"name": "lamp", "type": "emissive", "radiance": %g},
@@ -98,17 +99,17 @@ TEST(LightSampler, BothSamplersConvergeToTheClosedFormUnderManyLights) {
     // choices, or a triangle sampled with the whole mesh's density, is off by far more.
     for (auto [x, z] : {std::pair{0.5, 0.5}, std::pair{0.0, 0.0}}) {
         double E = 0;
-        for (const auto& sq : squares()) E += polygonIrradiance(sq, {x, 0, z}, {0, 1, 0}, kRadiance);
+        for (const auto& sq : squares())
+            E += polygonIrradiance(sq, {x, 0, z}, {0, 1, 0}, kRadiance);
         double expected = kReflectance / glint::kPiD * E;
         for (const char* sampler : {"power", "bvh"})
             for (const char* strategy : {"light", "mis"}) {
                 const bool power = std::string(sampler) == "power";
-                double got =
-                    pixel(render(loadScene(ceilingScene(pointCamera(x, z), sampler, strategy,
-                                                        power ? 65536 : 4096)))
-                              .image,
-                          0, 0)
-                        .r;
+                double got = pixel(render(loadScene(ceilingScene(pointCamera(x, z), sampler,
+                                                                 strategy, power ? 65536 : 4096)))
+                                       .image,
+                                   0, 0)
+                                 .r;
                 EXPECT_NEAR(got, expected, 0.04 * expected)
                     << sampler << ", " << strategy << " at " << x << ", " << z;
             }
@@ -132,11 +133,10 @@ TEST(LightSampler, TheBvhHasTheLowerErrorAtEqualSamplesWhereLightsAreSpreadOut) 
     // reference's own error (1/64 of the BVH's at 16) raises both alike, and the estimate of
     // each relMSE from 256 pixels varies by about 10%: a bound of 1/4 holds far from noise and
     // fails for any BVH that does not at least quarter the error.
-    glint::Image reference =
-        render(loadScene(ceilingScene(kViewCamera, "bvh", "mis", 1024))).image;
+    glint::Image reference = render(loadScene(ceilingScene(kViewCamera, "bvh", "mis", 1024))).image;
     for (size_t i = 0; i < reference.rgba.size(); i += 4) ASSERT_GT(reference.rgba[i], 0.f);
-    double power = relMse(render(loadScene(ceilingScene(kViewCamera, "power", "mis", 16))).image,
-                          reference);
+    double power =
+        relMse(render(loadScene(ceilingScene(kViewCamera, "power", "mis", 16))).image, reference);
     double bvh =
         relMse(render(loadScene(ceilingScene(kViewCamera, "bvh", "mis", 16))).image, reference);
     std::printf("relMSE at 16 spp: power %.4g, bvh %.4g, ratio %.4g\n", power, bvh, bvh / power);

@@ -19,8 +19,12 @@ namespace glint::integrators {
 
 namespace light_bvh {
 
-inline float safeSqrt(float x) { return std::sqrt(std::max(0.f, x)); }
-inline float safeAcos(float x) { return std::acos(std::clamp(x, -1.f, 1.f)); }
+inline float safeSqrt(float x) {
+    return std::sqrt(std::max(0.f, x));
+}
+inline float safeAcos(float x) {
+    return std::acos(std::clamp(x, -1.f, 1.f));
+}
 
 inline Bounds3f unionOf(const Bounds3f& a, const Bounds3f& b) {
     return {min(a.lower, b.lower), max(a.upper, b.upper)};
@@ -108,7 +112,9 @@ inline float importance(const LightBounds& b, const Vec3f& p, const Vec3f& n) {
     float cosX = cosSub(sinW, cosW, sinO, b.cosThetaO);
     float sinX = sinSub(sinW, cosW, sinO, b.cosThetaO);
     float cosP = cosSub(sinX, cosX, sinB, cosB);
-    if (cosP <= b.cosThetaE) return 0;
+    // Strictly outside the spread only: a hard-edged spot (cosThetaE = 1) lights its cone with
+    // cosP = 1 exactly.
+    if (cosP < b.cosThetaE) return 0;
     float result = b.phi * cosP / d2;
     if (n.x != 0 || n.y != 0 || n.z != 0) {
         float cosI = std::abs(dot(wi, n));
@@ -124,10 +130,10 @@ inline float splitCost(const LightBounds& b, const Bounds3f& parent, int axis) {
     float thetaO = safeAcos(b.cosThetaO), thetaE = safeAcos(b.cosThetaE);
     float thetaW = std::min(thetaO + thetaE, kPi);
     float sinO = safeSqrt(1 - b.cosThetaO * b.cosThetaO);
-    float mOmega = 2 * kPi * (1 - b.cosThetaO) +
-                   kPi / 2 *
-                       (2 * thetaW * sinO - std::cos(thetaO - 2 * thetaW) - 2 * thetaO * sinO +
-                        b.cosThetaO);
+    float mOmega =
+        2 * kPi * (1 - b.cosThetaO) +
+        kPi / 2 *
+            (2 * thetaW * sinO - std::cos(thetaO - 2 * thetaW) - 2 * thetaO * sinO + b.cosThetaO);
     Vec3f d = parent.upper - parent.lower;
     float kr = maxComponent(d) / d[axis];
     return b.phi * mOmega * kr * surfaceArea(b.bounds);
@@ -242,9 +248,9 @@ class LightBvh {
         }
         size_t mid = depth < kSahDepth ? sahSplit(entries, order, start, end, all, centroids) : 0;
         if (mid <= start || mid >= end) mid = start + (end - start) / 2;
-        uint32_t first = build(entries, order, start, mid, trail, depth + 1);
-        (void)first;
-        uint32_t second = build(entries, order, mid, end, trail | (uint64_t(1) << depth), depth + 1);
+        build(entries, order, start, mid, trail, depth + 1);
+        uint32_t second =
+            build(entries, order, mid, end, trail | (uint64_t(1) << depth), depth + 1);
         nodes_[self].bounds = all;
         nodes_[self].index = second;
         return self;
@@ -296,10 +302,10 @@ class LightBvh {
         }
         if (bestAxis < 0) return start;
         // A stable partition keeps the build independent of anything but the entries' order.
-        auto first = order.begin() + std::ptrdiff_t(start), last = order.begin() + std::ptrdiff_t(end);
-        auto midIt = std::stable_partition(first, last, [&](uint32_t e) {
-            return bucketOf(entries[e], bestAxis) <= bestBucket;
-        });
+        auto first = order.begin() + std::ptrdiff_t(start),
+             last = order.begin() + std::ptrdiff_t(end);
+        auto midIt = std::stable_partition(
+            first, last, [&](uint32_t e) { return bucketOf(entries[e], bestAxis) <= bestBucket; });
         return size_t(midIt - order.begin());
     }
 
