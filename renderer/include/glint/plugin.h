@@ -23,7 +23,7 @@
 /// Bumped when a change breaks plugins built against an older SDK (layouts, virtual tables).
 #define GLINT_ABI_MAJOR 11
 /// Bumped when the SDK grows compatibly; a plugin needing a newer minor is refused.
-#define GLINT_ABI_MINOR 0
+#define GLINT_ABI_MINOR 1
 
 namespace glint {
 
