@@ -2,6 +2,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Test code builds at -O2, not Release's -O3: a quarter less compile time on the test
+# executables (the most of a build on CI's 2 cores; bezier_failure_map_test.cpp 17.1 s -> 12.4 s)
+# for code whose speed is not what is measured. The benchmarks (tests/bench) keep -O3.
+function(glint_test_optimisation name)
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O2>)
+endfunction()
+
 # A GoogleTest executable that runs scenes and plugins in-process (tests/support).
 function(glint_add_test_executable name)
   add_executable(${name} support/test_support.cpp ${ARGN})
@@ -10,6 +17,7 @@ function(glint_add_test_executable name)
   target_link_libraries(${name} PRIVATE glint_engine embree TBB::tbb GTest::gtest_main
                         OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
                         Glint::warnings)
+  glint_test_optimisation(${name})
   target_compile_definitions(${name} PRIVATE
     GLINT_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/${GLINT_PLUGIN_SUBDIR}"
     GLINT_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
@@ -27,6 +35,7 @@ function(glint_add_header_test name source)
   add_executable(${name} unit/${source})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/renderer/include ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main Glint::warnings)
+  glint_test_optimisation(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 # The optics helpers of glint/shading.h.

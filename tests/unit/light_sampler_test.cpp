@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The path tracer's light samplers ("light_sampler": "power" or "bvh") on a ceiling of many
+// The path tracer's light samplers ("light_sampler": "power", "bvh" or "auto") on a ceiling of many
 // small emissive squares: both converge to Lambert's closed form, the BVH with less error at
 // equal samples, and the BVH's images are the same on any number of threads.
 #include "irradiance.h"
@@ -152,11 +152,37 @@ TEST(LightSampler, TheBvhGivesTheSameImageOnAnyNumberOfThreads) {
     EXPECT_EQ(std::memcmp(one.rgba.data(), two.rgba.data(), one.rgba.size() * sizeof(float)), 0);
 }
 
+// "auto" is the BVH from 256 bounded light parts on: the ceiling's 512 triangles render as with
+// "bvh", bit for bit, and one emissive square (2 triangles) as with "power".
+TEST(LightSampler, AutoTakesTheBvhForManyEmittersAndPowerForFew) {
+    auto image = [](const std::string& scene) { return render(loadScene(scene), 1).image; };
+    auto same = [](const glint::Image& a, const glint::Image& b) {
+        return a.rgba.size() == b.rgba.size() &&
+               std::memcmp(a.rgba.data(), b.rgba.data(), a.rgba.size() * sizeof(float)) == 0;
+    };
+    glint::Image autoMany = image(ceilingScene(kViewCamera, "auto", "mis", 2, 1));
+    EXPECT_TRUE(same(autoMany, image(ceilingScene(kViewCamera, "bvh", "mis", 2, 1))));
+    EXPECT_FALSE(same(autoMany, image(ceilingScene(kViewCamera, "power", "mis", 2, 1))));
+    // The same ceiling with one square left: under the threshold.
+    std::string one = ceilingScene(kViewCamera, "auto", "mis", 2, 1);
+    std::string onePower = ceilingScene(kViewCamera, "power", "mis", 2, 1);
+    std::string oneBvh = ceilingScene(kViewCamera, "bvh", "mis", 2, 1);
+    auto keepFirstSquare = [](std::string scene) {
+        // The lamp's indices: keep the first square's two triangles.
+        size_t at = scene.find(R"("indices": [)") + std::strlen(R"("indices": [)");
+        size_t end = scene.find(']', at);
+        return scene.replace(at, end - at, "0, 1, 2, 0, 2, 3");
+    };
+    glint::Image autoOne = image(keepFirstSquare(one));
+    EXPECT_TRUE(same(autoOne, image(keepFirstSquare(onePower))));
+    EXPECT_FALSE(same(autoOne, image(keepFirstSquare(oneBvh))));
+}
+
 TEST(LightSampler, AnUnknownSamplerIsAnErrorNamingTheKey) {
     std::string message =
         glint::test::errorOf([] { loadScene(ceilingScene(pointCamera(0, 0), "tree", "mis", 1)); });
     EXPECT_NE(message.find("light_sampler"), std::string::npos) << message;
-    EXPECT_NE(message.find("\"power\" or \"bvh\""), std::string::npos) << message;
+    EXPECT_NE(message.find("\"auto\", \"power\" or \"bvh\""), std::string::npos) << message;
 }
 
 }  // namespace

@@ -21,7 +21,14 @@ namespace glint::integrators {
 
 class LightSelection {
   public:
-    enum class Mode { Power, Bvh };
+    /// Auto: the BVH where the lights have at least kAutoBvhParts bounded parts (emissive
+    /// triangles, point and spot lights, shape lights), power below.
+    enum class Mode { Power, Bvh, Auto };
+    /// A scene of a few hundred small emitters is where choosing by power goes astray: under a
+    /// ceiling of 512 emissive triangles the BVH has 0.056 of power's relMSE at 16 spp
+    /// (LightSampler.TheBvh...), while a handful of lights gains little from it, and a box lit by
+    /// one lamp (the Cornell box's 2 triangles) keeps its images.
+    static constexpr size_t kAutoBvhParts = 256;
 
     /// A light chosen for a point and, for a light with parts, the part.
     struct Choice {
@@ -54,8 +61,12 @@ class LightSelection {
             cdf_[i] = float(acc);
         }
         if (!cdf_.empty()) cdf_.back() = 1;
+        if (mode_ == Mode::Auto) mode_ = boundedParts() >= kAutoBvhParts ? Mode::Bvh : Mode::Power;
         if (mode_ == Mode::Bvh) prepareBvh();
     }
+
+    /// The mode prepare() settled on (Power or Bvh).
+    Mode mode() const { return mode_; }
 
     /// One light (and part) for the point p of normal n (zero: none), from u in [0, 1).
     std::optional<Choice> sample(const Vec3f& p, const Vec3f& n, float u) const {
@@ -116,6 +127,16 @@ class LightSelection {
     static constexpr float kOneMinusEpsilon = 0x1.fffffep-1f;
 
     float apartPmf() const { return apart_.empty() ? 0 : pApart_ / float(apart_.size()); }
+
+    // The parts the BVH would hold: those of every finite light that bounds itself.
+    size_t boundedParts() const {
+        size_t n = 0;
+        for (const Light* l : lights_) {
+            const auto* parts = dynamic_cast<const LightParts*>(l);
+            if (parts && !l->isInfinite()) n += parts->partCount();
+        }
+        return n;
+    }
 
     // The BVH over every part of every light that bounds itself; the others (lights at
     // infinity, directions, lights that do not know LightParts) are chosen apart, uniformly,
