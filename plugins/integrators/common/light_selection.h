@@ -65,9 +65,6 @@ class LightSelection {
         if (mode_ == Mode::Bvh) prepareBvh();
     }
 
-    /// The mode prepare() settled on (Power or Bvh).
-    Mode mode() const { return mode_; }
-
     /// One light (and part) for the point p of normal n (zero: none), from u in [0, 1).
     std::optional<Choice> sample(const Vec3f& p, const Vec3f& n, float u) const {
         if (lights_.empty()) return std::nullopt;
