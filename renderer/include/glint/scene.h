@@ -31,6 +31,13 @@ struct SurfaceHit {
     float vertexAlpha = 1;
     /// Render-space derivatives of p with respect to u and v (zero when the shape has none).
     Vec3f dpdu, dpdv;
+    /// The mesh's per-vertex tangent interpolated at the hit (since ABI 12.0; glTF's TANGENT,
+    /// TriangleMesh::tangents) in render space, transformed as a vector as dpdu is: neither unit
+    /// nor orthogonal to ns, which a normal map makes it before use. tangentSign is the
+    /// bitangent's sign in render space, -1 or 1 (a mirroring placement flips it), the
+    /// bitangent being cross(ns, tangent) * tangentSign. Both zero where the shape has none.
+    Vec3f tangent;
+    float tangentSign = 0;
     /// The second texture-coordinate set at the hit and dp/du, dp/dv for it (since ABI 9.0;
     /// glTF's TEXCOORD_1), set where hasUv1 (meshes with `uvs1`).
     Vec2f uv1;

@@ -47,6 +47,15 @@ struct ShapeSample {
     float pdf = 0;
 };
 
+/// A mesh vertex's tangent frame as glTF's VEC4 TANGENT gives it: `direction` along dp/du (in
+/// the plane of the vertex's normal), `sign` -1 or 1, the bitangent being
+/// cross(normal, direction) * sign, which points along dp/dv (up the image: Glint's v grows
+/// upwards); -1 where the uv layout is mirrored.
+struct VertexTangent {
+    Vec3f direction;
+    float sign = 1;
+};
+
 /// Triangles in object space. Indices are validated by the shape before it returns the mesh.
 struct TriangleMesh {
     std::vector<Vec3f> positions;
@@ -60,6 +69,10 @@ struct TriangleMesh {
     /// into SurfaceHit::vertexColour and vertexAlpha. `alphas` needs `colours`.
     std::vector<Colour> colours;
     std::vector<float> alphas;
+    /// Optional per-vertex tangents (since ABI 12.0; glTF's TANGENT, or MikkTSpace's where a
+    /// normal map needs them), interpolated into SurfaceHit::tangent and tangentSign. The normal
+    /// maps baked against them were baked against this frame, not against each triangle's dp/du.
+    std::vector<VertexTangent> tangents;
     uint32_t triangleCount() const { return uint32_t(indices.size() / 3); }
 };
 
