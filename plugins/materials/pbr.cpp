@@ -51,11 +51,13 @@
  *
  * Textures are looked up at the hit's uv over its footprint (glint/texture.h). Products are
  * clamped to [0, 1] where the parameter is a reflectance or fraction. The normal map's frame is
- * glTF's reference one: the tangent is dp/du made orthogonal to the shading normal, the
- * bitangent the normal crossed with it, pointing up the image (along dp/dv: Glint's v grows
- * upwards; a mirrored layout flips it); the map's (2 rgb - 1) (scale, scale, 1) is the
- * normal in that frame. A mapped normal that would turn away from the geometric normal is not
- * used.
+ * glTF's: on a mesh with tangents (glTF's TANGENT, or the MikkTSpace ones the importer makes
+ * for a normal map), the interpolated tangent made orthogonal to the shading normal and the
+ * bitangent cross(normal, tangent) * its sign; elsewhere the tangent is dp/du made orthogonal
+ * to the shading normal, the bitangent the normal crossed with it, pointing up the image
+ * (along dp/dv: Glint's v grows upwards; a mirrored layout flips it). The map's
+ * (2 rgb - 1) (scale, scale, 1) is the normal in that frame. A mapped normal that would turn away
+ * from the geometric normal is not used.
  *
  * On triangle meshes, "mask" removes the surface where alpha < alpha_cutoff and "blend" removes
  * it with probability 1 - alpha (stochastic transparency, the same rays on every thread), for
@@ -149,13 +151,27 @@ glint::ClassicFinish classicOf(const gm::PbrParameters& p, const gm::CoatedPbr& 
 std::optional<Vec3f> mappedNormal(const SurfaceHit& hit, const Colour& texel, float scale) {
     Vec3f local{(2 * texel.r - 1) * scale, (2 * texel.g - 1) * scale, 2 * texel.b - 1};
     Vec3f n = hit.ns;
-    Vec3f tangent = hit.dpdu - n * glint::dot(n, hit.dpdu);
-    float len = glint::length(tangent);
-    if (!(len > 0) || !std::isfinite(len)) return std::nullopt;
-    tangent = tangent / len;
-    Vec3f bitangent = glint::cross(n, tangent);
-    if (glint::dot(bitangent, hit.dpdv) < 0) bitangent = -bitangent;
-    Vec3f mapped = tangent * local.x + bitangent * local.y + n * local.z;
+    // glTF's frame: the mesh's (interpolated) vertex tangent, Gram-Schmidt against the normal,
+    // and its sign for the bitangent, as the map was baked; without one, dp/du, the bitangent
+    // on dp/dv's side.
+    auto orthogonal = [&](const Vec3f& t) -> std::optional<Vec3f> {
+        Vec3f o = t - n * glint::dot(n, t);
+        float len = glint::length(o);
+        if (!(len > 0) || !std::isfinite(len)) return std::nullopt;
+        return o / len;
+    };
+    std::optional<Vec3f> tangent;
+    Vec3f bitangent;
+    if (hit.tangentSign != 0) tangent = orthogonal(hit.tangent);
+    if (tangent) {
+        bitangent = glint::cross(n, *tangent) * hit.tangentSign;
+    } else {
+        tangent = orthogonal(hit.dpdu);
+        if (!tangent) return std::nullopt;
+        bitangent = glint::cross(n, *tangent);
+        if (glint::dot(bitangent, hit.dpdv) < 0) bitangent = -bitangent;
+    }
+    Vec3f mapped = *tangent * local.x + bitangent * local.y + n * local.z;
     float mappedLength = glint::length(mapped);
     if (!(mappedLength > 0) || !std::isfinite(mappedLength)) return std::nullopt;
     mapped = mapped / mappedLength;

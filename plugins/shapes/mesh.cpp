@@ -12,6 +12,13 @@
  * | uvs1      | float[] | []      | optional second set of texture coordinates (pairs)      |
  * | colours   | vec3[]  | []      | optional per-vertex colours, multiplied into base colours |
  * | alphas    | float[] | []      | optional per-vertex coverage (needs colours)             |
+ * | tangents  | float[] | []      | optional per-vertex tangents (x, y, z, sign quadruples)  |
+ *
+ * Tangents (glTF's TANGENT) are the frame normal maps were baked in: x, y, z along dp/du, the
+ * sign -1 or 1 making the bitangent cross(normal, tangent) * sign (-1 where the uv layout is
+ * mirrored). They are interpolated barycentrically at each hit (SurfaceHit::tangent) and made
+ * orthogonal to the shading normal by the material; without them a normal map's frame is each
+ * triangle's dp/du, which a map baked against smoothed (MikkTSpace) tangents shows as facets.
  *
  * Vertex colours (glTF's COLOR_0) are interpolated barycentrically at each hit; the pbr material
  * multiplies them into its base colour and the alphas into its coverage, as glTF does.
@@ -205,10 +212,11 @@ class Mesh final : public glint::Shape {
         std::vector<float> uvs1 = params.getFloats("uvs1");
         std::vector<Vec3f> colours = params.getVec3s("colours");
         std::vector<float> alphas = params.getFloats("alphas");
+        std::vector<float> tangents = params.getFloats("tangents");
         glint::TriangleMesh mesh;
         if (!file.empty()) {
-            for (const char* inline_ :
-                 {"positions", "indices", "normals", "uvs", "uvs1", "colours", "alphas"})
+            for (const char* inline_ : {"positions", "indices", "normals", "uvs", "uvs1", "colours",
+                                        "alphas", "tangents"})
                 if (params.given(inline_))
                     params.error(inline_, "give either \"file\" or inline arrays, not both");
             return new Mesh(loadObj(file, params.loc("file")));
@@ -241,6 +249,18 @@ class Mesh final : public glint::Shape {
                                            std::to_string(alphas.size()));
             if (!alphas.empty() && colours.empty())
                 params.error("alphas", "needs \"colours\" as well");
+            if (!tangents.empty() && tangents.size() != 4 * positions.size())
+                params.error("tangents", "needs four numbers (x, y, z, sign) per vertex (" +
+                                             std::to_string(4 * positions.size()) + "), got " +
+                                             std::to_string(tangents.size()));
+            for (size_t i = 0; i < tangents.size(); ++i) {
+                if (!std::isfinite(tangents[i]))
+                    params.error("tangents", "entry " + std::to_string(i) + " is not finite");
+                if (i % 4 == 3 && tangents[i] != 1 && tangents[i] != -1)
+                    params.error("tangents", "the sign of vertex " + std::to_string(i / 4) +
+                                                 " (entry " + std::to_string(i) +
+                                                 ") must be -1 or 1");
+            }
             // A vertex colour outside 0..1 would make a base colour reflect more than it receives.
             for (const Vec3f& c : colours)
                 if (!(c.x >= 0 && c.x <= 1 && c.y >= 0 && c.y <= 1 && c.z >= 0 && c.z <= 1))
@@ -252,6 +272,7 @@ class Mesh final : public glint::Shape {
                                    glint::bytesFor(uvs.size() + uvs1.size(), sizeof(float)) +
                                    glint::bytesFor(colours.size(), sizeof(glint::Colour)) +
                                    glint::bytesFor(alphas.size(), sizeof(float)) +
+                                   glint::bytesFor(tangents.size(), sizeof(float)) +
                                    glint::bytesFor(indices.size(), sizeof(uint32_t));
             const std::string refused = glint::memoryBudgetExceeded(
                 bytes, "a mesh of " + std::to_string(positions.size()) + " vertices and " +
@@ -265,6 +286,9 @@ class Mesh final : public glint::Shape {
                 mesh.uvs1.push_back({uvs1[i], uvs1[i + 1]});
             for (const Vec3f& c : colours) mesh.colours.emplace_back(c.x, c.y, c.z);
             mesh.alphas = std::move(alphas);
+            for (size_t i = 0; i + 3 < tangents.size(); i += 4)
+                mesh.tangents.push_back(
+                    {{tangents[i], tangents[i + 1], tangents[i + 2]}, tangents[i + 3]});
         }
         normaliseNormals(mesh);
         return new Mesh(std::make_shared<glint::TriangleMesh>(std::move(mesh)));
@@ -287,6 +311,7 @@ constexpr glint::ParamSpec kParams[] = {
     {"uvs1", glint::ParamType::FloatArray, "[]", "per-vertex second set of (u, v) pairs"},
     {"colours", glint::ParamType::Vec3Array, "[]", "per-vertex colours, each component 0..1"},
     {"alphas", glint::ParamType::FloatArray, "[]", "per-vertex coverage 0..1 (with colours)"},
+    {"tangents", glint::ParamType::FloatArray, "[]", "per-vertex (x, y, z, sign) tangents"},
 };
 
 }  // namespace

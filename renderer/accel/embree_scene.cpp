@@ -101,6 +101,25 @@ void uvTangents(const Vec3f& p0, const Vec3f& p1, const Vec3f& p2, const Vec2f& 
         *dpdu = *dpdv = {0, 0, 0};
 }
 
+// The vertex tangents of triangle `tri` at barycentrics (b0, b1, b2), as normals are
+// interpolated. A triangle's corners share a sign unless the mesh joins mirrored halves without
+// splitting their vertices; the sign of the interpolated one then changes halfway, as it does
+// in glTF's reference viewer, which interpolates the VEC4.
+void triangleTangent(const GeometryRecord& rec, const uint32_t* tri, float b0, float b1, float b2,
+                     SurfaceHit* hit) {
+    const VertexTangent &t0 = rec.tangents[tri[0]], &t1 = rec.tangents[tri[1]],
+                        &t2 = rec.tangents[tri[2]];
+    Vec3f t = t0.direction * b0 + t1.direction * b1 + t2.direction * b2;
+    float sign = t0.sign * b0 + t1.sign * b1 + t2.sign * b2 < 0 ? -1.f : 1.f;
+    if (rec.instance) {
+        const Transform& renderFromObject = rec.placement.parentFromChild();
+        t = renderFromObject.vector(t);
+        if (renderFromObject.determinant() < 0) sign = -sign;
+    }
+    hit->tangent = t;
+    hit->tangentSign = sign;
+}
+
 // Triangles: the point is rebuilt from the barycentrics (hit_error.h), its bound grown by the
 // tilt of the plane Embree tested; normals and uvs are interpolated where the mesh has them.
 void resolveTriangleHit(const GeometryRecord& rec, const RTCHit& rtcHit, SurfaceHit* hit) {
@@ -129,6 +148,7 @@ void resolveTriangleHit(const GeometryRecord& rec, const RTCHit& rtcHit, Surface
     hit->uv = triangleUv(rec, rtcHit.primID, b1, b2);
     triangleColour(rec, rtcHit.primID, b1, b2, &hit->vertexColour, &hit->vertexAlpha);
     placeHit(rec, p, pError, ng, ns, dpdu, dpdv, hit);
+    if (rec.tangents) triangleTangent(rec, tri, b0, b1, b2, hit);
     if (rec.uvs1) {
         const Vec2f &a = rec.uvs1[tri[0]], &b = rec.uvs1[tri[1]], &c = rec.uvs1[tri[2]];
         hit->hasUv1 = true;
@@ -241,11 +261,13 @@ void resolveSubdivisionHit(const GeometryRecord& rec, const Ray& ray, const RTCR
 // resolved by its intersect callback already.
 void resolveHit(const GeometryRecord& rec, const Ray& ray, const RTCRayHit& rh,
                 const QueryContext& ctx, SurfaceHit* hit) {
-    // The caller's hit may hold a previous hit's: only triangles have vertex colours and a
-    // second uv set.
+    // The caller's hit may hold a previous hit's: only triangles have vertex colours, a
+    // second uv set and tangents.
     hit->vertexColour = Colour(1);
     hit->vertexAlpha = 1;
     hit->hasUv1 = false;
+    hit->tangent = {};
+    hit->tangentSign = 0;
     switch (rec.type) {
         case NativeGeometry::Type::None:
             *hit = ctx.userHit;

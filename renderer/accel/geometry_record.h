@@ -46,9 +46,10 @@ struct GeometryRecord {
     const uint32_t* indices = nullptr;
     const Vec3f* normals = nullptr;
     const Vec2f* uvs = nullptr;
-    const Vec2f* uvs1 = nullptr;      // optional second set
-    const Colour* colours = nullptr;  // optional per-vertex colours
-    const float* alphas = nullptr;    // optional per-vertex coverage (only with colours)
+    const Vec2f* uvs1 = nullptr;              // optional second set
+    const Colour* colours = nullptr;          // optional per-vertex colours
+    const float* alphas = nullptr;            // optional per-vertex coverage (only with colours)
+    const VertexTangent* tangents = nullptr;  // optional, in the space of renderFromObject
 
     // Subdivision: the Embree geometry, for rtcInterpolate (its vertices are in the space of
     // renderFromObject, as triangles' are). The scene holds the reference.

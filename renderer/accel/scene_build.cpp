@@ -79,6 +79,11 @@ void checkMesh(const TriangleMesh* mesh, std::span<const Transform> placements,
     optionalPer(mesh->uvs1.size(), "second-set uvs", vertices, "vertices");
     optionalPer(mesh->colours.size(), "colours", vertices, "vertices");
     optionalPer(mesh->alphas.size(), "alphas", mesh->colours.size(), "colours");
+    optionalPer(mesh->tangents.size(), "tangents", vertices, "vertices");
+    for (const VertexTangent& t : mesh->tangents)
+        if (!std::isfinite(t.direction.x + t.direction.y + t.direction.z) ||
+            (t.sign != 1 && t.sign != -1))
+            fail("a tangent is not finite or its sign is not -1 or 1");
     for (const Vec3f& p : mesh->positions)
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
             fail("a vertex position is not finite");
@@ -413,6 +418,21 @@ RTCGeometry GeometryBuilder::buildTriangles(const TriangleMesh& mesh,
     if (!mesh.uvs1.empty()) rec->uvs1 = mesh.uvs1.data();
     if (!mesh.colours.empty()) rec->colours = mesh.colours.data();
     if (!mesh.alphas.empty()) rec->alphas = mesh.alphas.data();
+    if (!mesh.tangents.empty()) {
+        if (bake) {
+            // A mirror turns the frame's handedness: cross(normal, tangent) then points against
+            // the mapped dp/dv, so the sign follows the determinant.
+            const float flip = bake->determinant() < 0 ? -1.f : 1.f;
+            auto* tangents = new VertexTangent[mesh.tangents.size()];
+            out_.ownedTangents.emplace_back(tangents);
+            for (size_t i = 0; i < mesh.tangents.size(); ++i)
+                tangents[i] = {bake->vector(mesh.tangents[i].direction),
+                               mesh.tangents[i].sign * flip};
+            rec->tangents = tangents;
+        } else {
+            rec->tangents = mesh.tangents.data();
+        }
+    }
     return geom;
 }
 

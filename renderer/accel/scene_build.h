@@ -32,6 +32,8 @@ struct BuiltScene {
     std::vector<unsigned> unbounded;
     /// Shading normals mapped into render space with baked meshes.
     std::vector<std::unique_ptr<Vec3f[]>> ownedNormals;
+    /// Tangents mapped into render space with baked meshes.
+    std::vector<std::unique_ptr<VertexTangent[]>> ownedTangents;
     /// Meshes built once and instanced, and the Embree instances placing them.
     int sharedMeshes = 0, instances = 0;
     /// The way and rates "auto" took for each subdiv shape that asked for them, in scene order.
