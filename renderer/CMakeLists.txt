@@ -59,6 +59,7 @@ add_library(glint_engine STATIC
   scene/gltf_importer.cpp
   scene/gltf_primitive.cpp
   scene/gltf_subdiv.cpp
+  scene/gltf_tangents.cpp
   scene/pov_importer.cpp
   scene/pov/lexer.cpp
   scene/pov/token_stream.cpp

@@ -4,6 +4,7 @@
 #include "scene/gltf_load.h"
 #include "scene/gltf_objects.h"
 #include "scene/gltf_subdiv.h"
+#include "scene/gltf_tangents.h"
 
 #include <utility>
 
@@ -110,16 +111,43 @@ std::optional<PrimitiveShape> describePrimitive(const tinygltf::Model& model, si
                             &desc.params);
     } else {
         std::optional<AccessorData> normals = perVertex("NORMAL", {TINYGLTF_TYPE_VEC3});
+        std::optional<AccessorData> uvs1 = uvSet("TEXCOORD_1");
+        std::optional<AccessorData> colours =
+            perVertex("COLOR_0", {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4});
+        std::optional<AccessorData> tangents = perVertex("TANGENT", {TINYGLTF_TYPE_VEC4});
+        if (tangents && !normals) {
+            // The spec: without normals the flat ones are used and the tangents ignored.
+            tangents.reset();
+        } else if (tangents) {
+            // w is the bitangent's sign; the spec's +-1, read by its sign as viewers do.
+            for (size_t i = 3; i < tangents->values.size(); i += 4)
+                tangents->values[i] = tangents->values[i] < 0 ? -1 : 1;
+        } else if (normals && prim.material >= 0 &&
+                   size_t(prim.material) < model.materials.size()) {
+            // A normal map was baked against MikkTSpace's tangents: make them.
+            const int set = normalMapUvSet(model.materials[size_t(prim.material)]);
+            const std::optional<AccessorData>& mapUvs = set == 1 ? uvs1 : uvs;
+            if (set >= 0 && mapUvs) {
+                GeneratedTangents g =
+                    generateTangents(positions.values, normals->values, mapUvs->values, indices);
+                appendCopies(positions.values, 3, g.copies);
+                appendCopies(normals->values, 3, g.copies);
+                for (std::optional<AccessorData>* a : {&uvs, &uvs1, &colours})
+                    if (*a) appendCopies((*a)->values, size_t((*a)->components), g.copies);
+                indices = std::move(g.indices);
+                tangents = AccessorData{0, 4, std::move(g.tangents)};
+            }
+        }
         desc.params.add("positions", loc, ParamValue::ofNumbers(std::move(positions.values), loc));
         desc.params.add("indices", loc, ParamValue::ofNumbers(std::move(indices), loc));
         if (normals)
             desc.params.add("normals", loc, ParamValue::ofNumbers(std::move(normals->values), loc));
         if (uvs) desc.params.add("uvs", loc, ParamValue::ofNumbers(std::move(uvs->values), loc));
-        if (std::optional<AccessorData> uvs1 = uvSet("TEXCOORD_1"))
-            desc.params.add("uvs1", loc, ParamValue::ofNumbers(std::move(uvs1->values), loc));
-        if (std::optional<AccessorData> colours =
-                perVertex("COLOR_0", {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}))
-            addVertexColours(*colours, file, at + "COLOR_0", loc, &desc.params);
+        if (uvs1) desc.params.add("uvs1", loc, ParamValue::ofNumbers(std::move(uvs1->values), loc));
+        if (colours) addVertexColours(*colours, file, at + "COLOR_0", loc, &desc.params);
+        if (tangents)
+            desc.params.add("tangents", loc,
+                            ParamValue::ofNumbers(std::move(tangents->values), loc));
     }
     out.desc = std::move(desc);
     out.subdivision = subdivision;
