@@ -127,6 +127,14 @@ void transmissionFilter(const RTCFilterFunctionNArguments* args) {
     h.uv = {RTCHitN_u(args->hit, 1, 0), RTCHitN_v(args->hit, 1, 0)};
     h.primitiveId = RTCHitN_primID(args->hit, 1, 0);
     h.material = rec.material;
+    // Solid textures (POV-Ray's patterns, projected images) are looked up at the hit's
+    // position: the shadow of a patterned filter or transmit varies across the surface. The
+    // ray is in the instance's space when the hit is inside one.
+    const float t = RTCRayN_tfar(args->ray, 1, 0);
+    Vec3f p{RTCRayN_org_x(args->ray, 1, 0) + t * RTCRayN_dir_x(args->ray, 1, 0),
+            RTCRayN_org_y(args->ray, 1, 0) + t * RTCRayN_dir_y(args->ray, 1, 0),
+            RTCRayN_org_z(args->ray, 1, 0) + t * RTCRayN_dir_z(args->ray, 1, 0)};
+    h.p = instance != RTC_INVALID_GEOMETRY_ID ? rec.placement.parentFromChild().point(p) : p;
     ctx->transmittance *= rec.material->shadowTransmission(h);
     if (!ctx->transmittance.isBlack()) args->valid[0] = 0;
 }
