@@ -51,6 +51,9 @@
  * | slope_map       | float[]   | []          | normal: slope_map, 3 numbers an entry       |
  * |                 |           |             | [value, height, slope], values ascending;   |
  * |                 |           |             | [] for the value itself                     |
+ * | uv_mapping      | bool      | false       | POV-Ray's uv_mapping: the pattern is looked |
+ * |                 |           |             | up at (u, v, 0) placed by `transform`,      |
+ * |                 |           |             | not at the hit's position                   |
  *
  * A solid texture: it is evaluated at the hit's position in the pattern's own space (the
  * inverse of `transform` applied to the world-space point, as POV-Ray evaluates a pigment), and
@@ -168,6 +171,10 @@ class Pattern final : public glint::Texture {
         t->patternFromRender_ =
             params.getTransform("transform").inverse() * params.renderFromWorld().inverse();
         t->renderFromPattern_ = t->patternFromRender_.inverse();
+        t->patternFromUv_ = params.getTransform("transform").inverse();
+        t->uvMapping_ = params.getBool("uv_mapping");
+        if (t->uvMapping_ && params.getBool("normal"))
+            params.error("uv_mapping", "is for pigment patterns, not normals");
         t->normal_ = params.getBool("normal");
         t->bumpSize_ = single(finite("bump_size", params.getDouble("bump_size")));
         t->accuracy_ = single(finite("accuracy", params.getDouble("accuracy")));
@@ -193,7 +200,8 @@ class Pattern final : public glint::Texture {
     }
 
     glint::Rgba eval(const glint::TextureQuery& q) const override {
-        Vec3d p = patternFromRender_.point(Vec3d(q.p));
+        Vec3d p = uvMapping_ ? patternFromUv_.point(Vec3d{q.uv.x, q.uv.y, 0})
+                             : patternFromRender_.point(Vec3d(q.p));
         pov::Rgbft c = map_.at(pattern_.value(p));
         return {glint::Colour(float(c.r), float(c.g), float(c.b)), 1, float(c.f), float(c.t)};
     }
@@ -339,7 +347,8 @@ class Pattern final : public glint::Texture {
 
     pov::Pattern pattern_;
     pov::ColourMap map_;
-    glint::Transform patternFromRender_, renderFromPattern_;
+    glint::Transform patternFromRender_, renderFromPattern_, patternFromUv_;
+    bool uvMapping_ = false;
     bool normal_ = false;
     double bumpSize_ = 0.5, accuracy_ = 0.02;
     struct SlopeEntry {
@@ -385,6 +394,8 @@ constexpr glint::ParamSpec kParams[] = {
     {"accuracy", glint::ParamType::Float, "0.02", "normal: a slope pattern's gradient step"},
     {"slope_map", glint::ParamType::FloatArray, "[]",
      "normal: entries [value, height, slope], ascending; [] for the value itself"},
+    {"uv_mapping", glint::ParamType::Bool, "false",
+     "POV-Ray's uv_mapping: looked up at (u, v, 0) placed by transform"},
 };
 
 }  // namespace
