@@ -70,6 +70,7 @@ add_library(glint_engine STATIC
   scene/pov/objects_numeric.cpp
   scene/pov/user_functions.cpp
   scene/pov/materials.cpp
+  scene/pov/image_map.cpp
   scene/pov/scene_items.cpp
   scene/pov/emit.cpp
   host/plugin_host.cpp

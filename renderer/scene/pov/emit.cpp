@@ -310,8 +310,12 @@ std::string Parser::materialFor(const Texture* tex, const Interior* interior,
     };
     if (t.pigment.pattern) {
         ObjectDesc pattern = *t.pigment.pattern;
+        const Transform& placement =
+            t.pigment.uvMapping ? t.pigment.uvFromPigment : worldFromPigment;
         pattern.params.add("transform", pattern.loc,
-                           ParamValue::ofTransform(worldFromPigment, pattern.loc));
+                           ParamValue::ofTransform(placement, pattern.loc));
+        if (t.pigment.uvMapping)
+            pattern.params.add("uv_mapping", pattern.loc, ParamValue::ofBool(true, pattern.loc));
         m.params.add("pigment", l, ParamValue::ofObject(std::move(pattern), l));
     } else {
         m.params.add("pigment", l, rgb(c.r, c.g, c.b, l));
@@ -486,6 +490,12 @@ void Parser::emitObject(const Object& o, const Transform& worldFromParent,
                                     " for now");
                 break;
             }
+    }
+    if (tex && tex->pigment.uvMapping && tex->pigment.pattern) {
+        // Shapes whose uv is POV-Ray's: the sphere's longitude and latitude, a mesh's own.
+        bool povUv = o.type == "sphere" || (o.type == "mesh" && o.params.find("uvs"));
+        if (!povUv)
+            unsupported(o.loc, "uv_mapping on a " + o.type + " (its uv is not POV-Ray's there)");
     }
     std::string material = materialFor(tex.get(), interior.get(), worldFromPigment, o.loc);
     Transform inner;

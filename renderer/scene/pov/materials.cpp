@@ -57,7 +57,10 @@ void Parser::parseTextureItems(Texture& tex, const Token& start) {
             continue;
         }
         if (k.is("uv_mapping")) {
-            unsupported(next().loc, "'uv_mapping'");
+            // The texture's pigment, read before or after it, is looked up at the uv.
+            next();
+            tex.pigment.uvMapping = true;
+            tex.pigment.uvFromPigment = tex.pigment.worldFromPigment;
             continue;
         }
         if (k.kind == Token::Kind::End) expected("'}'");
@@ -269,16 +272,41 @@ void Parser::parsePigmentBody(Pigment& p, const char* close) {
             // Entries that are plain colours are a colour map, blended the same way.
             std::vector<MapEntry> map = parsePigmentMap();
             if (!map.empty()) colourMap = std::move(map);
-        } else if (w.is("image_map") || w.is("warp") || w.is("density_map") || w.is("slope") ||
-                   w.is("function") || w.is("pigment_pattern") || w.is("object") ||
-                   w.is("average") || w.is("uv_mapping") || w.is("image_pattern")) {
+        } else if (w.is("image_map")) {
+            patterned = true;
+            pattern = parseImageMap(w);
+            patternName = w.text;
+        } else if (w.is("uv_mapping")) {
+            p.uvMapping = true;
+        } else if (w.is("warp") || w.is("density_map") || w.is("slope") || w.is("function") ||
+                   w.is("pigment_pattern") || w.is("object") || w.is("average") ||
+                   w.is("image_pattern")) {
             unsupported(w.loc, "'" + w.text + "' in a pigment");
             if (peek().is("{")) skipBlock();
         } else {
             fail(w.loc, "expected a colour, a pattern or a pigment modifier, found " + describe(w));
         }
     }
-    if (patterned) {
+    // uv_mapping places the pattern by the pigment's own transformations, those read so far.
+    if (p.uvMapping) p.uvFromPigment = p.worldFromPigment;
+    if (patterned && patternName == "image_map") {
+        // The pattern modifiers (turbulence, frequency, ...) read after the image_map are POV-Ray's
+        // warps of the image's point, which the image texture does not have.
+        ObjectDesc image;
+        image.type = pattern.type;
+        image.loc = pattern.loc;
+        image.typeLoc = pattern.typeLoc;
+        for (const Param& q : pattern.params.items()) {
+            if (q.name == "file" || q.name == "colour_space" || q.name == "exponent" ||
+                q.name == "alpha" || q.name == "once" || q.name == "projection" ||
+                q.name == "filter" || q.name == "filter_all" || q.name == "transmit_all")
+                image.params.add(q.name, q.nameLoc, q.value);
+            else
+                unsupported(q.nameLoc, "'" + q.name + "' on an image_map");
+        }
+        if (!colourMap.empty()) unsupported(image.loc, "a color_map with an image_map");
+        p.pattern = std::make_shared<ObjectDesc>(std::move(image));
+    } else if (patterned) {
         if (patternName == "checker" || patternName == "hexagon" || patternName == "brick") {
             std::vector<double> flat;
             for (const Colour5& c : blockColours)
@@ -298,7 +326,9 @@ void Parser::parsePigmentBody(Pigment& p, const char* close) {
         p.pattern = std::make_shared<ObjectDesc>(std::move(pattern));
     } else if (!colourMap.empty() || !pattern.params.empty()) {
         // Modifiers for a pattern declared elsewhere: re-open the base's pattern.
-        if (p.pattern) {
+        if (p.pattern && p.pattern->type == "image") {
+            unsupported(p.loc, "pattern modifiers on a declared image_map");
+        } else if (p.pattern) {
             auto merged = std::make_shared<ObjectDesc>(*p.pattern);
             for (const Param& q : pattern.params.items())
                 if (!merged->params.find(q.name)) merged->params.add(q.name, q.nameLoc, q.value);

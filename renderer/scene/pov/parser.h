@@ -165,6 +165,10 @@ class Parser {
     void popFrame();
     void directive(const Token& t);
     void includeDirective(const Token& t);
+    /// The file `name` as #include finds it (the including file's folder, the scene's,
+    /// POV-Ray's include folder, then includePaths), for `what` ("include file", "image
+    /// file"); an error at `loc` naming the folders searched when it is not there.
+    std::string findFile(const std::string& name, const FileLoc& loc, const std::string& what);
     void declareDirective(const Token& t, bool local);
     /// What #declare and macro arguments accept: an expression, or an object, texture,
     /// pigment, finish, ... block. `needsSemicolon`: a float, vector, colour or string.
@@ -290,6 +294,9 @@ class Parser {
     bool parsePatternModifier(const Token& w, ObjectDesc& pattern);
     /// `material { texture interior }` applied to an object.
     void parseMaterial(Object& o);
+    /// image_map { [type] "file" [gamma G] items }, from its '{' (image_map.cpp): the `image`
+    /// texture's description, its file found as #include finds one.
+    ObjectDesc parseImageMap(const Token& keyword);
 
     // ---- scene items (scene_items.cpp) ----
     void parseTopLevel();

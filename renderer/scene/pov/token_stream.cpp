@@ -212,9 +212,13 @@ void Parser::popFrame() {
 
 void Parser::includeDirective(const Token& t) {
     std::string name = parseString();
+    pushFile(findFile(name, t.loc, "include file"), t.loc);
+}
+
+std::string Parser::findFile(const std::string& name, const FileLoc& loc, const std::string& what) {
     namespace fs = std::filesystem;
     std::vector<fs::path> dirs;
-    dirs.push_back(fs::path(t.loc.file).parent_path());
+    dirs.push_back(fs::path(loc.file).parent_path());
     dirs.push_back(fs::path(path_).parent_path());
     dirs.push_back(kPovRayIncludeDir);
     for (const std::string& d : options_.includePaths) dirs.push_back(d);
@@ -227,9 +231,9 @@ void Parser::includeDirective(const Token& t) {
     fs::path relative = fs::path(name).lexically_normal();
     bool external = relative.is_absolute() || (!relative.empty() && *relative.begin() == "..");
     if (external && !options_.allowExternalFiles)
-        fail(t.loc, "#include \"" + name +
-                        "\" names a file outside the folders searched (--allow-external-files "
-                        "reads it)");
+        fail(loc, (what == "include file" ? "#include" : what) + " \"" + name +
+                      "\" names a file outside the folders searched (--allow-external-files "
+                      "reads it)");
     if (relative.is_absolute()) {
         if (regular(relative)) found = relative.string();
     } else {
@@ -245,10 +249,10 @@ void Parser::includeDirective(const Token& t) {
         std::string searched;
         for (const fs::path& d : dirs)
             searched += (searched.empty() ? "" : ", ") + (d.empty() ? "." : d.string());
-        fail(t.loc, "cannot find include file \"" + name + "\" (searched " + searched +
-                        "; add folders with --include-path)");
+        fail(loc, "cannot find " + what + " \"" + name + "\" (searched " + searched +
+                      "; add folders with --include-path)");
     }
-    pushFile(found, t.loc);
+    return found;
 }
 
 void Parser::macroDefinition(const Token& t) {

@@ -49,6 +49,11 @@ struct Pigment {
     /// Maps the pigment's space to the world: the pigment's own transformations, then those of
     /// the objects it was applied to.
     Transform worldFromPigment;
+    /// uv_mapping: the pattern is looked up at the surface's (u, v, 0), placed by the pigment's
+    /// own transformations alone (`uvFromPigment`; POV-Ray moves no uv-mapped pattern with its
+    /// object).
+    bool uvMapping = false;
+    Transform uvFromPigment;
     FileLoc loc;
 };
 
