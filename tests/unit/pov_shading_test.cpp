@@ -153,7 +153,9 @@ INSTANTIATE_TEST_SUITE_P(Cases, PovShading,
 // csg_union: unions as operands of a difference and an intersection. spot_angles: spotlight
 // radius and falloff as POV-Ray reads them, by their cosines. looks_like: objects drawn at two
 // lights (one declared and moved where it is used), casting no shadows. pigment_map: entries
-// that are plain colours (one a #declared pigment), under gradient and marble.
+// that are plain colours (one a #declared pigment), under gradient and marble. image_map: a
+// 16 x 12 PNG with alpha, planar repeating (no interpolation), planar once (bilinear), spherical
+// (normalized distance), cylindrical once (bicubic) and uv_mapping on a sphere.
 class PovShadingImported : public testing::TestWithParam<const char*> {};
 
 TEST_P(PovShadingImported, MatchesPovRaysRender) {
@@ -163,7 +165,7 @@ TEST_P(PovShadingImported, MatchesPovRaysRender) {
 
 INSTANTIATE_TEST_SUITE_P(Cases, PovShadingImported,
                          testing::Values("sky", "csg_union", "spot_angles", "looks_like",
-                                         "pigment_map"),
+                                         "pigment_map", "image_map"),
                          [](const testing::TestParamInfo<const char*>& p) {
                              return std::string(p.param);
                          });
