@@ -45,10 +45,16 @@ class ImageProjection : public ::testing::Test {
         return path;
     }
 
+    // The image, its values as written and its nearest texel (POV-Ray's default) unless
+    // `extra` names another colour space or filter.
     std::shared_ptr<glint::Texture> image(const std::string& extra, int channels = 3) {
+        std::string defaults;
+        if (extra.find("\"colour_space\"") == std::string::npos)
+            defaults += R"(, "colour_space": "raw")";
+        if (extra.find("\"filter\"") == std::string::npos) defaults += R"(, "filter": "closest")";
         auto obj = glint::test::createObject(
             glint::Kind::Texture, "image",
-            R"({"file": ")" + writePng(channels) + R"(", "colour_space": "raw")" + extra + "}");
+            R"({"file": ")" + writePng(channels) + "\"" + defaults + extra + "}");
         auto t = std::dynamic_pointer_cast<glint::Texture>(obj);
         EXPECT_TRUE(t);
         return t;
@@ -78,8 +84,8 @@ TEST_F(ImageProjection, PlanarPutsTheImageOnTheUnitSquareWithItsTopRowAtYOne) {
     EXPECT_NEAR(green(at(*t, 0.375, 0.25, 0)), 50, kByte);
     // z does not matter; outside the square the image repeats.
     EXPECT_NEAR(green(at(*t, 0.375, 0.25, 7)), 50, kByte);
-    EXPECT_NEAR(red(at(*t, -0.875, 1.75, 0)), 96, kByte);
-    EXPECT_NEAR(green(at(*t, -0.875, 1.75, 0)), 200, kByte);
+    EXPECT_NEAR(red(at(*t, -0.625, 1.75, 0)), 96, kByte);
+    EXPECT_NEAR(green(at(*t, -0.625, 1.75, 0)), 200, kByte);
     Rgba v = at(*t, 0.375, 0.25, 0);
     EXPECT_EQ(v.transmit, 0);
     EXPECT_EQ(v.filter, 0);

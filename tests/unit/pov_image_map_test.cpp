@@ -4,6 +4,7 @@
 // gamma modes, and its items' errors. tests/data/pov_shading/image_map.pov holds the
 // projections to POV-Ray's own render (pov_shading_test.cpp).
 #include "scene/scene.h"
+#include "temp_dir.h"
 #include "test_support.h"
 
 #include <OpenImageIO/imageio.h>
@@ -100,8 +101,9 @@ TEST_F(PovImageMap, AnUnreadableImageIsAnErrorAtItsFileLine) {
 
 TEST_F(PovImageMap, ImagesAreFoundAsIncludesAre) {
     // POV-Ray's include folder holds test.png (povray-includes).
-    if (fs::exists("/usr/share/povray-3.7/include/test.png"))
+    if (fs::exists("/usr/share/povray-3.7/include/test.png")) {
         EXPECT_NO_THROW(load("sphere { 0, 1 pigment { image_map { png \"test.png\" } } }\n"));
+    }
     // --include-path, after the scene's folder.
     std::string other = glint::test::makeTempDir();
     writePng(other + "/far.png");
