@@ -60,6 +60,8 @@ const char* paramTypeName(ParamType type) {
             return "texture";
         case ParamType::ColourOrTexture:
             return "colour/texture";
+        case ParamType::ReferenceArray:
+            return "reference[]";
     }
     return "unknown";
 }

@@ -112,6 +112,9 @@ Object* ParamDict::getReference(std::string_view n) const {
     const ParamEntry& e = impl_->lookup(n, ParamType::Reference);
     return std::holds_alternative<Object*>(e.value) ? std::get<Object*>(e.value) : nullptr;
 }
+std::vector<Object*> ParamDict::getReferences(std::string_view n) const {
+    return valueOf<std::vector<Object*>>(*impl_, n, ParamType::ReferenceArray);
+}
 
 const Texture* ParamDict::getTexture(std::string_view n) const {
     const ParamEntry& e = impl_->lookup(n, ParamType::Texture);

@@ -21,7 +21,8 @@ struct ParamEntry {
     mutable bool read = false;
     std::variant<std::monostate, bool, int, double, Vec3d, Colour, std::string, Transform,
                  std::vector<double>, std::vector<int>, std::vector<Vec3d>,
-                 std::vector<std::string>, Object*, std::vector<ChildShape>, const Texture*>
+                 std::vector<std::string>, Object*, std::vector<ChildShape>, const Texture*,
+                 std::vector<Object*>>
         value{};
 };
 

@@ -78,7 +78,7 @@ CachedPlugin fromJson(const json& j) {
         for (const json& js : jt.at("params")) {
             uint32_t type = js.at("type").get<uint32_t>();
             // The last ParamType: a newer one is a cache this build cannot read.
-            if (type > uint32_t(ParamType::ColourOrTexture))
+            if (type > uint32_t(ParamType::ReferenceArray))
                 throw std::runtime_error("type out of range");
             t.params.push_back({js.at("name").get<std::string>(), ParamType(type),
                                 optionalFrom(js.at("default")), optionalFrom(js.at("doc"))});

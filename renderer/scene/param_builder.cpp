@@ -277,6 +277,20 @@ ParamEntry convert(const ParamValue& v, const ParamSpec& spec, const ParamBuildO
                                       "allowed here");
             e.value = options.resolveReference(v.string, v.loc);
             break;
+        case ParamType::ReferenceArray: {
+            if (!v.isList())
+                typeError(v, key, spec.type, v.isNumbers() ? "got an array of numbers" : "");
+            std::vector<Object*> out;
+            for (const ParamValue& x : v.list) {
+                if (!x.isString()) typeError(x, key, spec.type, "a list of names in quotes");
+                if (!options.resolveReference)
+                    throwError(x.loc, "parameter '" + std::string(key) +
+                                          "': references are not allowed here");
+                out.push_back(options.resolveReference(x.string, x.loc));
+            }
+            e.value = std::move(out);
+            break;
+        }
         case ParamType::ShapeArray: {
             if (!v.isList()) typeError(v, key, spec.type, "a list of shape objects");
             if (!options.createShape)

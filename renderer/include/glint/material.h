@@ -4,10 +4,12 @@
 #include <glint/bsdf.h>
 #include <glint/math.h>
 #include <glint/object.h>
+#include <glint/scene.h>
+
+#include <cstdint>
+#include <vector>
 
 namespace glint {
-
-struct SurfaceHit;
 
 /// POV-Ray's classic finish at one surface point: what the Whitted integrator shades with.
 /// Defaults are POV-Ray 3.7's. How Whitted combines the terms, and which of them the path
@@ -59,13 +61,66 @@ struct ClassicFinish {
     void setReflection(const Colour& c) { reflectionMin = reflectionMax = c; }
 };
 
+/// One layer of a POV-Ray texture at a hit: its finish and its own shading normal (the unbent
+/// normal bent by the layer's own `normal { }`), on the side of the geometric normal.
+struct ClassicLayer {
+    ClassicFinish finish;
+    Vec3f ns;
+};
+
+/// What a surface shows the Whitted integrator at a hit, in POV-Ray's terms: a weighted sum of
+/// textures (POV-Ray's texture_map blends fully lit textures, each with its own reflected and
+/// refracted rays), each a stack of layers, top (the last written) first. A plain classic
+/// finish is one stack of weight 1 with one layer. Filled by ClassicShading::classicLayers();
+/// the integrator keeps one per ray level, so a hit allocates nothing once it has grown.
+struct ClassicLayers {
+    /// The layers of stacks[k] are layers[stacks[k].begin .. stacks[k].end).
+    struct Stack {
+        float weight;
+        uint32_t begin, end;
+    };
+    std::vector<ClassicLayer> layers;
+    std::vector<Stack> stacks;
+
+    void clear() {
+        layers.clear();
+        stacks.clear();
+    }
+    /// Starts a stack of weight `weight`: the layers added next belong to it, top first.
+    void beginStack(float weight) {
+        auto at = uint32_t(layers.size());
+        stacks.push_back({weight, at, at});
+    }
+    void add(const ClassicFinish& finish, const Vec3f& ns) {
+        layers.push_back({finish, ns});
+        stacks.back().end = uint32_t(layers.size());
+    }
+};
+
 /// The optional interface the Whitted integrator shades with: POV-Ray's classic finish at a hit.
 /// The classic material is its native form; physically based materials implement it with a
 /// documented mapping, so every integrator renders every material.
 class GLINT_API ClassicShading {
   public:
     virtual ~ClassicShading() = default;
+    /// The finish at the hit: for a layered material its top layer's (or the texture_map entry
+    /// that weighs most), which is what the integrator reads a surface's interior (ior, fade)
+    /// and its albedo from.
     virtual ClassicFinish classic(const SurfaceHit& hit) const = 0;
+
+    /// True when classicLayers() gives more than classic() with the hit's normal: POV-Ray's
+    /// layered textures and texture_map (the `layered` and `blend` materials, since ABI 12.0).
+    /// The integrator shades other materials from classic() alone.
+    virtual bool layered() const { return false; }
+    /// Appends this material's stacks at the hit to `out`, their weights times `weight`.
+    /// `hit` has been prepared by this material (Material::perturbShading, so hit.ns is its
+    /// bent normal); `unbent` is the shading normal before that, which a layer with a normal of
+    /// its own bends afresh. The default is one stack of one layer: classic(hit) with hit.ns.
+    virtual void classicLayers(const SurfaceHit& hit, const Vec3f& /*unbent*/, float weight,
+                               ClassicLayers* out) const {
+        out->beginStack(weight);
+        out->add(classic(hit), hit.ns);
+    }
 };
 
 /// A surface's scattering, emission and shadowing at a hit, evaluated in place (as Mitsuba 3's

@@ -50,6 +50,9 @@ enum class ParamType : uint32_t {
     /// getTexture() returns the texture, or null when a colour was given; getColour() the
     /// colour, which must then have been given (or defaulted).
     ColourOrTexture = 16,
+    /// A list of names of other scene objects (materials), each resolved before the factory
+    /// runs as a Reference is (since ABI 12.0: the `layered` and `blend` materials' parts).
+    ReferenceArray = 17,
 };
 
 /// Human-readable name of a parameter type ("float", "vec3[]", ...).
@@ -101,6 +104,8 @@ class GLINT_API ParamDict {
     std::vector<std::string> getStrings(std::string_view name) const;
     /// The object a Reference parameter names; nullptr when it has no value and no default.
     Object* getReference(std::string_view name) const;
+    /// The objects a ReferenceArray parameter names, in its order.
+    std::vector<Object*> getReferences(std::string_view name) const;
     /// The texture of a Texture parameter; nullptr when it was not given.
     const Texture* getTexture(std::string_view name) const;
     /// The shapes of a ShapeArray parameter, created and placed.

@@ -21,9 +21,9 @@
 #include <iterator>
 
 /// Bumped when a change breaks plugins built against an older SDK (layouts, virtual tables).
-#define GLINT_ABI_MAJOR 11
+#define GLINT_ABI_MAJOR 12
 /// Bumped when the SDK grows compatibly; a plugin needing a newer minor is refused.
-#define GLINT_ABI_MINOR 1
+#define GLINT_ABI_MINOR 0
 
 namespace glint {
 
