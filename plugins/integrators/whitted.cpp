@@ -30,6 +30,18 @@
  *    larger of max(reflection_min) and max(reflection_max) without Fresnel, max of the blend
  *    with it.
  *    Glint's `fresnel` moves the Fresnel share of `transmission` to the same mirror ray.
+ *  - layered textures (a material whose ClassicShading::layered() is true: `layered`, `blend`)
+ *    are shaded as POV-Ray 3.7's ComputeLightedTexture shades them: classicLayers() gives
+ *    weighted stacks of layers, top first, each layer with its own finish and shading normal.
+ *    Each layer's local terms above are scaled by F, the product of what the layers above it let
+ *    through (P of each, with its conserve_energy), and the layers stop after the first below
+ *    which POV-Ray's greyscale of F falls to min_weight; one ray passes through with weight
+ *    max(F) about the top layer's normal and interior, filtered by the final F; each layer's
+ *    mirror ray about its own normal adds its reflection unscaled (POV-Ray does not dim it by
+ *    the layers above) but carries the weight of what reaches the layer, and total internal
+ *    reflection skips the mirror rays of the layers whose normal is the top one's. The stacks
+ *    (a texture_map's entries) are each shaded so, with the ray's whole weight, and summed by
+ *    their weights. A single layer is exactly the classic finish above.
  * A ray that leaves the scene returns what the scene's lights at infinity show along it (an
  * `environment`: POV-Ray's sky_sphere), or the background when it has none. Levels are POV-Ray's
  * max_trace_level: camera rays are level 1, reflected and refracted rays one level more, a ray
@@ -108,57 +120,159 @@ class Whitted final : public glint::Integrator {
         // POV-Ray turns the surface's normal towards the ray before a normal pattern bends it,
         // and shades with the bent normal as it comes out, even where the bending turned it away
         // from the viewer: the side is taken from the normal before the material bends it.
-        float side = glint::dot(hit.ns, ray.d) > 0 ? -1.f : 1.f;
-        Vec3f raw = hit.ns * side;
+        Surface s{hit, ray, {}, {}, 1.f, false, cone, depth, weight};
+        s.side = glint::dot(hit.ns, ray.d) > 0 ? -1.f : 1.f;
+        s.raw = hit.ns * s.side;
+        Vec3f unbent = hit.ns;
         glint::prepareHit(&hit, ray.d, cone);
-        cone.width = cone.widthAt(hit.t);
+        s.cone.width = cone.widthAt(hit.t);
+        s.wo = -glint::normalize(ray.d);
+        s.entering = glint::dot(s.wo, hit.ng) > 0;
 
-        glint::ClassicFinish f = classicFinish(*hit.material, hit);
-        Vec3f wo = -glint::normalize(ray.d);
-        if (depth == 1 && ctx.aov) {
-            ctx.aov->albedo = f.pigment;
-            ctx.aov->normal = hit.ns;
-            ctx.aov->depth = hit.t * glint::length(ray.d);
+        const glint::ClassicShading* classic = hit.material->classicShading();
+        if (!classic || !classic->layered()) {
+            glint::ClassicLayer one{classicFinish(*hit.material, hit), hit.ns};
+            recordAov(s, one.finish, ctx);
+            return shadeStack(s, &one, 1, ctx);
         }
-        bool entering = glint::dot(wo, hit.ng) > 0;
+        // POV-Ray's layered textures and texture_map: each texture's stack of layers is shaded
+        // in full, reflected and refracted rays included, and the results are blended.
+        LevelScratch level;
+        glint::ClassicLayers& layers = level.layers();
+        layers.clear();
+        classic->classicLayers(hit, unbent, 1.f, &layers);
+        if (layers.layers.empty()) return {};
+        recordAov(s, layers.layers.front().finish, ctx);
+        Colour L;
+        for (const glint::ClassicLayers::Stack& stack : layers.stacks)
+            if (stack.end > stack.begin)
+                L += shadeStack(s, &layers.layers[stack.begin], stack.end - stack.begin, ctx) *
+                     stack.weight;
+        return L;
+    }
+
+    // A hit and the ray that found it, as every layer of its texture sees them.
+    struct Surface {
+        const glint::SurfaceHit& hit;
+        const glint::Ray& ray;
+        Vec3f wo;    // towards the viewer
+        Vec3f raw;   // the shading normal before the material bent it, turned to the viewer
+        float side;  // -1 where the ray hits the back of the shading normal
+        bool entering;
+        glint::RayCone cone;  // the ray's, as wide as at the hit
+        int depth;
+        float weight;
+    };
+
+    // One ClassicLayers per nesting of trace() on each thread: a layered hit reuses the storage
+    // of the last one at its level, and the levels below keep theirs while it recurses.
+    class LevelScratch {
+      public:
+        LevelScratch() { ++level(); }
+        ~LevelScratch() { --level(); }
+        LevelScratch(const LevelScratch&) = delete;
+        LevelScratch& operator=(const LevelScratch&) = delete;
+        glint::ClassicLayers& layers() {
+            thread_local std::vector<std::unique_ptr<glint::ClassicLayers>> pool;
+            while (pool.size() < level()) pool.push_back(std::make_unique<glint::ClassicLayers>());
+            return *pool[level() - 1];
+        }
+
+      private:
+        static size_t& level() {
+            thread_local size_t n = 0;
+            return n;
+        }
+    };
+
+    static void recordAov(const Surface& s, const glint::ClassicFinish& f,
+                          glint::TraceContext& ctx) {
+        if (s.depth != 1 || !ctx.aov) return;
+        ctx.aov->albedo = f.pigment;
+        ctx.aov->normal = s.hit.ns;
+        ctx.aov->depth = s.hit.t * glint::length(s.ray.d);
+    }
+
+    // What one layer reflects and lets through, seen from the viewer with its own normal.
+    struct LayerTerms {
+        Vec3f n;  // the layer's shading normal, turned to the viewer
+        float cosI;
+        gm::Reflectivity refl;
+        Colour kr;    // Glint's Fresnel share of the layer's transmission, sent to its mirror ray
+        Colour pass;  // what the layer lets through (POV-Ray's filter * pigment + transmit)
+    };
+
+    LayerTerms layerTerms(const Surface& s, const glint::ClassicLayer& layer) const {
+        const glint::ClassicFinish& f = layer.finish;
+        LayerTerms t;
         // Shade with the normal on the viewer's side: surfaces are two-sided for lighting.
-        Vec3f n = hit.ns * side;
-        float cosI = glint::dot(wo, n);
-
-        // POV-Ray lets filter + transmit exceed 1; a negative opacity would subtract light.
-        float opacity = std::max(0.f, 1 - f.filter - f.transmit);
-        Colour L = f.pigment * (f.ambient * scene.ambientLight() + f.emission) * opacity;
-        for (const glint::Light* light : scene.lights())
-            L += direct(*light, hit, f, n, wo, opacity, ctx);
-
-        gm::Reflectivity refl = gm::reflectivity(f, cosI, entering);
+        t.n = layer.ns * s.side;
+        t.cosI = glint::dot(s.wo, t.n);
+        t.refl = gm::reflectivity(f, t.cosI, s.entering);
         if (f.reflectionMetallic != 0) {
-            float k = f.reflectionMetallic * (1 - gm::metallicFresnel(cosI));
-            refl.colour *= gm::oneMinus(gm::oneMinus(f.pigment) * k);
+            float k = f.reflectionMetallic * (1 - gm::metallicFresnel(t.cosI));
+            t.refl.colour *= gm::oneMinus(gm::oneMinus(f.pigment) * k);
         }
-
-        float eta = entering ? f.ior : 1 / f.ior;  // n_transmitted / n_incident; outside is air
-        Vec3f wt;
-        bool refracts = glint::refract(wo, n, eta, &wt);
-        Colour kt = f.transmission, kr;  // kr: Glint's Fresnel share of transmission
-        if (f.fresnel && refracts && !kt.isBlack()) {
-            float F = glint::fresnelDielectric(cosI, eta);
-            kr = kt * F;
-            kt *= 1 - F;
+        Colour kt = f.transmission;
+        if (f.fresnel && !kt.isBlack()) {
+            float eta = s.entering ? f.ior : 1 / f.ior;
+            Vec3f wt;
+            if (glint::refract(s.wo, t.n, eta, &wt)) {
+                float F = glint::fresnelDielectric(t.cosI, eta);
+                t.kr = kt * F;
+                kt *= 1 - F;
+            }
         }
-        Colour pass = f.pigment * f.filter + Colour(f.transmit) + kt;
+        t.pass = f.pigment * f.filter + Colour(f.transmit) + kt;
         if (f.conserveEnergy) {
-            Colour keep = gm::oneMinus(refl.colour);
-            pass *= Colour(std::max(0.f, keep.r), std::max(0.f, keep.g), std::max(0.f, keep.b));
+            Colour keep = gm::oneMinus(t.refl.colour);
+            t.pass *= Colour(std::max(0.f, keep.r), std::max(0.f, keep.g), std::max(0.f, keep.b));
+        }
+        return t;
+    }
+
+    // POV-Ray's ComputeLightedTexture over one texture's layers, top first: each layer's own
+    // terms, dimmed by what the layers above let through (`filter`), until that falls to
+    // min_weight; one refracted ray through all of them with the top layer's normal and
+    // interior, filtered by them all; each layer's mirror ray with its own normal, at the full
+    // strength of its reflection (POV-Ray does not dim it by the layers above) but the weight
+    // of what reaches it. A single layer is the classic finish shaded term for term.
+    Colour shadeStack(const Surface& s, const glint::ClassicLayer* layers, uint32_t count,
+                      glint::TraceContext& ctx) const {
+        const glint::SceneView& scene = *ctx.scene;
+        const glint::SurfaceHit& hit = s.hit;
+        Colour L;
+        Colour filter(1);
+        uint32_t used = 0;
+        for (; used < count; ++used) {
+            const glint::ClassicFinish& f = layers[used].finish;
+            LayerTerms t = layerTerms(s, layers[used]);
+            // POV-Ray lets filter + transmit exceed 1; a negative opacity would subtract light.
+            float opacity = std::max(0.f, 1 - f.filter - f.transmit);
+            Colour local = f.pigment * (f.ambient * scene.ambientLight() + f.emission) * opacity;
+            for (const glint::Light* light : scene.lights())
+                local += direct(*light, hit, f, t.n, s.wo, opacity, ctx);
+            L += local * filter;
+            filter *= t.pass;
+            if (!(std::min(1.f, gm::povGreyscale(filter)) > minWeight_)) {
+                ++used;
+                break;
+            }
         }
 
+        const glint::ClassicFinish& top = layers[0].finish;
+        Vec3f n = layers[0].ns * s.side;
+        float eta =
+            s.entering ? top.ior : 1 / top.ior;  // n_transmitted / n_incident; outside is air
+        Vec3f wt;
+        bool refracts = glint::refract(s.wo, n, eta, &wt);
         bool tir = false;
-        bool canRecurse = depth < maxDepth_;
-        if (std::min(1.f, gm::povGreyscale(pass)) > minWeight_ && !pass.isBlack()) {
-            float passWeight = weight * pass.maxComponent();
+        bool canRecurse = s.depth < maxDepth_;
+        if (std::min(1.f, gm::povGreyscale(filter)) > minWeight_ && !filter.isBlack()) {
+            float passWeight = s.weight * filter.maxComponent();
             Colour through;
             if (canRecurse && passWeight >= minWeight_) {
-                glint::Ray r = hit.spawnRay(refracts ? wt : mirror(wo, n, raw));
+                glint::Ray r = hit.spawnRay(refracts ? wt : mirror(s.wo, n, s.raw));
                 if (refracts) {
                     ++ctx.stats->refraction;
                 } else {
@@ -166,30 +280,40 @@ class Whitted final : public glint::Integrator {
                     tir = true;
                 }
                 // POV-Ray continues a ray through an index-1 surface on the same level.
-                int next = refracts && eta == 1 ? depth : depth + 1;
-                through = trace(r, cone, next, passWeight, ctx);
+                int next = refracts && eta == 1 ? s.depth : s.depth + 1;
+                through = trace(r, s.cone, next, passWeight, ctx);
             } else {
                 tir = !refracts;
             }
-            if (!entering) through *= gm::interiorFade(f, hit.t * glint::length(ray.d));
-            L += tir ? through : through * pass;
+            if (!s.entering) through *= gm::interiorFade(top, hit.t * glint::length(s.ray.d));
+            L += tir ? through : through * filter;
         }
+        if (!canRecurse) return L;
 
-        // After total internal reflection POV-Ray adds no mirror term of its own.
-        if (!tir && (!refl.colour.isBlack() || !kr.isBlack()) && canRecurse) {
-            float reflectedWeight = weight * std::max(refl.weight, kr.maxComponent());
-            if (reflectedWeight >= minWeight_ && reflectedWeight > 0) {
-                ++ctx.stats->reflection;
-                glint::Ray r = hit.spawnRay(mirror(wo, n, raw));
-                Colour c = trace(r, cone, depth + 1, reflectedWeight, ctx);
-                // POV-Ray's `exponent e` raises the reflected colour to 1 / e.
-                float power = 1 / f.reflectionExponent;
-                Colour raised = power == 1 ? c
-                                           : Colour(std::pow(std::max(0.f, c.r), power),
-                                                    std::pow(std::max(0.f, c.g), power),
-                                                    std::pow(std::max(0.f, c.b), power));
-                L += refl.colour * raised + kr * c;
-            }
+        // Each layer's mirror ray, weighted by what the layers above it let through. After
+        // total internal reflection POV-Ray adds no mirror term about the top layer's normal.
+        Colour above(1);
+        float reach = 1;  // POV-Ray's greyscale of `above`, at most 1
+        for (uint32_t i = 0; i < used; ++i) {
+            LayerTerms t = layerTerms(s, layers[i]);
+            float layerReach = reach;
+            above *= t.pass;
+            reach = std::min(1.f, gm::povGreyscale(above));
+            if (tir && t.n == n) continue;
+            if (t.refl.colour.isBlack() && t.kr.isBlack()) continue;
+            float reflectedWeight =
+                s.weight * layerReach * std::max(t.refl.weight, t.kr.maxComponent());
+            if (!(reflectedWeight >= minWeight_ && reflectedWeight > 0)) continue;
+            ++ctx.stats->reflection;
+            glint::Ray r = hit.spawnRay(mirror(s.wo, t.n, s.raw));
+            Colour c = trace(r, s.cone, s.depth + 1, reflectedWeight, ctx);
+            // POV-Ray's `exponent e` raises the reflected colour to 1 / e.
+            float power = 1 / layers[i].finish.reflectionExponent;
+            Colour raised = power == 1 ? c
+                                       : Colour(std::pow(std::max(0.f, c.r), power),
+                                                std::pow(std::max(0.f, c.g), power),
+                                                std::pow(std::max(0.f, c.b), power));
+            L += t.refl.colour * raised + t.kr * c;
         }
         return L;
     }
