@@ -47,6 +47,8 @@ glint_add_plugin(diffuse materials/diffuse.cpp)
 glint_add_plugin(conductor materials/conductor.cpp)
 glint_add_plugin(dielectric materials/dielectric.cpp)
 glint_add_plugin(pbr materials/pbr.cpp)
+glint_add_plugin(layered materials/layered.cpp)
+glint_add_plugin(blend materials/blend.cpp)
 glint_add_plugin(whitted integrators/whitted.cpp)
 glint_add_plugin(path integrators/path.cpp)
 # EXR and PNG through OpenEXR and libpng; JPEG and TIFF through OpenImageIO in a module of their
