@@ -123,7 +123,21 @@ void transmissionFilter(const RTCFilterFunctionNArguments* args) {
         args->valid[0] = 0;
         return;
     }
+    // A shape's hit comes whole from its occlusion callback; on Embree's own geometry the point
+    // is the ray's at the hit, in the record's object space when it is an instance. Materials
+    // whose transmission varies over the surface (a patterned pigment's filter) read it there.
     SurfaceHit h;
+    if (ctx->candidate) {
+        h = *ctx->candidate;
+    } else {
+        h.t = RTCRayN_tfar(args->ray, 1, 0);
+        Vec3f o(RTCRayN_org_x(args->ray, 1, 0), RTCRayN_org_y(args->ray, 1, 0),
+                RTCRayN_org_z(args->ray, 1, 0));
+        Vec3f d(RTCRayN_dir_x(args->ray, 1, 0), RTCRayN_dir_y(args->ray, 1, 0),
+                RTCRayN_dir_z(args->ray, 1, 0));
+        Vec3f p = o + d * h.t;
+        h.p = rec.instance ? rec.placement.parentFromChild().point(p) : p;
+    }
     h.uv = {RTCHitN_u(args->hit, 1, 0), RTCHitN_v(args->hit, 1, 0)};
     h.primitiveId = RTCHitN_primID(args->hit, 1, 0);
     h.material = rec.material;

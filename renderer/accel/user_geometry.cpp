@@ -110,7 +110,13 @@ void userOccluded(const RTCOccludedFunctionNArguments* args) {
             return;
         }
         RTCHit potential;
-        if (filterAccepts(args, &rtcFilterOcclusion, *r, toRender(rec, sh), sh.t, &potential)) {
+        // The filter sees the whole hit: a material's transmission may vary over the surface.
+        SurfaceHit h = toRender(rec, sh);
+        auto* ctx = reinterpret_cast<QueryContext*>(args->context);
+        ctx->candidate = &h;
+        bool accepted = filterAccepts(args, &rtcFilterOcclusion, *r, h, sh.t, &potential);
+        ctx->candidate = nullptr;
+        if (accepted) {
             r->tfar = -kInfinity;
             return;
         }

@@ -27,6 +27,9 @@ struct QueryContext {
     SurfaceHit userHit;
     /// Shadow queries: what the transmissive surfaces crossed so far let through.
     Colour transmittance{1, 1, 1};
+    /// Shadow queries: the user-geometry hit the occlusion filter is judging, in render space;
+    /// null while it judges a hit on Embree's own geometry.
+    const SurfaceHit* candidate = nullptr;
     CrossingRing crossings;
     /// Shadow queries towards an area light: the light's primitive the ray ends on, which the
     /// occlusion filter lets the ray pass (SceneView::transmittanceTo).
