@@ -70,8 +70,10 @@ add_library(glint_engine STATIC
   scene/pov/objects_numeric.cpp
   scene/pov/user_functions.cpp
   scene/pov/materials.cpp
+  scene/pov/textures.cpp
   scene/pov/scene_items.cpp
   scene/pov/emit.cpp
+  scene/pov/emit_textures.cpp
   host/plugin_host.cpp
   host/plugin_cache.cpp
   host/imageio.cpp

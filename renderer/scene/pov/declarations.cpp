@@ -31,12 +31,11 @@ Value Parser::parseAnyValue(bool* needsSemicolon) {
         parseTextureItems(tex, start);
         // Layered textures: later layers lie on top.
         while (peekRaw().is("texture")) {
-            warnOnce(peekRaw().loc,
-                     "layered textures are not supported yet: the last layer is used");
             Token layer = next();
             expect("{");
-            tex = defaultTexture_;
-            parseTextureItems(tex, layer);
+            Texture top = defaultTexture_;
+            parseTextureItems(top, layer);
+            tex = layerOver(std::move(top), tex, layer.loc);
         }
         value.type = Value::Type::Texture;
         value.texture = std::make_shared<Texture>(std::move(tex));

@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 namespace glint::pov {
 
@@ -34,14 +33,6 @@ double lengthd(const Vec3d& v) {
 
 Vec3d scaled(const Vec3d& v, double s) {
     return {v.x * s, v.y * s, v.z * s};
-}
-
-std::string transformKey(const Transform& t) {
-    std::ostringstream ss;
-    ss.precision(17);
-    for (const auto& row : t.matrix().m)
-        for (double v : row) ss << v << ',';
-    return ss.str();
 }
 
 // Operands of a Glint CSG shape: nested shape objects with their placement.
@@ -288,8 +279,8 @@ void Parser::emitAreaGrid(const Light& l, const Transform& worldFromLight, Objec
     if (l.orient) d->params.add("area_orient", loc, ParamValue::ofBool(true, loc));
 }
 
-std::string Parser::materialFor(const Texture* tex, const Interior* interior,
-                                const Transform& worldFromPigment, const FileLoc& loc) {
+std::string Parser::classicFor(const Texture* tex, const Interior* interior,
+                               const Transform& worldFromPigment, const FileLoc& loc) {
     const Texture& t = tex ? *tex : defaultTexture_;
     std::string key =
         t.pigment.pattern || t.normal ? transformKey(worldFromPigment) : std::string();

@@ -27,10 +27,17 @@ const std::set<std::string> kWaveTypes = {"ramp_wave",    "triangle_wave", "sine
 
 }  // namespace
 
+bool Parser::isPigmentPattern(const std::string& name) {
+    return kPatterns.count(name) > 0;
+}
+
 void Parser::parseTextureItems(Texture& tex, const Token& start) {
     Nest nest(*this);
     if (!start.is("texture")) {
         Token k = next();
+        if (tex.map)
+            fail(k.loc, "a patterned texture takes no " + k.text +
+                            " of its own (give it to its textures; POV-Ray refuses it too)");
         if (k.is("pigment")) {
             tex.pigment = parsePigment(&tex.pigment);
         } else if (k.is("finish")) {
@@ -61,8 +68,11 @@ void Parser::parseTextureItems(Texture& tex, const Token& start) {
             continue;
         }
         if (k.kind == Token::Kind::End) expected("'}'");
-        // Patterned textures (texture_map, material_map, a pattern of textures): not yet.
+        if (acceptDeclaredPigment(tex)) continue;
+        // A pattern with a texture_map or a list of textures (textures.cpp); material_map and
+        // the rest are not yet.
         Token w = next();
+        if (parsePatternedTextureItem(tex, w)) continue;
         unsupported(w.loc, "'" + w.text + "' in a texture");
         for (int depth = 0;;) {
             const Token& s = peekRaw();

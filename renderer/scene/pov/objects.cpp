@@ -318,11 +318,11 @@ bool Parser::parseObjectModifier(Object& o) {
     }
     Token w = next();
     if (w.is("texture")) {
-        if (o.texture && !w.loc.file.empty())
-            warnOnce(w.loc, "layered textures are not supported yet: the last layer is used");
         expect("{");
         Texture tex = defaultTexture_;
         parseTextureItems(tex, w);
+        // A texture on an object that has one (its own, or a declared object's) lies on top.
+        if (o.texture) tex = layerOver(std::move(tex), *o.texture, w.loc);
         o.texture = std::make_shared<Texture>(std::move(tex));
     } else if (w.is("interior")) {
         o.interior = std::make_shared<Interior>(parseInterior(o.interior.get()));

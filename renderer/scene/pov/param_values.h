@@ -5,6 +5,8 @@
 #include "scene/param_set.h"
 
 #include <span>
+#include <sstream>
+#include <string>
 
 namespace glint::pov {
 
@@ -15,6 +17,15 @@ inline ParamValue number(double v, const FileLoc& loc) {
 inline ParamValue vec3(const Vec3d& v, const FileLoc& loc) {
     double a[3] = {v.x, v.y, v.z};
     return ParamValue::ofNumbers(std::span<const double>(a, 3), loc);
+}
+
+/// A transformation as text, every digit kept: materials placed alike share a key.
+inline std::string transformKey(const Transform& t) {
+    std::ostringstream ss;
+    ss.precision(17);
+    for (const auto& row : t.matrix().m)
+        for (double v : row) ss << v << ',';
+    return ss.str();
 }
 
 }  // namespace glint::pov

@@ -290,6 +290,23 @@ class Parser {
     bool parsePatternModifier(const Token& w, ObjectDesc& pattern);
     /// `material { texture interior }` applied to an object.
     void parseMaterial(Object& o);
+    /// Whether `name` is a pattern Glint's pattern texture has.
+    static bool isPigmentPattern(const std::string& name);
+
+    // ---- layered and patterned textures (textures.cpp) ----
+    /// `top` (with its layers) laid over `base`, as POV-Ray layers a texture written after
+    /// another on one object or in one #declare; an error at `loc` where either is patterned.
+    Texture layerOver(Texture top, const Texture& base, const FileLoc& loc) const;
+    /// A declared pigment where a texture's items are read (texture { P }), as its pigment.
+    bool acceptDeclaredPigment(Texture& tex);
+    /// `w`, just read in a texture's items, when it is a pattern keyword (with a block
+    /// pattern's textures after it), a texture_map or a modifier of the texture's pattern:
+    /// read into tex.map; false when it is none of those.
+    bool parsePatternedTextureItem(Texture& tex, const Token& w);
+    /// texture_map { [value texture items] ... }, from its '{', into `map`'s entries.
+    void parseTextureMap(TextureMap& map);
+    /// A texture_map entry's items, up to its ']'.
+    void parseTextureEntry(Texture& tex);
 
     // ---- scene items (scene_items.cpp) ----
     void parseTopLevel();
@@ -314,6 +331,15 @@ class Parser {
                     const Transform& worldFromInheritedPigment);
     std::string materialFor(const Texture* tex, const Interior* interior,
                             const Transform& worldFromPigment, const FileLoc& loc);
+    /// The classic material of a plain texture's top layer (the default texture for null), its
+    /// pigment placed by `worldFromPigment` and its normal under the same transformations as
+    /// the pigment (after its own).
+    std::string classicFor(const Texture* tex, const Interior* interior,
+                           const Transform& worldFromPigment, const FileLoc& loc);
+    /// A layered texture's `layered` material or a patterned one's `blend` (emit_textures.cpp),
+    /// its layers' and entries' materials named before it.
+    std::string compositeFor(const Texture& t, const Interior* interior,
+                             const Transform& worldFromPigment, const FileLoc& loc);
     /// The Glint shape for `o`; `inner` receives a placement to apply after o's own (a CSG
     /// reduced to one operand). `isOperand`: o is a CSG operand, so it must be a solid.
     ObjectDesc shapeDesc(const Object& o, const FileLoc& loc, bool isOperand, Transform* inner);

@@ -80,19 +80,60 @@ struct Normal {
     FileLoc loc;
 };
 
+struct TextureMap;
+
+/// A texture: plain (a pigment, a finish and a normal), possibly over more plain layers (POV-Ray's
+/// layered textures), or patterned (`map`: a texture_map, or a pattern with a texture list),
+/// which POV-Ray neither layers over nor under anything.
 struct Texture {
+    /// The top layer; a patterned texture's are unused, but its pigment's placement moves with
+    /// it, so that emit.cpp finds where its textures sit (worldFromPigment) as for any other.
     Pigment pigment;
     Finish finish;
     /// Empty without a normal, or for a normal of a kind Glint does not have (a warning).
     std::optional<Normal> normal;
+    /// The layers beneath the top one, top first (POV-Ray puts the last texture written on top).
+    /// Each is plain and has no layers of its own.
+    std::vector<Texture> below;
+    /// A patterned texture's pattern and entries; null for a plain one.
+    std::shared_ptr<const TextureMap> map;
 
     /// Applies a transformation given after the texture's pigment and normal (the texture's
-    /// own, or its object's).
-    void transform(const Transform& t) {
-        pigment.worldFromPigment = t * pigment.worldFromPigment;
-        if (normal) normal->worldFromNormal = t * normal->worldFromNormal;
-    }
+    /// own, or its object's), to every layer and every texture of its map.
+    void transform(const Transform& t);
 };
+
+/// A patterned texture. POV-Ray evaluates the entries at the point its pattern's transformations
+/// took, so a transformation of the whole moves the entries with the pattern; here each keeps its
+/// own placement and every transformation is applied to all (Texture::transform).
+struct TextureMap {
+    /// The pattern texture's description (`pattern` with its arguments and modifiers), without
+    /// its placement or colours.
+    ObjectDesc pattern;
+    /// Maps the pattern's space to the world, as Pigment::worldFromPigment does.
+    Transform worldFromPattern;
+    /// checker, hexagon, brick: one texture per block, entry i for the block of value i.
+    bool block = false;
+    struct Entry {
+        double value = 0;
+        Texture texture;
+    };
+    /// Values ascending, as a texture_map's (a block pattern's are 0, 1, 2).
+    std::vector<Entry> entries;
+    FileLoc loc;
+};
+
+inline void Texture::transform(const Transform& t) {
+    pigment.worldFromPigment = t * pigment.worldFromPigment;
+    if (normal) normal->worldFromNormal = t * normal->worldFromNormal;
+    for (Texture& layer : below) layer.transform(t);
+    if (map) {
+        auto moved = std::make_shared<TextureMap>(*map);
+        moved->worldFromPattern = t * moved->worldFromPattern;
+        for (TextureMap::Entry& e : moved->entries) e.texture.transform(t);
+        map = std::move(moved);
+    }
+}
 
 struct Object;
 
