@@ -316,6 +316,37 @@ TEST(PovErrors, ANormalsBadModifierIsAnErrorAtItsPlaceAndAMapOfNormalsAWarning) 
     EXPECT_EQ(s.shapes.size(), 1u);
 }
 
+TEST(PovErrors, ATextureMapEntryThatIsNotATextureIsAnErrorAtItsPlace) {
+    std::string e = errorOf([] {
+        loadPov(
+            "sphere { 0, 1 texture { gradient y texture_map { [0 rgb 1] [1 pigment { rgb 0 }] } } "
+            "}");
+    });
+    EXPECT_NE(e.find("scene.pov:1:53: error: expected a texture in a texture_map entry"),
+              std::string::npos)
+        << e;
+    // POV-Ray layers nothing over or under a patterned texture, nor gives one a pigment.
+    e = errorOf([] {
+        loadPov(
+            "sphere { 0, 1 texture { checker texture { pigment { rgb 1 } } texture { pigment { rgb "
+            "0 } } } "
+            "texture { pigment { rgbt 0.5 } } }");
+    });
+    EXPECT_NE(e.find("scene.pov:1:95: error: cannot layer over a patterned texture"),
+              std::string::npos)
+        << e;
+    e = errorOf([] {
+        loadPov("sphere { 0, 1 texture { checker texture { } texture { } } pigment { rgb 1 } }");
+    });
+    EXPECT_NE(e.find("scene.pov:1:59: error: a patterned texture takes no pigment"),
+              std::string::npos)
+        << e;
+    e = errorOf([] { loadPov("sphere { 0, 1 texture { checker texture_map { [0 ] } } }"); });
+    EXPECT_NE(e.find("scene.pov:1:33: error: texture_map cannot be used with a block pattern"),
+              std::string::npos)
+        << e;
+}
+
 // ---- the scene ---------------------------------------------------------------------------------
 
 // The centre of shape i's bounds in Glint's world.

@@ -153,7 +153,12 @@ INSTANTIATE_TEST_SUITE_P(Cases, PovShading,
 // csg_union: unions as operands of a difference and an intersection. spot_angles: spotlight
 // radius and falloff as POV-Ray reads them, by their cosines. looks_like: objects drawn at two
 // lights (one declared and moved where it is used), casting no shadows. pigment_map: entries
-// that are plain colours (one a #declared pigment), under gradient and marble.
+// that are plain colours (one a #declared pigment), under gradient and marble. layered: layered
+// textures, each layer with its own pigment, normal and finish (a clear reflective coat over a
+// checker, a declared bumpy filter coat over a reflective gradient, a layer over a declared
+// object's texture, a coloured shadow through two see-through layers). texture_map: a
+// gradient's texture_map of declared, layered and in-place entries with their own normals,
+// reflection and transmission, and checkers of textures, one of them a wood texture_map.
 class PovShadingImported : public testing::TestWithParam<const char*> {};
 
 TEST_P(PovShadingImported, MatchesPovRaysRender) {
@@ -163,7 +168,7 @@ TEST_P(PovShadingImported, MatchesPovRaysRender) {
 
 INSTANTIATE_TEST_SUITE_P(Cases, PovShadingImported,
                          testing::Values("sky", "csg_union", "spot_angles", "looks_like",
-                                         "pigment_map"),
+                                         "pigment_map", "layered", "texture_map"),
                          [](const testing::TestParamInfo<const char*>& p) {
                              return std::string(p.param);
                          });
