@@ -45,11 +45,14 @@ TEST(LayeredMaterial, BadPartsAreErrorsAtTheirParameter) {
         sceneWith(kLayers + R"(, {"name": "stack", "type": "layered", "layers": ["coat", "base"]},
                   {"name": "top", "type": "layered", "layers": ["stack", "base"]})");
     });
-    EXPECT_NE(e.find("parameter 'layers' of 'layered': a layer must be a single finish"), std::string::npos)
+    EXPECT_NE(e.find("parameter 'layers' of 'layered': a layer must be a single finish"),
+              std::string::npos)
         << e;
     e = glint::test::errorOf(
         [] { sceneWith(R"({"name": "top", "type": "layered", "layers": []})"); });
-    EXPECT_NE(e.find("parameter 'layers' of 'layered': needs at least one material"), std::string::npos) << e;
+    EXPECT_NE(e.find("parameter 'layers' of 'layered': needs at least one material"),
+              std::string::npos)
+        << e;
     // A part must be named before the material that names it.
     e = glint::test::errorOf([] {
         sceneWith(R"({"name": "top", "type": "layered", "layers": ["later"]},
