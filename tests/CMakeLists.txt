@@ -141,7 +141,7 @@ set_tests_properties(tools.plugin_docs PROPERTIES LABELS tool)
 
 # tools/povcompare against POV-Ray (tests/tools/test_povcompare.py says what each case checks).
 # A case skips (exit 77) when POV-Ray, Chromium or the tool's Python environment is missing.
-foreach(case pov ref report error_row metrics)
+foreach(case pov ref report error_row clean metrics)
   add_test(NAME tools.povcompare.${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_povcompare.py
                    ${case} $<TARGET_FILE:glint> ${CMAKE_CURRENT_BINARY_DIR}/povcompare)

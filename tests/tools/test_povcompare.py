@@ -15,6 +15,9 @@
   error_row  without POV-Ray (--ref): a Glint scene with a misspelt key and a render past
              --timeout are rows with their errors, the good scene is still compared, exit 1; a
              bad command line is exit 2
+  clean      --clean --list: of the test scenes (a folder of them) only those Glint reads without
+             a warning are listed (sphere.pov and mirror.pov, not fog.pov's warning nor
+             typo.pov's error), one a line, with no POV-Ray or Python environment needed
   metrics    the metrics on synthetic images (in the tool's Python environment): a 0.01 offset
              is 40 dB, over-range values clip to 1 before the difference, non-finite values are
              counted and zeroed, an 8-bit PNG reference is sRGB-decoded, POV-Ray's statistics
@@ -234,6 +237,19 @@ def case_error_row(glint, work):
           "a --glint-scene per scene or none: exit 2 otherwise")
 
 
+def case_clean(glint, work):
+    p = tool(glint, DATA, "--clean", "--list")
+    check(p.returncode == 0, f"exit status 0 (got {p.returncode})")
+    listed = [pathlib.Path(line).name for line in p.stdout.splitlines()]
+    check(listed == ["mirror.pov", "sphere.pov"],
+          f"only the scenes read without a warning, sorted ({listed})")
+    check("--clean: 2 of 4 scenes read without a warning" in p.stderr,
+          "the count of scenes kept is reported")
+    p = tool(glint, DATA / "fog.pov", "--clean", "--list")
+    check(p.returncode == 2 and "reads none of the scenes without a warning" in p.stderr,
+          f"nothing left: a usage error, exit 2 (got {p.returncode})")
+
+
 def case_metrics(glint, work):
     need_venv(glint)
     r = subprocess.run([str(ROOT / "build" / "povcompare-venv" / "bin" / "python"), __file__,
@@ -295,7 +311,7 @@ def main():
         sys.exit(__doc__)
     case, glint, work = sys.argv[1], pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3])
     cases = {"pov": case_pov, "ref": case_ref, "report": case_report,
-             "error_row": case_error_row, "metrics": case_metrics,
+             "error_row": case_error_row, "clean": case_clean, "metrics": case_metrics,
              "metrics-in-venv": case_metrics_in_venv}
     if case not in cases:
         sys.exit(f"unknown case {case!r} (known: {', '.join(cases)})")

@@ -6,6 +6,7 @@ and slow each other down), with the wall time measured here and the CPU time of 
 getrusage. A failure (non-zero exit, a timeout, an image that is not written) is returned as an
 error string, never raised: one scene's failure is one row of the report.
 """
+import concurrent.futures
 import os
 import pathlib
 import re
@@ -223,3 +224,18 @@ def scene_list(args):
         else:
             out.append(p.resolve())
     return out
+
+
+def reads_cleanly(glint, scene, timeout):
+    """Whether `glint info SCENE`, run in the scene's folder (where its #includes are found),
+    exits 0 without a "warning:" line: the scene uses only what Glint imports."""
+    rc, out, _wall, _cpu = _run([str(glint), "info", str(scene)], scene.parent, None, timeout)
+    return rc == 0 and not any("warning:" in ln for ln in out.splitlines())
+
+
+def clean_scenes(glint, scenes, timeout):
+    """The scenes that reads_cleanly keeps, in their order. The imports run a few at a time (one
+    per core): they only parse, and the renders are timed later, alone."""
+    with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+        keep = list(pool.map(lambda s: reads_cleanly(glint, s, timeout), scenes))
+    return [s for s, k in zip(scenes, keep) if k]
