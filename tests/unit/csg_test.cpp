@@ -897,3 +897,104 @@ TEST(Csg, ThinShellSeenTangentToItsInnerSphere) {
 }
 
 }  // namespace
+
+// ---- Polytopes: the slab fast path ------------------------------------------------------------
+
+// An intersection of half-spaces only is clipped in one pass over its faces (common/
+// csg_polytope.h); the same faces with a far sphere among them take the general walk. The
+// sphere, radius 50 about the polytope, changes no crossing near it, so both must report the
+// same crossings bit for bit: through faces, along edges and at vertices (where the slabs must
+// leave the answer to the walk), from outside, from inside and from the surface.
+namespace {
+
+void expectSlabsMatchTheWalk(const std::string& faces, const std::vector<Vec3f>& corners) {
+    auto slabs = loadShape(R"({"type": "intersection", "children": [)" + faces + "]}");
+    auto walk = loadShape(R"({"type": "intersection", "children": [)" + faces +
+                          R"(, {"type": "sphere", "radius": 50}]})");
+    ASSERT_TRUE(slabs->bounded());
+    const glint::Bounds3f b = slabs->bounds(0);
+    const Vec3f centre = 0.5f * (b.lower + b.upper);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(-1, 1);
+    auto same = [](const glint::ShapeHit& a, const glint::ShapeHit& c) {
+        return a.t == c.t && a.p == c.p && a.pError == c.pError && a.ng == c.ng && a.ns == c.ns &&
+               a.uv.x == c.uv.x && a.uv.y == c.uv.y;
+    };
+    int crossings = 0;
+    for (int i = 0; i < 6000; ++i) {
+        Vec3f dir = glint::test::randomUnit(rng);
+        Vec3f o;
+        switch (i % 4) {
+            case 0:  // from outside, through the polytope or past it
+                o = centre - dir * 6.f + Vec3f{u(rng), u(rng), u(rng)} * 1.2f;
+                break;
+            case 1:  // from inside
+                o = centre + Vec3f{u(rng), u(rng), u(rng)} * 0.5f;
+                break;
+            case 2: {  // at a corner, or along an edge between two
+                const Vec3f& v = corners[size_t(i / 4) % corners.size()];
+                const Vec3f& w = corners[size_t(i / 4 + 1) % corners.size()];
+                Vec3f target = i % 8 == 2 ? v : 0.5f * (v + w);
+                o = target - dir * 5.f;
+                dir = target - o;
+                break;
+            }
+            default: {  // from a point on the surface, as a spawned ray starts
+                std::vector<glint::ShapeHit> first =
+                    crossingsAlong(*walk, {centre - dir * 6.f, dir});
+                if (first.empty()) continue;
+                o = first[0].p;
+                dir = glint::test::randomUnit(rng);
+            }
+        }
+        const glint::Ray ray{o, dir};
+        std::vector<glint::ShapeHit> a = crossingsAlong(*slabs, ray),
+                                     c = crossingsAlong(*walk, ray);
+        ASSERT_EQ(a.size(), c.size()) << "ray " << i;
+        for (size_t k = 0; k < a.size(); ++k) EXPECT_TRUE(same(a[k], c[k])) << "ray " << i;
+        crossings += int(a.size());
+        // Shadow rays: a segment ending short of, at or past the crossings.
+        for (float tMax : {0.5f, 3.f, 5.f, 6.f, 8.f, kInf})
+            EXPECT_EQ(slabs->occluded(0, ray, 0, tMax), walk->occluded(0, ray, 0, tMax))
+                << "ray " << i << " tMax " << tMax;
+    }
+    EXPECT_GT(crossings, 6000);
+}
+
+std::string turnedPlane(double tilt, double turn) {
+    return R"({"type": "plane", "normal": [0, 0, -1], "offset": 1, "transform": [)"
+           R"({"rotate": [)" +
+           std::to_string(tilt) + R"(, 1, 0, 0]}, {"rotate": [)" + std::to_string(turn) +
+           R"(, 0, 1, 0]}]})";
+}
+
+}  // namespace
+
+TEST(Csg, PolytopeSlabsReportTheWalksCrossingsOnACube) {
+    // Six turns of one plane: the cube |x|, |y|, |z| < 1 to rounding, whose corners and edges
+    // are known.
+    std::string faces;
+    for (int turn : {0, 90, 180, 270}) faces += turnedPlane(0, turn) + ", ";
+    faces += turnedPlane(90, 0) + ", " + turnedPlane(-90, 0);
+    std::vector<Vec3f> corners;
+    for (float x : {-1.f, 1.f})
+        for (float y : {-1.f, 1.f})
+            for (float z : {-1.f, 1.f}) corners.push_back({x, y, z});
+    // Neighbours in turn (a Gray code), so that the midpoints are on edges.
+    corners = {corners[0], corners[1], corners[3], corners[2],
+               corners[6], corners[7], corners[5], corners[4]};
+    expectSlabsMatchTheWalk(faces, corners);
+}
+
+TEST(Csg, PolytopeSlabsReportTheWalksCrossingsOnADodecahedron) {
+    // shapes2.inc's dodecahedron: two rings of five planes {-z, 1} tilted by -+26.57 degrees
+    // about x and turned about y, and y = +-1, under rotated placements: rounding everywhere.
+    // The aimed rays go at points of its top and bottom faces (the cube has exact corners).
+    std::string faces;
+    for (int i = 0; i < 5; ++i)
+        faces += turnedPlane(-26.56505117708, -72.0 * i) + ", " +
+                 turnedPlane(26.56505117708, -36.0 - 72.0 * i) + ", ";
+    faces += R"({"type": "plane", "normal": [0, 1, 0], "offset": 1}, )"
+             R"({"type": "plane", "normal": [0, -1, 0], "offset": 1})";
+    expectSlabsMatchTheWalk(faces, {{0, 1, 0}, {0, -1, 0}, {0.5f, 1, 0.2f}, {-0.3f, -1, 0.4f}});
+}

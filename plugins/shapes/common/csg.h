@@ -4,13 +4,16 @@
 // single user geometry bounded by the tree's bounds, and intersect() classifies the ray against
 // the operands itself, by the walk of csg_walk.h ("robust", resumed through csg_resume.h) or by
 // the textbook classification of csg_naive.h ("naive"). A union classifies nothing: it reports
-// the closest surface of any operand.
+// the closest surface of any operand. An intersection of half-spaces alone (a polytope) is
+// clipped against its faces in one pass first (csg_polytope.h), the walk deciding only the rays
+// too close to call.
 #pragma once
 
 #include <glint/glint.h>
 
 #include "csg_naive.h"
 #include "csg_operands.h"
+#include "csg_polytope.h"
 #include "csg_resume.h"
 #include "csg_walk.h"
 #include "halfspace_bounds.h"
@@ -29,6 +32,8 @@ class Csg final : public glint::Shape {
     Csg(Operation op, glint::IntersectMethod method, std::vector<Operand> operands)
         : rule_(op, operands.size()), method_(method), operands_(std::move(operands)) {
         if (op == Operation::Intersection) boundHalfSpaces();
+        if (polytope_ && method_ == glint::IntersectMethod::Robust)
+            faces_ = polytopeFaces(operands_);
     }
 
     static glint::Object* create(Operation op, const glint::ParamDict& params) {
@@ -129,6 +134,18 @@ class Csg final : public glint::Shape {
             report(operand, operandHit, hit);
             return true;
         }
+        if (!faces_.empty()) {
+            size_t face = 0;
+            switch (clipToPolytope(faces_, ray, tMin, tMax, &face)) {
+                case PolytopeAnswer::Miss:
+                    return false;
+                case PolytopeAnswer::Hit:
+                    if (reportFace(face, ray, tMin, tMax, hit)) return true;
+                    break;
+                case PolytopeAnswer::Undecided:
+                    break;
+            }
+        }
         return intersectRobust(ray, tMin, tMax, hit);
     }
 
@@ -138,11 +155,37 @@ class Csg final : public glint::Shape {
                 if (op.occluded(op.placement.toChild(ray), tMin, tMax)) return true;
             return false;
         }
+        if (!faces_.empty()) {
+            size_t face = 0;
+            switch (clipToPolytope(faces_, ray, tMin, tMax, &face)) {
+                case PolytopeAnswer::Miss:
+                    return false;
+                case PolytopeAnswer::Hit:
+                    return true;
+                case PolytopeAnswer::Undecided:
+                    break;
+            }
+        }
         glint::ShapeHit hit;
         return intersect(prim, ray, tMin, tMax, &hit);
     }
 
   private:
+    // The hit on the polytope's face `face` that clipToPolytope found, as the walk would report
+    // it: the operand's own intersection in its space. False (the walk decides) should that
+    // disagree with the slabs, in range or in direction.
+    bool reportFace(size_t face, const glint::Ray& ray, float tMin, float tMax,
+                    glint::ShapeHit* hit) const {
+        const Operand& op = operands_[face];
+        const glint::Ray child = op.placement.toChild(ray);
+        glint::ShapeHit h;
+        if (!op.intersect(child, tMin, tMax, &h)) return false;
+        const bool leaving = glint::dot(glint::Vec3d(ray.d), faces_[face].n) > 0;
+        if ((glint::dot(child.d, h.ng) > 0) != leaving) return false;
+        report(face, h, hit);
+        return true;
+    }
+
     // The polytope the half-space operands enclose (POV-Ray's polyhedra are intersections of
     // planes), each carried into the node's space: dot(n, C p + t) < d is dot(C^T n, p) <
     // d - dot(n, t) for the operand's childFromParent C p + t.
@@ -223,7 +266,8 @@ class Csg final : public glint::Shape {
     std::vector<Operand> operands_;
     bool polytope_ = false;  // the half-space operands enclose a bounded polytope
     glint::Bounds3f polytopeBox_;
-    uint64_t id_ = nextId();  // keys this node's slots in the threads' ResumeCache
+    std::vector<PolytopeFace> faces_;  // the faces, when every operand is a half-space
+    uint64_t id_ = nextId();           // keys this node's slots in the threads' ResumeCache
 };
 
 /// The schema every CSG type shares.
