@@ -58,6 +58,9 @@ double gradientEntry(int i) {
 }
 
 constexpr int kSolidEntries = 2048;  // generator 3's lattice period (a power of two)
+// Crackle's random sequence: a power of two, so that an index wraps by a mask (crackle draws
+// 243 of them per lookup, where a 64-bit modulus would be most of the pattern's cost).
+constexpr size_t kPatternRands = 32768;
 
 struct Tables {
     std::array<uint16_t, 8192> hash{};
@@ -65,7 +68,7 @@ struct Tables {
     std::array<double, 267 * 2> rtable{};
     std::array<int, 2 * (kSolidEntries + 1)> permutation{};
     std::array<Vec3d, 2 * (kSolidEntries + 1)> gradients{};
-    std::vector<double> patternRands;
+    std::array<double, kPatternRands> patternRands{};
 
     Tables() {
         // The hash: a Fisher-Yates shuffle of 0..4095 by the generator seeded with 0, repeated
@@ -110,7 +113,6 @@ struct Tables {
         // outputs of a default-seeded 32-bit Mersenne Twister, each divided by 2^32 (as Boost's
         // uniform_real maps an engine's integers).
         std::mt19937 mt;
-        patternRands.resize(32768);
         for (double& r : patternRands) r = double(mt()) / 4294967296.0;
     }
 };
@@ -368,8 +370,8 @@ uint16_t hash3d(int a, int b, int c) {
 }
 
 double patternRand(size_t i) {
-    const auto& r = tables().patternRands;
-    return r[i % r.size()];
+    static_assert((kPatternRands & (kPatternRands - 1)) == 0);
+    return tables().patternRands[i & (kPatternRands - 1)];
 }
 
 double cycloidal(double v) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <utility>
 
 namespace glint::povray {
@@ -151,25 +152,48 @@ double crackle(const Vec3d& p, const Pattern& pat) {
         return std::pow(std::abs(v.x), metric) + std::pow(std::abs(v.y), metric) +
                std::pow(std::abs(v.z), metric);
     };
-    // The three smallest distances (POV-Ray keeps them sorted as it goes, which gives the
-    // same three), and the first cube's point at the smallest, for `solid`.
-    double d[81];
+    // The 81 points depend on the cell alone, and neighbouring lookups (the pixels of one
+    // surface, a normal's gradient) mostly share it: each thread keeps its last cell's, as
+    // POV-Ray keeps a cache of them.
+    struct Cell {
+        bool valid = false;
+        int64_t x = 0, y = 0, z = 0;
+        std::array<Vec3d, 81> points;
+    };
+    thread_local Cell cell;
+    if (!cell.valid || cell.x != fx || cell.y != fy || cell.z != fz) {
+        const auto& cubes = crackleCubes();
+        for (size_t i = 0; i < 81; ++i) {
+            const auto& c = cubes[i];
+            int64_t cx = fx + c[0], cy = fy + c[1], cz = fz + c[2];
+            size_t seed = hash3d(int(cx & 0xFFF), int(cy & 0xFFF), int(cz & 0xFFF));
+            cell.points[i] = {double(cx) + patternRand(seed), double(cy) + patternRand(seed + 1),
+                              double(cz) + patternRand(seed + 2)};
+        }
+        cell.valid = true;
+        cell.x = fx, cell.y = fy, cell.z = fz;
+    }
+    // The three smallest distances, kept sorted as they come (as POV-Ray keeps them), and the
+    // first point at the smallest, for `solid`.
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    double m1 = inf, m2 = inf, m3 = inf;
     Vec3d nearest;
-    size_t best = 0;
-    for (size_t i = 0; i < 81; ++i) {
-        const auto& c = crackleCubes()[i];
-        int64_t cx = fx + c[0], cy = fy + c[1], cz = fz + c[2];
-        size_t seed = hash3d(int(cx & 0xFFF), int(cy & 0xFFF), int(cz & 0xFFF));
-        Vec3d point{double(cx) + patternRand(seed), double(cy) + patternRand(seed + 1),
-                    double(cz) + patternRand(seed + 2)};
-        d[i] = distance(point - p);
-        if (i == 0 || d[i] < d[best]) {
-            best = i;
-            nearest = point;
+    for (const Vec3d& point : cell.points) {
+        const double d = distance(point - p);
+        if (!(d < m3)) continue;
+        if (d < m2) {
+            m3 = m2;
+            if (d < m1) {
+                m2 = m1;
+                m1 = d;
+                nearest = point;
+            } else {
+                m2 = d;
+            }
+        } else {
+            m3 = d;
         }
     }
-    std::partial_sort(d, d + 3, d + 81);
-    double m1 = d[0], m2 = d[1], m3 = d[2];
     if (pat.crackleOffset != 0) {
         double o = metric == 2   ? pat.crackleOffset * pat.crackleOffset
                    : metric == 1 ? pat.crackleOffset
