@@ -171,8 +171,7 @@ TEST_P(PovShadingImported, MatchesPovRaysRender) {
 
 INSTANTIATE_TEST_SUITE_P(Cases, PovShadingImported,
                          testing::Values("sky", "csg_union", "spot_angles", "looks_like",
-                                         "pigment_map", "layered", "texture_map",
-                                         "image_map"),
+                                         "pigment_map", "layered", "texture_map", "image_map"),
                          [](const testing::TestParamInfo<const char*>& p) {
                              return std::string(p.param);
                          });
