@@ -4,6 +4,8 @@
 #include "scene/json.h"
 #include "scene/json_values.h"
 
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -67,6 +69,25 @@ std::string makeTempDir() {
                    ("glint-test-" + std::to_string(rng() % 100000000));
         if (std::filesystem::create_directory(dir)) return dir.string();
     }
+}
+
+std::string writeTestPng(const std::string& path, int channels) {
+    auto out = OIIO::ImageOutput::create(path);
+    EXPECT_TRUE(out) << path;
+    if (!out) return path;
+    OIIO::ImageSpec spec(4, 2, channels, OIIO::TypeDesc::UINT8);
+    std::vector<unsigned char> px;
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 4; ++x) {
+            px.push_back(static_cast<unsigned char>(x * 64 + 32));
+            px.push_back(y == 0 ? 200 : 50);
+            px.push_back(128);
+            if (channels == 4) px.push_back(y == 0 ? 255 : 0);
+        }
+    EXPECT_TRUE(out->open(path, spec)) << path;
+    EXPECT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, px.data())) << path;
+    out->close();
+    return path;
 }
 
 std::string readFile(const std::string& path) {

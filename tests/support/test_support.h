@@ -46,6 +46,10 @@ std::string makeTempDir();
 
 std::string readFile(const std::string& path);
 void writeFile(const std::string& path, const std::string& text);
+/// Writes a 4x2 8-bit PNG with 3 or 4 channels, the image tests' known texels: column i has
+/// red i * 64 + 32, green is 200 on row 0 and 50 on row 1, blue 128 everywhere, and alpha (with
+/// 4 channels) 255 on row 0 and 0 on row 1. Returns `path`; a test fails if it cannot be written.
+std::string writeTestPng(const std::string& path, int channels = 3);
 
 /// Uniformly distributed unit vector.
 Vec3f randomUnit(std::mt19937& rng);

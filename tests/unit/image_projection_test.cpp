@@ -9,13 +9,11 @@
 
 #include <glint/glint.h>
 
-#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <memory>
 #include <string>
-#include <vector>
 
 namespace {
 
@@ -24,25 +22,10 @@ using glint::TextureQuery;
 
 class ImageProjection : public ::testing::Test {
   protected:
-    // A 4x2 8-bit PNG: column i has red i * 64 + 32 and green 200 on row 0 (the top), 50 on
-    // row 1; blue is 128 everywhere, alpha (with 4 channels) 255 on row 0 and 0 on row 1.
+    // The image tests' 4x2 PNG (glint::test::writeTestPng), row 0 the top.
     std::string writePng(int channels) {
-        std::string path = dir_ + "/image" + std::to_string(channels) + ".png";
-        auto out = OIIO::ImageOutput::create(path);
-        EXPECT_TRUE(out);
-        OIIO::ImageSpec spec(4, 2, channels, OIIO::TypeDesc::UINT8);
-        std::vector<unsigned char> px;
-        for (int y = 0; y < 2; ++y)
-            for (int x = 0; x < 4; ++x) {
-                px.push_back(static_cast<unsigned char>(x * 64 + 32));
-                px.push_back(y == 0 ? 200 : 50);
-                px.push_back(128);
-                if (channels == 4) px.push_back(y == 0 ? 255 : 0);
-            }
-        EXPECT_TRUE(out->open(path, spec));
-        EXPECT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, px.data()));
-        out->close();
-        return path;
+        return glint::test::writeTestPng(dir_ + "/image" + std::to_string(channels) + ".png",
+                                         channels);
     }
 
     // The image, its values as written and its nearest texel (POV-Ray's default) unless

@@ -7,40 +7,22 @@
 #include "temp_dir.h"
 #include "test_support.h"
 
-#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <string>
-#include <vector>
 
 namespace {
 
 namespace fs = std::filesystem;
 using glint::test::errorOf;
 using glint::test::writeFile;
-
-// A 4x2 8-bit RGB PNG: column i has red i * 64 + 32, green 200 on row 0 and 50 on row 1.
-void writePng(const std::string& path) {
-    auto out = OIIO::ImageOutput::create(path);
-    ASSERT_TRUE(out);
-    OIIO::ImageSpec spec(4, 2, 3, OIIO::TypeDesc::UINT8);
-    std::vector<unsigned char> px;
-    for (int y = 0; y < 2; ++y)
-        for (int x = 0; x < 4; ++x) {
-            px.push_back(static_cast<unsigned char>(x * 64 + 32));
-            px.push_back(y == 0 ? 200 : 50);
-            px.push_back(128);
-        }
-    ASSERT_TRUE(out->open(path, spec));
-    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, px.data()));
-    out->close();
-}
+using glint::test::writeTestPng;
 
 class PovImageMap : public ::testing::Test {
   protected:
-    void SetUp() override { writePng(dir_ + "/img.png"); }
+    void SetUp() override { writeTestPng(dir_ + "/img.png"); }
 
     glint::SceneDescription load(const std::string& text, glint::SceneOverrides o = {}) {
         writeFile(dir_ + "/scene.pov", text);
@@ -106,7 +88,7 @@ TEST_F(PovImageMap, ImagesAreFoundAsIncludesAre) {
     }
     // --include-path, after the scene's folder.
     std::string other = glint::test::makeTempDir();
-    writePng(other + "/far.png");
+    writeTestPng(other + "/far.png");
     std::string scene = "sphere { 0, 1 pigment { image_map { png \"far.png\" } } }\n";
     EXPECT_NE(errorOf([&] { load(scene); }).find("cannot find image file"), std::string::npos);
     glint::SceneOverrides o;
