@@ -608,6 +608,30 @@ TEST(PovScene, APigmentPatternBecomesAPatternTextureInPovRaysSpace) {
     EXPECT_EQ(b->classic(h3).pigment, glint::Colour(1, 0, 0));
 }
 
+// woods.inc's way: a declared pattern pigment without colours, given its colour_map and another
+// turbulence where it is used. Both replace the declared pigment's (the scenes of
+// incdemo/woods rendered the declared pigment's grey ramp while the colour map was dropped).
+TEST(PovScene, ADeclaredPatternPigmentTakesTheColourMapAndModifiersWrittenAfterIt) {
+    glint::SceneDescription s = loadPov(
+        "#declare P = pigment { gradient x turbulence 0.5 }\n"
+        "sphere { 0, 1 pigment { P color_map { [0 rgb <1, 0, 0>] [1 rgb <1, 0, 0>] } "
+        "turbulence 0 } }\n"
+        "sphere { 0, 1 pigment { P } translate 5*y }\n");
+    ASSERT_EQ(s.shapes.size(), 2u);
+    const glint::ClassicShading* mapped = s.shapes[0].placements[0].material->classicShading();
+    const glint::ClassicShading* plain = s.shapes[1].placements[0].material->classicShading();
+    ASSERT_TRUE(mapped && plain);
+    glint::SurfaceHit h;
+    h.p = {0.25f, 0.5f, -0.5f};
+    EXPECT_EQ(mapped->classic(h).pigment, glint::Colour(1, 0, 0));
+    // The declared pigment itself keeps POV-Ray's default map (black to white) and its own
+    // turbulence: grey, not red.
+    h.p = {0.25f, 5.5f, -0.5f};
+    glint::Colour grey = plain->classic(h).pigment;
+    EXPECT_EQ(grey.r, grey.g);
+    EXPECT_GT(grey.g, 0.f);
+}
+
 }  // namespace
 
 namespace {

@@ -325,26 +325,42 @@ void Parser::parsePigmentBody(Pigment& p, const char* close) {
                 pattern.params.add("colours", pattern.loc,
                                    ParamValue::ofNumbers(std::move(flat), pattern.loc));
         } else if (!colourMap.empty()) {
-            std::vector<double> flat;
-            for (const MapEntry& e : colourMap) {
-                const Colour5& d = e.colour;
-                flat.insert(flat.end(), {e.value, d.r, d.g, d.b, d.filter, d.transmit});
-            }
-            pattern.params.add("colour_map", pattern.loc,
-                               ParamValue::ofNumbers(std::move(flat), pattern.loc));
+            addColourMap(colourMap, pattern.loc, &pattern.params);
         }
         p.pattern = std::make_shared<ObjectDesc>(std::move(pattern));
     } else if (!colourMap.empty() || !pattern.params.empty()) {
-        // Modifiers for a pattern declared elsewhere: re-open the base's pattern.
+        // Modifiers for a pattern declared elsewhere (`pigment { P_WoodGrain3A color_map { M }
+        // }`): the base's pattern re-opened, and what is written here replaces the base's of
+        // the same name, as POV-Ray's copy of the declared pigment takes later modifiers.
         if (p.pattern && p.pattern->type == "image") {
             unsupported(p.loc, "pattern modifiers on a declared image_map");
         } else if (p.pattern) {
+            ParamSet later = std::move(pattern.params);
+            const Param* base = p.pattern->params.find("pattern");
+            bool block = base && base->value.isString() &&
+                         (base->value.string == "checker" || base->value.string == "hexagon" ||
+                          base->value.string == "brick");
+            if (!colourMap.empty() && block)
+                unsupported(p.loc, "a color_map on a declared block pattern");
+            else if (!colourMap.empty())
+                addColourMap(colourMap, p.pattern->loc, &later);
             auto merged = std::make_shared<ObjectDesc>(*p.pattern);
-            for (const Param& q : pattern.params.items())
-                if (!merged->params.find(q.name)) merged->params.add(q.name, q.nameLoc, q.value);
+            merged->params = ParamSet{};
+            for (const Param& q : p.pattern->params.items())
+                if (!later.find(q.name)) merged->params.add(q.name, q.nameLoc, q.value);
+            for (const Param& q : later.items()) merged->params.add(q.name, q.nameLoc, q.value);
             p.pattern = std::move(merged);
         }
     }
+}
+
+void Parser::addColourMap(const std::vector<MapEntry>& map, const FileLoc& loc, ParamSet* params) {
+    std::vector<double> flat;
+    for (const MapEntry& e : map) {
+        const Colour5& d = e.colour;
+        flat.insert(flat.end(), {e.value, d.r, d.g, d.b, d.filter, d.transmit});
+    }
+    params->add("colour_map", loc, ParamValue::ofNumbers(std::move(flat), loc));
 }
 
 std::vector<MapEntry> Parser::parseColourMap() {

@@ -282,6 +282,9 @@ class Parser {
     Finish parseFinish(const Finish* base);
     Interior parseInterior(const Interior* base);
     std::vector<MapEntry> parseColourMap();
+    /// `map` as the pattern texture's colour_map parameter, added to `params`.
+    static void addColourMap(const std::vector<MapEntry>& map, const FileLoc& loc,
+                             ParamSet* params);
     /// normal { [IDENTIFIER] pattern [amount] modifiers }, from its '{'; `base` is re-opened.
     Normal parseNormal(const Normal* base);
     /// What follows a pattern's keyword: gradient's vector, the spirals' arms.
