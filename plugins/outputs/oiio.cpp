@@ -33,6 +33,10 @@
  * |             |          |            | displayed: POV-Ray's legacy assumed_gamma (a scene    |
  * |             |          |            | lit in gamma space; its linear image is that render   |
  * |             |          |            | to the power of the gamma). 0.1..10.                  |
+ * | decode      | string   | "none"     | "srgb": colour decoded by the sRGB curve before it    |
+ * |             |          |            | is written or displayed, POV-Ray 3.7's image of a     |
+ * |             |          |            | scene before 3.7 without assumed_gamma (gamma         |
+ * |             |          |            | correction off). Only with power 1.                   |
  * | ocio_config | path     | ""         | Path of an OpenColorIO config; a relative path is     |
  * |             |          |            | taken from the scene file's directory. Empty: $OCIO   |
  * |             |          |            | if set, else Glint's own share/glint/ocio/config.ocio.|
@@ -209,6 +213,7 @@ class OiioOutput : public glint::Output {
         bool half = true;
         int quality = 95;
         float power = 1;
+        bool decodeSrgb = false;
     };
     OiioOutput(Settings settings, OCIO::ConstCPUProcessorRcPtr processor)
         : s_(std::move(settings)), processor_(std::move(processor)) {}
@@ -223,8 +228,16 @@ class OiioOutput : public glint::Output {
                                              const glint::RenderMetadata& meta, Format format,
                                              const std::string& path) const;
 
-    /// A colour component to `power` (zero, negative and NaN values as they are).
-    float powered(float v) const { return s_.power == 1 || !(v > 0) ? v : std::pow(v, s_.power); }
+    /// A colour component to `power`, or decoded by the sRGB curve (values above 1 by its
+    /// extension, as POV-Ray decodes them); zero, negative and NaN values as they are.
+    float powered(float v) const {
+        if (!(v > 0)) return v;
+        if (s_.decodeSrgb) {
+            constexpr float kLinearEnd = 0.04045f, kSlope = 12.92f, kOffset = 0.055f;
+            return v <= kLinearEnd ? v / kSlope : std::pow((v + kOffset) / (1 + kOffset), 2.4f);
+        }
+        return s_.power == 1 ? v : std::pow(v, s_.power);
+    }
 
     Settings s_;
     // A CPU processor is immutable once built and safe to apply from several threads.
@@ -241,6 +254,8 @@ constexpr glint::ParamSpec kParams[] = {
     {"quality", glint::ParamType::Int, "95", "JPEG quality, 1..100"},
     {"power", glint::ParamType::Float, "1",
      "colour to this power before writing: POV-Ray's legacy assumed_gamma, 0.1..10"},
+    {"decode", glint::ParamType::String, R"("none")",
+     "\"srgb\": colour decoded by the sRGB curve before writing (POV-Ray's gamma off)"},
     {"ocio_config", glint::ParamType::Path, R"("")",
      "OpenColorIO config path; empty: $OCIO, else Glint's share/glint/ocio/config.ocio"},
 };
@@ -253,6 +268,7 @@ glint::Object* OiioOutput::create(const glint::ParamDict& params, const glint::F
     s.half = params.getBool("half");
     s.quality = params.getInt("quality");
     s.power = params.getFloat("power");
+    const std::string decode = params.getString("decode");
     const std::string ocioConfig = params.getPath("ocio_config");
 
     for (const std::string& aov : aovs) {
@@ -276,6 +292,10 @@ glint::Object* OiioOutput::create(const glint::ParamDict& params, const glint::F
     constexpr float kMinPower = 0.1f, kMaxPower = 10.0f;
     if (!(s.power >= kMinPower && s.power <= kMaxPower))
         params.error("power", "must be between 0.1 and 10, got " + std::to_string(s.power));
+    if (decode != "none" && decode != "srgb")
+        params.error("decode", "must be \"none\" or \"srgb\", got \"" + decode + "\"");
+    s.decodeSrgb = decode == "srgb";
+    if (s.decodeSrgb && s.power != 1) params.error("decode", "\"srgb\" needs power 1");
 
     // Where the config comes from, for messages: a user who set $OCIO long ago may not expect it.
     std::string origin;

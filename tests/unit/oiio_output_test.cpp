@@ -441,6 +441,8 @@ TEST_F(OiioOutputTest, BadParametersAreErrors) {
     EXPECT_THROW(makeOutput(R"({"aovs": ["depth", "depth"]})"), glint::Error);
     EXPECT_THROW(makeOutput(R"({"quality": 0})"), glint::Error);
     EXPECT_THROW(makeOutput(R"({"quality": 101})"), glint::Error);
+    EXPECT_THROW(makeOutput(R"({"decode": "gamma"})"), glint::Error);
+    EXPECT_THROW(makeOutput(R"({"decode": "srgb", "power": 2.2})"), glint::Error);
     const std::string missing = (dir_ / "missing.ocio").string();
     try {
         makeOutput(R"({"ocio_config": ")" + missing + R"("})");

@@ -180,13 +180,18 @@ INSTANTIATE_TEST_SUITE_P(Cases, PovShadingImported,
 // its linear image to the power 2.2. The power is the scene's output's, so the render goes
 // through it: written as an EXR (half, as POV-Ray's), read back and compared, each value
 // allowed the two half roundings.
-TEST(PovShadingGamma, ALegacyGammaSceneIsLitInGammaSpaceAndWrittenToThePower) {
-    const std::string name = "gamma";
+// gamma_off: the same scene without its assumed_gamma, which POV-Ray renders with gamma
+// correction off and writes decoded by the sRGB curve (the output's decode "srgb"); 2.2's
+// power would be off by up to 1% (0.0117 at a value of 1.27).
+class PovShadingGamma : public testing::TestWithParam<const char*> {};
+
+TEST_P(PovShadingGamma, ALegacyGammaSceneIsLitInGammaSpaceAndWrittenThroughItsCurve) {
+    const std::string name = GetParam();
     Reference ref = readReference(kDir + name + ".exr");
     glint::SceneDescription s = importAtSizeOf(name, ref);
     ASSERT_TRUE(s.output);
     glint::RenderResult r = render(s, 1);
-    const std::string written = glint::test::makeTempDir() + "/gamma.exr";
+    const std::string written = glint::test::makeTempDir() + "/" + name + ".exr";
     s.output->write(r.image, glint::RenderMetadata{}, written);
     Reference out = readReference(written);
     ASSERT_EQ(out.rgb.size(), ref.rgb.size());
@@ -201,6 +206,11 @@ TEST(PovShadingGamma, ALegacyGammaSceneIsLitInGammaSpaceAndWrittenToThePower) {
     EXPECT_LE(mismatched, kEdgePixels * 3) << "values off; PSNR " << psnr << " dB";
     EXPECT_GE(psnr, 70);
 }
+
+INSTANTIATE_TEST_SUITE_P(Cases, PovShadingGamma, testing::Values("gamma", "gamma_off"),
+                         [](const testing::TestParamInfo<const char*>& p) {
+                             return std::string(p.param);
+                         });
 
 // Normal perturbations (normal { }), read by the importer: a reflective sphere whose texture
 // has the normal and whose object is moved and scaled after it, over a plane with a #declared

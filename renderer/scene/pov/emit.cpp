@@ -105,11 +105,18 @@ void Parser::emitScene() {
     // POV-Ray 3.7 lights a scene of assumed_gamma g other than 1 (3.6's scenes, mostly 2.2) in
     // that gamma's space, with its colours as written, and its linear image holds the render to
     // the power g: so the output raises it (a shipped scene at 2.2 went from 13 to 79 dB so).
-    if (assumedGamma_ != 1) {
+    // A scene before 3.7 that gives no assumed_gamma is rendered with gamma correction off:
+    // its colours as written too, and its image the render decoded by POV-Ray's default
+    // display gamma, the sRGB curve (incdemo/woods/ash.pov: 13.1 to 51 dB).
+    bool gammaOff = !assumedGammaGiven_ && version_ < 3.7 - 1e-9;
+    if (assumedGamma_ != 1 || gammaOff) {
         ObjectDesc output;
         output.type = "oiio";
         output.loc = output.typeLoc = sceneLoc;
-        output.params.add("power", sceneLoc, ParamValue::ofNumber(assumedGamma_, sceneLoc));
+        if (gammaOff)
+            output.params.add("decode", sceneLoc, ParamValue::ofString("srgb", sceneLoc));
+        else
+            output.params.add("power", sceneLoc, ParamValue::ofNumber(assumedGamma_, sceneLoc));
         builder_.setOutput(std::move(output));
     }
 
