@@ -58,10 +58,15 @@ inline int polynomialDegree(const Tape& tape) {
     return tape.code.empty() ? -1 : deg.back();
 }
 
-/// A polynomial in s, coefficient i of s^i.
+/// A polynomial in s, coefficient i of s^i. Only c[0] to c[degree] are meaningful: the
+/// coefficients above are not kept at zero, so that building a quartic's series touches five
+/// of them, not all seventeen (pawns.pov's quartics spent half the render zeroing and adding
+/// the rest).
 struct Series {
     std::array<double, kMaxPolynomialDegree + 1> c;
     int degree;
+    /// Coefficient k, zero above the degree.
+    double at(int k) const { return k <= degree ? c[size_t(k)] : 0.0; }
 };
 
 /// The coefficients of f(o + s d) in s. Only for tapes with polynomialDegree >= 0.
@@ -69,14 +74,15 @@ inline Series seriesAlongRay(const Tape& tape, const Vec3d& o, const Vec3d& d) {
     thread_local std::vector<Series> regs;
     if (regs.size() < tape.code.size()) regs.resize(tape.code.size());
     auto constant = [](double v) {
-        Series s{};
+        Series s;
         s.c[0] = v;
         s.degree = 0;
         return s;
     };
     auto mul = [](const Series& a, const Series& b) {
-        Series r{};
+        Series r;
         r.degree = std::min(a.degree + b.degree, kMaxPolynomialDegree);
+        for (int k = 0; k <= r.degree; ++k) r.c[size_t(k)] = 0;
         for (int i = 0; i <= a.degree; ++i)
             for (int j = 0; j <= b.degree && i + j <= kMaxPolynomialDegree; ++j)
                 r.c[size_t(i) + size_t(j)] += a.c[size_t(i)] * b.c[size_t(j)];
@@ -98,32 +104,33 @@ inline Series seriesAlongRay(const Tape& tape, const Vec3d& o, const Vec3d& d) {
                 r.degree = 1;
                 break;
             }
-            case Op::Neg:
-                r = regs[size_t(in.a)];
-                for (double& v : r.c) v = -v;
+            case Op::Neg: {
+                const Series& a = regs[size_t(in.a)];
+                r.degree = a.degree;
+                for (int k = 0; k <= a.degree; ++k) r.c[size_t(k)] = -a.c[size_t(k)];
                 break;
+            }
             case Op::Add:
             case Op::Sub: {
                 const Series &a = regs[size_t(in.a)], &b = regs[size_t(in.b)];
                 double sign = in.op == Op::Add ? 1 : -1;
-                Series t{};
-                t.degree = std::max(a.degree, b.degree);
-                for (size_t k = 0; k < t.c.size(); ++k) t.c[k] = a.c[k] + sign * b.c[k];
-                r = t;
+                r.degree = std::max(a.degree, b.degree);
+                for (int k = 0; k <= r.degree; ++k) r.c[size_t(k)] = a.at(k) + sign * b.at(k);
                 break;
             }
             case Op::Mul:
                 r = mul(regs[size_t(in.a)], regs[size_t(in.b)]);
                 break;
             case Op::Div: {
-                Series t = regs[size_t(in.a)];
+                const Series& a = regs[size_t(in.a)];
                 double q = regs[size_t(in.b)].c[0];
-                for (double& v : t.c) v /= q;
-                r = t;
+                r.degree = a.degree;
+                for (int k = 0; k <= a.degree; ++k) r.c[size_t(k)] = a.c[size_t(k)] / q;
                 break;
             }
             case Op::PowInt: {
-                Series p = constant(1), base = regs[size_t(in.a)];
+                Series p = constant(1);
+                const Series base = regs[size_t(in.a)];
                 for (int k = 0; k < in.n; ++k) p = mul(p, base);
                 r = p;
                 break;
